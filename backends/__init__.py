@@ -1,0 +1,20 @@
+"""The backend registry: target name -> module exposing NAME, EXTENSIONS and emit().
+
+`emit(scene, options)` is pure: it returns text, bytes, or a dict of file name to bytes
+for multi-file outputs. Files are written in one place (gencompile.output), atomically.
+"""
+from __future__ import annotations
+
+import importlib
+
+# name -> module, imported on first use so that `--target pov` never loads mesh libraries
+_MODULES = {
+    "pov": "gencompile.backends.pov",
+}
+
+TARGETS = tuple(_MODULES)
+
+
+def get(name: str):
+    """The backend module for target `name` (KeyError if unknown)."""
+    return importlib.import_module(_MODULES[name])

@@ -1,0 +1,82 @@
+"""gencompile: a compiler for generative 3D scenes.
+
+The public API::
+
+    import gencompile
+    scene = gencompile.build("scene.yaml", params={"fx": "3"})   # load, validate, expand
+    sdl = gencompile.compile("scene.yaml", target="pov")          # -> SDL text
+    gencompile.compile_to_file("scene.yaml", "scene.pov")
+    gencompile.render("scene.yaml", "scene.png", width=640, height=480)
+
+User errors raise gencompile.GenCompileError (with .span: file, line, column, path).
+"""
+from __future__ import annotations
+
+__version__ = "0.1.0"
+
+from .diagnostics import GenCompileError, Span
+from .limits import Limits
+
+
+def load(path: str, limits: Limits = Limits()):
+    """Read a scene file into a Document (data plus source positions)."""
+    from .loader import load_file
+
+    return load_file(path, max_bytes=limits.max_file_bytes)
+
+
+def load_string(text: str, file: str = "<string>"):
+    """Parse scene text into a Document."""
+    from .loader import load_text
+
+    return load_text(text, file)
+
+
+def build(source, params: dict | None = None, limits: Limits = Limits()):
+    """Load (a path or a Document), validate and expand a scene into the IR."""
+    from .expand import expand
+    from .loader import Document
+    from .schema import validate
+
+    doc = source if isinstance(source, Document) else load(source, limits)
+    validate(doc)
+    return expand(doc, params, limits)
+
+
+def compile(source, target: str = "pov", params: dict | None = None,
+            limits: Limits = Limits(), options: dict | None = None):
+    """Compile a scene (path or Document) for `target`; returns text or bytes."""
+    from . import backends
+
+    if target not in backends.TARGETS:
+        from .diagnostics import did_you_mean
+        raise GenCompileError(f"unknown target '{target}'{did_you_mean(target, backends.TARGETS)}"
+                              f" (targets: {', '.join(backends.TARGETS)})")
+    scene = build(source, params, limits)
+    out = backends.get(target).emit(scene, options or {})
+    size = len(out)
+    if size > limits.max_output_bytes:
+        from .diagnostics import LimitError
+        raise LimitError(f"the output would be {size} bytes, more than the limit of "
+                         f"{limits.max_output_bytes} (raise it with --max-output-bytes)")
+    return out
+
+
+def compile_to_file(source, output: str, target: str = "pov", params: dict | None = None,
+                    limits: Limits = Limits(), options: dict | None = None) -> None:
+    """Compile and write `output` atomically (nothing is written when compiling fails)."""
+    from .output import write_atomic
+
+    write_atomic(output, compile(source, target, params, limits, options))
+
+
+def render(source, output: str, width: int = 320, height: int = 240, quality: str = "normal",
+           params: dict | None = None, limits: Limits = Limits()):
+    """Compile a scene to SDL and render it with POV-Ray into the PNG `output`."""
+    from .povray import render_sdl
+
+    return render_sdl(compile(source, "pov", params, limits), output, width, height, quality)
+
+
+__all__ = ["GenCompileError", "Limits", "Span", "build", "compile", "compile_to_file",
+           "load", "load_string", "render", "__version__"]

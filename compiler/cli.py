@@ -1,0 +1,158 @@
+"""The `gencompile` command: arguments, exit codes and printing; no compiler logic.
+
+Exit codes: 0 success, 2 a problem in the user's input, 1 an internal error (a bug).
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import traceback
+
+from . import __version__
+from .diagnostics import GenCompileError
+from .limits import Limits
+
+COMMANDS = ("compile", "render", "schema", "targets")
+
+
+def _parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="gencompile",
+        description="Compile generative 3D scenes (YAML) to POV-Ray SDL and render them.",
+        epilog="With no command, 'compile' is assumed: gencompile scene.yaml --target pov")
+    ap.add_argument("--version", action="version", version=f"gencompile {__version__}")
+    sub = ap.add_subparsers(dest="command", metavar="COMMAND")
+
+    def common(p):
+        p.add_argument("scene", help="the scene file (.yaml)")
+        p.add_argument("-o", "--output", help="output file ('-' for standard output)")
+        p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                       help="override a param of the scene (repeatable)")
+        p.add_argument("--strict", action="store_true", help="treat warnings as errors")
+        d = Limits()
+        p.add_argument("--max-instances", type=int, default=d.max_instances)
+        p.add_argument("--max-calls", type=int, default=d.max_calls)
+        p.add_argument("--max-depth", type=int, default=d.max_depth)
+        p.add_argument("--max-output-bytes", type=int, default=d.max_output_bytes)
+        p.add_argument("--max-file-bytes", type=int, default=d.max_file_bytes)
+
+    c = sub.add_parser("compile", help="compile a scene for a target")
+    common(c)
+    c.add_argument("-t", "--target", default="pov", help="output target (default: pov)")
+
+    r = sub.add_parser("render", help="compile a scene and render it with POV-Ray")
+    common(r)
+    r.add_argument("--width", type=int, default=640)
+    r.add_argument("--height", type=int, default=480)
+    r.add_argument("--quality", default="normal", choices=["draft", "normal", "high"])
+    r.add_argument("--keep-sdl", metavar="FILE", help="also write the SDL that was rendered")
+
+    sub.add_parser("schema", help="print the scene language's JSON Schema")
+    sub.add_parser("targets", help="list the output targets")
+    return ap
+
+
+def _params(pairs) -> dict:
+    out = {}
+    for p in pairs:
+        if "=" not in p:
+            raise GenCompileError(f"--set expects NAME=VALUE, not '{p}'")
+        k, v = p.split("=", 1)
+        out[k.strip()] = v.strip()
+    return out
+
+
+def _limits(a) -> Limits:
+    return Limits(max_instances=a.max_instances, max_calls=a.max_calls, max_depth=a.max_depth,
+                  max_output_bytes=a.max_output_bytes, max_file_bytes=a.max_file_bytes)
+
+
+def _default_output(scene: str, ext: str) -> str:
+    stem, _ = os.path.splitext(scene)
+    return stem + ext
+
+
+def run(argv) -> int:
+    """Run the CLI with `argv` (without the program name); returns the exit code."""
+    import gencompile
+    from gencompile import backends
+
+    argv = list(argv)
+    if argv and argv[0] not in COMMANDS and not argv[0].startswith("-"):
+        argv.insert(0, "compile")
+    a = _parser().parse_args(argv)
+    if a.command is None:
+        _parser().print_help()
+        return 2
+    if a.command == "schema":
+        from .schema import schema_text
+        sys.stdout.write(schema_text())
+        return 0
+    if a.command == "targets":
+        for name in backends.TARGETS:
+            m = backends.get(name)
+            print(f"{name:6s} {', '.join(m.EXTENSIONS):12s} {m.DESCRIPTION}")
+        return 0
+    limits = _limits(a)
+    params = _params(a.set)
+    if a.command == "compile":
+        if a.target not in backends.TARGETS:
+            from .diagnostics import did_you_mean
+            raise GenCompileError(f"unknown target '{a.target}'"
+                                  f"{did_you_mean(a.target, backends.TARGETS)} "
+                                  f"(targets: {', '.join(backends.TARGETS)})")
+        out = gencompile.compile(a.scene, a.target, params, limits)
+        dest = a.output or _default_output(a.scene, backends.get(a.target).EXTENSIONS[0])
+        if dest == "-":
+            if isinstance(out, str):
+                sys.stdout.write(out)
+            else:
+                sys.stdout.buffer.write(out)
+        else:
+            from .output import write_atomic
+            write_atomic(dest, out)
+        return 0
+    if a.command == "render":
+        from .output import write_atomic
+        from .povray import render_sdl
+        sdl = gencompile.compile(a.scene, "pov", params, limits)
+        dest = a.output or _default_output(a.scene, ".png")
+        if a.keep_sdl:
+            write_atomic(a.keep_sdl, sdl)
+        res = render_sdl(sdl, dest, a.width, a.height, a.quality, keep_sdl=a.keep_sdl)
+        print(f"{dest}: {a.width}x{a.height} in {res.seconds:.2f} s", file=sys.stderr)
+        return 0
+    raise AssertionError(a.command)
+
+
+def main(argv=None) -> None:
+    """Entry point of the `gencompile` command."""
+    argv = sys.argv[1:] if argv is None else argv
+    try:
+        code = run(argv)
+    except GenCompileError as e:
+        text = None
+        if e.span is not None:
+            try:
+                with open(e.span.file, encoding="utf-8", errors="replace") as f:
+                    text = f.read()
+            except OSError:
+                text = None
+        print(e.format(text), file=sys.stderr)
+        code = 2
+    except KeyboardInterrupt:
+        print("gencompile: interrupted", file=sys.stderr)
+        code = 130
+    except BrokenPipeError:
+        code = 0
+    except Exception:  # a bug in gencompile, not the user's fault
+        print("gencompile: internal error: this is a bug in gencompile, please report it "
+              "with the scene and the traceback below", file=sys.stderr)
+        traceback.print_exc()
+        code = 1
+    sys.exit(code)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,745 @@
+"""Params, definitions, templates, conditionals and generators -> the IR Scene.
+
+A generator (`repeat`) binds its loop variables to whole numpy ranges and expands its
+body once, so 20 001 spheres are one InstanceSet with (20001, 3) centres. Bodies that
+cannot be evaluated that way (a recursive template, a conditional that differs per
+instance, a generator nested inside CSG) are expanded once per value instead; both
+paths give the same scene.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import ir
+from . import materials as lib
+from .diagnostics import ExpandError, LimitError, Span, did_you_mean
+from .expr import CONSTANTS, Value, evaluate, names_in, parse
+from .limits import Limits
+from .loader import Document
+from .schema import validate_node
+
+PRIMITIVE_KINDS = ("sphere", "box", "cylinder", "cone", "torus", "plane")
+CSG_KINDS = ("union", "merge", "intersection", "difference")
+KINDS = PRIMITIVE_KINDS + CSG_KINDS + ("if",)
+MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
+             "no_shadow", "name", "repeat")
+TRANSFORM_KEYS = ("translate", "rotate", "scale", "matrix", "transform")
+
+COLOR_NAMES = {name: Value(True, np.array(rgb, dtype=float)) for name, rgb in lib.COLORS.items()}
+
+
+def _range_count(start, stop, step):
+    """How many values POV-Ray's `#while (v <= stop)` loop gives, without float drift."""
+    with np.errstate(all="ignore"):
+        q = (stop - start) / step
+    q = np.where(np.isfinite(q), q, -1)
+    return np.where(q < -1e-9, 0, np.floor(q + 1e-9 * np.maximum(1.0, np.abs(q))) + 1)
+
+
+class _Env:
+    """Names in scope and the batch size (None outside a vectorised generator)."""
+
+    __slots__ = ("names", "n", "depth")
+
+    def __init__(self, names: dict, n: int | None = None, depth: int = 0):
+        self.names = names
+        self.n = n
+        self.depth = depth
+
+    def child(self, names: dict, n=None, depth=None) -> "_Env":
+        return _Env(names, self.n if n is None else n, self.depth if depth is None else depth)
+
+
+class Expander:
+    """Turns a validated Document into an ir.Scene."""
+
+    def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits()):
+        self.doc = doc
+        self.data = doc.data
+        self.overrides = dict(overrides or {})
+        self.limits = limits
+        self.instances = 0
+        self.calls = 0
+        self.defs_src = self.data.get("define", {}) or {}
+        self.mats_src = self.data.get("materials", {}) or {}
+        self.definitions: dict = {}     # name -> ir.Definition (parameterless, shared)
+        self._def_order: list = []
+        self._mat_cache: dict = {}
+        self._mat_stack: list = []
+        self._seen: dict = {}
+        self.global_names: dict = dict(CONSTANTS)
+
+    # ------------------------------------------------------------ values
+
+    def span(self, path, key=False) -> Span:
+        return self.doc.span(path, key=key)
+
+    def _expr_span(self, path, text) -> Span:
+        span = self.span(path)
+        lines = self.doc.text.splitlines()
+        if 1 <= span.line <= len(lines):
+            line = lines[span.line - 1]
+            i = line.find(text, max(span.column - 1, 0))
+            if i >= 0:
+                return Span(span.file, span.line, i + 1, span.path)
+            if line[span.column - 1:span.column] in ("'", '"'):
+                return span.at_column(1)
+        return span
+
+    def value(self, v, path, env: _Env, colors=False) -> Value:
+        """Any number, vector literal or expression -> Value."""
+        if isinstance(v, bool):
+            raise ExpandError("expected a number, found a boolean", self.span(path))
+        if isinstance(v, (int, float)):
+            return Value(False, np.asarray(float(v)))
+        if isinstance(v, str):
+            return evaluate(v, env.names, self._expr_span(path, v), COLOR_NAMES if colors else None)
+        if isinstance(v, list):
+            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
+            return Value(True, np.stack(np.broadcast_arrays(*parts), axis=-1))
+        raise ExpandError(f"expected a number or an expression, found {type(v).__name__}",
+                          self.span(path))
+
+    def number(self, v, path, env) -> np.ndarray:
+        r = self.value(v, path, env)
+        if r.vec:
+            raise ExpandError("expected a number here, but the expression gives a vector",
+                              self.span(path))
+        return r.a
+
+    def vector(self, v, path, env) -> np.ndarray:
+        r = self.value(v, path, env)
+        if not r.vec:  # POV-Ray promotes a number to a vector: scale 2 = scale <2,2,2>
+            return np.repeat(r.a[..., None], 3, axis=-1)
+        return r.a
+
+    def color(self, v, path, env) -> ir.Color:
+        if isinstance(v, list):
+            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
+            rgb = np.stack(np.broadcast_arrays(*parts[:3]), axis=-1)
+            f = float(parts[3]) if len(parts) > 3 else 0.0
+            t = float(parts[4]) if len(parts) > 4 else 0.0
+            return ir.Color(rgb, None, f, t)
+        if isinstance(v, str) and v in lib.COLORS and v not in env.names:
+            return ir.Color(np.array(lib.COLORS[v], dtype=float), v)
+        r = self.value(v, path, env, colors=True)
+        if not r.vec:
+            r = Value(True, np.repeat(r.a[..., None], 3, axis=-1))
+        return ir.Color(r.a)
+
+    def integer(self, v, path, env) -> int:
+        a = self.number(v, path, env)
+        if a.ndim or a != np.round(a):
+            raise ExpandError("expected a whole number", self.span(path))
+        return int(a)
+
+    def scalar(self, v, path, env) -> float:
+        a = self.number(v, path, env)
+        if a.ndim:
+            raise ExpandError("this value cannot differ per instance of a generator",
+                              self.span(path))
+        return float(a)
+
+    # ------------------------------------------------------------ scene
+
+    def scene(self) -> ir.Scene:
+        """Expand the whole document."""
+        names = dict(CONSTANTS)
+        params = self._params(names)
+        self.global_names = names   # what definitions and templates see: constants, params
+        env = _Env(names)
+        d = self.data
+        camera = self._camera(d.get("camera", {}), ("camera",), env)
+        lights = [self._light(li, ("lights", i), env) for i, li in enumerate(d.get("lights", []))]
+        settings = self._settings(d.get("settings", {}), ("settings",), env)
+        envd = d.get("environment", {}) or {}
+        background = self.color(envd["background"], ("environment", "background"), env) \
+            if "background" in envd else None
+        fog = self._fog(envd["fog"], ("environment", "fog"), env) if "fog" in envd else None
+        default_finish = None
+        if "default" in d and "finish" in d["default"]:
+            default_finish = self._finish(d["default"]["finish"], ("default", "finish"), env)
+        objects = []
+        for i, o in enumerate(d.get("objects", [])):
+            objects.extend(self.node(o, ("objects", i), env))
+        return ir.Scene(source_file=self.doc.file, camera=camera, lights=lights,
+                        settings=settings, objects=objects, background=background, fog=fog,
+                        default_finish=default_finish,
+                        definitions=[self.definitions[n] for n in self._def_order],
+                        params=params)
+
+    def _params(self, names: dict) -> dict:
+        src = self.data.get("params", {}) or {}
+        for name in self.overrides:
+            if name not in src:
+                raise ExpandError(f"--set {name}: the scene has no param '{name}'"
+                                  f"{did_you_mean(name, src)}",
+                                  self.span(("params",)) if "params" in self.data else None)
+        out = {}
+        for name, v in src.items():
+            if name in self.overrides:
+                text = self.overrides[name]
+                try:
+                    val = evaluate(text, names, None)
+                except Exception as e:  # an ExpressionError without a file position
+                    raise ExpandError(f"--set {name}={text}: {getattr(e, 'message', e)}") from None
+            else:
+                val = self.value(v, ("params", name), _Env(names))
+            names[name] = val
+            out[name] = val.a.tolist()
+        return out
+
+    def _camera(self, c, path, env) -> ir.Camera:
+        cam = ir.Camera(span=self.span(path))
+        cam.kind = c.get("type", "perspective")
+        if "location" in c:
+            cam.location = self.vector(c["location"], path + ("location",), env)
+        if "look_at" in c:
+            cam.look_at = self.vector(c["look_at"], path + ("look_at",), env)
+        if np.allclose(cam.location, cam.look_at):
+            raise ExpandError("the camera's location and look_at are the same point",
+                              self.span(path + ("look_at",) if "look_at" in c else path))
+        if "angle" in c:
+            cam.angle = self.scalar(c["angle"], path + ("angle",), env)
+        for k in ("up", "right", "sky"):
+            if k in c:
+                setattr(cam, k, self.vector(c[k], path + (k,), env))
+        cam.transforms = self._transforms(c, path, env)
+        if "normal" in c:
+            cam.normal = self._normal(c["normal"], path + ("normal",), env)
+        return cam
+
+    def _light(self, li, path, env) -> ir.Light:
+        color = self.color(li["color"], path + ("color",), env) if "color" in li \
+            else ir.Color(np.ones(3), "White")
+        spot = None
+        if "spotlight" in li:
+            s = li["spotlight"]
+            sp = path + ("spotlight",)
+            spot = ir.Spotlight(point_at=self.vector(s["point_at"], sp + ("point_at",), env))
+            for k in ("radius", "falloff", "tightness"):
+                if k in s:
+                    setattr(spot, k, self.scalar(s[k], sp + (k,), env))
+        return ir.Light(location=self.vector(li["location"], path + ("location",), env),
+                        color=color, spotlight=spot, shadowless=bool(li.get("shadowless")),
+                        span=self.span(path))
+
+    def _settings(self, s, path, env) -> ir.Settings:
+        out = ir.Settings()
+        if "max_trace_level" in s:
+            out.max_trace_level = self.integer(s["max_trace_level"], path + ("max_trace_level",), env)
+            if not 1 <= out.max_trace_level <= 256:
+                raise ExpandError("max_trace_level must be between 1 and 256",
+                                  self.span(path + ("max_trace_level",)))
+        if "assumed_gamma" in s:
+            out.assumed_gamma = self.scalar(s["assumed_gamma"], path + ("assumed_gamma",), env)
+        if "ambient_light" in s:
+            out.ambient_light = self.color(s["ambient_light"], path + ("ambient_light",), env)
+        if "radiosity" in s:
+            r = s["radiosity"]
+            rp = path + ("radiosity",)
+            if isinstance(r, str):
+                r = {"preset": r}
+            preset = r.get("preset")
+            values = {}
+            if preset is not None:
+                if preset not in lib.RADIOSITY_PRESETS:
+                    raise ExpandError(f"unknown radiosity preset '{preset}'"
+                                      f"{did_you_mean(preset, lib.RADIOSITY_PRESETS)}",
+                                      self.span(rp + ("preset",) if isinstance(s["radiosity"], dict) else rp))
+                values.update(lib.RADIOSITY_PRESETS[preset])
+            for k in lib.RADIOSITY_KEYS:
+                if k in r:
+                    values[k] = self.scalar(r[k], rp + (k,), env)
+            out.radiosity = ir.Radiosity(preset, values)
+        return out
+
+    def _fog(self, f, path, env) -> ir.Fog:
+        fog = ir.Fog(distance=self.scalar(f["distance"], path + ("distance",), env),
+                     color=self.color(f["color"], path + ("color",), env),
+                     ground=f.get("type") == "ground")
+        if fog.distance <= 0:
+            raise ExpandError("fog distance must be positive", self.span(path + ("distance",)))
+        for k in ("offset", "alt"):
+            if k in f:
+                setattr(fog, k, self.scalar(f[k], path + (k,), env))
+        for k in ("turbulence", "up"):
+            if k in f:
+                setattr(fog, k, self.vector(f[k], path + (k,), env))
+        if (fog.offset is not None or fog.alt is not None) and not fog.ground:
+            raise ExpandError("fog offset and alt apply to ground fog: add 'type: ground'",
+                              self.span(path))
+        return fog
+
+    # ------------------------------------------------------------ transforms
+
+    def _transforms(self, d, path, env) -> list:
+        out = []
+        for k, v in d.items():
+            if k == "matrix":
+                out.append(ir.Transform("matrix", self._matrix(v, path + (k,), env)))
+            elif k in ("translate", "rotate", "scale"):
+                vv = self.vector(v, path + (k,), env)
+                if k == "scale" and np.any(vv == 0):
+                    raise ExpandError("scale by zero", self.span(path + (k,)))
+                out.append(ir.Transform(k, vv))
+            elif k == "transform":
+                for i, step in enumerate(v):
+                    out.extend(self._transforms(step, path + (k, i), env))
+        return out
+
+    def _matrix(self, v, path, env):
+        parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
+        a = np.stack(np.broadcast_arrays(*parts), axis=-1)
+        return a.reshape(a.shape[:-1] + (4, 3))
+
+    # ------------------------------------------------------------ materials
+
+    def material(self, v, path, env) -> ir.Material:
+        if isinstance(v, str):
+            if v in self.mats_src:
+                return self._scene_material(v, path, env)
+            if v in lib.TEXTURES:
+                return self._library_material(v)
+            if v in lib.COLORS or not v.isidentifier():
+                return ir.Material(pigment=ir.Pigment(color=self.color(v, path, env)))
+            if v in lib.METAL_FINISHES:
+                return ir.Material(finish=self._finish(v, path, env))
+            known = list(self.mats_src) + list(lib.TEXTURES) + list(lib.COLORS)
+            raise ExpandError(f"unknown material '{v}'{did_you_mean(v, known)}", self.span(path))
+        base = v.get("base")
+        if base is not None:
+            if base in self.mats_src:
+                m = self._scene_material(base, path + ("base",), env)
+            elif base in lib.TEXTURES:
+                m = self._library_material(base)
+            else:
+                known = list(self.mats_src) + list(lib.TEXTURES)
+                raise ExpandError(f"unknown base material '{base}'{did_you_mean(base, known)}",
+                                  self.span(path + ("base",)))
+            m = ir.Material(library=m.library, pigment=m.pigment, finish=m.finish,
+                            normal=m.normal, overrides=m.overrides, self_lit=m.self_lit)
+        else:
+            m = ir.Material()
+        over = list(m.overrides)
+        if "pigment" in v:
+            m.pigment = self._pigment(v["pigment"], path + ("pigment",), env)
+            over.append("pigment")
+        if "finish" in v:
+            m.finish = self._finish(v["finish"], path + ("finish",), env)
+            over.append("finish")
+            m.self_lit = bool(m.finish.ambient == 1 and m.finish.diffuse == 0)
+        if "normal" in v:
+            m.normal = self._normal(v["normal"], path + ("normal",), env)
+            over.append("normal")
+        m.overrides = tuple(dict.fromkeys(over)) if m.library else ()
+        return m
+
+    def _scene_material(self, name, path, env):
+        if name in self._mat_cache:
+            return self._mat_cache[name]
+        if name in self._mat_stack:
+            raise ExpandError(f"material '{name}' is defined in terms of itself", self.span(path))
+        self._mat_stack.append(name)
+        m = self.material(self.mats_src[name], ("materials", name), _Env(dict(CONSTANTS)))
+        self._mat_stack.pop()
+        self._mat_cache[name] = m
+        return m
+
+    def _library_material(self, name) -> ir.Material:
+        t = lib.TEXTURES[name]
+        pig = ir.Pigment(color=ir.Color(np.array(t["color"], dtype=float)))
+        if "pattern" in t:
+            pig.pattern = t["pattern"]
+            pig.turbulence = t.get("turbulence")
+            pig.color_map = [(p, ir.Color(np.array(c, dtype=float))) for p, c in t["color_map"]]
+        fin = t["finish"]
+        finish = ir.Finish(library=fin, **lib.METAL_FINISHES[fin]) if isinstance(fin, str) \
+            else ir.Finish(**fin)
+        return ir.Material(library=name, pigment=pig, finish=finish,
+                           self_lit=bool(t.get("self_lit")))
+
+    def _pigment(self, v, path, env) -> ir.Pigment:
+        if not isinstance(v, dict):
+            return ir.Pigment(color=self.color(v, path, env))
+        p = ir.Pigment()
+        if "color" in v:
+            p.color = self.color(v["color"], path + ("color",), env)
+        if "pattern" in v:
+            p.pattern = v["pattern"]
+            if "color_map" not in v:
+                raise ExpandError("a pattern pigment needs a color_map", self.span(path))
+            last = -np.inf
+            for i, (pos, col) in enumerate(v["color_map"]):
+                ep = path + ("color_map", i)
+                x = self.scalar(pos, ep + (0,), env)
+                if not 0 <= x <= 1 or x < last:
+                    raise ExpandError("color_map positions rise from 0 to 1", self.span(ep + (0,)))
+                last = x
+                p.color_map.append((x, self.color(col, ep + (1,), env)))
+            if p.color is None:
+                rgbs = np.array([np.broadcast_to(c.rgb, (3,)) for _, c in p.color_map])
+                p.color = ir.Color(rgbs.mean(axis=0))
+        elif "color_map" in v:
+            raise ExpandError("a color_map needs a pattern (e.g. pattern: bozo)", self.span(path))
+        if p.color is None:
+            raise ExpandError("a pigment needs a color or a pattern", self.span(path))
+        if "turbulence" in v:
+            p.turbulence = self.scalar(v["turbulence"], path + ("turbulence",), env)
+        p.transforms = self._transforms(v, path, env)
+        return p
+
+    def _finish(self, v, path, env) -> ir.Finish:
+        if isinstance(v, str):
+            v = {"base": v}
+        f = ir.Finish()
+        if "base" in v:
+            name = v["base"]
+            if name not in lib.METAL_FINISHES:
+                raise ExpandError(f"unknown finish '{name}'{did_you_mean(name, lib.METAL_FINISHES)}",
+                                  self.span(path + ("base",) if "base" in v and len(v) > 1 else path))
+            f = ir.Finish(library=name, **lib.METAL_FINISHES[name])
+        for k in ir.Finish.FIELDS:
+            if k in v:
+                setattr(f, k, bool(v[k]) if k == "metallic" else self.scalar(v[k], path + (k,), env))
+        return f
+
+    def _normal(self, v, path, env) -> ir.Normal:
+        pats = [k for k in v if k in lib.NORMAL_PATTERNS]
+        if len(pats) != 1:
+            raise ExpandError("a normal has exactly one pattern: "
+                              + ", ".join(lib.NORMAL_PATTERNS), self.span(path))
+        k = pats[0]
+        return ir.Normal(k, self.scalar(v[k], path + (k,), env), self._transforms(v, path, env))
+
+    # ------------------------------------------------------------ objects
+
+    def _kind(self, d, path) -> str:
+        kinds = [k for k in d if k in KINDS or k in self.defs_src]
+        if len(kinds) == 1:
+            kind = kinds[0]
+            allowed = set(MODIFIERS) | ({"then", "else"} if kind == "if" else set())
+            for k in d:
+                if k != kind and k not in allowed:
+                    raise ExpandError(f"unknown key '{k}' in {kind}"
+                                      f"{did_you_mean(k, allowed)}", self.span(path + (k,), key=True))
+            return kind
+        if len(kinds) > 1:
+            raise ExpandError(f"an object has one kind, but this one has {len(kinds)}: "
+                              f"{', '.join(kinds)} (put them in a union)",
+                              self.span(path + (kinds[1],), key=True))
+        others = [k for k in d if k not in MODIFIERS]
+        if others:
+            k = others[0]
+            cands = list(KINDS) + list(self.defs_src) + list(MODIFIERS)
+            raise ExpandError(f"unknown object kind or definition '{k}'{did_you_mean(k, cands)}",
+                              self.span(path + (k,), key=True))
+        raise ExpandError("this object has no kind: add one of " + ", ".join(KINDS)
+                          + " or the name of a definition", self.span(path))
+
+    def node(self, d, path, env: _Env) -> list:
+        """Expand one object mapping into a list of IR nodes (spliced into the parent)."""
+        kind = self._kind(d, path)
+        if "repeat" in d:
+            return self._repeat(d, kind, path, env)
+        if kind == "if":
+            return self._if(d, path, env)
+        if kind in PRIMITIVE_KINDS:
+            node = self._primitive(kind, d[kind], path + (kind,), env)
+        elif kind in CSG_KINDS:
+            children = []
+            for i, c in enumerate(d[kind]):
+                children.extend(self.node(c, path + (kind, i), env))
+            node = ir.CSG(span=self.span(path), op=kind, children=children)
+        else:
+            node = self._call(kind, d[kind], path, env)
+            if node is None:
+                return []
+        self._modify(node, d, path, env)
+        return [node]
+
+    def _modify(self, node: ir.Node, d, path, env):
+        own = self._transforms(d, path, env)
+        if own:
+            node.transforms = node.transforms + own
+        if "material" in d:
+            node.material = self.material(d["material"], path + ("material",), env)
+        node.hollow = node.hollow or bool(d.get("hollow"))
+        node.no_shadow = node.no_shadow or bool(d.get("no_shadow"))
+        if "name" in d:
+            node.name = d["name"]
+
+    def _count(self, n, path):
+        self.instances += n
+        if self.instances > self.limits.max_instances:
+            raise LimitError(f"the scene makes more than {self.limits.max_instances} objects "
+                             "(raise the limit with --max-instances)", self.span(path))
+
+    def _primitive(self, kind, a, path, env) -> ir.Node:
+        span = self.span(path[:-1])
+        self._count(env.n or 1, path)
+        V = lambda k, default=None: self.vector(a[k], path + (k,), env) if k in a else \
+            np.array(default, dtype=float)
+        N = lambda k, default=None: self.number(a[k], path + (k,), env) if k in a else \
+            np.asarray(default, dtype=float)
+        if kind == "sphere":
+            r = N("radius")
+            self._positive(r, path + ("radius",), "radius")
+            return ir.Sphere(span=span, center=V("center", [0, 0, 0]), radius=r)
+        if kind == "box":
+            return ir.Box(span=span, corner1=V("corner1"), corner2=V("corner2"))
+        if kind == "cylinder":
+            base, cap, r = V("base"), V("cap"), N("radius")
+            self._positive(r, path + ("radius",), "radius")
+            self._distinct(base, cap, path + ("cap",))
+            return ir.Cylinder(span=span, base=base, cap=cap, radius=r, open=bool(a.get("open")))
+        if kind == "cone":
+            base, cap = V("base"), V("cap")
+            r1, r2 = N("base_radius"), N("cap_radius")
+            self._distinct(base, cap, path + ("cap",))
+            if np.any(r1 < 0) or np.any(r2 < 0) or np.any((r1 == 0) & (r2 == 0)):
+                raise ExpandError("a cone's radii are >= 0 and not both 0", self.span(path))
+            return ir.Cone(span=span, base=base, base_radius=r1, cap=cap, cap_radius=r2,
+                           open=bool(a.get("open")))
+        if kind == "torus":
+            major, minor = N("major"), N("minor")
+            self._positive(minor, path + ("minor",), "minor radius")
+            return ir.Torus(span=span, major=major, minor=minor)
+        if kind == "plane":
+            n = V("normal")
+            if np.any(np.linalg.norm(n, axis=-1) == 0):
+                raise ExpandError("a plane's normal cannot be the zero vector",
+                                  self.span(path + ("normal",)))
+            return ir.Plane(span=span, normal=n, distance=N("distance", 0))
+        raise AssertionError(kind)
+
+    def _positive(self, a, path, what):
+        if np.any(a <= 0):
+            raise ExpandError(f"the {what} must be positive", self.span(path))
+
+    def _distinct(self, p, q, path):
+        if np.any(np.all(np.broadcast_to(p, np.broadcast_shapes(p.shape, q.shape)) == q, axis=-1)):
+            raise ExpandError("the two ends are the same point", self.span(path))
+
+    def _if(self, d, path, env) -> list:
+        cond = self.number(d["if"], path + ("if",), env)
+        if cond.ndim:
+            raise ExpandError("a condition that differs per instance needs the per-instance "
+                              "path", self.span(path + ("if",)))
+        branch = "then" if cond != 0 else "else"
+        if branch not in d:
+            if "then" not in d:
+                raise ExpandError("an 'if' needs a 'then'", self.span(path))
+            return []
+        nodes = self.node(d[branch], path + (branch,), env)
+        if any(k in d for k in MODIFIERS):
+            wrap = ir.CSG(span=self.span(path), op="union", children=nodes)
+            self._modify(wrap, d, path, env)
+            return [wrap]
+        return nodes
+
+    # ------------------------------------------------------------ definitions
+
+    def _def_parts(self, name):
+        """(params dict name->default or _REQUIRED, body mapping, body path) of a definition."""
+        src = self.defs_src[name]
+        path = ("define", name)
+        if not isinstance(src, dict):
+            raise ExpandError(f"definition '{name}' must be a mapping", self.span(path))
+        if "params" not in src:
+            return None, src, path
+        p = src["params"]
+        if isinstance(p, list):
+            for i, pn in enumerate(p):
+                if not isinstance(pn, str) or not pn.isidentifier():
+                    raise ExpandError("a param is a name", self.span(path + ("params", i)))
+            params = {pn: _REQUIRED for pn in p}
+        elif isinstance(p, dict):
+            params = dict(p)
+        else:
+            raise ExpandError("params is a list of names or a mapping of defaults",
+                              self.span(path + ("params",)))
+        body = {k: v for k, v in src.items() if k != "params"}
+        if "body" in body and len(body) == 1:
+            return params, body["body"], path + ("body",)
+        return params, body, path
+
+    def _call(self, name, args, path, env) -> ir.Node | None:
+        params, body, bpath = self._def_parts(name)
+        args = args or {}
+        if not isinstance(args, dict):
+            raise ExpandError(f"the arguments of '{name}' are a mapping of param: value",
+                              self.span(path + (name,)))
+        if params is None:
+            if args:
+                k = next(iter(args))
+                raise ExpandError(f"definition '{name}' takes no arguments",
+                                  self.span(path + (name, k), key=True))
+            definition = self._definition(name, body, bpath, path)
+            return ir.Use(span=self.span(path), definition=definition)
+        for k in args:
+            if k not in params:
+                raise ExpandError(f"'{name}' has no param '{k}'{did_you_mean(k, params)}",
+                                  self.span(path + (name, k), key=True))
+        self.calls += 1
+        if self.calls > self.limits.max_calls:
+            raise LimitError(f"more than {self.limits.max_calls} template calls "
+                             "(runaway recursion? raise the limit with --max-calls)",
+                             self.span(path))
+        if env.depth >= self.limits.max_depth:
+            raise LimitError(f"template calls nest deeper than {self.limits.max_depth} levels "
+                             "(a recursion without a base case? raise with --max-depth)",
+                             self.span(path))
+        names = dict(self.global_names)
+        for pn, default in params.items():
+            if pn in args:
+                names[pn] = self.value(args[pn], path + (name, pn), env)
+            elif default is _REQUIRED:
+                raise ExpandError(f"missing argument '{pn}' in the call of '{name}'",
+                                  self.span(path + (name,)))
+            else:
+                names[pn] = self.value(default, ("define", name, "params", pn), env)
+        self._validated_body(name, body, bpath)
+        nodes = self.node(body, bpath, env.child(names, depth=env.depth + 1))
+        if not nodes:
+            return None
+        if len(nodes) == 1:
+            return nodes[0]
+        return ir.CSG(span=self.span(path), op="union", children=nodes)
+
+    def _validated_body(self, name, body, bpath):
+        key = ("validated", name)
+        if key not in self._seen:
+            validate_node(self.doc, body, bpath)
+            self._seen[key] = True
+
+    def _definition(self, name, body, bpath, use_path) -> ir.Definition:
+        if name in self.definitions:
+            return self.definitions[name]
+        if ("expanding", name) in self._seen:
+            raise ExpandError(f"definition '{name}' uses itself; a recursive definition "
+                              "needs params and a condition", self.span(use_path))
+        self._seen[("expanding", name)] = True
+        self._validated_body(name, body, bpath)
+        nodes = self.node(body, bpath, _Env(dict(self.global_names)))
+        node = nodes[0] if len(nodes) == 1 else ir.CSG(span=self.span(bpath), op="union",
+                                                      children=nodes)
+        d = ir.Definition(name=name, body=node, span=self.span(bpath))
+        self.definitions[name] = d
+        self._def_order.append(name)
+        return d
+
+    # ------------------------------------------------------------ generators
+
+    def _repeat(self, d, kind, path, env) -> list:
+        loops = d["repeat"]
+        rpath = path + ("repeat",)
+        body = {k: v for k, v in d.items() if k != "repeat"}
+        cols: dict = {}       # loop variable -> values, one per combined index
+        m = 1                 # combined count so far
+        names = env.names
+        for var, spec in loops.items():
+            vpath = rpath + (var,)
+            if var in CONSTANTS:
+                raise ExpandError(f"'{var}' is a built-in name; pick another loop variable",
+                                  self.span(vpath, key=True))
+            scope = dict(names)
+            scope.update({k: Value(False, v) for k, v in cols.items()})
+            sub = _Env(scope, m if cols else env.n)
+            if isinstance(spec, list):
+                vals = np.array([self.scalar(v, vpath + (i,), sub) for i, v in enumerate(spec)])
+                counts = np.full(m, len(vals))
+                self._check_total(counts, m, vpath)
+                idx = np.repeat(np.arange(m), counts)
+                new = np.tile(vals, m)
+            else:
+                start = np.broadcast_to(self.number(spec["from"], vpath + ("from",), sub), (m,))
+                stop = np.broadcast_to(self.number(spec["to"], vpath + ("to",), sub), (m,))
+                if "count" in spec and "step" in spec:
+                    raise ExpandError("a range has a step or a count, not both", self.span(vpath))
+                if "count" in spec:
+                    cnt = np.broadcast_to(self.number(spec["count"], vpath + ("count",), sub), (m,))
+                    if np.any(cnt < 1) or np.any(cnt != np.round(cnt)):
+                        raise ExpandError("a range's count is a whole number >= 1",
+                                          self.span(vpath + ("count",)))
+                    self._check_total(cnt, m, vpath)
+                    step = np.where(cnt > 1, (stop - start) / np.maximum(cnt - 1, 1), 0.0)
+                    counts = cnt.astype(np.int64)
+                else:
+                    step = np.broadcast_to(self.number(spec.get("step", 1), vpath + ("step",), sub), (m,))
+                    if np.any(step == 0):
+                        raise ExpandError("a range's step cannot be 0", self.span(vpath + ("step",)))
+                    counts_f = _range_count(start, stop, step)
+                    self._check_total(counts_f, m, vpath)
+                    counts = counts_f.astype(np.int64)
+                idx = np.repeat(np.arange(m), counts)
+                offsets = np.cumsum(counts) - counts
+                local = np.arange(int(counts.sum())) - np.repeat(offsets, counts)
+                new = start[idx] + local * step[idx]
+            cols = {k: v[idx] for k, v in cols.items()}
+            cols[var] = new
+            m = int(counts.sum())
+        if m == 0:
+            return []
+        if env.n is not None or not self._vectorisable(body, kind, set()):
+            return self._repeat_each(body, path, env, cols, m)
+        scope = dict(names)
+        scope.update({k: Value(False, v) for k, v in cols.items()})
+        nodes = self.node(body, path, env.child(scope, n=m))
+        return [ir.InstanceSet(span=self.span(path), count=m, template=n) for n in nodes]
+
+    def _check_total(self, counts, m, vpath):
+        total = float(np.sum(counts))
+        if total + self.instances > self.limits.max_instances:
+            raise LimitError(f"this generator makes {total:.0f} values, more than the limit "
+                             f"of {self.limits.max_instances} objects (raise it with "
+                             "--max-instances)", self.span(vpath))
+
+    def _repeat_each(self, body, path, env, cols, m) -> list:
+        out = []
+        for i in range(m):
+            scope = dict(env.names)
+            scope.update({k: Value(False, np.asarray(v[i])) for k, v in cols.items()})
+            out.extend(self.node(body, path, env.child(scope, n=None)))
+        return out
+
+    def _vectorisable(self, d, kind, seen) -> bool:
+        """Can this body be expanded once over whole arrays of loop values?"""
+        if kind in PRIMITIVE_KINDS:
+            return True
+        if kind == "if":
+            return False
+        if kind in CSG_KINDS:
+            for c in d[kind]:
+                if not isinstance(c, dict) or "repeat" in c:
+                    return False
+                ck = [k for k in c if k in KINDS or k in self.defs_src]
+                if len(ck) != 1 or not self._vectorisable(c, ck[0], seen):
+                    return False
+            return True
+        if kind in self.defs_src:
+            params, body, _ = self._def_parts(kind)
+            if params is None:
+                return True
+            if kind in seen or not isinstance(body, dict) or "repeat" in body:
+                return False
+            bk = [k for k in body if k in KINDS or k in self.defs_src]
+            return len(bk) == 1 and self._vectorisable(body, bk[0], seen | {kind})
+        return False
+
+
+class _Required:
+    def __repr__(self):
+        return "<required>"
+
+
+_REQUIRED = _Required()
+
+
+def expand(doc: Document, overrides: dict | None = None, limits: Limits = Limits()) -> ir.Scene:
+    """Expand a validated Document into an ir.Scene (params overridden by `overrides`)."""
+    ex = Expander(doc, overrides, limits)
+    return ex.scene()
+
+
+__all__ = ["expand", "Expander", "names_in", "parse"]

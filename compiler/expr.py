@@ -1,0 +1,565 @@
+"""The expression language: a small, safe grammar, parsed once, evaluated with numpy.
+
+Grammar (lowest precedence first)::
+
+    expr    := or
+    or      := and (('||' | 'or') and)*
+    and     := not (('&&' | 'and') not)*
+    not     := ('!' | 'not') not | cmp
+    cmp     := sum (('<' | '<=' | '>' | '>=' | '==' | '!=') sum)?
+    sum     := prod (('+' | '-') prod)*
+    prod    := unary (('*' | '/' | '%') unary)*
+    unary   := ('-' | '+') unary | power
+    power   := atom ('^' unary)?
+    atom    := NUMBER | NAME | NAME '(' args ')' | '(' expr ')' | '[' expr ',' expr ',' expr ']'
+
+Values are numbers or 3-vectors. A loop variable holds a whole generator range, so one
+evaluation computes every instance at once. Nothing here ever calls Python's eval:
+text outside the grammar is an ExpressionError at its column.
+"""
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from .diagnostics import ExpressionError, Span, did_you_mean
+
+MAX_EXPR_CHARS = 4000
+MAX_EXPR_DEPTH = 64
+
+
+class Value:
+    """A number or a 3-vector, each either single or one per instance (leading axis N)."""
+
+    __slots__ = ("vec", "a")
+
+    def __init__(self, vec: bool, a):
+        self.vec = vec
+        self.a = a
+
+    @property
+    def batched(self) -> bool:
+        return self.a.ndim == (2 if self.vec else 1)
+
+    def __repr__(self):
+        return f"Value({'vec' if self.vec else 'num'}, {self.a!r})"
+
+
+def num(x) -> Value:
+    return Value(False, np.asarray(x, dtype=float))
+
+
+def vec(x) -> Value:
+    return Value(True, np.asarray(x, dtype=float))
+
+
+AXES = {"x": vec([1, 0, 0]), "y": vec([0, 1, 0]), "z": vec([0, 0, 1])}
+CONSTANTS = {"pi": num(math.pi), "tau": num(2 * math.pi), "e": num(math.e), **AXES}
+
+# ---------------------------------------------------------------- syntax tree
+
+
+@dataclass(frozen=True)
+class Num:
+    value: float
+    pos: int
+
+
+@dataclass(frozen=True)
+class Name:
+    id: str
+    pos: int
+
+
+@dataclass(frozen=True)
+class VecLit:
+    items: tuple
+    pos: int
+
+
+@dataclass(frozen=True)
+class Unary:
+    op: str
+    arg: object
+    pos: int
+
+
+@dataclass(frozen=True)
+class Binary:
+    op: str
+    left: object
+    right: object
+    pos: int
+
+
+@dataclass(frozen=True)
+class Call:
+    fn: str
+    args: tuple
+    pos: int
+
+
+def names_in(tree) -> set:
+    """Every free name an expression mentions (functions excluded)."""
+    out = set()
+    stack = [tree]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, Name):
+            out.add(n.id)
+        elif isinstance(n, VecLit):
+            stack.extend(n.items)
+        elif isinstance(n, Unary):
+            stack.append(n.arg)
+        elif isinstance(n, Binary):
+            stack.extend((n.left, n.right))
+        elif isinstance(n, Call):
+            stack.extend(n.args)
+    return out
+
+
+# ---------------------------------------------------------------- tokenizer
+
+_TOKEN = re.compile(r"""
+    (?P<ws>\s+)
+  | (?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
+  | (?P<name>[A-Za-z_][A-Za-z_0-9]*)
+  | (?P<op><=|>=|==|!=|&&|\|\||[-+*/%^<>!(),\[\]])
+""", re.X)
+
+_WORD_OPS = {"and": "&&", "or": "||", "not": "!"}
+_PY_KEYWORDS = {"lambda", "import", "for", "in", "if", "else", "def", "class", "while",
+                "yield", "return", "exec", "eval", "is", "await", "async", "with", "del",
+                "global", "nonlocal", "from", "as", "try", "except", "raise", "pass"}
+
+
+def _tokenize(text: str, span: Span | None):
+    toks = []
+    i = 0
+    while i < len(text):
+        m = _TOKEN.match(text, i)
+        if not m:
+            ch = text[i]
+            what = {
+                ".": "attribute access ('.') is not part of the expression language",
+                "'": "strings are not part of the expression language",
+                '"': "strings are not part of the expression language",
+                "{": "braces are not part of the expression language",
+                "}": "braces are not part of the expression language",
+                ":": "':' is not part of the expression language",
+                "=": "assignment is not part of the expression language (use '==' to compare)",
+                "&": "use '&&' or 'and'",
+                "|": "use '||' or 'or'",
+            }.get(ch, f"unexpected character {ch!r}")
+            raise ExpressionError(what, _at(span, i))
+        kind = m.lastgroup
+        if kind != "ws":
+            val = m.group(kind)
+            if kind == "name":
+                if val.startswith("__") or val in _PY_KEYWORDS:
+                    raise ExpressionError(f"'{val}' is not allowed in an expression", _at(span, i))
+                if val in _WORD_OPS:
+                    kind, val = "op", _WORD_OPS[val]
+            elif kind == "num":
+                end = m.end()
+                if end < len(text) and (text[end].isalpha() or text[end] == "_"):
+                    raise ExpressionError(f"malformed number '{text[i:end + 1]}'", _at(span, i))
+                if end < len(text) and text[end] == ".":
+                    raise ExpressionError("attribute access ('.') is not part of the "
+                                          "expression language", _at(span, end))
+            toks.append((kind, val, i))
+        i = m.end()
+    toks.append(("end", None, len(text)))
+    return toks
+
+
+def _at(span: Span | None, offset: int) -> Span | None:
+    return span.at_column(offset) if span is not None else None
+
+
+class _Parser:
+    def __init__(self, text, span):
+        self.text = text
+        self.span = span
+        self.toks = _tokenize(text, span)
+        self.i = 0
+        self.depth = 0
+
+    def peek(self):
+        return self.toks[self.i]
+
+    def take(self):
+        t = self.toks[self.i]
+        self.i += 1
+        return t
+
+    def error(self, msg, pos):
+        return ExpressionError(msg, _at(self.span, pos))
+
+    def expect(self, op):
+        t = self.take()
+        if t[1] != op or t[0] != "op":
+            found = "the end of the expression" if t[0] == "end" else f"'{t[1]}'"
+            raise self.error(f"expected '{op}' but found {found}", t[2])
+        return t
+
+    def enter(self, pos):
+        self.depth += 1
+        if self.depth > MAX_EXPR_DEPTH:
+            raise self.error(f"expression nested deeper than {MAX_EXPR_DEPTH} levels", pos)
+
+    def parse(self):
+        if self.peek()[0] == "end":
+            raise self.error("empty expression", 0)
+        tree = self.expr()
+        t = self.peek()
+        if t[0] != "end":
+            if t[1] == "[":
+                raise self.error("subscripts are not part of the expression language", t[2])
+            if t[1] == "(":
+                raise self.error("only named functions can be called", t[2])
+            raise self.error(f"unexpected '{t[1]}'", t[2])
+        return tree
+
+    def expr(self):
+        return self.binary_level(0)
+
+    _LEVELS = [("||",), ("&&",)]
+
+    def binary_level(self, level):
+        if level == 0:
+            left = self.binary_level(1)
+            while self.peek()[1] == "||" and self.peek()[0] == "op":
+                t = self.take()
+                left = Binary("||", left, self.binary_level(1), t[2])
+            return left
+        if level == 1:
+            left = self.not_()
+            while self.peek()[1] == "&&" and self.peek()[0] == "op":
+                t = self.take()
+                left = Binary("&&", left, self.not_(), t[2])
+            return left
+        raise AssertionError(level)
+
+    def not_(self):
+        t = self.peek()
+        if t[0] == "op" and t[1] == "!":
+            self.take()
+            self.enter(t[2])
+            arg = self.not_()
+            self.depth -= 1
+            return Unary("!", arg, t[2])
+        return self.cmp()
+
+    def cmp(self):
+        left = self.sum()
+        t = self.peek()
+        if t[0] == "op" and t[1] in ("<", "<=", ">", ">=", "==", "!="):
+            self.take()
+            right = self.sum()
+            nt = self.peek()
+            if nt[0] == "op" and nt[1] in ("<", "<=", ">", ">=", "==", "!="):
+                raise self.error("comparisons do not chain; combine them with '&&'", nt[2])
+            return Binary(t[1], left, right, t[2])
+        return left
+
+    def sum(self):
+        left = self.prod()
+        while self.peek()[0] == "op" and self.peek()[1] in ("+", "-"):
+            t = self.take()
+            left = Binary(t[1], left, self.prod(), t[2])
+        return left
+
+    def prod(self):
+        left = self.unary()
+        while self.peek()[0] == "op" and self.peek()[1] in ("*", "/", "%"):
+            t = self.take()
+            left = Binary(t[1], left, self.unary(), t[2])
+        return left
+
+    def unary(self):
+        t = self.peek()
+        if t[0] == "op" and t[1] in ("-", "+"):
+            self.take()
+            self.enter(t[2])
+            arg = self.unary()
+            self.depth -= 1
+            return arg if t[1] == "+" else Unary("-", arg, t[2])
+        return self.power()
+
+    def power(self):
+        base = self.atom()
+        t = self.peek()
+        if t[0] == "op" and t[1] == "^":
+            self.take()
+            self.enter(t[2])
+            exp = self.unary()
+            self.depth -= 1
+            return Binary("^", base, exp, t[2])
+        return base
+
+    def atom(self):
+        t = self.take()
+        kind, val, pos = t
+        if kind == "num":
+            return Num(float(val), pos)
+        if kind == "name":
+            if self.peek()[1] == "(" and self.peek()[0] == "op":
+                self.take()
+                self.enter(pos)
+                args = []
+                if self.peek()[1] != ")":
+                    args.append(self.expr())
+                    while self.peek()[1] == ",":
+                        self.take()
+                        args.append(self.expr())
+                self.expect(")")
+                self.depth -= 1
+                return Call(val, tuple(args), pos)
+            return Name(val, pos)
+        if kind == "op" and val == "(":
+            self.enter(pos)
+            inner = self.expr()
+            self.expect(")")
+            self.depth -= 1
+            return inner
+        if kind == "op" and val == "[":
+            self.enter(pos)
+            items = [self.expr()]
+            while self.peek()[1] == ",":
+                self.take()
+                items.append(self.expr())
+            self.expect("]")
+            self.depth -= 1
+            if len(items) != 3:
+                raise self.error(f"a vector has 3 components, not {len(items)}", pos)
+            return VecLit(tuple(items), pos)
+        if kind == "end":
+            raise self.error("the expression ends too early", pos)
+        raise self.error(f"unexpected '{val}'", pos)
+
+
+_cache: dict = {}
+
+
+def parse(text: str, span: Span | None = None):
+    """Parse an expression string into a tree (cached per text); errors point into `span`."""
+    if len(text) > MAX_EXPR_CHARS:
+        raise ExpressionError(f"expression of {len(text)} characters is longer than the "
+                              f"limit of {MAX_EXPR_CHARS}", span)
+    hit = _cache.get(text)
+    if hit is not None:
+        return hit
+    tree = _Parser(text, span).parse()
+    if len(_cache) < 100_000:
+        _cache[text] = tree
+    return tree
+
+
+# ---------------------------------------------------------------- evaluation
+
+
+def _hash01(a):
+    """A deterministic hash of float values to [0, 1): the language's seeded `rand`."""
+    bits = np.ascontiguousarray(np.asarray(a, dtype=np.float64)).view(np.uint64)
+    with np.errstate(over="ignore"):
+        z = bits + np.uint64(0x9E3779B97F4A7C15)
+        z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+        z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+        z = z ^ (z >> np.uint64(31))
+    return (z >> np.uint64(11)).astype(np.float64) / float(1 << 53)
+
+
+def _scalar_fn(f):
+    return ("num", f)
+
+
+_FUNCS = {
+    # name: (min args, max args, kinds, implementation, result kind)
+    "sin": (1, 1, np.sin), "cos": (1, 1, np.cos), "tan": (1, 1, np.tan),
+    "asin": (1, 1, np.arcsin), "acos": (1, 1, np.arccos), "atan": (1, 1, np.arctan),
+    "atan2": (2, 2, np.arctan2), "sqrt": (1, 1, np.sqrt), "pow": (2, 2, np.power),
+    "exp": (1, 1, np.exp), "log": (1, 1, np.log), "ln": (1, 1, np.log),
+    "log10": (1, 1, np.log10),
+    "abs": (1, 1, np.abs), "floor": (1, 1, np.floor), "ceil": (1, 1, np.ceil),
+    "int": (1, 1, np.trunc), "round": (1, 1, np.round), "sign": (1, 1, np.sign),
+    "radians": (1, 1, np.radians), "degrees": (1, 1, np.degrees),
+    "sinh": (1, 1, np.sinh), "cosh": (1, 1, np.cosh), "tanh": (1, 1, np.tanh),
+    "mod": (2, 2, np.fmod),
+    "min": (2, 64, None), "max": (2, 64, None), "clamp": (3, 3, None),
+    "rand": (1, 1, None), "if": (3, 3, None),
+    "vlength": (1, 1, None), "vnormalize": (1, 1, None), "vdot": (2, 2, None),
+    "vcross": (2, 2, None), "vx": (1, 1, None), "vy": (1, 1, None), "vz": (1, 1, None),
+    "vec": (3, 3, None),
+}
+
+FUNCTION_NAMES = sorted(_FUNCS)
+
+_VECTOR_ARGS = {"vlength", "vnormalize", "vdot", "vcross", "vx", "vy", "vz"}
+
+
+class Evaluator:
+    """Evaluates parsed trees against a name table of Values."""
+
+    def __init__(self, names: dict, span: Span | None = None, extra_names: dict | None = None):
+        self.names = names
+        self.extra = extra_names or {}
+        self.span = span
+
+    def err(self, msg, node):
+        return ExpressionError(msg, _at(self.span, node.pos))
+
+    def eval(self, node) -> Value:
+        v = self._eval(node)
+        return v
+
+    def _eval(self, n) -> Value:
+        if isinstance(n, Num):
+            return num(n.value)
+        if isinstance(n, Name):
+            v = self.names.get(n.id)
+            if v is None:
+                v = self.extra.get(n.id)
+            if v is None:
+                if n.id in _FUNCS:
+                    raise self.err(f"'{n.id}' is a function: call it as {n.id}(...)", n)
+                known = list(self.names) + list(self.extra)
+                raise self.err(f"unknown name '{n.id}'{did_you_mean(n.id, known)}", n)
+            return v
+        if isinstance(n, VecLit):
+            parts = [self._eval(i) for i in n.items]
+            for p, item in zip(parts, n.items):
+                if p.vec:
+                    raise self.err("a vector component must be a number, not a vector", item)
+            arrs = np.broadcast_arrays(*[p.a for p in parts])
+            return vec(np.stack(arrs, axis=-1))
+        if isinstance(n, Unary):
+            a = self._eval(n.arg)
+            if n.op == "-":
+                return Value(a.vec, -a.a)
+            if a.vec:
+                raise self.err("'!' needs a number, not a vector", n)
+            return num((a.a == 0).astype(float))
+        if isinstance(n, Binary):
+            return self._binary(n)
+        if isinstance(n, Call):
+            return self._call(n)
+        raise AssertionError(type(n))
+
+    def _binary(self, n: Binary) -> Value:
+        a, b = self._eval(n.left), self._eval(n.right)
+        op = n.op
+        if op in ("+", "-"):
+            if a.vec != b.vec:
+                raise self.err(f"cannot {'add' if op == '+' else 'subtract'} a number and a "
+                               "vector (write the number as a vector, e.g. 2*x)", n)
+            r = a.a + b.a if op == "+" else a.a - b.a
+            return Value(a.vec, r)
+        if op == "*":
+            if a.vec and b.vec:
+                return vec(a.a * b.a)  # componentwise, as POV-Ray does
+            return Value(a.vec or b.vec, _mul(a, b))
+        if op in ("/", "%"):
+            if b.vec and not a.vec:
+                raise self.err("cannot divide a number by a vector", n)
+            if np.any(b.a == 0):
+                raise self.err("division by zero" if op == "/" else "modulo by zero", n)
+            if a.vec and not b.vec:
+                bb = b.a[..., None] if b.a.ndim else b.a
+                r = a.a / bb if op == "/" else np.fmod(a.a, bb)
+            else:
+                r = a.a / b.a if op == "/" else np.fmod(a.a, b.a)
+            return self._finite(Value(a.vec, r), n)
+        if op == "^":
+            if a.vec or b.vec:
+                raise self.err("'^' needs numbers, not vectors", n)
+            with np.errstate(all="ignore"):
+                r = np.power(a.a, b.a)
+            return self._finite(num(r), n, "the power has no real value")
+        if op in ("<", "<=", ">", ">=", "==", "!=", "&&", "||"):
+            if a.vec or b.vec:
+                raise self.err(f"'{op}' compares numbers, not vectors", n)
+            f = {"<": np.less, "<=": np.less_equal, ">": np.greater, ">=": np.greater_equal,
+                 "==": np.equal, "!=": np.not_equal,
+                 "&&": lambda p, q: (p != 0) & (q != 0),
+                 "||": lambda p, q: (p != 0) | (q != 0)}[op]
+            return num(f(a.a, b.a).astype(float))
+        raise AssertionError(op)
+
+    def _finite(self, v: Value, node, what="the result is not a finite number"):
+        if not np.all(np.isfinite(v.a)):
+            raise self.err(what, node)
+        return v
+
+    def _call(self, n: Call) -> Value:
+        spec = _FUNCS.get(n.fn)
+        if spec is None:
+            raise self.err(f"unknown function '{n.fn}'{did_you_mean(n.fn, _FUNCS)}", n)
+        lo, hi, f = spec
+        if not lo <= len(n.args) <= hi:
+            want = str(lo) if lo == hi else f"{lo} to {hi}"
+            raise self.err(f"{n.fn}() takes {want} argument{'s' if hi > 1 else ''}, "
+                           f"not {len(n.args)}", n)
+        args = [self._eval(a) for a in n.args]
+        fn = n.fn
+        if fn in _VECTOR_ARGS:
+            for a, node in zip(args, n.args):
+                if not a.vec:
+                    raise self.err(f"{fn}() needs a vector argument", node)
+            if fn == "vlength":
+                return num(np.linalg.norm(args[0].a, axis=-1))
+            if fn == "vnormalize":
+                length = np.linalg.norm(args[0].a, axis=-1)
+                if np.any(length == 0):
+                    raise self.err("vnormalize() of a zero vector", n)
+                return vec(args[0].a / length[..., None])
+            if fn == "vdot":
+                return num(np.sum(args[0].a * args[1].a, axis=-1))
+            if fn == "vcross":
+                return vec(np.cross(*np.broadcast_arrays(args[0].a, args[1].a)))
+            return num(args[0].a[..., "xyz".index(fn[1])])
+        if fn == "vec":
+            return self._eval(VecLit(n.args, n.pos))
+        if fn == "if":
+            c = args[0]
+            if c.vec:
+                raise self.err("if() needs a number as its condition", n.args[0])
+            if args[1].vec != args[2].vec:
+                raise self.err("if() needs both branches of the same kind", n)
+            cond = c.a != 0
+            if args[1].vec:
+                cond = cond[..., None] if cond.ndim else cond
+            return Value(args[1].vec, np.where(cond, args[1].a, args[2].a))
+        for a, node in zip(args, n.args):
+            if a.vec:
+                raise self.err(f"{fn}() needs a number, not a vector", node)
+        if fn in ("min", "max"):
+            r = args[0].a
+            for a in args[1:]:
+                r = np.minimum(r, a.a) if fn == "min" else np.maximum(r, a.a)
+            return num(r)
+        if fn == "clamp":
+            return num(np.clip(args[0].a, args[1].a, args[2].a))
+        if fn == "rand":
+            return num(_hash01(args[0].a))
+        with np.errstate(all="ignore"):
+            r = f(*[a.a for a in args])
+        if not np.all(np.isfinite(r)):
+            raise self.err(f"{fn}() has no finite value here (argument out of its domain)", n)
+        return num(r)
+
+
+def _mul(a: Value, b: Value):
+    if a.vec and not b.vec:
+        return a.a * (b.a[..., None] if b.a.ndim else b.a)
+    if b.vec and not a.vec:
+        return (a.a[..., None] if a.a.ndim else a.a) * b.a
+    return a.a * b.a
+
+
+def evaluate(text: str, names: dict, span: Span | None = None, extra: dict | None = None) -> Value:
+    """Parse (cached) and evaluate `text` with `names` bound; raises ExpressionError."""
+    return Evaluator(names, span, extra).eval(parse(text, span))

@@ -1,0 +1,293 @@
+"""The intermediate representation: plain, typed data that every backend reads.
+
+Coordinates are POV-Ray's (y up, left-handed). Geometric fields are numpy arrays. Inside
+an InstanceSet, a field may carry a leading axis of length `count` (one value per
+instance) or none (shared by all): `center` is (3,) or (count, 3), `radius` () or
+(count,). A generator of 20 001 spheres is one InstanceSet, not 20 001 objects.
+
+Every node keeps the Span of the YAML that made it, so later stages report errors at
+the user's line.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .diagnostics import Span
+
+# ---------------------------------------------------------------- materials
+
+
+@dataclass
+class Color:
+    """rgb in [0, 1] (may be batched); `name` keeps a library colour's name for SDL."""
+
+    rgb: np.ndarray
+    name: str | None = None
+    filter: float = 0.0
+    transmit: float = 0.0
+
+
+@dataclass
+class Transform:
+    """One modifier step, applied in order: translate, rotate (degrees xyz), scale, matrix."""
+
+    op: str
+    value: np.ndarray  # (3,) for translate/rotate/scale, (4, 3) for matrix; may be batched
+
+
+@dataclass
+class Pigment:
+    """A solid colour, or a pattern with a colour map."""
+
+    color: Color | None = None
+    pattern: str | None = None            # bozo, granite, agate, marble, ...
+    color_map: list = field(default_factory=list)   # [(position, Color)]
+    turbulence: float | None = None
+    transforms: list = field(default_factory=list)
+    library: str | None = None            # a library pigment name, e.g. P_Chrome5
+
+
+@dataclass
+class Finish:
+    ambient: float | None = None
+    diffuse: float | None = None
+    specular: float | None = None
+    roughness: float | None = None
+    brilliance: float | None = None
+    reflection: float | None = None
+    metallic: bool | None = None
+    phong: float | None = None
+    emission: float | None = None
+    library: str | None = None            # e.g. F_MetalE; the fields hold its values
+
+    FIELDS = ("ambient", "diffuse", "specular", "roughness", "brilliance", "reflection",
+              "metallic", "phong", "emission")
+
+
+@dataclass
+class Normal:
+    pattern: str                          # bumps, dents, wrinkles, ripples, waves
+    amount: float
+    transforms: list = field(default_factory=list)
+
+
+@dataclass
+class Material:
+    """A texture: optional library base, with pigment/finish/normal on top of it.
+
+    A library material (`Chrome_Metal`) is `library` set and its values resolved into
+    pigment and finish, so mesh backends can read them; an override (`base` plus
+    `pigment`) keeps the library name and replaces what is given.
+    """
+
+    library: str | None = None
+    pigment: Pigment | None = None
+    finish: Finish | None = None
+    normal: Normal | None = None
+    overrides: tuple = ()                 # which parts the user gave on top of `library`
+    self_lit: bool = False
+
+
+# ---------------------------------------------------------------- geometry
+
+
+@dataclass(eq=False)
+class Node:
+    span: Span
+    material: Material | None = None
+    transforms: list = field(default_factory=list)
+    hollow: bool = False
+    no_shadow: bool = False
+    name: str | None = None
+
+
+@dataclass(eq=False)
+class Sphere(Node):
+    center: np.ndarray = None
+    radius: np.ndarray = None
+
+
+@dataclass(eq=False)
+class Box(Node):
+    corner1: np.ndarray = None
+    corner2: np.ndarray = None
+
+
+@dataclass(eq=False)
+class Cylinder(Node):
+    base: np.ndarray = None
+    cap: np.ndarray = None
+    radius: np.ndarray = None
+    open: bool = False
+
+
+@dataclass(eq=False)
+class Cone(Node):
+    base: np.ndarray = None
+    base_radius: np.ndarray = None
+    cap: np.ndarray = None
+    cap_radius: np.ndarray = None
+    open: bool = False
+
+
+@dataclass(eq=False)
+class Torus(Node):
+    major: np.ndarray = None
+    minor: np.ndarray = None
+
+
+@dataclass(eq=False)
+class Plane(Node):
+    """The half-space n̂·p <= d (POV-Ray's convention: the normal points outside)."""
+
+    normal: np.ndarray = None
+    distance: np.ndarray = None
+
+
+@dataclass(eq=False)
+class CSG(Node):
+    op: str = "union"                     # union, merge, intersection, difference
+    children: list = field(default_factory=list)
+
+
+@dataclass(eq=False)
+class Definition:
+    """A named object without parameters, expanded once and shared by every use."""
+
+    name: str
+    body: Node
+    span: Span
+
+
+@dataclass(eq=False)
+class Use(Node):
+    """A reference to a shared Definition, with its own modifiers and material."""
+
+    definition: Definition = None
+
+
+@dataclass(eq=False)
+class InstanceSet(Node):
+    """`count` copies of `template`, whose batched fields give each copy its values.
+
+    Inside a CSG node, an instance set stands for its `count` members in place, as a
+    POV-Ray `#while` loop inside the CSG does.
+    """
+
+    count: int = 0
+    template: Node = None
+
+
+PRIMITIVES = (Sphere, Box, Cylinder, Cone, Torus, Plane)
+
+
+# ---------------------------------------------------------------- the scene
+
+
+@dataclass
+class Camera:
+    kind: str = "perspective"             # perspective, orthographic, fisheye
+    location: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, -5.0]))
+    look_at: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    angle: float | None = None
+    up: np.ndarray | None = None
+    right: np.ndarray | None = None
+    sky: np.ndarray | None = None
+    transforms: list = field(default_factory=list)   # applied after look_at
+    normal: Normal | None = None
+    span: Span | None = None
+
+
+@dataclass
+class Spotlight:
+    point_at: np.ndarray
+    radius: float | None = None
+    falloff: float | None = None
+    tightness: float | None = None
+
+
+@dataclass
+class Light:
+    location: np.ndarray
+    color: Color
+    spotlight: Spotlight | None = None
+    shadowless: bool = False
+    span: Span | None = None
+
+
+@dataclass
+class Fog:
+    distance: float
+    color: Color
+    ground: bool = False                  # POV-Ray fog_type 2
+    offset: float | None = None
+    alt: float | None = None
+    turbulence: np.ndarray | None = None
+    up: np.ndarray | None = None
+
+
+@dataclass
+class Radiosity:
+    preset: str | None                    # e.g. Radiosity_Normal, or None for explicit values
+    values: dict                          # POV-Ray radiosity keywords -> numbers
+
+
+@dataclass
+class Settings:
+    max_trace_level: int | None = None
+    assumed_gamma: float | None = None
+    ambient_light: Color | None = None
+    radiosity: Radiosity | None = None
+
+
+@dataclass
+class Scene:
+    source_file: str
+    camera: Camera
+    lights: list
+    settings: Settings
+    objects: list
+    background: Color | None = None
+    fog: Fog | None = None
+    default_finish: Finish | None = None
+    definitions: list = field(default_factory=list)   # Definitions in first-use order
+    params: dict = field(default_factory=dict)
+
+
+def batched(a: np.ndarray, base_ndim: int) -> bool:
+    """True when `a` carries a per-instance leading axis beyond its base rank."""
+    return a is not None and np.ndim(a) > base_ndim
+
+
+def transform_matrix(t: Transform) -> np.ndarray:
+    """The 4x4 (column-vector, p' = M p) matrix of one unbatched Transform."""
+    m = np.eye(4)
+    v = np.asarray(t.value, dtype=float)
+    if t.op == "translate":
+        m[:3, 3] = v
+    elif t.op == "scale":
+        m[:3, :3] = np.diag(v)
+    elif t.op == "rotate":
+        # POV-Ray rotates about x, then y, then z, by degrees, left-handed.
+        ax, ay, az = np.radians(v)
+        cx, sx, cy, sy, cz, sz = np.cos(ax), np.sin(ax), np.cos(ay), np.sin(ay), np.cos(az), np.sin(az)
+        rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
+        ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
+        rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
+        m[:3, :3] = rz @ ry @ rx
+    elif t.op == "matrix":
+        m[:3, :3] = v[:3, :].T
+        m[:3, 3] = v[3, :]
+    else:
+        raise ValueError(t.op)
+    return m
+
+
+def compose(transforms) -> np.ndarray:
+    """The 4x4 matrix of a list of unbatched Transforms applied in order."""
+    m = np.eye(4)
+    for t in transforms:
+        m = transform_matrix(t) @ m
+    return m

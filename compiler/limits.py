@@ -1,0 +1,13 @@
+"""Resource limits: defaults that allow every example, raised with --max-* options."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_instances: int = 10_000_000     # primitives after expansion (instance sets counted whole)
+    max_calls: int = 250_000            # template calls while expanding
+    max_depth: int = 64                 # nesting of template calls (recursion depth)
+    max_output_bytes: int = 2 * 1024 ** 3
+    max_file_bytes: int = 16 * 1024 * 1024

@@ -1,0 +1,203 @@
+"""YAML text -> plain Python data plus a map of where every value came from.
+
+The document is built from PyYAML's event stream with an explicit stack rather than
+PyYAML's recursive composer, so that nesting depth, the size of alias expansions
+("billion laughs") and the file size are bounded and reported at the user's line
+instead of exhausting the stack or memory.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import yaml
+from yaml import events as ev
+
+from .diagnostics import LoadError, Span
+
+MAX_FILE_BYTES = 16 * 1024 * 1024
+MAX_DEPTH = 200
+MAX_NODES = 2_000_000  # values after alias expansion
+
+_resolver = yaml.resolver.Resolver()
+_constructor = yaml.constructor.SafeConstructor()
+
+
+@dataclass
+class Document:
+    """A loaded scene file: its data, its text and the source position of each value."""
+
+    file: str
+    text: str
+    data: object
+    spans: dict = field(default_factory=dict)      # path -> (line, col) of the value
+    key_spans: dict = field(default_factory=dict)  # path -> (line, col) of the mapping key
+
+    def span(self, path, key: bool = False) -> Span:
+        """Where `path` stands in the file; falls back to the nearest enclosing value."""
+        path = tuple(path)
+        table = self.key_spans if key else self.spans
+        if path in table:
+            line, col = table[path]
+            return Span(self.file, line, col, path)
+        p = path
+        while p:
+            if p in self.spans:
+                line, col = self.spans[p]
+                return Span(self.file, line, col, path)
+            p = p[:-1]
+        line, col = self.spans.get((), (1, 1))
+        return Span(self.file, line, col, path)
+
+
+def _scalar(event: ev.ScalarEvent):
+    tag = event.tag
+    if tag is None or tag == "!":
+        tag = _resolver.resolve(yaml.ScalarNode, event.value, event.implicit)
+    node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, event.style)
+    if tag in ("tag:yaml.org,2002:str", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
+               "tag:yaml.org,2002:bool", "tag:yaml.org,2002:null"):
+        return _constructor.construct_object(node, deep=True)
+    raise LoadError(f"unsupported YAML tag {tag!r}", None)
+
+
+def load_text(text: str, file: str = "<string>") -> Document:
+    """Parse YAML `text` into a Document; raises LoadError at the offending line."""
+    doc = Document(file=file, text=text, data=None)
+
+    def at(mark, path=()):
+        return Span(file, mark.line + 1, mark.column + 1, tuple(path))
+
+    # Each stack frame: [container, path, pending_key, size, key_mark]
+    stack: list = []
+    anchors: dict = {}   # anchor -> (value, expanded size)
+    total = 0
+    root = None
+    root_set = False
+    documents = 0
+
+    def add(value, size, mark, anchor):
+        nonlocal root, root_set, total
+        total += size
+        if total > MAX_NODES:
+            raise LoadError(f"the document expands to more than {MAX_NODES} values "
+                            "(an alias bomb?)", at(mark))
+        if not stack:
+            root, root_set = value, True
+            doc.spans[()] = (mark.line + 1, mark.column + 1)
+        else:
+            frame = stack[-1]
+            container, path = frame[0], frame[1]
+            if isinstance(container, list):
+                p = path + (len(container),)
+                container.append(value)
+                if p not in doc.spans:
+                    doc.spans[p] = (mark.line + 1, mark.column + 1)
+            else:
+                if frame[2] is _NO_KEY:
+                    if not isinstance(value, (str, int, float, bool)) or value is None:
+                        raise LoadError("a mapping key must be a plain name", at(mark, path))
+                    key = str(value)
+                    if key in container:
+                        raise LoadError(f"duplicate key '{key}'", at(mark, path + (key,)))
+                    frame[2] = key
+                    doc.key_spans[path + (key,)] = (mark.line + 1, mark.column + 1)
+                    return
+                key = frame[2]
+                p = path + (key,)
+                container[key] = value
+                doc.spans[p] = (mark.line + 1, mark.column + 1)
+                frame[2] = _NO_KEY
+            frame[3] += size
+        if anchor is not None:
+            anchors[anchor] = (value, size)
+
+    try:
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, ev.DocumentStartEvent):
+                documents += 1
+                if documents > 1:
+                    raise LoadError("a scene file holds one YAML document", at(event.start_mark))
+            elif isinstance(event, ev.ScalarEvent):
+                add(_scalar(event), 1, event.start_mark, event.anchor)
+            elif isinstance(event, ev.AliasEvent):
+                if event.anchor not in anchors:
+                    raise LoadError(f"unknown alias '*{event.anchor}'", at(event.start_mark))
+                value, size = anchors[event.anchor]
+                add(value, size, event.start_mark, None)
+            elif isinstance(event, (ev.MappingStartEvent, ev.SequenceStartEvent)):
+                if len(stack) >= MAX_DEPTH:
+                    raise LoadError(f"nesting deeper than {MAX_DEPTH} levels", at(event.start_mark))
+                container = {} if isinstance(event, ev.MappingStartEvent) else []
+                path = _child_path(stack)
+                if stack and isinstance(stack[-1][0], dict) and stack[-1][2] is _NO_KEY:
+                    raise LoadError("a mapping key must be a plain name", at(event.start_mark, path))
+                stack.append([container, path, _NO_KEY, 1, event.start_mark, event.anchor])
+            elif isinstance(event, (ev.MappingEndEvent, ev.SequenceEndEvent)):
+                container, path, _, size, mark, anchor = stack.pop()
+                add(container, size, mark, anchor)
+    except yaml.MarkedYAMLError as e:
+        mark = e.problem_mark or e.context_mark
+        msg = (e.problem or e.context or "invalid YAML").strip()
+        if e.context and e.problem:
+            msg = f"{e.context.strip()}: {e.problem.strip()}" if "while" not in e.context else msg
+        raise LoadError(f"YAML syntax error: {msg}",
+                        at(mark) if mark else Span(file, 1, 1)) from None
+    except yaml.YAMLError as e:
+        raise LoadError(f"YAML error: {e}", Span(file, 1, 1)) from None
+    if not root_set or root is None:
+        raise LoadError("the file is empty: a scene is a YAML mapping with 'objects'",
+                        Span(file, 1, 1))
+    doc.data = root
+    return doc
+
+
+class _NoKey:
+    def __repr__(self):
+        return "<no key>"
+
+
+_NO_KEY = _NoKey()
+
+
+def _child_path(stack) -> tuple:
+    if not stack:
+        return ()
+    container, path, key = stack[-1][0], stack[-1][1], stack[-1][2]
+    if isinstance(container, list):
+        return path + (len(container),)
+    return path + (key,)
+
+
+def load_file(path: str, max_bytes: int = MAX_FILE_BYTES) -> Document:
+    """Read and parse a scene file, checking its size and encoding first."""
+    import os
+
+    try:
+        size = os.path.getsize(path)
+    except OSError as e:
+        raise LoadError(f"cannot read {path}: {e.strerror}") from None
+    if size > max_bytes:
+        raise LoadError(f"{path} is {size} bytes; scene files are limited to {max_bytes} "
+                        "(raise it with --max-file-bytes)", Span(path, 1, 1))
+    with open(path, "rb") as f:
+        raw = f.read()
+    return load_bytes(raw, path)
+
+
+def load_bytes(raw: bytes, file: str) -> Document:
+    """Decode UTF-8 bytes (reporting the first bad byte's line) and parse them."""
+    if b"\x00" in raw:
+        line = raw[: raw.index(b"\x00")].count(b"\n") + 1
+        raise LoadError("the file is binary (it holds a NUL byte), not a YAML scene",
+                        Span(file, line, 1))
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        before = raw[: e.start]
+        line = before.count(b"\n") + 1
+        col = len(before) - (before.rfind(b"\n") + 1) + 1
+        raise LoadError(f"the file is not valid UTF-8 (byte 0x{raw[e.start]:02x})",
+                        Span(file, line, col)) from None
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    return load_text(text, file)

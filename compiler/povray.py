@@ -1,0 +1,98 @@
+"""Running POV-Ray: a scene's SDL -> a PNG, with POV-Ray's own errors reported."""
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass
+
+from .diagnostics import RenderError
+from .output import write_atomic
+
+# name -> POV-Ray options; jitter is always off so that renders repeat exactly
+QUALITY = {
+    "draft": ["+Q5", "-A"],
+    "normal": ["+Q9", "+A0.3", "+AM1"],
+    "high": ["+Q11", "+A0.1", "+AM2", "+R3"],
+}
+
+
+@dataclass
+class RenderResult:
+    output: str
+    seconds: float
+    povray_version: str
+    log: str
+
+
+def find_povray() -> str:
+    """Path of the povray executable, or a RenderError naming the Debian package."""
+    exe = os.environ.get("GENCOMPILE_POVRAY") or shutil.which("povray")
+    if not exe:
+        raise RenderError("POV-Ray is not installed or not on PATH "
+                          "(Debian/Ubuntu: apt-get install povray)")
+    return exe
+
+
+def povray_version() -> str:
+    """POV-Ray's version line, e.g. 'POV-Ray 3.7.0.10.unofficial'."""
+    r = subprocess.run([find_povray(), "--version"], capture_output=True, text=True, timeout=60)
+    for line in (r.stdout + r.stderr).splitlines():
+        if line.startswith("POV-Ray"):
+            return line.strip()
+    return "POV-Ray (unknown version)"
+
+
+def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
+               quality: str = "normal", extra_args=(), timeout: float = 3600,
+               keep_sdl: str | None = None) -> RenderResult:
+    """Render SDL text to the PNG `output`.
+
+    POV-Ray only writes inside its working folder and the system's temporary folder by
+    default, so it runs in a fresh temporary folder and the PNG is moved into place
+    atomically afterwards.
+    """
+    import time
+
+    exe = find_povray()
+    if quality not in QUALITY:
+        raise RenderError(f"unknown quality '{quality}' (one of {', '.join(QUALITY)})")
+    work = tempfile.mkdtemp(prefix="gencompile-render-")
+    try:
+        scene = os.path.join(work, "scene.pov")
+        with open(scene, "w", encoding="utf-8") as f:
+            f.write(sdl)
+        cmd = [exe, "+Iscene.pov", "+Oimage.png", f"+W{width}", f"+H{height}", "+FN", "-D",
+               "-J", "-P", "+V"] + QUALITY[quality] + list(extra_args)
+        t0 = time.perf_counter()
+        try:
+            r = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=timeout,
+                               stdin=subprocess.DEVNULL)
+        except subprocess.TimeoutExpired:
+            raise RenderError(f"POV-Ray did not finish within {timeout:.0f} s") from None
+        seconds = time.perf_counter() - t0
+        log = r.stdout + r.stderr
+        image = os.path.join(work, "image.png")
+        if r.returncode != 0 or not os.path.exists(image):
+            raise RenderError(_povray_failure(log, r.returncode, keep_sdl))
+        with open(image, "rb") as f:
+            write_atomic(output, f.read())
+        version = next((ln.strip() for ln in log.splitlines() if ln.startswith("POV-Ray")), "")
+        return RenderResult(output=output, seconds=seconds, povray_version=version, log=log)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def _povray_failure(log: str, code: int, sdl_name: str | None) -> str:
+    lines = log.splitlines()
+    errs = [i for i, ln in enumerate(lines) if re.search(r"(Parse|Fatal|Render|Possible) Error|Error:", ln)]
+    if errs:
+        start = max(errs[0] - 3, 0)
+        detail = "\n".join("    " + ln for ln in lines[start:errs[-1] + 2])
+    else:
+        detail = "\n".join("    " + ln for ln in lines[-12:])
+    where = f" (SDL kept at {sdl_name})" if sdl_name else ""
+    signal = f", killed by signal {-code}" if code < 0 else ""
+    return f"POV-Ray failed (exit code {code}{signal}){where}:\n{detail}"

@@ -1,0 +1,134 @@
+"""JSON Schema validation (schemas/scene.schema.json) -> diagnostics at the user's line."""
+from __future__ import annotations
+
+import json
+from functools import lru_cache
+from importlib import resources
+
+import jsonschema
+from jsonschema.exceptions import best_match
+
+from .diagnostics import SchemaError, did_you_mean, format_path
+from .loader import Document
+
+
+@lru_cache(maxsize=1)
+def scene_schema() -> dict:
+    """The scene language's JSON Schema (draft 2020-12), as a dict."""
+    text = resources.files("gencompile.schemas").joinpath("scene.schema.json").read_text("utf-8")
+    return json.loads(text)
+
+
+def schema_text() -> str:
+    """The schema as pretty-printed JSON, for `gencompile schema`."""
+    return json.dumps(scene_schema(), indent=2) + "\n"
+
+
+@lru_cache(maxsize=4)
+def _validator(ref: str | None = None):
+    schema = scene_schema()
+    cls = jsonschema.Draft202012Validator
+    if ref is None:
+        return cls(schema)
+    sub = dict(schema)
+    sub = {"$schema": schema["$schema"], "$defs": schema["$defs"], "$ref": ref}
+    return cls(sub)
+
+
+def validate(doc: Document) -> None:
+    """Raise SchemaError for the most relevant problem in the whole document."""
+    _check(doc, doc.data, (), None)
+
+
+def validate_node(doc: Document, data, path: tuple) -> None:
+    """Validate one object node (a definition body) found at `path`."""
+    _check(doc, data, path, "#/$defs/node")
+
+
+def _check(doc: Document, data, base: tuple, ref):
+    if not isinstance(data, dict):
+        raise SchemaError(f"expected a mapping here, found {_describe(data)}"
+                          + (" (a scene file is a mapping with 'objects', 'camera', ...)"
+                             if not base else ""), doc.span(base))
+    errors = list(_validator(ref).iter_errors(data))
+    if not errors:
+        return
+    # Report the problem that stands first in the file; best_match within that place.
+    def position(e):
+        s = doc.span(base + tuple(e.absolute_path))
+        return (s.line, s.column)
+    first = min(position(e) for e in errors)
+    err = best_match([e for e in errors if position(e) == first])
+    raise _to_diagnostic(doc, base, err)
+
+
+def _describe(v) -> str:
+    if v is None:
+        return "nothing (null)"
+    if isinstance(v, bool):
+        return f"the boolean {str(v).lower()}"
+    if isinstance(v, (int, float)):
+        return f"the number {v}"
+    if isinstance(v, str):
+        return f"the text '{v}'" if len(v) < 40 else "a text"
+    if isinstance(v, list):
+        return f"a list of {len(v)}"
+    if isinstance(v, dict):
+        return "a mapping"
+    return type(v).__name__
+
+
+def _where(path) -> str:
+    named = [p for p in path if isinstance(p, str)]
+    return f" in {named[-1]}" if named else " at the top level"
+
+
+def _to_diagnostic(doc: Document, base: tuple, e) -> SchemaError:
+    path = base + tuple(e.absolute_path)
+    span = doc.span(path)
+    v = e.validator
+    schema = e.schema if isinstance(e.schema, dict) else {}
+    if v == "additionalProperties" and isinstance(e.instance, dict):
+        allowed = list(schema.get("properties", {}))
+        extra = [k for k in e.instance if k not in allowed]
+        if schema.get("patternProperties"):
+            import re
+            pats = list(schema["patternProperties"])
+            extra = [k for k in extra if not any(re.search(p, k) for p in pats)]
+        key = extra[0] if extra else "?"
+        return SchemaError(f"unknown key '{key}'{_where(path)}{did_you_mean(key, allowed)}",
+                           doc.span(path + (key,), key=True))
+    if v == "required":
+        missing = e.message.split("'")[1] if "'" in e.message else "?"
+        return SchemaError(f"missing key '{missing}'{_where(path)}", span)
+    if v == "propertyNames":
+        bad = e.instance
+        return SchemaError(f"'{bad}' is not a valid name (letters, digits and '_', "
+                           "not starting with a digit)", doc.span(path + (bad,), key=True))
+    if v in ("type", "anyOf", "oneOf"):
+        title = schema.get("title")
+        if not title and v == "type":
+            t = schema["type"]
+            title = {"object": "a mapping", "array": "a list", "string": "a text",
+                     "number": "a number", "integer": "a whole number",
+                     "boolean": "true or false", "null": "nothing"}.get(t, str(t)) \
+                if isinstance(t, str) else " or ".join(t)
+        elif title:
+            title = ("an " if title[0] in "aeiou" else "a ") + title
+        return SchemaError(f"expected {title}{_where(path)}, found {_describe(e.instance)}", span)
+    if v == "enum":
+        options = schema["enum"]
+        return SchemaError(f"'{e.instance}' is not one of {', '.join(map(str, options))}"
+                           f"{did_you_mean(e.instance, options)}", span)
+    if v in ("minItems", "maxItems"):
+        n = len(e.instance)
+        lim = schema.get("minItems"), schema.get("maxItems")
+        want = str(lim[0]) if lim[0] == lim[1] else \
+            (f"at least {lim[0]}" if v == "minItems" else f"at most {lim[1]}")
+        return SchemaError(f"expected {want} items{_where(path)}, found {n}", span)
+    if v in ("minProperties", "maxProperties"):
+        return SchemaError(f"{format_path(path)}: {e.message}", span)
+    if v in ("minimum", "maximum"):
+        return SchemaError(f"{e.instance} is out of range{_where(path)} "
+                           f"({e.validator} {e.validator_value})", span)
+    return SchemaError(f"{e.message}{_where(path)}", span)

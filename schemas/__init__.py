@@ -1,0 +1,1 @@
+"""Data package: the JSON Schema of the scene language (scene.schema.json)."""
