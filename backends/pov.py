@@ -220,8 +220,11 @@ class PovGenerator:
         items = [p.pattern]
         if p.turbulence is not None:
             items.append(f"turbulence {num(p.turbulence)}")
-        cmap = " ".join(f"[{num(pos)} {self.color(c)}]" for pos, c in p.color_map)
-        items.append(f"color_map {{ {cmap} }}")
+        if p.pattern == "checker":  # takes its two colours directly, not a color_map
+            items.extend(self.color(c) for _, c in p.color_map)
+        else:
+            cmap = " ".join(f"[{num(pos)} {self.color(c)}]" for pos, c in p.color_map)
+            items.append(f"color_map {{ {cmap} }}")
         items.extend(self.transform(t) for t in p.transforms)
         return f"pigment {{ {' '.join(items)} }}"
 

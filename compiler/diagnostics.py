@@ -40,7 +40,7 @@ def format_path(path) -> str:
 
 def did_you_mean(name: str, candidates) -> str:
     """A ' (did you mean 'x'?)' suffix, or '' when nothing is close."""
-    close = difflib.get_close_matches(str(name), sorted(set(map(str, candidates))), n=1, cutoff=0.6)
+    close = difflib.get_close_matches(str(name), sorted(set(map(str, candidates))), n=1, cutoff=0.5)
     return f" (did you mean '{close[0]}'?)" if close else ""
 
 
@@ -88,7 +88,13 @@ class SchemaError(GenCompileError):
 
 
 class ExpressionError(GenCompileError):
-    """An expression is malformed or cannot be evaluated."""
+    """An expression is malformed or cannot be evaluated.
+
+    `offset` is the column within the expression text, for placing the error when the
+    expression's own span was not known while evaluating it.
+    """
+
+    offset = 0
 
 
 class ExpandError(GenCompileError):

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import ir
 from . import materials as lib
-from .diagnostics import ExpandError, LimitError, Span, did_you_mean
+from .diagnostics import ExpandError, ExpressionError, LimitError, Span, did_you_mean
 from .expr import CONSTANTS, Value, evaluate, names_in, parse
 from .limits import Limits
 from .loader import Document
@@ -76,7 +76,7 @@ class Expander:
 
     def _expr_span(self, path, text) -> Span:
         span = self.span(path)
-        lines = self.doc.text.splitlines()
+        lines = self.doc.lines
         if 1 <= span.line <= len(lines):
             line = lines[span.line - 1]
             i = line.find(text, max(span.column - 1, 0))
@@ -93,7 +93,12 @@ class Expander:
         if isinstance(v, (int, float)):
             return Value(False, np.asarray(float(v)))
         if isinstance(v, str):
-            return evaluate(v, env.names, self._expr_span(path, v), COLOR_NAMES if colors else None)
+            try:
+                return evaluate(v, env.names, None, COLOR_NAMES if colors else None)
+            except ExpressionError as e:
+                if e.span is None:
+                    e.span = self._expr_span(path, v).at_column(e.offset)
+                raise
         if isinstance(v, list):
             parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
             return Value(True, np.stack(np.broadcast_arrays(*parts), axis=-1))
@@ -377,6 +382,9 @@ class Expander:
                     raise ExpandError("color_map positions rise from 0 to 1", self.span(ep + (0,)))
                 last = x
                 p.color_map.append((x, self.color(col, ep + (1,), env)))
+            if p.pattern == "checker" and len(p.color_map) != 2:
+                raise ExpandError("a checker pattern takes exactly two colours",
+                                  self.span(path + ("color_map",)))
             if p.color is None:
                 rgbs = np.array([np.broadcast_to(c.rgb, (3,)) for _, c in p.color_map])
                 p.color = ir.Color(rgbs.mean(axis=0))
@@ -582,28 +590,28 @@ class Expander:
                 raise ExpandError(f"'{name}' has no param '{k}'{did_you_mean(k, params)}",
                                   self.span(path + (name, k), key=True))
         self.calls += 1
+        call_span = self.span(path + (name,), key=True)
         if self.calls > self.limits.max_calls:
             raise LimitError(f"more than {self.limits.max_calls} template calls "
-                             "(runaway recursion? raise the limit with --max-calls)",
-                             self.span(path))
+                             "(runaway recursion? raise the limit with --max-calls)", call_span)
         if env.depth >= self.limits.max_depth:
             raise LimitError(f"template calls nest deeper than {self.limits.max_depth} levels "
                              "(a recursion without a base case? raise with --max-depth)",
-                             self.span(path))
+                             call_span)
         names = dict(self.global_names)
         for pn, default in params.items():
             if pn in args:
                 names[pn] = self.value(args[pn], path + (name, pn), env)
             elif default is _REQUIRED:
-                raise ExpandError(f"missing argument '{pn}' in the call of '{name}'",
-                                  self.span(path + (name,)))
+                raise ExpandError(f"missing argument '{pn}' in the call of '{name}'", call_span)
             else:
                 names[pn] = self.value(default, ("define", name, "params", pn), env)
         self._validated_body(name, body, bpath)
         nodes = self.node(body, bpath, env.child(names, depth=env.depth + 1))
         if not nodes:
             return None
-        if len(nodes) == 1:
+        if len(nodes) == 1 and not isinstance(nodes[0], ir.InstanceSet):
+            nodes[0].span = self.span(path)  # the call site is the user's line for it
             return nodes[0]
         return ir.CSG(span=self.span(path), op="union", children=nodes)
 

@@ -131,7 +131,7 @@ _TOKEN = re.compile(r"""
 """, re.X)
 
 _WORD_OPS = {"and": "&&", "or": "||", "not": "!"}
-_PY_KEYWORDS = {"lambda", "import", "for", "in", "if", "else", "def", "class", "while",
+_PY_KEYWORDS = {"lambda", "import", "for", "in", "else", "def", "class", "while",
                 "yield", "return", "exec", "eval", "is", "await", "async", "with", "del",
                 "global", "nonlocal", "from", "as", "try", "except", "raise", "pass"}
 
@@ -154,22 +154,22 @@ def _tokenize(text: str, span: Span | None):
                 "&": "use '&&' or 'and'",
                 "|": "use '||' or 'or'",
             }.get(ch, f"unexpected character {ch!r}")
-            raise ExpressionError(what, _at(span, i))
+            raise _error(what, span, i)
         kind = m.lastgroup
         if kind != "ws":
             val = m.group(kind)
             if kind == "name":
                 if val.startswith("__") or val in _PY_KEYWORDS:
-                    raise ExpressionError(f"'{val}' is not allowed in an expression", _at(span, i))
+                    raise _error(f"'{val}' is not allowed in an expression", span, i)
                 if val in _WORD_OPS:
                     kind, val = "op", _WORD_OPS[val]
             elif kind == "num":
                 end = m.end()
                 if end < len(text) and (text[end].isalpha() or text[end] == "_"):
-                    raise ExpressionError(f"malformed number '{text[i:end + 1]}'", _at(span, i))
+                    raise _error(f"malformed number '{text[i:end + 1]}'", span, i)
                 if end < len(text) and text[end] == ".":
-                    raise ExpressionError("attribute access ('.') is not part of the "
-                                          "expression language", _at(span, end))
+                    raise _error("attribute access ('.') is not part of the "
+                                 "expression language", span, end)
             toks.append((kind, val, i))
         i = m.end()
     toks.append(("end", None, len(text)))
@@ -178,6 +178,17 @@ def _tokenize(text: str, span: Span | None):
 
 def _at(span: Span | None, offset: int) -> Span | None:
     return span.at_column(offset) if span is not None else None
+
+
+def _error(msg: str, span: Span | None, offset: int) -> ExpressionError:
+    """An ExpressionError at `offset` characters into the expression.
+
+    Without a span, the offset is kept so the caller can place the error later: spans
+    are only worked out when something went wrong.
+    """
+    e = ExpressionError(msg, _at(span, offset))
+    e.offset = offset
+    return e
 
 
 class _Parser:
@@ -197,7 +208,7 @@ class _Parser:
         return t
 
     def error(self, msg, pos):
-        return ExpressionError(msg, _at(self.span, pos))
+        return _error(msg, self.span, pos)
 
     def expect(self, op):
         t = self.take()
@@ -226,8 +237,6 @@ class _Parser:
 
     def expr(self):
         return self.binary_level(0)
-
-    _LEVELS = [("||",), ("&&",)]
 
     def binary_level(self, level):
         if level == 0:
@@ -348,8 +357,8 @@ _cache: dict = {}
 def parse(text: str, span: Span | None = None):
     """Parse an expression string into a tree (cached per text); errors point into `span`."""
     if len(text) > MAX_EXPR_CHARS:
-        raise ExpressionError(f"expression of {len(text)} characters is longer than the "
-                              f"limit of {MAX_EXPR_CHARS}", span)
+        raise _error(f"expression of {len(text)} characters is longer than the "
+                     f"limit of {MAX_EXPR_CHARS}", span, 0)
     hit = _cache.get(text)
     if hit is not None:
         return hit
@@ -371,10 +380,6 @@ def _hash01(a):
         z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
         z = z ^ (z >> np.uint64(31))
     return (z >> np.uint64(11)).astype(np.float64) / float(1 << 53)
-
-
-def _scalar_fn(f):
-    return ("num", f)
 
 
 _FUNCS = {
@@ -410,7 +415,7 @@ class Evaluator:
         self.span = span
 
     def err(self, msg, node):
-        return ExpressionError(msg, _at(self.span, node.pos))
+        return _error(msg, self.span, node.pos)
 
     def eval(self, node) -> Value:
         v = self._eval(node)

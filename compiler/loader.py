@@ -32,6 +32,13 @@ class Document:
     spans: dict = field(default_factory=dict)      # path -> (line, col) of the value
     key_spans: dict = field(default_factory=dict)  # path -> (line, col) of the mapping key
 
+    @property
+    def lines(self) -> list:
+        """The source text split into lines (computed once)."""
+        if not hasattr(self, "_lines"):
+            self._lines = self.text.splitlines()
+        return self._lines
+
     def span(self, path, key: bool = False) -> Span:
         """Where `path` stands in the file; falls back to the nearest enclosing value."""
         path = tuple(path)

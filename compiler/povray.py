@@ -76,7 +76,7 @@ def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
         log = r.stdout + r.stderr
         image = os.path.join(work, "image.png")
         if r.returncode != 0 or not os.path.exists(image):
-            raise RenderError(_povray_failure(log, r.returncode, keep_sdl))
+            raise RenderError(_povray_failure(log, r.returncode, keep_sdl, sdl))
         with open(image, "rb") as f:
             write_atomic(output, f.read())
         version = next((ln.strip() for ln in log.splitlines() if ln.startswith("POV-Ray")), "")
@@ -85,7 +85,7 @@ def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
         shutil.rmtree(work, ignore_errors=True)
 
 
-def _povray_failure(log: str, code: int, sdl_name: str | None) -> str:
+def _povray_failure(log: str, code: int, sdl_name: str | None, sdl: str) -> str:
     lines = log.splitlines()
     errs = [i for i, ln in enumerate(lines) if re.search(r"(Parse|Fatal|Render|Possible) Error|Error:", ln)]
     if errs:
@@ -93,6 +93,12 @@ def _povray_failure(log: str, code: int, sdl_name: str | None) -> str:
         detail = "\n".join("    " + ln for ln in lines[start:errs[-1] + 2])
     else:
         detail = "\n".join("    " + ln for ln in lines[-12:])
-    where = f" (SDL kept at {sdl_name})" if sdl_name else ""
+    m = re.search(r"File '[^']*' line (\d+)", log)
+    if m:
+        sdl_lines = sdl.splitlines()
+        n = int(m.group(1))
+        if 1 <= n <= len(sdl_lines):
+            detail += f"\n  SDL line {n}: {sdl_lines[n - 1].strip()[:200]}"
+    where = f" (SDL kept at {sdl_name})" if sdl_name else " (keep the SDL with --keep-sdl FILE)"
     signal = f", killed by signal {-code}" if code < 0 else ""
     return f"POV-Ray failed (exit code {code}{signal}){where}:\n{detail}"

@@ -88,6 +88,14 @@ def _to_diagnostic(doc: Document, base: tuple, e) -> SchemaError:
     span = doc.span(path)
     v = e.validator
     schema = e.schema if isinstance(e.schema, dict) else {}
+    defined = (doc.data.get("define") or {}) if isinstance(doc.data, dict) else {}
+    if "patternProperties" in e.relative_schema_path or "patternProperties" in e.schema_path:
+        key = path[-1] if path else None
+        if isinstance(key, str) and key not in defined:
+            # Not a definition: most likely a misspelt key of the object.
+            known = list(scene_schema()["$defs"]["node"]["properties"]) + list(defined)
+            return SchemaError(f"unknown key or definition '{key}'{did_you_mean(key, known)}",
+                               doc.span(path, key=True))
     if v == "additionalProperties" and isinstance(e.instance, dict):
         allowed = list(schema.get("properties", {}))
         extra = [k for k in e.instance if k not in allowed]
@@ -115,6 +123,8 @@ def _to_diagnostic(doc: Document, base: tuple, e) -> SchemaError:
                 if isinstance(t, str) else " or ".join(t)
         elif title:
             title = ("an " if title[0] in "aeiou" else "a ") + title
+        else:
+            title = "a different value"
         return SchemaError(f"expected {title}{_where(path)}, found {_describe(e.instance)}", span)
     if v == "enum":
         options = schema["enum"]
