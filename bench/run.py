@@ -105,8 +105,8 @@ def main() -> int:
     print(f"   ratio our SDL parse / loop parse:  {ours_parse / loop_parse:5.2f}   (goal < 1.0)")
     print(f"   compile peak memory: {c_rss:.0f} MiB                (goal < 1024 MiB)\n")
 
-    print("2. thesis figures of 20001 spheres: compile vs POV-Ray's parse of the thesis SDL")
-    for fig in ("fig11_1", "fig14"):
+    print("2. thesis figures (20001 spheres; fig18: 19531 recursive calls): compile vs POV-Ray's parse of the thesis SDL")
+    for fig in ("fig11_1", "fig14", "fig18"):
         out = os.path.join(tmp, fig + ".pov")
         wall, rss = compile_time(f"examples/thesis/{fig}.yaml", out, a.repeat)
         ref_parse, ref_wall = povray_parse(os.path.join(SHARED, "thesis", fig + ".pov"), a.repeat)
