@@ -292,8 +292,8 @@ class PovGenerator:
         self.modifiers(n, 0)
         self.lines = saved
         prefix = f"{head} " if head else ""
-        if len(inner) <= 1 and sum(map(len, inner)) < 60:
-            tail = (" " + inner[0]) if inner else ""
+        if len(prefix) + len(keyword) + len(args) + sum(len(ln) + 1 for ln in inner) <= 90:
+            tail = "".join(" " + ln for ln in inner)
             self.line(f"{prefix}{keyword} {{ {args}{tail} }}", depth)
         else:
             self.line(f"{prefix}{keyword} {{", depth)

@@ -8,6 +8,8 @@ paths give the same scene.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from . import ir
@@ -134,12 +136,16 @@ class Expander:
 
     def integer(self, v, path, env) -> int:
         a = self.number(v, path, env)
+        if a.ndim and env.n is not None:
+            raise _NeedsLoop
         if a.ndim or a != np.round(a):
             raise ExpandError("expected a whole number", self.span(path))
         return int(a)
 
     def scalar(self, v, path, env) -> float:
         a = self.number(v, path, env)
+        if a.ndim and env.n is not None:
+            raise _NeedsLoop
         if a.ndim:
             raise ExpandError("this value cannot differ per instance of a generator",
                               self.span(path))
@@ -449,16 +455,15 @@ class Expander:
         """Expand one object mapping into a list of IR nodes (spliced into the parent)."""
         kind = self._kind(d, path)
         if "repeat" in d:
-            return self._repeat(d, kind, path, env)
+            return self._batch_entry(lambda: self._repeat(d, path, env),
+                                     lambda: self._repeat_each(d, path, env))
         if kind == "if":
             return self._if(d, path, env)
         if kind in PRIMITIVE_KINDS:
             node = self._primitive(kind, d[kind], path + (kind,), env)
         elif kind in CSG_KINDS:
-            children = []
-            for i, c in enumerate(d[kind]):
-                children.extend(self.node(c, path + (kind, i), env))
-            node = ir.CSG(span=self.span(path), op=kind, children=children)
+            node = ir.CSG(span=self.span(path), op=kind,
+                          children=self._children(d[kind], kind, path + (kind,), env))
         else:
             node = self._call(kind, d[kind], path, env)
             if node is None:
@@ -466,12 +471,40 @@ class Expander:
         self._modify(node, d, path, env)
         return [node]
 
+    def _children(self, items, op, path, env) -> list:
+        """A CSG node's members; in a union, sibling calls of one template expand together."""
+        out = []
+        groups = self._call_groups(items) if op == "union" else {}
+        grouped = {j for g in groups.values() for j in g}
+        for i, c in enumerate(items):
+            if i in groups:
+                g = groups[i]
+                out.extend(self._batch_entry(
+                    lambda g=g: self._grouped_call(items, g, path, env),
+                    lambda g=g: [n for j in g for n in self.node(items[j], path + (j,), env)]))
+            elif i not in grouped:
+                out.extend(self.node(c, path + (i,), env))
+        return out
+
+    def _call_groups(self, items) -> dict:
+        """{first index: indices} of union members that are bare calls of one template."""
+        by_name: dict = {}
+        for i, c in enumerate(items):
+            if isinstance(c, dict) and len(c) == 1:
+                (name, args), = c.items()
+                if name in self.defs_src and (args is None or isinstance(args, dict)) \
+                        and isinstance(self.defs_src[name], dict) and "params" in self.defs_src[name]:
+                    by_name.setdefault(name, []).append(i)
+        return {g[0]: g for g in by_name.values() if len(g) > 1}
+
     def _modify(self, node: ir.Node, d, path, env):
         own = self._transforms(d, path, env)
         if own:
             node.transforms = node.transforms + own
         if "material" in d:
-            node.material = self.material(d["material"], path + ("material",), env)
+            m = self.material(d["material"], path + ("material",), env)
+            if node.material is None:  # an object's own material wins over an inherited one
+                node.material = m
         node.hollow = node.hollow or bool(d.get("hollow"))
         node.no_shadow = node.no_shadow or bool(d.get("no_shadow"))
         if "name" in d:
@@ -529,15 +562,16 @@ class Expander:
         if np.any(np.all(np.broadcast_to(p, np.broadcast_shapes(p.shape, q.shape)) == q, axis=-1)):
             raise ExpandError("the two ends are the same point", self.span(path))
 
+    def _branch(self, d, path, cond) -> str | None:
+        branch = "then" if cond != 0 else "else"
+        if "then" not in d:
+            raise ExpandError("an 'if' needs a 'then'", self.span(path))
+        return branch if branch in d else None
+
     def _if(self, d, path, env) -> list:
         cond = self.number(d["if"], path + ("if",), env)
-        if cond.ndim:
-            raise ExpandError("a condition that differs per instance needs the per-instance "
-                              "path", self.span(path + ("if",)))
-        branch = "then" if cond != 0 else "else"
-        if branch not in d:
-            if "then" not in d:
-                raise ExpandError("an 'if' needs a 'then'", self.span(path))
+        branch = self._branch(d, path, cond)
+        if branch is None:
             return []
         nodes = self.node(d[branch], path + (branch,), env)
         if any(k in d for k in MODIFIERS):
@@ -572,24 +606,17 @@ class Expander:
             return params, body["body"], path + ("body",)
         return params, body, path
 
-    def _call(self, name, args, path, env) -> ir.Node | None:
-        params, body, bpath = self._def_parts(name)
+    def _bind(self, name, params, args, path, env, calls: int) -> dict:
+        """Check and evaluate a template call's arguments -> the body's names."""
         args = args or {}
         if not isinstance(args, dict):
             raise ExpandError(f"the arguments of '{name}' are a mapping of param: value",
                               self.span(path + (name,)))
-        if params is None:
-            if args:
-                k = next(iter(args))
-                raise ExpandError(f"definition '{name}' takes no arguments",
-                                  self.span(path + (name, k), key=True))
-            definition = self._definition(name, body, bpath, path)
-            return ir.Use(span=self.span(path), definition=definition)
         for k in args:
             if k not in params:
                 raise ExpandError(f"'{name}' has no param '{k}'{did_you_mean(k, params)}",
                                   self.span(path + (name, k), key=True))
-        self.calls += 1
+        self.calls += calls
         call_span = self.span(path + (name,), key=True)
         if self.calls > self.limits.max_calls:
             raise LimitError(f"more than {self.limits.max_calls} template calls "
@@ -606,6 +633,18 @@ class Expander:
                 raise ExpandError(f"missing argument '{pn}' in the call of '{name}'", call_span)
             else:
                 names[pn] = self.value(default, ("define", name, "params", pn), env)
+        return names
+
+    def _call(self, name, args, path, env) -> ir.Node | None:
+        params, body, bpath = self._def_parts(name)
+        if params is None:
+            if args:
+                k = next(iter(args)) if isinstance(args, dict) else name
+                raise ExpandError(f"definition '{name}' takes no arguments",
+                                  self.span(path + (name, k), key=True))
+            definition = self._definition(name, body, bpath, path)
+            return ir.Use(span=self.span(path), definition=definition)
+        names = self._bind(name, params, args, path, env, 1)
         self._validated_body(name, body, bpath)
         nodes = self.node(body, bpath, env.child(names, depth=env.depth + 1))
         if not nodes:
@@ -637,27 +676,144 @@ class Expander:
         self._def_order.append(name)
         return d
 
+    # ------------------------------------------------------------ batches
+    #
+    # A generator, or a union's sibling calls of one template, expands its body once over
+    # arrays: every value is batched with a leading axis of the batch size env.n. The
+    # result is a list of _Parts: a template node with `count` instances and `origin`,
+    # the index of the batch member each instance came from (None: instance i is member
+    # i). A body that cannot go this way (a non-union CSG over parts of other sizes, a
+    # per-instance value where one value is needed) raises _NeedsLoop, and the batch is
+    # expanded member by member instead.
+
+    def _batch_entry(self, vectorised, fallback) -> list:
+        saved = (self.instances, self.calls)
+        try:
+            parts = vectorised()
+        except _NeedsLoop:
+            self.instances, self.calls = saved
+            return fallback()
+        return [ir.InstanceSet(span=p.node.span, count=p.count, template=p.node) for p in parts]
+
+    def _bnode(self, d, path, env: _Env) -> list:
+        kind = self._kind(d, path)
+        if "repeat" in d:
+            return self._repeat(d, path, env)
+        if kind == "if":
+            return self._bif(d, path, env)
+        if kind in PRIMITIVE_KINDS:
+            node = self._primitive(kind, d[kind], path + (kind,), env)
+            self._modify(node, d, path, env)
+            return [_Part(node, env.n, None)]
+        if kind in CSG_KINDS:
+            parts = self._bchildren(d[kind], kind, path + (kind,), env)
+            if all(p.origin is None for p in parts):
+                node = ir.CSG(span=self.span(path), op=kind, children=[p.node for p in parts])
+                self._modify(node, d, path, env)
+                return [_Part(node, env.n, None)]
+            if kind != "union":
+                raise _NeedsLoop
+            return self._push_down(parts, d, path, env)
+        params, body, bpath = self._def_parts(kind)
+        if params is None:
+            node = self._call(kind, d[kind], path, env)
+            self._modify(node, d, path, env)
+            return [_Part(node, env.n, None)]
+        names = self._bind(kind, params, d[kind], path, env, env.n)
+        self._validated_body(kind, body, bpath)
+        parts = self._bnode(body, bpath, _Env(names, env.n, env.depth + 1))
+        if len(parts) == 1 and parts[0].origin is None:
+            parts[0].node.span = self.span(path)
+            self._modify(parts[0].node, d, path, env)
+            return parts
+        return self._push_down(parts, d, path, env)
+
+    def _bchildren(self, items, op, path, env) -> list:
+        parts = []
+        groups = self._call_groups(items) if op == "union" else {}
+        grouped = {j for g in groups.values() for j in g}
+        for i, c in enumerate(items):
+            if i in groups:
+                parts.extend(self._grouped_call(items, groups[i], path, env))
+            elif i not in grouped:
+                parts.extend(self._bnode(c, path + (i,), env))
+        return parts
+
+    def _grouped_call(self, items, group, path, env) -> list:
+        """k sibling calls of one template, expanded as one batch of k*n."""
+        n = env.n or 1
+        name = next(iter(items[group[0]]))
+        params, body, bpath = self._def_parts(name)
+        bound = [self._bind(name, params, items[j][name], path + (j,), env, n) for j in group]
+        names = dict(self.global_names)
+        for pn in params:
+            vals = [b[pn] for b in bound]
+            if any(v.vec != vals[0].vec for v in vals):
+                raise _NeedsLoop  # a number here, a vector there: let each call report
+            shape = (n, 3) if vals[0].vec else (n,)
+            names[pn] = Value(vals[0].vec,
+                              np.concatenate([np.broadcast_to(v.a, shape) for v in vals]))
+        self._validated_body(name, body, bpath)
+        parts = self._bnode(body, bpath, _Env(names, n * len(group), env.depth + 1))
+        member = np.tile(np.arange(n), len(group))
+        return [_Part(p.node, p.count, member if p.origin is None else member[p.origin])
+                for p in parts]
+
+    def _bif(self, d, path, env) -> list:
+        cond = self.number(d["if"], path + ("if",), env)
+        if cond.ndim == 0 or np.all(cond == cond[0]):
+            branch = self._branch(d, path, cond if cond.ndim == 0 else cond[0])
+            parts = self._bnode(d[branch], path + (branch,), env) if branch else []
+        else:
+            self._branch(d, path, 1)
+            parts = []
+            for branch, mask in (("then", cond != 0), ("else", cond == 0)):
+                if branch in d and mask.any():
+                    idx = np.nonzero(mask)[0]
+                    for p in self._bnode(d[branch], path + (branch,), _gather_env(env, idx)):
+                        parts.append(_Part(p.node, p.count,
+                                           idx if p.origin is None else idx[p.origin]))
+        if not any(k in d for k in MODIFIERS):
+            return parts
+        if len(parts) == 1 and parts[0].origin is None:
+            self._modify(parts[0].node, d, path, env)
+            return parts
+        return self._push_down(parts, d, path, env)
+
+    def _push_down(self, parts, d, path, env) -> list:
+        """Apply a union's modifiers to each of its parts, per instance."""
+        own = self._transforms(d, path, env)
+        mat = self.material(d["material"], path + ("material",), env) if "material" in d else None
+        for p in parts:
+            node = p.node
+            node.transforms = node.transforms + [
+                ir.Transform(t.op, _gather(t.value, p.origin, 2 if t.op == "matrix" else 1))
+                for t in own]
+            if mat is not None and node.material is None:
+                node.material = _gather_material(mat, p.origin)
+            node.hollow = node.hollow or bool(d.get("hollow"))
+            node.no_shadow = node.no_shadow or bool(d.get("no_shadow"))
+        return parts
+
     # ------------------------------------------------------------ generators
 
-    def _repeat(self, d, kind, path, env) -> list:
-        loops = d["repeat"]
+    def _loops(self, d, path, env):
+        """A generator's combined values: (count, origin in env's batch, loop columns)."""
         rpath = path + ("repeat",)
-        body = {k: v for k, v in d.items() if k != "repeat"}
-        cols: dict = {}       # loop variable -> values, one per combined index
-        m = 1                 # combined count so far
-        names = env.names
-        for var, spec in loops.items():
+        m = env.n or 1
+        origin = np.arange(m)
+        cols: dict = {}
+        for var, spec in d["repeat"].items():
             vpath = rpath + (var,)
             if var in CONSTANTS:
                 raise ExpandError(f"'{var}' is a built-in name; pick another loop variable",
                                   self.span(vpath, key=True))
-            scope = dict(names)
-            scope.update({k: Value(False, v) for k, v in cols.items()})
-            sub = _Env(scope, m if cols else env.n)
+            sub = _gather_env(env, origin) if env.n else _Env(dict(env.names), m, env.depth)
+            sub.names.update({k: Value(False, v) for k, v in cols.items()})
             if isinstance(spec, list):
                 vals = np.array([self.scalar(v, vpath + (i,), sub) for i, v in enumerate(spec)])
                 counts = np.full(m, len(vals))
-                self._check_total(counts, m, vpath)
+                self._check_total(counts, vpath)
                 idx = np.repeat(np.arange(m), counts)
                 new = np.tile(vals, m)
             else:
@@ -670,7 +826,7 @@ class Expander:
                     if np.any(cnt < 1) or np.any(cnt != np.round(cnt)):
                         raise ExpandError("a range's count is a whole number >= 1",
                                           self.span(vpath + ("count",)))
-                    self._check_total(cnt, m, vpath)
+                    self._check_total(cnt, vpath)
                     step = np.where(cnt > 1, (stop - start) / np.maximum(cnt - 1, 1), 0.0)
                     counts = cnt.astype(np.int64)
                 else:
@@ -678,7 +834,7 @@ class Expander:
                     if np.any(step == 0):
                         raise ExpandError("a range's step cannot be 0", self.span(vpath + ("step",)))
                     counts_f = _range_count(start, stop, step)
-                    self._check_total(counts_f, m, vpath)
+                    self._check_total(counts_f, vpath)
                     counts = counts_f.astype(np.int64)
                 idx = np.repeat(np.arange(m), counts)
                 offsets = np.cumsum(counts) - counts
@@ -686,54 +842,70 @@ class Expander:
                 new = start[idx] + local * step[idx]
             cols = {k: v[idx] for k, v in cols.items()}
             cols[var] = new
-            m = int(counts.sum())
+            origin = origin[idx]
+            m = len(new)
+        return m, origin, cols
+
+    def _repeat(self, d, path, env) -> list:
+        m, origin, cols = self._loops(d, path, env)
         if m == 0:
             return []
-        if env.n is not None or not self._vectorisable(body, kind, set()):
-            return self._repeat_each(body, path, env, cols, m)
-        scope = dict(names)
-        scope.update({k: Value(False, v) for k, v in cols.items()})
-        nodes = self.node(body, path, env.child(scope, n=m))
-        return [ir.InstanceSet(span=self.span(path), count=m, template=n) for n in nodes]
+        body = {k: v for k, v in d.items() if k != "repeat"}
+        sub = _gather_env(env, origin) if env.n else _Env(dict(env.names), m, env.depth)
+        sub.names.update({k: Value(False, v) for k, v in cols.items()})
+        parts = self._bnode(body, path, sub)
+        return [_Part(p.node, p.count, origin if p.origin is None else origin[p.origin])
+                for p in parts]
 
-    def _check_total(self, counts, m, vpath):
+    def _check_total(self, counts, vpath):
         total = float(np.sum(counts))
         if total + self.instances > self.limits.max_instances:
             raise LimitError(f"this generator makes {total:.0f} values, more than the limit "
                              f"of {self.limits.max_instances} objects (raise it with "
                              "--max-instances)", self.span(vpath))
 
-    def _repeat_each(self, body, path, env, cols, m) -> list:
+    def _repeat_each(self, d, path, env) -> list:
+        m, _, cols = self._loops(d, path, env)
+        body = {k: v for k, v in d.items() if k != "repeat"}
         out = []
         for i in range(m):
             scope = dict(env.names)
             scope.update({k: Value(False, np.asarray(v[i])) for k, v in cols.items()})
-            out.extend(self.node(body, path, env.child(scope, n=None)))
+            out.extend(self.node(body, path, env.child(scope)))
         return out
 
-    def _vectorisable(self, d, kind, seen) -> bool:
-        """Can this body be expanded once over whole arrays of loop values?"""
-        if kind in PRIMITIVE_KINDS:
-            return True
-        if kind == "if":
-            return False
-        if kind in CSG_KINDS:
-            for c in d[kind]:
-                if not isinstance(c, dict) or "repeat" in c:
-                    return False
-                ck = [k for k in c if k in KINDS or k in self.defs_src]
-                if len(ck) != 1 or not self._vectorisable(c, ck[0], seen):
-                    return False
-            return True
-        if kind in self.defs_src:
-            params, body, _ = self._def_parts(kind)
-            if params is None:
-                return True
-            if kind in seen or not isinstance(body, dict) or "repeat" in body:
-                return False
-            bk = [k for k in body if k in KINDS or k in self.defs_src]
-            return len(bk) == 1 and self._vectorisable(body, bk[0], seen | {kind})
-        return False
+
+class _Part:
+    __slots__ = ("node", "count", "origin")
+
+    def __init__(self, node, count, origin):
+        self.node, self.count, self.origin = node, count, origin
+
+
+class _NeedsLoop(Exception):
+    """This batch cannot be expanded over arrays; expand it member by member."""
+
+
+def _gather(a, idx, base_ndim):
+    a = np.asarray(a)
+    return a if idx is None or a.ndim == base_ndim else a[idx]
+
+
+def _gather_env(env: _Env, idx) -> _Env:
+    names = {k: (Value(v.vec, v.a[idx]) if v.batched else v) for k, v in env.names.items()}
+    return _Env(names, len(idx), env.depth)
+
+
+def _gather_material(m: ir.Material, idx) -> ir.Material:
+    p = m.pigment
+    if idx is None or p is None:
+        return m
+    color = p.color
+    if color is not None and np.ndim(color.rgb) == 2:
+        color = replace(color, rgb=color.rgb[idx])
+    cmap = [(pos, replace(c, rgb=c.rgb[idx]) if np.ndim(c.rgb) == 2 else c)
+            for pos, c in p.color_map]
+    return replace(m, pigment=replace(p, color=color, color_map=cmap))
 
 
 class _Required:

@@ -53,30 +53,69 @@ def test_generator_inside_csg_and_two_generators_in_one_union():
     assert [c.count for c in u.children] == [5, 3]
 
 
-def test_generator_with_nested_generator_in_its_body_expands_per_value():
+def test_generator_nested_inside_a_union_in_a_generator_is_one_set():
     s = build("objects:\n  - repeat: {i: {from: 0, to: 2}}\n    union:\n"
               "      - repeat: {j: {from: 0, to: i}}\n"
-              "        sphere: {center: [i, j, 0], radius: 0.1}\n")
-    assert len(s.objects) == 3
-    assert [u.children[0].count for u in s.objects] == [1, 2, 3]
+              "        sphere: {center: [i, j, 0], radius: 0.1}\n"
+              "    translate: [0, 0, i]\n")
+    (inst,) = s.objects
+    assert inst.count == 6
+    (t,) = inst.template.transforms
+    # the union's per-i translate reaches each of its instances
+    assert {(c[0], c[1], z) for c, z in zip(inst.template.center, t.value[:, 2])} == \
+        {(i, j, i) for i in range(3) for j in range(i + 1)}
 
 
-def test_recursive_template_makes_five_to_the_n_leaves():
+def test_what_cannot_be_batched_is_expanded_per_value():
+    # An intersection over a generator of i+1 members differs per i: one node per value.
+    s = build("objects:\n  - repeat: {i: {from: 0, to: 2}}\n    intersection:\n"
+              "      - box: {corner1: -1, corner2: 1}\n"
+              "      - repeat: {j: {from: 0, to: i}}\n"
+              "        sphere: {center: [j, 0, 0], radius: 1}\n")
+    assert [type(o).__name__ for o in s.objects] == ["CSG"] * 3
+    assert [o.children[1].count for o in s.objects] == [1, 2, 3]
+
+
+def test_recursive_template_is_one_instance_set_of_five_to_the_n_leaves():
     src = open("examples/thesis/fig18.yaml").read()
-    for depth, leaves in ((1, 5), (3, 125)):
+    for depth, leaves in ((1, 5), (3, 125), (6, 15625)):
         s = build(src, {"depth": str(depth)})
-        uses = []
-        stack = list(s.objects)
+        top = s.objects[1]
+        assert isinstance(top, ir.CSG) and top.material.library == "T_Chrome_5E"
+        (inst,) = top.children
+        assert isinstance(inst, ir.InstanceSet) and inst.count == leaves
+        # the leaf definition is expanded once and shared by every instance
+        assert isinstance(inst.template, ir.Use) and inst.template.definition.name == "pyramid"
+        assert [d.name for d in s.definitions] == ["pyramid"]
+        scale, translate = inst.template.transforms
+        assert np.allclose(scale.value, 1.5 * 4 / 2 ** depth)
+        # leaves are distinct places: the centres of the pyramid's corner copies
+        assert len(np.unique(translate.value.round(9), axis=0)) == leaves
+
+
+def test_batched_and_per_call_recursion_agree():
+    # The same recursion, written so that it cannot be batched (a call with a modifier
+    # is not grouped), gives the same leaves.
+    text = ("define:\n  t:\n    params: [c, n]\n    if: n > 0\n    then:\n      union:\n"
+            "        - t: {c: c + x, n: n - 1}\n        - t: {c: c - x, n: n - 1}\n"
+            "          {extra}\n"
+            "    else:\n      sphere: {center: c, radius: 0.1}\n"
+            "objects:\n  - t: {c: [0, 0, 0], n: 4}\n")
+    def centres(scene):
+        out, stack = [], list(scene.objects)
         while stack:
             n = stack.pop()
-            if isinstance(n, ir.Use):
-                uses.append(n)
-            elif isinstance(n, ir.CSG):
+            if isinstance(n, ir.CSG):
                 stack.extend(n.children)
-        assert len(uses) == leaves
-        # the leaf definition is expanded once and shared by every use
-        assert len({id(u.definition) for u in uses}) == 1
-        assert [d.name for d in s.definitions] == ["pyramid"]
+            elif isinstance(n, ir.InstanceSet):
+                out.extend(map(tuple, np.broadcast_to(n.template.center, (n.count, 3))))
+            else:
+                out.append(tuple(n.center))
+        return sorted(out)
+    batched = build(text.replace("{extra}", ""))
+    per_call = build(text.replace("{extra}", "translate: [0, 0, 0]"))
+    assert centres(batched) == centres(per_call)
+    assert len(centres(batched)) == 16
 
 
 def test_set_overrides_params_and_later_params_see_them():
@@ -113,10 +152,13 @@ def test_per_instance_colour_is_batched():
     assert rgb.shape == (4, 3) and rgb[3].tolist() == [1, 0, 0]
 
 
-def test_per_instance_condition_goes_per_value():
+def test_per_instance_condition_splits_the_batch():
     s = build("objects:\n  - repeat: {t: {from: 0, to: 9}}\n    if: t % 3 == 0\n"
-              "    then: {sphere: {center: [t, 0, 0], radius: 0.1}}\n")
-    assert [float(o.center[0]) for o in s.objects] == [0, 3, 6, 9]
+              "    then: {sphere: {center: [t, 0, 0], radius: 0.1}}\n"
+              "    else: {box: {corner1: [t, 0, 0], corner2: [t, 1, 1]}}\n")
+    spheres, boxes = s.objects
+    assert spheres.template.center[:, 0].tolist() == [0, 3, 6, 9]
+    assert boxes.template.corner1[:, 0].tolist() == [1, 2, 4, 5, 7, 8]
 
 
 def test_limits_are_hit_before_the_memory_is_spent():

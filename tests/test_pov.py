@@ -26,7 +26,14 @@ def test_golden(example, update_golden, monkeypatch):
         with open(path, "w", encoding="utf-8") as f:
             f.write(sdl)
     with open(path, encoding="utf-8") as f:
-        assert sdl == f.read(), f"{example}: SDL differs from {path} (review, then --update-golden)"
+        expected = f.read()
+    if sdl != expected:  # report the first differing line; a full diff of MBs is unreadable
+        got, want = sdl.splitlines(), expected.splitlines()
+        i = next((i for i, (a, b) in enumerate(zip(got, want)) if a != b), min(len(got), len(want)))
+        pytest.fail(f"{example}: SDL differs from {path} at line {i + 1}:\n"
+                    f"  golden: {want[i] if i < len(want) else '<end>'}\n"
+                    f"  now:    {got[i] if i < len(got) else '<end>'}\n"
+                    "review the change, then run pytest with --update-golden")
 
 
 def test_every_example_has_a_golden_file():

@@ -42,12 +42,7 @@ merge {
 }
 
 // objects[2] (line 34)
-torus {
-  0.8, 0.25
-  texture { T_Brass_3C }
-  rotate <70, 0, 0>
-  translate <0, 1, 0>
-}
+torus { 0.8, 0.25 texture { T_Brass_3C } rotate <70, 0, 0> translate <0, 1, 0> }
 
 // objects[3] (line 38)
 box {
