@@ -10,7 +10,14 @@ import importlib
 # name -> module, imported on first use so that `--target pov` never loads mesh libraries
 _MODULES = {
     "pov": "gencompile.backends.pov",
+    "glb": "gencompile.backends.gltf",
+    "gltf": "gencompile.backends.gltf_text",
+    "obj": "gencompile.backends.obj",
+    "stl": "gencompile.backends.stl",
+    "3mf": "gencompile.backends.threemf",
 }
+
+MESH_TARGETS = ("glb", "gltf", "obj", "stl", "3mf")
 
 TARGETS = tuple(_MODULES)
 

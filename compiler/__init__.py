@@ -45,7 +45,12 @@ def build(source, params: dict | None = None, limits: Limits = Limits()):
 
 def compile(source, target: str = "pov", params: dict | None = None,
             limits: Limits = Limits(), options: dict | None = None):
-    """Compile a scene (path or Document) for `target`; returns text or bytes."""
+    """Compile a scene (path or Document) for `target`.
+
+    Returns text (pov), bytes (glb, gltf, stl, 3mf) or a dict of file name to bytes
+    (obj). `options` for mesh targets: quality (gencompile.mesh.Quality), units, scale,
+    strict, progress; warnings found are appended to options["warnings"].
+    """
     from . import backends
 
     if target not in backends.TARGETS:
@@ -53,8 +58,8 @@ def compile(source, target: str = "pov", params: dict | None = None,
         raise GenCompileError(f"unknown target '{target}'{did_you_mean(target, backends.TARGETS)}"
                               f" (targets: {', '.join(backends.TARGETS)})")
     scene = build(source, params, limits)
-    out = backends.get(target).emit(scene, options or {})
-    size = len(out)
+    out = backends.get(target).emit(scene, {} if options is None else options)
+    size = sum(map(len, out.values())) if isinstance(out, dict) else len(out)
     if size > limits.max_output_bytes:
         from .diagnostics import LimitError
         raise LimitError(f"the output would be {size} bytes, more than the limit of "
@@ -64,10 +69,23 @@ def compile(source, target: str = "pov", params: dict | None = None,
 
 def compile_to_file(source, output: str, target: str = "pov", params: dict | None = None,
                     limits: Limits = Limits(), options: dict | None = None) -> None:
-    """Compile and write `output` atomically (nothing is written when compiling fails)."""
+    """Compile and write `output` atomically (nothing is written when compiling fails).
+
+    A multi-file target (obj: .obj and .mtl) writes its files beside `output`.
+    """
+    import os
+
     from .output import write_atomic
 
-    write_atomic(output, compile(source, target, params, limits, options))
+    options = {} if options is None else options
+    options.setdefault("stem", os.path.splitext(os.path.basename(output))[0])
+    out = compile(source, target, params, limits, options)
+    if isinstance(out, dict):
+        folder = os.path.dirname(output)
+        for name, data in out.items():
+            write_atomic(os.path.join(folder, name), data)
+    else:
+        write_atomic(output, out)
 
 
 def render(source, output: str, width: int = 320, height: int = 240, quality: str = "normal",

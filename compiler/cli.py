@@ -39,7 +39,21 @@ def _parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("compile", help="compile a scene for a target")
     common(c)
-    c.add_argument("-t", "--target", default="pov", help="output target (default: pov)")
+    c.add_argument("-t", "--target", default="pov",
+                   help="output target: pov (default), glb, gltf, obj, stl, 3mf")
+    m = c.add_argument_group("mesh targets")
+    m.add_argument("--segments", type=int, help="segments per full circle (overrides --fa/--fs)")
+    m.add_argument("--fa", type=float, default=12.0,
+                   help="largest angle per segment, degrees (default 12)")
+    m.add_argument("--fs", type=float, default=0.0,
+                   help="largest segment length, scene units (default: off)")
+    m.add_argument("--units", default="mm", choices=["mm", "cm", "m", "in", "ft", "um"],
+                   help="what one scene unit is in the 3MF file (default mm)")
+    m.add_argument("--scale", type=float, default=1.0, help="scale the mesh output by this")
+    m.add_argument("--objects", metavar="NAME,...",
+                   help="only these top-level objects (by their name:)")
+    m.add_argument("--report", metavar="FILE.json",
+                   help="stl/3mf: write the printability report as JSON (also printed)")
 
     r = sub.add_parser("render", help="compile a scene and render it with POV-Ray")
     common(r)
@@ -73,6 +87,31 @@ def _default_output(scene: str, ext: str) -> str:
     return stem + ext
 
 
+def _target_options(a, dest: str) -> dict:
+    from .mesh_options import quality_from
+    return {"quality": quality_from(a.segments, a.fa, a.fs), "units": a.units,
+            "scale": a.scale, "strict": a.strict, "progress": sys.stderr.isatty(),
+            "stem": os.path.splitext(os.path.basename(dest))[0] if dest != "-" else "scene",
+            "only": a.objects.split(",") if a.objects else None,
+            "report": a.report is not None or a.target in ("stl", "3mf"),
+            "warnings": []}
+
+
+def _print_warnings(warnings) -> None:
+    texts: dict = {}
+    for w in warnings:
+        text = None
+        if w.span is not None:
+            if w.span.file not in texts:
+                try:
+                    with open(w.span.file, encoding="utf-8", errors="replace") as f:
+                        texts[w.span.file] = f.read()
+                except OSError:
+                    texts[w.span.file] = None
+            text = texts[w.span.file]
+        print(w.format(text), file=sys.stderr)
+
+
 def run(argv) -> int:
     """Run the CLI with `argv` (without the program name); returns the exit code."""
     import gencompile
@@ -102,16 +141,33 @@ def run(argv) -> int:
             raise GenCompileError(f"unknown target '{a.target}'"
                                   f"{did_you_mean(a.target, backends.TARGETS)} "
                                   f"(targets: {', '.join(backends.TARGETS)})")
-        out = gencompile.compile(a.scene, a.target, params, limits)
         dest = a.output or _default_output(a.scene, backends.get(a.target).EXTENSIONS[0])
+        options = _target_options(a, dest)
+        out = gencompile.compile(a.scene, a.target, params, limits, options)
+        _print_warnings(options.get("warnings", []))
+        if options.get("report_data") is not None:
+            import json
+
+            from .output import write_atomic
+            from .report import format_report
+            print(format_report(options["report_data"]), file=sys.stderr)
+            if a.report:
+                write_atomic(a.report, json.dumps(options["report_data"], indent=2) + "\n")
         if dest == "-":
+            if isinstance(out, dict):
+                raise GenCompileError(f"target {a.target} writes several files; give -o FILE")
             if isinstance(out, str):
                 sys.stdout.write(out)
             else:
                 sys.stdout.buffer.write(out)
         else:
             from .output import write_atomic
-            write_atomic(dest, out)
+            if isinstance(out, dict):
+                folder = os.path.dirname(dest)
+                for name, data in out.items():
+                    write_atomic(os.path.join(folder, name), data)
+            else:
+                write_atomic(dest, out)
         return 0
     if a.command == "render":
         from .output import write_atomic

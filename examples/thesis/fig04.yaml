@@ -66,3 +66,4 @@ objects:
     material: Chrome_Metal
   - fertig:
     material: Chrome_Metal
+    name: egb_part

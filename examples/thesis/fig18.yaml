@@ -33,8 +33,11 @@ define:
 objects:
   - sphere: {center: [0, 0, 0], radius: 950}
     material: Starfield1
+    name: stars
   - sierpinski: {s: 4, c: [0, 0.5, 0], n: depth}
     scale: [0.8, 1, 0.8]
     material: T_Chrome_5E
+    name: pyramid
   - plane: {normal: y, distance: 0.5}
     material: T_Chrome_5E
+    name: floor

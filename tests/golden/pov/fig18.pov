@@ -37,7 +37,7 @@ light_source {
 // objects[0] (line 34)
 sphere { <0, 0, 0>, 950 texture { Starfield1 } }
 
-// objects[1] (line 36)
+// objects[1] (line 37)
 union {
   union {
     // 15625 instances
@@ -15671,5 +15671,5 @@ union {
   scale <0.8, 1, 0.8>
 }
 
-// objects[2] (line 39)
+// objects[2] (line 41)
 plane { <0, 1, 0>, 0.5 texture { T_Chrome_5E } }

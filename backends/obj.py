@@ -1,0 +1,63 @@
+"""Wavefront OBJ with its MTL: one `o` group per mesh, materials carried across.
+
+Right-handed and y up (the OBJ convention), so z is negated from POV-Ray's frame.
+Instance sets are written out instance by instance (OBJ has no instancing).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from gencompile.mesh import to_frame
+from gencompile.pbr import pbr
+
+from . import _meshio
+
+NAME = "obj"
+EXTENSIONS = (".obj", ".mtl")
+DESCRIPTION = "Wavefront OBJ with an MTL file of materials (y up)"
+
+
+def emit(scene, options: dict | None = None) -> dict:
+    """{'<stem>.obj': bytes, '<stem>.mtl': bytes}; the caller names the stem."""
+    options = {} if options is None else options
+    stem = options.get("stem", "scene")
+    parts = _meshio.parts(scene, options)
+    materials: dict = {}
+    obj = [f"# gencompile from {scene.source_file}\n", f"mtllib {stem}.mtl\n"]
+    base = 1
+    for p in parts:
+        key = id(p.material)
+        if key not in materials:
+            materials[key] = (_unique(_meshio.material_name(p.material, len(materials)),
+                                      [n for n, _ in materials.values()]), p.material)
+        mname = materials[key][0]
+        placements = p.placements if p.placements is not None else np.eye(4)[None]
+        for k, m in enumerate(placements):
+            v = p.vertices @ m[:3, :3].T + m[:3, 3]
+            f = p.triangles
+            if np.linalg.det(m[:3, :3]) < 0:
+                f = f[:, ::-1]
+            v, f = to_frame(v, f, "gltf", options.get("scale", 1.0))
+            name = p.name if len(placements) == 1 else f"{p.name}.{k}"
+            obj.append(f"o {name}\nusemtl {mname}\n")
+            obj.append(_meshio.rows("v %.9g %.9g %.9g\n", v))
+            obj.append(_meshio.rows("f %d %d %d\n", f + base))
+            base += len(v)
+    mtl = [f"# gencompile from {scene.source_file}\n"]
+    for name, m in materials.values():
+        q = pbr(m, scene.default_finish)
+        r, g, b, a = q.base_color
+        ks = 0.04 + 0.96 * q.metallic
+        ns = 2.0 / max(q.roughness ** 4, 1e-4) - 2.0
+        mtl.append(f"\nnewmtl {name}\nKa 0 0 0\nKd {r:.6g} {g:.6g} {b:.6g}\n"
+                   f"Ks {ks:.6g} {ks:.6g} {ks:.6g}\nNs {min(ns, 1000):.6g}\n"
+                   f"Ke {q.emissive[0]:.6g} {q.emissive[1]:.6g} {q.emissive[2]:.6g}\n"
+                   f"d {a:.6g}\nillum 2\nPm {q.metallic:.6g}\nPr {q.roughness:.6g}\n")
+    return {f"{stem}.obj": "".join(obj).encode(), f"{stem}.mtl": "".join(mtl).encode()}
+
+
+def _unique(name: str, taken: list) -> str:
+    out, k = name, 2
+    while out in taken:
+        out, k = f"{name}_{k}", k + 1
+    return out

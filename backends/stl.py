@@ -1,0 +1,29 @@
+"""STL for printing: every top-level object one closed manifold solid, z up, binary."""
+from __future__ import annotations
+
+import numpy as np
+
+from gencompile.mesh import mesh_arrays, to_frame
+
+from . import _meshio
+
+NAME = "stl"
+EXTENSIONS = (".stl",)
+DESCRIPTION = "binary STL: watertight solids for printing (z up)"
+
+
+def emit(scene, options: dict | None = None) -> bytes:
+    """All printable objects of the scene in one binary STL."""
+    import trimesh
+
+    options = {} if options is None else options
+    meshes = []
+    for s in _meshio.solids(scene, options):
+        v, f = mesh_arrays(s.manifold)
+        v, f = to_frame(v, f, "zup", options.get("scale", 1.0))
+        meshes.append(trimesh.Trimesh(v, f, process=False))
+    if not meshes:
+        from gencompile.diagnostics import BackendError
+        raise BackendError("the scene has no finite solid to print")
+    mesh = trimesh.util.concatenate(meshes) if len(meshes) > 1 else meshes[0]
+    return trimesh.exchange.stl.export_stl(mesh)

@@ -1,0 +1,527 @@
+"""IR solids -> exact meshes with manifold3d (mesh targets only).
+
+Two views of one scene:
+
+* `display_parts(scene)`: what a viewer shows (glTF, OBJ). Unions stay their members,
+  each with its own material; an instance set stays one template mesh with N
+  placements; intersection and difference are evaluated as booleans.
+* `print_solids(scene)`: what a printer gets (STL, 3MF). Each top-level object is one
+  closed, manifold solid: every union, instance set and boolean evaluated.
+
+The policy for what has no finite mesh (stated in the README): an infinite plane
+outside intersection/difference, a fog, a background or sky is left out with a
+warning; a plane inside intersection/difference is a half-space and trims the other
+members; an `open` cylinder or cone is meshed closed, with a warning.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import ir
+from .diagnostics import BackendError, Warning_
+
+try:
+    import manifold3d as m3d
+except ImportError as e:  # only the mesh targets need it
+    m3d = None
+    _IMPORT_ERROR = e
+
+
+@dataclass(frozen=True)
+class Quality:
+    """Tessellation: `segments` per full circle, or OpenSCAD-style angle and edge size.
+
+    With `segments` unset, a circle of radius r gets max(min(360/fa, 2*pi*r/fs), 8)
+    segments, rounded up to a multiple of 4 (so spheres stay symmetric).
+    """
+
+    segments: int | None = None
+    fa: float = 12.0          # degrees per segment at most
+    fs: float = 0.0           # segment length at most, in scene units (0: off)
+    min_segments: int = 8
+
+    def circle(self, radius: float) -> int:
+        if self.segments:
+            return max(3, int(self.segments))
+        n = 360.0 / self.fa
+        if self.fs > 0:
+            n = min(n, 2 * math.pi * radius / self.fs)
+        n = max(n, self.min_segments)
+        return int(math.ceil(n / 4) * 4)
+
+
+@dataclass
+class Part:
+    """One mesh to draw: vertices (scene frame), triangles, material, placements."""
+
+    name: str
+    vertices: np.ndarray            # (V, 3) float64
+    triangles: np.ndarray           # (T, 3) int
+    material: ir.Material | None
+    placements: np.ndarray | None   # (N, 4, 4) for an instance set, else None (identity)
+    span: object = None
+
+
+@dataclass
+class Solid:
+    """One printable object: a closed manifold mesh."""
+
+    name: str
+    manifold: object
+    material: ir.Material | None
+    span: object = None
+
+
+@dataclass
+class Evaluation:
+    parts: list = field(default_factory=list)
+    solids: list = field(default_factory=list)
+    warnings: list = field(default_factory=list)
+
+
+def _need():
+    if m3d is None:
+        raise _IMPORT_ERROR
+
+
+# ---------------------------------------------------------------- transforms
+
+
+def node_matrix(node: ir.Node, index: int | None = None) -> np.ndarray:
+    """The 4x4 matrix of a node's own transforms (instance `index` if batched)."""
+    m = np.eye(4)
+    for t in node.transforms:
+        v = np.asarray(t.value)
+        base = 2 if t.op == "matrix" else 1
+        if v.ndim > base:
+            v = v[index]
+        m = ir.transform_matrix(ir.Transform(t.op, v)) @ m
+    return m
+
+
+def node_matrices(node: ir.Node, count: int) -> np.ndarray:
+    """(count, 4, 4): a node's transforms for every instance, vectorised."""
+    out = np.broadcast_to(np.eye(4), (count, 4, 4)).copy()
+    for t in node.transforms:
+        v = np.asarray(t.value, dtype=float)
+        base = 2 if t.op == "matrix" else 1
+        if v.ndim == base:
+            out = ir.transform_matrix(ir.Transform(t.op, v)) @ out
+            continue
+        mats = np.broadcast_to(np.eye(4), (count, 4, 4)).copy()
+        if t.op == "translate":
+            mats[:, :3, 3] = v
+        elif t.op == "scale":
+            mats[:, 0, 0], mats[:, 1, 1], mats[:, 2, 2] = v[:, 0], v[:, 1], v[:, 2]
+        elif t.op == "matrix":
+            mats[:, :3, :3] = np.transpose(v[:, :3, :], (0, 2, 1))
+            mats[:, :3, 3] = v[:, 3, :]
+        else:
+            mats = np.stack([ir.transform_matrix(ir.Transform("rotate", r)) for r in v])
+        out = mats @ out
+    return out
+
+
+def _affine(m: np.ndarray):
+    """A 4x4 matrix as manifold3d's 3x4."""
+    return np.ascontiguousarray(m[:3, :4], dtype=np.float64)
+
+
+def _frame_to(direction: np.ndarray) -> np.ndarray:
+    """A rotation taking +z to the unit vector `direction`."""
+    d = direction / np.linalg.norm(direction)
+    z = np.array([0.0, 0.0, 1.0])
+    c = float(np.dot(z, d))
+    if c > 1 - 1e-12:
+        return np.eye(3)
+    if c < -1 + 1e-12:
+        return np.diag([1.0, -1.0, -1.0])
+    axis = np.cross(z, d)
+    s = np.linalg.norm(axis)
+    k = axis / s
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + s * K + (1 - c) * (K @ K)
+
+
+# ---------------------------------------------------------------- evaluation
+
+
+class Evaluator:
+    """Evaluates IR nodes into manifold3d Manifolds, checking status after each step."""
+
+    def __init__(self, scene: ir.Scene, quality: Quality = Quality(), strict: bool = False):
+        _need()
+        self.scene = scene
+        self.quality = quality
+        self.strict = strict
+        self.warnings: list = []
+        self._defs: dict = {}
+        self._warned: set = set()
+
+    def warn(self, message: str, span):
+        key = (message, getattr(span, "line", None))
+        if key in self._warned:
+            return
+        self._warned.add(key)
+        if self.strict:
+            raise BackendError(message, span)
+        self.warnings.append(Warning_(message, span))
+
+    def check(self, man, node: ir.Node, what: str):
+        status = man.status()
+        if status != m3d.Error.NoError:
+            raise BackendError(f"manifold3d failed on {what}: {status.name}", node.span)
+        return man
+
+    # -- primitives in their own frame (without the node's transforms)
+
+    def primitive(self, n: ir.Node, i: int | None = None):
+        def f(a, base):
+            a = np.asarray(a, dtype=float)
+            return a[i] if a.ndim > base else a
+        Q = self.quality
+        if isinstance(n, ir.Sphere):
+            r = float(f(n.radius, 0))
+            s = m3d.Manifold.sphere(r, Q.circle(r))
+            return s.translate(tuple(f(n.center, 1)))
+        if isinstance(n, ir.Box):
+            a, b = f(n.corner1, 1), f(n.corner2, 1)
+            lo, hi = np.minimum(a, b), np.maximum(a, b)
+            if np.any(hi - lo <= 0):
+                raise BackendError("a box with no volume has no mesh", n.span)
+            return m3d.Manifold.cube(tuple(hi - lo)).translate(tuple(lo))
+        if isinstance(n, (ir.Cylinder, ir.Cone)):
+            base, cap = f(n.base, 1), f(n.cap, 1)
+            if isinstance(n, ir.Cylinder):
+                r0 = r1 = float(f(n.radius, 0))
+            else:
+                r0, r1 = float(f(n.base_radius, 0)), float(f(n.cap_radius, 0))
+            if n.open:
+                self.warn("an open cylinder or cone is meshed closed (a mesh must be a solid)",
+                          n.span)
+            axis = cap - base
+            length = float(np.linalg.norm(axis))
+            c = m3d.Manifold.cylinder(length, r0, r1, Q.circle(max(r0, r1)))
+            m = np.eye(4)
+            m[:3, :3] = _frame_to(axis)
+            m[:3, 3] = base
+            return c.transform(_affine(m))
+        if isinstance(n, ir.Torus):
+            major, minor = float(f(n.major, 0)), float(f(n.minor, 0))
+            if minor >= major:
+                raise BackendError("a torus whose minor radius reaches its axis has no "
+                                   "manifold mesh", n.span)
+            section = m3d.CrossSection.circle(minor, Q.circle(minor)).translate((major, 0))
+            t = m3d.Manifold.revolve(section, Q.circle(major + minor))
+            m = np.eye(4)
+            m[:3, :3] = [[1, 0, 0], [0, 0, 1], [0, -1, 0]]  # revolve's axis z -> POV's y
+            return t.transform(_affine(m))
+        raise AssertionError(type(n))
+
+    def solid(self, n: ir.Node, i: int | None = None):
+        """The node as a Manifold in its parent's frame, or None (nothing finite)."""
+        if isinstance(n, ir.Plane):
+            self.warn("an infinite plane outside intersection or difference has no finite "
+                      "mesh; it is left out", n.span)
+            return None
+        if isinstance(n, ir.PRIMITIVES):
+            man = self.primitive(n, i)
+        elif isinstance(n, ir.Use):
+            man = self.definition(n.definition)
+        elif isinstance(n, ir.CSG):
+            man = self.csg(n, i)
+        elif isinstance(n, ir.InstanceSet):
+            man = self.instances(n)
+        else:
+            raise AssertionError(type(n))
+        if man is None:
+            return None
+        if n.transforms:
+            man = man.transform(_affine(node_matrix(n, i)))
+        return man
+
+    def definition(self, d: ir.Definition):
+        if d.name not in self._defs:
+            self._defs[d.name] = self.solid(d.body)
+        return self._defs[d.name]
+
+    def _members(self, n: ir.CSG, i):
+        """(finite members as Manifolds, half-spaces as (normal, d) in n's frame)."""
+        solids, planes = [], []
+        for c in n.children:
+            if isinstance(c, ir.Plane):
+                planes.append(self.plane(c, i))
+            elif isinstance(c, ir.InstanceSet) and n.op in ("intersection", "difference"):
+                for k in range(c.count):
+                    s = self.solid(c.template, k)
+                    if s is not None:
+                        if c.transforms:
+                            s = s.transform(_affine(node_matrix(c)))
+                        solids.append(s)
+            else:
+                s = self.solid(c, i)
+                if s is not None:
+                    solids.append(s)
+        return solids, planes
+
+    def plane(self, p: ir.Plane, i=None):
+        """A plane node as (unit normal, distance) in its parent's frame."""
+        def f(a, base):
+            a = np.asarray(a, dtype=float)
+            return a[i] if a.ndim > base else a
+        nrm = f(p.normal, 1)
+        nrm = nrm / np.linalg.norm(nrm)
+        d = float(f(p.distance, 0))
+        if p.transforms:
+            m = node_matrix(p, i)
+            point = m[:3, :3] @ (nrm * d) + m[:3, 3]
+            nrm = np.linalg.inv(m[:3, :3]).T @ nrm
+            nrm = nrm / np.linalg.norm(nrm)
+            d = float(nrm @ point)
+        return nrm, d
+
+    def csg(self, n: ir.CSG, i=None):
+        solids, planes = self._members(n, i)
+        if n.op in ("union", "merge"):
+            for _ in planes:
+                self.warn("an infinite plane in a union has no finite mesh; it is left out",
+                          n.span)
+            if not solids:
+                return None
+            return self.check(m3d.Manifold.batch_boolean(solids, m3d.OpType.Add), n, n.op)
+        if n.op == "intersection":
+            if not solids:
+                self.warn("an intersection of planes only is infinite; it is left out", n.span)
+                return None
+            man = solids[0] if len(solids) == 1 else \
+                self.check(m3d.Manifold.batch_boolean(solids, m3d.OpType.Intersect), n, n.op)
+            for nrm, d in planes:          # inside a POV plane: n.p <= d
+                man = man.trim_by_plane(tuple(-nrm), -d)
+            return self.check(man, n, n.op)
+        # difference: the first member minus the rest
+        first = n.children[0] if n.children else None
+        if first is None or isinstance(first, ir.Plane) or not solids:
+            self.warn("a difference that starts with an infinite plane is infinite; it is "
+                      "left out", n.span)
+            return None
+        head, rest = solids[0], solids[1:]
+        man = head if not rest else \
+            self.check(m3d.Manifold.batch_boolean([head] + rest, m3d.OpType.Subtract), n, n.op)
+        for nrm, d in planes:              # outside a POV plane: n.p >= d
+            man = man.trim_by_plane(tuple(nrm), d)
+        return self.check(man, n, n.op)
+
+    def template_and_placements(self, n: ir.InstanceSet):
+        """(template Manifold in its own frame, (count, 4, 4) placements) when the
+        instances differ only by an affine map; (None, None) otherwise."""
+        t = n.template
+        fields = _batched_fields(t)
+        mats = node_matrices(t, n.count)
+        if not fields:
+            base = self.solid(_without_transforms(t))
+            return base, mats
+        if isinstance(t, ir.Sphere) and set(fields) <= {"center", "radius"}:
+            r = np.broadcast_to(np.asarray(t.radius, dtype=float), (n.count,))
+            c = np.broadcast_to(np.asarray(t.center, dtype=float), (n.count, 3))
+            unit = m3d.Manifold.sphere(1.0, self.quality.circle(float(r.max())))
+            place = np.broadcast_to(np.eye(4), (n.count, 4, 4)).copy()
+            place[:, 0, 0] = place[:, 1, 1] = place[:, 2, 2] = r
+            place[:, :3, 3] = c
+            return unit, mats @ place
+        if isinstance(t, ir.Box) and set(fields) <= {"corner1", "corner2"}:
+            a = np.broadcast_to(np.asarray(t.corner1, dtype=float), (n.count, 3))
+            b = np.broadcast_to(np.asarray(t.corner2, dtype=float), (n.count, 3))
+            lo, size = np.minimum(a, b), np.abs(b - a)
+            place = np.broadcast_to(np.eye(4), (n.count, 4, 4)).copy()
+            place[:, 0, 0], place[:, 1, 1], place[:, 2, 2] = size[:, 0], size[:, 1], size[:, 2]
+            place[:, :3, 3] = lo
+            return m3d.Manifold.cube((1, 1, 1)), mats @ place
+        return None, None
+
+    def instances(self, n: ir.InstanceSet):
+        """All instances unioned into one Manifold (for printing and for CSG)."""
+        base, mats = self.template_and_placements(n)
+        if base is not None:
+            pieces = [base.transform(_affine(m)) for m in mats]
+        else:
+            pieces = [s for k in range(n.count) if (s := self.solid(n.template, k)) is not None]
+        if not pieces:
+            return None
+        return self.check(union_grouped(pieces), n, f"the union of {n.count} instances")
+
+
+def union_grouped(pieces: list, group: int = 64):
+    """Union many solids: batches of neighbours first, then their results.
+
+    Instances of a generator are usually placed along a curve, so neighbours in the
+    list overlap and distant ones do not; small batches keep each boolean cheap
+    (one flat batch of 20 001 spheres and 201 cones took minutes).
+    """
+    level = list(pieces)
+    while len(level) > 1:
+        level = [level[k] if len(level[k:k + group]) == 1 else
+                 m3d.Manifold.batch_boolean(level[k:k + group], m3d.OpType.Add)
+                 for k in range(0, len(level), group)]
+    return level[0]
+
+
+def _batched_fields(t: ir.Node) -> list:
+    names = {ir.Sphere: (("center", 1), ("radius", 0)),
+             ir.Box: (("corner1", 1), ("corner2", 1)),
+             ir.Cylinder: (("base", 1), ("cap", 1), ("radius", 0)),
+             ir.Cone: (("base", 1), ("cap", 1), ("base_radius", 0), ("cap_radius", 0)),
+             ir.Torus: (("major", 0), ("minor", 0)),
+             ir.Plane: (("normal", 1), ("distance", 0))}.get(type(t))
+    if names is None:
+        if isinstance(t, ir.CSG):
+            return ["children"] if any(_batched_fields(c) or _has_batched_transforms(c)
+                                       for c in t.children) else []
+        return []
+    return [k for k, base in names if np.ndim(getattr(t, k)) > base]
+
+
+def _has_batched_transforms(n: ir.Node) -> bool:
+    return any(np.ndim(t.value) > (2 if t.op == "matrix" else 1) for t in n.transforms)
+
+
+def _without_transforms(t: ir.Node) -> ir.Node:
+    from dataclasses import replace
+    return replace(t, transforms=[])
+
+
+def mesh_arrays(man) -> tuple:
+    """(vertices float64 (V, 3), triangles int64 (T, 3)) of a Manifold."""
+    mesh = man.to_mesh64() if hasattr(man, "to_mesh64") else man.to_mesh()
+    v = np.asarray(mesh.vert_properties, dtype=np.float64)[:, :3]
+    f = np.asarray(mesh.tri_verts, dtype=np.int64)
+    return v, f
+
+
+# ---------------------------------------------------------------- the two views
+
+
+def _resolve_material(node: ir.Node, inherited: ir.Material | None):
+    return node.material if node.material is not None else inherited
+
+
+def _object_name(node: ir.Node, index: int) -> str:
+    return node.name or f"object{index}"
+
+
+def selected(scene: ir.Scene, only=None) -> list:
+    """(index, object) of the top-level objects named in `only` (all when None)."""
+    objs = list(enumerate(scene.objects))
+    if not only:
+        return objs
+    names = {o.name for _, o in objs if o.name}
+    for want in only:
+        if want not in names:
+            from .diagnostics import GenCompileError, did_you_mean
+            raise GenCompileError(f"--objects: no top-level object is named '{want}'"
+                                  f"{did_you_mean(want, names)} (names: "
+                                  f"{', '.join(sorted(names)) or 'none; add name: to objects'})")
+    return [(k, o) for k, o in objs if o.name in only]
+
+
+def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
+                  progress=None, only=None) -> Evaluation:
+    """Meshes for viewers: unions kept as members, instance sets kept as placements."""
+    ev = Evaluator(scene, quality, strict)
+    out = Evaluation()
+    objs = selected(scene, only)
+    for k, obj in objs:
+        _display(ev, obj, np.eye(4), None, _object_name(obj, k), out.parts)
+        if progress:
+            progress(k + 1, len(objs))
+    out.warnings = ev.warnings
+    return out
+
+
+def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, parts):
+    mat = _resolve_material(n, inherited)
+    if isinstance(n, ir.CSG) and n.op in ("union", "merge"):
+        m = parent @ node_matrix(n)
+        for j, c in enumerate(n.children):
+            _display(ev, c, m, mat, c.name or f"{name}.{j}", parts)
+        return
+    if isinstance(n, ir.InstanceSet):
+        m = parent @ node_matrix(n)
+        t = n.template
+        tmat = _resolve_material(t, mat)
+        base, mats = ev.template_and_placements(n)
+        if base is not None and not _material_varies(tmat):
+            v, f = mesh_arrays(ev.check(base, n, "the instance template"))
+            parts.append(Part(n.name or name, v, f, tmat, m @ mats, n.span))
+            return
+        for k in range(n.count):
+            s = ev.solid(t, k)
+            if s is not None:
+                v, f = mesh_arrays(s)
+                parts.append(Part(f"{name}.{k}", v, f, _material_at(tmat, k), m[None], n.span))
+        return
+    if isinstance(n, ir.Plane):
+        ev.warn("an infinite plane has no finite mesh; it is left out", n.span)
+        return
+    s = ev.solid(n)
+    if s is None:
+        return
+    v, f = mesh_arrays(s)
+    if len(f):
+        parts.append(Part(n.name or name, v, f, mat, parent[None] if not np.allclose(parent, np.eye(4)) else None, n.span))
+
+
+def _material_varies(m: ir.Material | None) -> bool:
+    if m is None or m.pigment is None or m.pigment.color is None:
+        return False
+    return np.ndim(m.pigment.color.rgb) > 1
+
+
+def _material_at(m: ir.Material | None, k: int):
+    if not _material_varies(m):
+        return m
+    from dataclasses import replace
+    c = m.pigment.color
+    return replace(m, pigment=replace(m.pigment, color=replace(c, rgb=c.rgb[k])))
+
+
+def print_solids(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
+                 progress=None, only=None) -> Evaluation:
+    """One closed manifold solid per top-level object (those with a finite mesh)."""
+    ev = Evaluator(scene, quality, strict)
+    out = Evaluation()
+    objs = selected(scene, only)
+    for k, obj in objs:
+        s = ev.solid(obj)
+        if s is not None and s.num_tri() > 0:
+            out.solids.append(Solid(_object_name(obj, k), ev.check(s, obj, "the object"),
+                                    obj.material, obj.span))
+        if progress:
+            progress(k + 1, len(objs))
+    out.warnings = ev.warnings
+    return out
+
+
+# ---------------------------------------------------------------- frames
+
+# POV-Ray's frame is left-handed, y up. Both output frames are right-handed: each map
+# is a reflection, so triangle winding is reversed to keep faces outward.
+FRAMES = {
+    "gltf": np.diag([1.0, 1.0, -1.0]),               # y up, as glTF and OBJ expect
+    "zup": np.array([[1.0, 0, 0], [0, 0, 1.0], [0, 1.0, 0]]),   # z up, for printing
+}
+
+
+def to_frame(vertices: np.ndarray, triangles: np.ndarray, frame: str, scale: float = 1.0):
+    """Vertices and triangles mapped from POV-Ray's frame into `frame`."""
+    r = FRAMES[frame] * scale
+    return vertices @ r.T, triangles[:, ::-1]
+
+
+def matrix_to_frame(m: np.ndarray, frame: str) -> np.ndarray:
+    """A 4x4 (or (N, 4, 4)) transform of POV-Ray's frame, expressed in `frame`."""
+    s = np.eye(4)
+    s[:3, :3] = FRAMES[frame]
+    return s @ m @ s

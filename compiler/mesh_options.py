@@ -1,0 +1,8 @@
+"""Tessellation options from the command line, without importing manifold3d."""
+from __future__ import annotations
+
+
+def quality_from(segments, fa, fs):
+    """A gencompile.mesh.Quality, imported only when a mesh target needs it."""
+    from .mesh import Quality
+    return Quality(segments=segments, fa=fa, fs=fs)

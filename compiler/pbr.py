@@ -1,0 +1,71 @@
+"""Scene materials -> physically based parameters for the mesh backends.
+
+The table (also in the README):
+
+| scene                                   | PBR                                            |
+|-----------------------------------------|------------------------------------------------|
+| pigment colour (a pattern: its mean)    | base colour; alpha = 1 - transmit              |
+| finish `metallic`, or a metal library   | metallic 1                                     |
+| otherwise finish `reflection` r         | metallic r (a mirror-like dielectric reads as metal) |
+| finish `specular` 0 and `phong` 0       | roughness 1 (matte)                            |
+| otherwise finish `roughness` p          | roughness sqrt(p), clamped to [0.05, 1]        |
+| self-lit (ambient 1, diffuse 0)         | emissive = base colour, base colour black      |
+| no material                             | white, matte (POV-Ray has no default pigment colour; white reads best) |
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import ir
+
+# Library textures that are metals although their finish lacks POV-Ray's `metallic`.
+METAL_LIBRARY = ("Chrome_Metal",)
+
+# POV-Ray's default finish (and the #default finish of the scene, when one is set).
+POV_DEFAULT = ir.Finish(ambient=0.1, diffuse=0.6, specular=0.0, roughness=0.05,
+                        brilliance=1.0, reflection=0.0, metallic=False, phong=0.0)
+
+
+@dataclass(frozen=True)
+class PBR:
+    base_color: tuple      # r, g, b, a in [0, 1]
+    metallic: float
+    roughness: float
+    emissive: tuple        # r, g, b
+
+
+def _get(f: ir.Finish | None, default: ir.Finish, name):
+    v = getattr(f, name) if f is not None else None
+    return getattr(default, name) if v is None else v
+
+
+def pbr(m: ir.Material | None, default_finish: ir.Finish | None = None) -> PBR:
+    """The PBR parameters of one (unbatched) material."""
+    base = POV_DEFAULT if default_finish is None else default_finish
+    rgb, alpha = np.ones(3), 1.0
+    if m is not None and m.pigment is not None and m.pigment.color is not None:
+        c = m.pigment.color
+        rgb = np.clip(np.broadcast_to(np.asarray(c.rgb, dtype=float), (3,)), 0, 1)
+        alpha = float(np.clip(1 - c.transmit, 0, 1))
+    f = m.finish if m is not None and m.finish is not None else None
+    fin = f if f is not None else base
+    metallic_kw = bool(_get(fin, POV_DEFAULT, "metallic"))
+    reflection = float(_get(fin, POV_DEFAULT, "reflection"))
+    if metallic_kw or (m is not None and m.library in METAL_LIBRARY):
+        metallic = 1.0
+    else:
+        metallic = float(np.clip(reflection, 0, 1))
+    specular = float(_get(fin, POV_DEFAULT, "specular")) + float(_get(fin, POV_DEFAULT, "phong"))
+    if specular <= 0 and metallic < 0.5:
+        roughness = 1.0
+    else:
+        roughness = float(np.clip(np.sqrt(float(_get(fin, POV_DEFAULT, "roughness"))), 0.05, 1.0))
+    self_lit = (m is not None and m.self_lit) or (
+        f is not None and f.ambient is not None and f.ambient >= 1 and (f.diffuse or 0) == 0)
+    emissive = (0.0, 0.0, 0.0)
+    if self_lit:
+        emissive = tuple(float(x) for x in rgb)
+        rgb = np.zeros(3)
+    return PBR(tuple(float(x) for x in rgb) + (alpha,), metallic, roughness, emissive)

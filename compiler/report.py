@@ -1,0 +1,91 @@
+"""The printability report of printable solids: measures and warnings, as data.
+
+Per object: volume, surface area, bounding box, genus, the number of disconnected
+parts, and warnings for parts that touch only at a vertex or an edge (a slicer sees a
+zero-width joint) and for walls thinner than `min_wall`.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .mesh import FRAMES, mesh_arrays
+
+MAX_WALL_SAMPLES = 600
+
+
+def _touching_points(v: np.ndarray, f: np.ndarray) -> int:
+    """Places where separate vertices share one position: parts meeting at a vertex or edge."""
+    used = np.unique(f)
+    keys = np.round(v[used] / max(float(np.abs(v).max()), 1e-12), 9)
+    _, counts = np.unique(keys, axis=0, return_counts=True)
+    return int(np.sum(counts > 1))
+
+
+def _thinnest_wall(man, v, f, samples: int) -> float:
+    """The smallest distance from a sampled face, inwards along its normal, to the
+    opposite surface (a lower bound of the wall thickness there)."""
+    if len(f) == 0:
+        return float("inf")
+    idx = np.linspace(0, len(f) - 1, min(samples, len(f))).astype(int)
+    tri = v[f[idx]]
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    length = np.linalg.norm(n, axis=1)
+    ok = length > 1e-15
+    centre = tri.mean(axis=1)[ok]
+    n = n[ok] / length[ok, None]
+    size = float(np.linalg.norm(v.max(axis=0) - v.min(axis=0)))
+    eps = 1e-7 * size
+    best = float("inf")
+    for c, d in zip(centre, n):
+        start = c - d * eps
+        hits = man.ray_cast(tuple(start), tuple(start - d * size))
+        for h in hits:
+            if h.distance * size > 10 * eps:
+                best = min(best, h.distance * size)
+                break
+    return best
+
+
+def printability(solids, scale: float = 1.0, min_wall: float = 0.8, units: str = "mm") -> dict:
+    """The report for `solids` (gencompile.mesh.Solid), in output units (after `scale`)."""
+    objects = []
+    frame = FRAMES["zup"] * scale
+    for s in solids:
+        man = s.manifold
+        v, f = mesh_arrays(man)
+        out_v = v @ frame.T
+        lo, hi = out_v.min(axis=0), out_v.max(axis=0)
+        parts = len(man.decompose())
+        warnings = []
+        touching = _touching_points(v, f)
+        if touching:
+            warnings.append(f"parts touch only at a vertex or an edge in {touching} places")
+        wall = _thinnest_wall(man, v, f, MAX_WALL_SAMPLES) * scale
+        if wall < min_wall:
+            warnings.append(f"thin wall: {wall:.3g} {units} somewhere (under {min_wall:g} {units})")
+        objects.append({
+            "name": s.name,
+            "volume": float(man.volume()) * scale ** 3,
+            "surface_area": float(man.surface_area()) * scale ** 2,
+            "bounding_box": {"min": lo.tolist(), "max": hi.tolist(), "size": (hi - lo).tolist()},
+            "genus": int(man.genus()),
+            "parts": parts,
+            "triangles": int(man.num_tri()),
+            "thinnest_wall_sampled": None if not np.isfinite(wall) else wall,
+            "warnings": warnings,
+        })
+    return {"units": units, "frame": "z up, right-handed", "objects": objects}
+
+
+def format_report(report: dict) -> str:
+    """The report as a few lines of text."""
+    u = report["units"]
+    lines = []
+    for o in report["objects"]:
+        size = " x ".join(f"{x:.4g}" for x in o["bounding_box"]["size"])
+        lines.append(f"{o['name']}: volume {o['volume']:.6g} {u}^3, area {o['surface_area']:.6g} "
+                     f"{u}^2, size {size} {u}, genus {o['genus']}, {o['parts']} part"
+                     f"{'s' if o['parts'] != 1 else ''}, {o['triangles']} triangles")
+        for w in o["warnings"]:
+            lines.append(f"  warning: {w}")
+    return "\n".join(lines)
