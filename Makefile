@@ -2,7 +2,8 @@
 #   make demo   compile the thesis gallery and render it into out/gallery/
 #   make test   run the whole test suite
 # Each installs what it needs, idempotently: Python packages into .venv, POV-Ray from
-# Debian's packages.
+# Debian's packages; `make test` also the Khronos glTF-Validator (npm) and the real
+# consumers the tests use: PrusaSlicer and OpenSCAD (Debian).
 
 PYTHON ?= python3
 VENV   := .venv
@@ -10,9 +11,24 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 OUT    := out
 
-.PHONY: demo test bench setup povray clean
+.PHONY: demo test bench setup povray test-tools clean
+
+APT_INSTALL = SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	{ [ -n "$$(find /var/lib/apt/lists -name '*Packages*' -mmin -1440 2>/dev/null | head -1)" ] || \
+	  $$SUDO apt-get update -qq; } && \
+	DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq
 
 setup: $(STAMP) povray
+
+test-tools: node_modules/.installed
+	@command -v prusa-slicer >/dev/null 2>&1 && command -v openscad >/dev/null 2>&1 || { \
+	  echo "installing PrusaSlicer and OpenSCAD (Debian packages prusa-slicer, openscad)"; \
+	  $(APT_INSTALL) prusa-slicer openscad >/dev/null; }
+
+node_modules/.installed: package.json
+	@command -v npm >/dev/null 2>&1 || { echo "installing Node.js and npm"; $(APT_INSTALL) nodejs npm >/dev/null; }
+	npm install --no-audit --no-fund --silent
+	touch $@
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -23,19 +39,17 @@ $(STAMP): pyproject.toml
 povray:
 	@command -v povray >/dev/null 2>&1 || { \
 	  echo "installing POV-Ray (Debian package povray)"; \
-	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
-	  $$SUDO apt-get update -qq && \
-	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq povray >/dev/null; }
+	  $(APT_INSTALL) povray >/dev/null; }
 	@povray --version 2>&1 | grep -m1 '^POV-Ray'
 
 demo: setup
 	$(PY) tools/demo.py --out $(OUT)/gallery
 
-test: setup
+test: setup test-tools
 	$(PY) -m pytest -q
 
 bench: setup
 	$(PY) bench/run.py
 
 clean:
-	rm -rf $(OUT) .pytest_cache
+	rm -rf $(OUT) .pytest_cache node_modules

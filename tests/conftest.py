@@ -13,6 +13,12 @@ THESIS = os.path.join(SHARED, "thesis")
 THESIS_FIGURES = ("fig03", "fig04", "fig10", "fig11_1", "fig14", "fig18", "fig19", "fig22")
 
 
+def requires(missing: bool, reason: str):
+    """Skip when a tool is missing on a developer's machine; never in CI (CI=true), where
+    `make test` installs it and a missing tool must fail the run."""
+    return pytest.mark.skipif(missing and not os.environ.get("CI"), reason=reason)
+
+
 def pytest_addoption(parser):
     parser.addoption("--update-golden", action="store_true",
                      help="rewrite tests/golden/ from the current compiler output")

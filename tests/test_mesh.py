@@ -14,7 +14,7 @@ import trimesh
 import gencompile
 from gencompile.mesh import Quality, print_solids
 
-from conftest import ROOT
+from conftest import ROOT, requires
 
 
 def scene(text):
@@ -99,8 +99,8 @@ def _openscad_volume(scad, tmp_path, **defines):
     return trimesh.load(str(out)).volume
 
 
-needs_openscad = pytest.mark.skipif(shutil.which("openscad") is None,
-                                    reason="OpenSCAD is installed by `make test`")
+needs_openscad = requires(shutil.which("openscad") is None,
+                          "OpenSCAD is installed by `make test`")
 
 
 @needs_openscad

@@ -11,12 +11,11 @@ import gencompile
 from gencompile.diagnostics import RenderError
 from gencompile.povray import render_sdl
 
-from conftest import ROOT, SHARED, THESIS, THESIS_FIGURES
+from conftest import ROOT, SHARED, THESIS, THESIS_FIGURES, requires
 
 COMPARE = os.path.join(SHARED, "tools", "compare-render")
 
-pytestmark = pytest.mark.skipif(shutil.which("povray") is None,
-                                reason="POV-Ray is installed by `make test`")
+pytestmark = requires(shutil.which("povray") is None, "POV-Ray is installed by `make test`")
 
 
 def test_the_shared_folder_is_there():
