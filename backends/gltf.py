@@ -24,6 +24,10 @@ NAME = "glb"
 EXTENSIONS = (".glb",)
 DESCRIPTION = "glTF 2.0 binary (y up, PBR materials, camera, KHR_lights_punctual)"
 
+# Instance sets at least this large use EXT_mesh_gpu_instancing (one node, binary
+# per-instance TRS); smaller ones get one node per instance, which every viewer reads.
+GPU_INSTANCING_MIN = 100_000
+
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
 _FLOAT, _UINT32 = 5126, 5125
 
@@ -69,7 +73,7 @@ class _Buffer:
         self.chunks.append(data)
         self.size += len(data)
         acc = {"bufferView": len(self.views) - 1, "componentType": ctype,
-               "count": int(array.shape[0] if kind == "VEC3" else array.size), "type": kind}
+               "count": int(array.shape[0] if kind != "SCALAR" else array.size), "type": kind}
         if minmax:
             acc["min"] = [float(x) for x in array.min(axis=0)]
             acc["max"] = [float(x) for x in array.max(axis=0)]
@@ -118,6 +122,50 @@ def _node_transform(node: dict, m: np.ndarray) -> bool:
     return True
 
 
+def _trs_batch(mats: np.ndarray):
+    """Vectorised _trs: (translations, quaternions, scales, decomposable mask)."""
+    t = mats[:, :3, 3]
+    a = mats[:, :3, :3]
+    s = np.linalg.norm(a, axis=1)                      # column norms, (N, 3)
+    ok = np.all(s > 1e-12, axis=1)
+    r = a / np.where(s > 1e-12, s, 1)[:, None, :]
+    flip = np.linalg.det(r) < 0
+    s[flip, 0] *= -1
+    r[flip, :, 0] *= -1
+    ok &= np.all(np.abs(np.einsum("nji,njk->nik", r, r) - np.eye(3)) < 1e-6, axis=(1, 2))
+    w = np.sqrt(np.maximum(0, 1 + r[:, 0, 0] + r[:, 1, 1] + r[:, 2, 2])) / 2
+    x = np.copysign(np.sqrt(np.maximum(0, 1 + r[:, 0, 0] - r[:, 1, 1] - r[:, 2, 2])) / 2,
+                    r[:, 2, 1] - r[:, 1, 2])
+    y = np.copysign(np.sqrt(np.maximum(0, 1 - r[:, 0, 0] + r[:, 1, 1] - r[:, 2, 2])) / 2,
+                    r[:, 0, 2] - r[:, 2, 0])
+    z = np.copysign(np.sqrt(np.maximum(0, 1 - r[:, 0, 0] - r[:, 1, 1] + r[:, 2, 2])) / 2,
+                    r[:, 1, 0] - r[:, 0, 1])
+    q = np.stack([x, y, z, w], axis=1)
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    return t, q, s, ok
+
+
+def _instance_nodes(name, mesh_index, t, q, s, ok) -> list:
+    """One glTF node per instance, with only the TRS parts that differ from identity."""
+    has_t = ~np.all(np.abs(t) < 1e-12, axis=1)
+    has_q = ~np.all(np.abs(q - [0, 0, 0, 1]) < 1e-9, axis=1)
+    has_s = ~np.all(np.abs(s - 1) < 1e-9, axis=1)
+    tl, ql, sl = t.tolist(), q.tolist(), s.tolist()
+    nodes = []
+    for k in range(len(t)):
+        node = {"name": f"{name}[{k}]"}
+        if ok[k]:
+            node["mesh"] = mesh_index
+            if has_t[k]:
+                node["translation"] = tl[k]
+            if has_q[k]:
+                node["rotation"] = ql[k]
+            if has_s[k]:
+                node["scale"] = sl[k]
+        nodes.append(node)
+    return nodes
+
+
 def _look_at(eye, target, up):
     """A camera-to-world rotation (right-handed): -z looks at target, +y towards up."""
     f = target - eye
@@ -143,6 +191,7 @@ def build(scene: ir.Scene, options: dict):
                  "nodes": [], "meshes": [], "materials": []}
     roots = doc["scenes"][0]["nodes"]
     mat_index: dict = {}
+    extensions: set = set()
 
     def material(m):
         q = pbr(m, scene.default_finish)
@@ -175,25 +224,39 @@ def build(scene: ir.Scene, options: dict):
             continue
         mats = matrix_to_frame(p.placements, "gltf")
         mats[:, :3, 3] *= scale
-        shared = None
+        t, q, sc, ok = _trs_batch(mats)
+        if len(mats) >= options.get("gpu_instancing_min", GPU_INSTANCING_MIN) and ok.all():
+            # One node, per-instance TRS in the binary buffer: EXT_mesh_gpu_instancing.
+            attrs = {"TRANSLATION": buf.add(t.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT),
+                     "ROTATION": buf.add(q.astype(np.float32), _ARRAY_BUFFER, "VEC4", _FLOAT),
+                     "SCALE": buf.add(sc.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT)}
+            for a in attrs.values():
+                buf.views[buf.accessors[a]["bufferView"]].pop("target")
+            roots.append(len(doc["nodes"]))
+            doc["nodes"].append({"name": p.name, "mesh": mesh(p.name, v, f, p.material),
+                                 "extensions": {"EXT_mesh_gpu_instancing": {"attributes": attrs}}})
+            extensions.add("EXT_mesh_gpu_instancing")
+            continue
         parent = {"name": p.name, "children": []}
         roots.append(len(doc["nodes"]))
         doc["nodes"].append(parent)
-        for k, m in enumerate(mats):
-            child = {"name": f"{p.name}[{k}]"}
-            if _node_transform(child, m):
-                if shared is None:
-                    shared = mesh(p.name, v, f, p.material)
-                child["mesh"] = shared
-            else:   # a shear: bake it into this instance's vertices
-                vv = v @ m[:3, :3].T + m[:3, 3]
-                ff = f[:, ::-1] if np.linalg.det(m[:3, :3]) < 0 else f
-                child["mesh"] = mesh(child["name"], vv, ff, p.material)
-            parent["children"].append(len(doc["nodes"]))
-            doc["nodes"].append(child)
+        shared = mesh(p.name, v, f, p.material) if ok.any() else None
+        first = len(doc["nodes"])
+        doc["nodes"].extend(_instance_nodes(p.name, shared, t, q, sc, ok))
+        parent["children"] = list(range(first, len(doc["nodes"])))
+        for k in np.nonzero(~ok)[0]:   # a shear: bake it into this instance's vertices
+            m = mats[k]
+            vv = v @ m[:3, :3].T + m[:3, 3]
+            ff = f[:, ::-1] if np.linalg.det(m[:3, :3]) < 0 else f
+            node = doc["nodes"][first + int(k)]
+            node["mesh"] = mesh(node["name"], vv, ff, p.material)
 
     _camera(scene, doc, roots, scale, warnings)
-    _lights(scene, doc, roots, scale)
+    _lights(scene, doc, roots, scale, extensions)
+    if extensions:
+        doc["extensionsUsed"] = sorted(extensions)
+    if "EXT_mesh_gpu_instancing" in extensions:   # without it, a viewer shows one instance
+        doc["extensionsRequired"] = ["EXT_mesh_gpu_instancing"]
     if not doc["meshes"]:
         for k in ("meshes", "materials"):
             doc.pop(k)
@@ -239,7 +302,7 @@ def _camera(scene, doc, roots, scale, warnings):
     doc["nodes"].append(node)
 
 
-def _lights(scene, doc, roots, scale):
+def _lights(scene, doc, roots, scale, extensions):
     lights = []
     s = np.diag([1.0, 1.0, -1.0])
     for k, li in enumerate(scene.lights):
@@ -264,5 +327,5 @@ def _lights(scene, doc, roots, scale):
         roots.append(len(doc["nodes"]))
         doc["nodes"].append(node)
     if lights:
-        doc["extensionsUsed"] = ["KHR_lights_punctual"]
+        extensions.add("KHR_lights_punctual")
         doc["extensions"] = {"KHR_lights_punctual": {"lights": lights}}

@@ -3,6 +3,8 @@
 
     .venv/bin/python bench/run.py [--n 1000000] [--repeat 3]
 
+(Section 3, the mesh targets, is bench/mesh.py.)
+
 1. A 3D Lissajous curve of N spheres from one generator (bench/lissajous_1m.yaml):
    - gencompile's whole compile, process start to SDL written, against POV-Ray 3.7's
      parse of the equivalent hand-written `#for` loop (goal: ratio <= 1.0);
@@ -82,7 +84,13 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=1_000_000)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--only", choices=["pov", "mesh"], help="run one part")
+    ap.add_argument("--quick", action="store_true", help="skip the slow fig14 reference run")
     a = ap.parse_args()
+    if a.only == "mesh":
+        import mesh
+        mesh.main(a.repeat, a.quick)
+        return 0
     tmp = tempfile.mkdtemp(prefix="gencompile-bench-")
     version = subprocess.run(["povray", "--version"], capture_output=True, text=True)
     line = next(ln for ln in (version.stdout + version.stderr).splitlines() if ln.startswith("POV-Ray"))
@@ -115,6 +123,10 @@ def main() -> int:
               f"povray run {ref_wall:5.2f} s | compile/parse {wall / ref_parse:4.2f}, "
               f"compile/run {wall / ref_wall:4.2f} | our SDL parse {our_parse:5.2f} s "
               f"({our_parse / ref_parse:4.2f} of the thesis SDL's)")
+    if a.only is None:
+        print()
+        import mesh
+        mesh.main(a.repeat, a.quick)
     return 0
 
 

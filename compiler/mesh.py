@@ -350,21 +350,48 @@ class Evaluator:
             pieces = [s for k in range(n.count) if (s := self.solid(n.template, k)) is not None]
         if not pieces:
             return None
-        return self.check(union_grouped(pieces), n, f"the union of {n.count} instances")
+        if _neighbours_overlap(pieces):
+            man = union_grouped(pieces)
+        else:
+            man = m3d.Manifold.batch_boolean(pieces, m3d.OpType.Add)
+        return self.check(man, n, f"the union of {n.count} instances")
 
 
-def union_grouped(pieces: list, group: int = 64):
-    """Union many solids: batches of neighbours first, then their results.
+def _neighbours_overlap(pieces: list) -> bool:
+    """Do consecutive pieces mostly overlap (a dense chain, like spheres on a curve)?
+
+    Such chains are unioned in groups (union_grouped); pieces that merely touch, like
+    the Sierpinski leaves, go faster as one flat batch_boolean.
+    """
+    if len(pieces) < 64:
+        return False
+    ks = np.linspace(0, len(pieces) - 2, min(1000, len(pieces) - 1)).astype(int)
+    a = np.array([pieces[k].bounding_box() for k in ks])        # a sample of pairs
+    b = np.array([pieces[k + 1].bounding_box() for k in ks])    # (k, k + 1)
+    inter = np.clip(np.minimum(a[:, 3:], b[:, 3:]) - np.maximum(a[:, :3], b[:, :3]), 0,
+                    None).prod(axis=1)
+    vol = np.minimum((a[:, 3:] - a[:, :3]).prod(axis=1), (b[:, 3:] - b[:, :3]).prod(axis=1))
+    return bool(np.median(inter / np.maximum(vol, 1e-300)) > 0.25)
+
+
+def union_grouped(pieces: list, group: int = 16):
+    """Union many solids: small batches of neighbours first, then their results.
 
     Instances of a generator are usually placed along a curve, so neighbours in the
-    list overlap and distant ones do not; small batches keep each boolean cheap
-    (one flat batch of 20 001 spheres and 201 cones took minutes).
+    list overlap and distant ones do not. Each level is evaluated before the next one
+    is built: left lazy, manifold3d flattens the whole tree into one batch, which for
+    fig14's 20 001 spheres took 70 s against 13 s this way.
     """
     level = list(pieces)
     while len(level) > 1:
-        level = [level[k] if len(level[k:k + group]) == 1 else
-                 m3d.Manifold.batch_boolean(level[k:k + group], m3d.OpType.Add)
-                 for k in range(0, len(level), group)]
+        nxt = []
+        for k in range(0, len(level), group):
+            chunk = level[k:k + group]
+            man = chunk[0] if len(chunk) == 1 else \
+                m3d.Manifold.batch_boolean(chunk, m3d.OpType.Add)
+            man.num_tri()   # force evaluation (see above)
+            nxt.append(man)
+        level = nxt
     return level[0]
 
 
