@@ -30,6 +30,8 @@ spheres, cones = s.objects[3].children
 ev = Evaluator(s, Quality(segments=8))
 def pieces(n):
     base, mats = ev.template_and_placements(n)
+    if base is None:
+        return [ev.solid(n.template, k) for k in range(n.count)]
     return [base.transform(_affine(m)) for m in mats]
 a = m3d.Manifold.batch_boolean(pieces(spheres), m3d.OpType.Add)
 b = m3d.Manifold.batch_boolean(pieces(cones), m3d.OpType.Add)

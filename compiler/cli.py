@@ -88,8 +88,12 @@ def _default_output(scene: str, ext: str) -> str:
 
 
 def _target_options(a, dest: str) -> dict:
-    from .mesh_options import quality_from
-    return {"quality": quality_from(a.segments, a.fa, a.fs), "units": a.units,
+    from gencompile.backends import MESH_TARGETS
+    quality = None
+    if a.target in MESH_TARGETS:   # imports manifold3d; `--target pov` stays light
+        from .mesh_options import quality_from
+        quality = quality_from(a.segments, a.fa, a.fs)
+    return {"quality": quality, "units": a.units,
             "scale": a.scale, "strict": a.strict, "progress": sys.stderr.isatty(),
             "stem": os.path.splitext(os.path.basename(dest))[0] if dest != "-" else "scene",
             "only": a.objects.split(",") if a.objects else None,
@@ -143,7 +147,16 @@ def run(argv) -> int:
                                   f"(targets: {', '.join(backends.TARGETS)})")
         dest = a.output or _default_output(a.scene, backends.get(a.target).EXTENSIONS[0])
         options = _target_options(a, dest)
-        out = gencompile.compile(a.scene, a.target, params, limits, options)
+        if dest == "-":
+            out = gencompile.compile(a.scene, a.target, params, limits, options)
+            if isinstance(out, dict):
+                raise GenCompileError(f"target {a.target} writes several files; give -o FILE")
+            if isinstance(out, str):
+                sys.stdout.write(out)
+            else:
+                sys.stdout.buffer.write(out)
+        else:
+            gencompile.compile_to_file(a.scene, dest, a.target, params, limits, options)
         _print_warnings(options.get("warnings", []))
         if options.get("report_data") is not None:
             import json
@@ -153,21 +166,6 @@ def run(argv) -> int:
             print(format_report(options["report_data"]), file=sys.stderr)
             if a.report:
                 write_atomic(a.report, json.dumps(options["report_data"], indent=2) + "\n")
-        if dest == "-":
-            if isinstance(out, dict):
-                raise GenCompileError(f"target {a.target} writes several files; give -o FILE")
-            if isinstance(out, str):
-                sys.stdout.write(out)
-            else:
-                sys.stdout.buffer.write(out)
-        else:
-            from .output import write_atomic
-            if isinstance(out, dict):
-                folder = os.path.dirname(dest)
-                for name, data in out.items():
-                    write_atomic(os.path.join(folder, name), data)
-            else:
-                write_atomic(dest, out)
         return 0
     if a.command == "render":
         from .output import write_atomic

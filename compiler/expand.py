@@ -15,7 +15,7 @@ import numpy as np
 from . import ir
 from . import materials as lib
 from .diagnostics import ExpandError, ExpressionError, LimitError, Span, did_you_mean
-from .expr import CONSTANTS, Value, evaluate, names_in, parse
+from .expr import CONSTANTS, Value, evaluate
 from .limits import Limits
 from .loader import Document
 from .schema import validate_node
@@ -922,4 +922,3 @@ def expand(doc: Document, overrides: dict | None = None, limits: Limits = Limits
     return ex.scene()
 
 
-__all__ = ["expand", "Expander", "names_in", "parse"]

@@ -102,25 +102,6 @@ class Call:
     pos: int
 
 
-def names_in(tree) -> set:
-    """Every free name an expression mentions (functions excluded)."""
-    out = set()
-    stack = [tree]
-    while stack:
-        n = stack.pop()
-        if isinstance(n, Name):
-            out.add(n.id)
-        elif isinstance(n, VecLit):
-            stack.extend(n.items)
-        elif isinstance(n, Unary):
-            stack.append(n.arg)
-        elif isinstance(n, Binary):
-            stack.extend((n.left, n.right))
-        elif isinstance(n, Call):
-            stack.extend(n.args)
-    return out
-
-
 # ---------------------------------------------------------------- tokenizer
 
 _TOKEN = re.compile(r"""

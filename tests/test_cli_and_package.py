@@ -82,3 +82,8 @@ def test_pov_target_does_not_load_mesh_libraries(tmp_path):
             "print(sorted(m for m in ('trimesh', 'manifold3d') if m in sys.modules))")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path)
     assert r.stdout.strip() == "[]", r.stderr
+    code = ("import sys\nfrom gencompile.cli import run\n"
+            f"run([{os.path.join(ROOT, 'examples/thesis/fig04.yaml')!r}, '-o', 'x.pov'])\n"
+            "print(sorted(m for m in ('trimesh', 'manifold3d') if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path)
+    assert r.stdout.strip() == "[]", r.stderr

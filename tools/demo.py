@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""`make demo`: compile every example (the thesis gallery first) and render it.
+"""`make demo`: compile every example (the thesis gallery first), render it, export meshes.
 
-Writes OUT/<name>.pov and OUT/<name>.png and shows progress while it works.
+Writes OUT/<name>.pov, OUT/<name>.png and OUT/<name>.glb for every scene, and
+OUT/<part>.stl, .3mf and .report.json for the thesis' two printable parts (the fig04 CSG
+part and the fig18 Sierpinski pyramid). Shows progress while it works.
 """
 from __future__ import annotations
 
@@ -21,9 +23,12 @@ def progress(i: int, n: int, label: str, width: int = 30) -> None:
 
 
 def main() -> int:
+    import json
+
     import gencompile
     from gencompile.output import write_atomic
     from gencompile.povray import render_sdl
+    from gencompile.report import format_report
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="out/gallery")
@@ -33,22 +38,40 @@ def main() -> int:
     scenes = sorted(glob.glob(os.path.join(ROOT, "examples", "thesis", "*.yaml"))) + \
         sorted(glob.glob(os.path.join(ROOT, "examples", "*.yaml")))
     os.makedirs(a.out, exist_ok=True)
+    prints = [("fig04", "egb_part", 3.0), ("fig18", "pyramid", 10.0)]
+    steps = len(scenes) + len(prints)
     rows = []
     for i, path in enumerate(scenes):
         name = os.path.splitext(os.path.basename(path))[0]
-        progress(i, len(scenes), name)
+        progress(i, steps, name)
+        rel = os.path.relpath(path, ROOT)
         t0 = time.perf_counter()
-        sdl = gencompile.compile(os.path.relpath(path, ROOT) if path.startswith(ROOT) else path)
+        sdl = gencompile.compile(rel)
         t1 = time.perf_counter()
         write_atomic(os.path.join(a.out, name + ".pov"), sdl)
         res = render_sdl(sdl, os.path.join(a.out, name + ".png"), a.width, a.height)
-        rows.append((name, t1 - t0, res.seconds))
-    progress(len(scenes), len(scenes), "done")
+        t2 = time.perf_counter()
+        gencompile.compile_to_file(rel, os.path.join(a.out, name + ".glb"), "glb")
+        rows.append((name, t1 - t0, res.seconds, time.perf_counter() - t2))
+    reports = []
+    for j, (fig, part, scale) in enumerate(prints):
+        progress(len(scenes) + j, steps, f"{fig} {part}")
+        rel = f"examples/thesis/{fig}.yaml"
+        for target in ("stl", "3mf"):
+            options = {"only": [part], "scale": scale, "report": target == "3mf"}
+            gencompile.compile_to_file(rel, os.path.join(a.out, f"{part}.{target}"), target,
+                                       options=options)
+        write_atomic(os.path.join(a.out, f"{part}.report.json"),
+                     json.dumps(options["report_data"], indent=2) + "\n")
+        reports.append(format_report(options["report_data"]))
+    progress(steps, steps, "done")
     sys.stderr.write("\n")
-    print(f"{'scene':<16} {'compile s':>10} {'render s':>10}")
-    for name, c, r in rows:
-        print(f"{name:<16} {c:>10.3f} {r:>10.2f}")
-    print(f"wrote {len(rows)} scenes to {a.out}/")
+    print(f"{'scene':<16} {'compile s':>10} {'render s':>10} {'glb s':>8}")
+    for name, c, r, g in rows:
+        print(f"{name:<16} {c:>10.3f} {r:>10.2f} {g:>8.2f}")
+    print("\nprintable parts (mm):")
+    print("\n".join(reports))
+    print(f"\nwrote {len(rows)} scenes and {len(prints)} printable parts to {a.out}/")
     return 0
 
 
