@@ -20,10 +20,10 @@ def progress(options: dict):
     if not options.get("progress"):
         return None
 
-    def show(i, n):
+    def show(i, n, label):
         width = 30
         done = int(width * i / n) if n else width
-        sys.stderr.write(f"\r  meshing [{'#' * done}{'.' * (width - done)}] {i}/{n} objects")
+        sys.stderr.write(f"\r  meshing [{'#' * done}{'.' * (width - done)}] {i}/{n} {label:<40}")
         if i == n:
             sys.stderr.write("\n")
         sys.stderr.flush()

@@ -152,11 +152,13 @@ def _frame_to(direction: np.ndarray) -> np.ndarray:
 class Evaluator:
     """Evaluates IR nodes into manifold3d Manifolds, checking status after each step."""
 
-    def __init__(self, scene: ir.Scene, quality: Quality = Quality(), strict: bool = False):
+    def __init__(self, scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
+                 progress=None):
         _need()
         self.scene = scene
         self.quality = quality
         self.strict = strict
+        self.progress = progress      # progress(done, total, label) or None
         self.warnings: list = []
         self._defs: dict = {}
         self._warned: set = set()
@@ -351,7 +353,11 @@ class Evaluator:
         if not pieces:
             return None
         if _neighbours_overlap(pieces):
-            man = union_grouped(pieces)
+            tick = None
+            if self.progress is not None:
+                def tick(done, total):
+                    self.progress(done, total, f"union of {n.count} instances")
+            man = union_grouped(pieces, tick=tick)
         else:
             man = m3d.Manifold.batch_boolean(pieces, m3d.OpType.Add)
         return self.check(man, n, f"the union of {n.count} instances")
@@ -374,7 +380,7 @@ def _neighbours_overlap(pieces: list) -> bool:
     return bool(np.median(inter / np.maximum(vol, 1e-300)) > 0.25)
 
 
-def union_grouped(pieces: list, group: int = 16):
+def union_grouped(pieces: list, group: int = 16, tick=None):
     """Union many solids: small batches of neighbours first, then their results.
 
     Instances of a generator are usually placed along a curve, so neighbours in the
@@ -383,6 +389,9 @@ def union_grouped(pieces: list, group: int = 16):
     fig14's 20 001 spheres took 70 s against 13 s this way.
     """
     level = list(pieces)
+    total = sum(math.ceil(len(pieces) / group ** k) for k in range(1, 64)
+                if len(pieces) > group ** (k - 1))
+    done = 0
     while len(level) > 1:
         nxt = []
         for k in range(0, len(level), group):
@@ -391,6 +400,9 @@ def union_grouped(pieces: list, group: int = 16):
                 m3d.Manifold.batch_boolean(chunk, m3d.OpType.Add)
             man.num_tri()   # force evaluation (see above)
             nxt.append(man)
+            done += 1
+            if tick is not None and (done % 8 == 0 or done == total):
+                tick(done, total)
         level = nxt
     return level[0]
 
@@ -456,13 +468,13 @@ def selected(scene: ir.Scene, only=None) -> list:
 def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
                   progress=None, only=None) -> Evaluation:
     """Meshes for viewers: unions kept as members, instance sets kept as placements."""
-    ev = Evaluator(scene, quality, strict)
+    ev = Evaluator(scene, quality, strict, progress)
     out = Evaluation()
     objs = selected(scene, only)
     for k, obj in objs:
         _display(ev, obj, np.eye(4), None, _object_name(obj, k), out.parts)
         if progress:
-            progress(k + 1, len(objs))
+            progress(k + 1, len(objs), "objects")
     out.warnings = ev.warnings
     return out
 
@@ -517,7 +529,7 @@ def _material_at(m: ir.Material | None, k: int):
 def print_solids(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
                  progress=None, only=None) -> Evaluation:
     """One closed manifold solid per top-level object (those with a finite mesh)."""
-    ev = Evaluator(scene, quality, strict)
+    ev = Evaluator(scene, quality, strict, progress)
     out = Evaluation()
     objs = selected(scene, only)
     for k, obj in objs:
@@ -526,7 +538,7 @@ def print_solids(scene: ir.Scene, quality: Quality = Quality(), strict: bool = F
             out.solids.append(Solid(_object_name(obj, k), ev.check(s, obj, "the object"),
                                     obj.material, obj.span))
         if progress:
-            progress(k + 1, len(objs))
+            progress(k + 1, len(objs), "objects")
     out.warnings = ev.warnings
     return out
 
