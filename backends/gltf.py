@@ -209,18 +209,21 @@ def build(scene: ir.Scene, options: dict):
             doc["materials"].append(entry)
         return mat_index[key]
 
-    def mesh(name, v, f, mat):
-        pos = buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT, minmax=True)
+    def mesh(name, v, f, mat, colors=None):
+        attrs = {"POSITION": buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT,
+                                     minmax=True)}
+        if colors is not None:
+            attrs["COLOR_0"] = buf.add(colors.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT)
         idx = buf.add(f.astype(np.uint32).ravel(), _ELEMENT_ARRAY_BUFFER, "SCALAR", _UINT32)
         doc["meshes"].append({"name": name, "primitives": [
-            {"attributes": {"POSITION": pos}, "indices": idx, "material": material(mat)}]})
+            {"attributes": attrs, "indices": idx, "material": material(mat)}]})
         return len(doc["meshes"]) - 1
 
     for p in parts:
         v, f = to_frame(p.vertices, p.triangles, "gltf", scale)
         if p.placements is None:
             roots.append(len(doc["nodes"]))
-            doc["nodes"].append({"name": p.name, "mesh": mesh(p.name, v, f, p.material)})
+            doc["nodes"].append({"name": p.name, "mesh": mesh(p.name, v, f, p.material, p.colors)})
             continue
         mats = matrix_to_frame(p.placements, "gltf")
         mats[:, :3, 3] *= scale

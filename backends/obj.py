@@ -40,7 +40,11 @@ def emit(scene, options: dict | None = None) -> dict:
             v, f = to_frame(v, f, "gltf", options.get("scale", 1.0))
             name = p.name if len(placements) == 1 else f"{p.name}.{k}"
             obj.append(f"o {name}\nusemtl {mname}\n")
-            obj.append(_meshio.rows("v %.9g %.9g %.9g\n", v))
+            if p.colors is not None:   # the common `v x y z r g b` extension
+                obj.append(_meshio.rows("v %.9g %.9g %.9g %.6g %.6g %.6g\n",
+                                        np.hstack([v, p.colors])))
+            else:
+                obj.append(_meshio.rows("v %.9g %.9g %.9g\n", v))
             obj.append(_meshio.rows("f %d %d %d\n", f + base))
             base += len(v)
     mtl = [f"# gencompile from {scene.source_file}\n"]

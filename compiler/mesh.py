@@ -63,6 +63,7 @@ class Part:
     material: ir.Material | None
     placements: np.ndarray | None   # (N, 4, 4) for an instance set, else None (identity)
     span: object = None
+    colors: np.ndarray | None = None  # (V, 3) per-vertex rgb, when colour varies per instance
 
 
 @dataclass
@@ -495,6 +496,10 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
             v, f = mesh_arrays(ev.check(base, n, "the instance template"))
             parts.append(Part(n.name or name, v, f, tmat, m @ mats, n.span))
             return
+        if base is not None:   # one colour per instance: one mesh with vertex colours
+            v, f = mesh_arrays(ev.check(base, n, "the instance template"))
+            parts.append(_baked(n.name or name, v, f, tmat, m @ mats, n.span))
+            return
         for k in range(n.count):
             s = ev.solid(t, k)
             if s is not None:
@@ -510,6 +515,20 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
     v, f = mesh_arrays(s)
     if len(f):
         parts.append(Part(n.name or name, v, f, mat, parent[None] if not np.allclose(parent, np.eye(4)) else None, n.span))
+
+
+def _baked(name, v, f, material: ir.Material, mats: np.ndarray, span) -> Part:
+    """All instances of a template in one mesh, each instance's colour on its vertices."""
+    from dataclasses import replace
+    count, nv = len(mats), len(v)
+    verts = np.einsum("nij,vj->nvi", mats[:, :3, :3], v) + mats[:, None, :3, 3]
+    flip = np.linalg.det(mats[:, :3, :3]) < 0
+    tris = np.where(flip[:, None, None], f[None, :, ::-1], f[None]) + \
+        (np.arange(count) * nv)[:, None, None]
+    rgb = np.broadcast_to(np.asarray(material.pigment.color.rgb, dtype=float), (count, 3))
+    colors = np.repeat(np.clip(rgb, 0, 1), nv, axis=0)
+    white = replace(material, pigment=replace(material.pigment, color=ir.Color(np.ones(3))))
+    return Part(name, verts.reshape(-1, 3), tris.reshape(-1, 3), white, None, span, colors)
 
 
 def _material_varies(m: ir.Material | None) -> bool:
