@@ -56,15 +56,31 @@ class Document:
         return Span(self.file, line, col, path)
 
 
-def _scalar(event: ev.ScalarEvent):
+_SCALAR_TAGS = ("tag:yaml.org,2002:str", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
+                "tag:yaml.org,2002:bool", "tag:yaml.org,2002:null")
+_COLLECTION_TAGS = (None, "!", "tag:yaml.org,2002:map", "tag:yaml.org,2002:seq")
+
+
+def _scalar(event: ev.ScalarEvent, file: str):
     tag = event.tag
     if tag is None or tag == "!":
         tag = _resolver.resolve(yaml.ScalarNode, event.value, event.implicit)
+    if tag not in _SCALAR_TAGS:
+        raise _bad_tag(event, file)
     node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, event.style)
-    if tag in ("tag:yaml.org,2002:str", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
-               "tag:yaml.org,2002:bool", "tag:yaml.org,2002:null"):
+    try:
         return _constructor.construct_object(node, deep=True)
-    raise LoadError(f"unsupported YAML tag {tag!r}", None)
+    except yaml.constructor.ConstructorError as e:
+        raise LoadError(f"YAML error: {e.problem}", _mark_span(event.start_mark, file)) from None
+
+
+def _bad_tag(event, file: str) -> LoadError:
+    return LoadError(f"YAML tag '{event.tag}' is not allowed in a scene (only plain values)",
+                     _mark_span(event.start_mark, file))
+
+
+def _mark_span(mark, file: str) -> Span:
+    return Span(file, mark.line + 1, mark.column + 1)
 
 
 def load_text(text: str, file: str = "<string>") -> Document:
@@ -125,13 +141,15 @@ def load_text(text: str, file: str = "<string>") -> Document:
                 if documents > 1:
                     raise LoadError("a scene file holds one YAML document", at(event.start_mark))
             elif isinstance(event, ev.ScalarEvent):
-                add(_scalar(event), 1, event.start_mark, event.anchor)
+                add(_scalar(event, file), 1, event.start_mark, event.anchor)
             elif isinstance(event, ev.AliasEvent):
                 if event.anchor not in anchors:
                     raise LoadError(f"unknown alias '*{event.anchor}'", at(event.start_mark))
                 value, size = anchors[event.anchor]
                 add(value, size, event.start_mark, None)
             elif isinstance(event, (ev.MappingStartEvent, ev.SequenceStartEvent)):
+                if event.tag not in _COLLECTION_TAGS:
+                    raise _bad_tag(event, file)
                 if len(stack) >= MAX_DEPTH:
                     raise LoadError(f"nesting deeper than {MAX_DEPTH} levels", at(event.start_mark))
                 container = {} if isinstance(event, ev.MappingStartEvent) else []

@@ -58,7 +58,10 @@ def _check(doc: Document, data, base: tuple, ref):
         s = doc.span(base + tuple(e.absolute_path))
         return (s.line, s.column)
     first = min(position(e) for e in errors)
-    err = best_match([e for e in errors if position(e) == first])
+    here = [e for e in errors if position(e) == first]
+    # An unknown key explains a missing one better than the reverse ('objcts' vs 'objects').
+    unknown = [e for e in here if e.validator == "additionalProperties"]
+    err = best_match(unknown or here)
     raise _to_diagnostic(doc, base, err)
 
 
@@ -135,8 +138,12 @@ def _to_diagnostic(doc: Document, base: tuple, e) -> SchemaError:
         lim = schema.get("minItems"), schema.get("maxItems")
         want = str(lim[0]) if lim[0] == lim[1] else \
             (f"at least {lim[0]}" if v == "minItems" else f"at most {lim[1]}")
-        return SchemaError(f"expected {want} items{_where(path)}, found {n}", span)
+        plural = "" if want.endswith(" 1") or want == "1" else "s"
+        return SchemaError(f"expected {want} item{plural}{_where(path)}, found {n}", span)
     if v in ("minProperties", "maxProperties"):
+        keys = ", ".join(schema.get("properties", {})) or "a key"
+        if schema.get("minProperties") == schema.get("maxProperties") == 1:
+            return SchemaError(f"each step{_where(path)} has exactly one key of: {keys}", span)
         return SchemaError(f"{format_path(path)}: {e.message}", span)
     if v in ("minimum", "maximum"):
         return SchemaError(f"{e.instance} is out of range{_where(path)} "

@@ -1,0 +1,2 @@
+camera: {location: [1, 1, 1], look_at: [1, 1, 1]}
+objects: []

@@ -1,0 +1,2 @@
+params: {p: 'a = 1'}
+objects: []

@@ -1,0 +1,2 @@
+params: {p: 1 < 2 < 3}
+objects: []

@@ -1,0 +1,167 @@
+#!/usr/bin/env python3
+"""Writes the bad-scene corpus: one file per case, and expected.json with the diagnostic
+each must produce ("line:col: message"). Run it after adding a case, then review the
+diff of expected.json: `python tests/bad/make_corpus.py --record` fills in what the
+compiler says now."""
+import json
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+H = "camera: {location: [0, 0, -5], look_at: [0, 0, 0]}\nlights:\n  - {location: [9, 9, -9]}\n"
+
+
+def obj(body):
+    return H + "objects:\n" + body
+
+
+CASES = {
+    # --- YAML syntax
+    "yaml_unclosed_flow": "objects:\n  - sphere: {radius: 1\n",
+    "yaml_unclosed_list": "objects: [1, 2\n",
+    "yaml_bad_indent": "objects:\n  - sphere:\n      radius: 1\n     center: [0, 0, 0]\n",
+    "yaml_tab_indent": "objects:\n\t- sphere: {radius: 1}\n",
+    "yaml_unclosed_quote": "objects:\n  - sphere: {radius: 'sin(1}\n",
+    "yaml_duplicate_key": "objects: []\nobjects: []\n",
+    "yaml_unknown_alias": "objects: *nothing\n",
+    "yaml_two_documents": "objects: []\n---\nobjects: []\n",
+    "yaml_bad_tag": "objects: !!python/object:os.system []\n",
+    "yaml_complex_key": "? [a, b]\n: 1\nobjects: []\n",
+    # --- the file itself
+    "file_empty": "",
+    "file_only_comments": "# nothing here\n# at all\n",
+    "file_top_list": "- sphere: {radius: 1}\n",
+    "file_top_scalar": "just a string\n",
+    "file_top_number": "42\n",
+    "file_non_utf8": b"objects:\n  - sphere: {radius: 1}  # caf\xe9\n",
+    "file_binary_junk": bytes(range(256)) * 4,
+    "file_nul_byte": b"objects: []\n\x00\n",
+    "file_alias_bomb": "\n".join(["a0: &a0 [x, x, x, x, x, x, x, x, x, x]"] +
+                                 [f"a{i}: &a{i} [" + ", ".join([f"*a{i-1}"] * 10) + "]"
+                                  for i in range(1, 9)] + ["objects: *a8"]) + "\n",
+    "file_deep_nesting": "objects: " + "[" * 10000 + "]" * 10000 + "\n",
+    "file_deep_mappings": "objects:\n  - " + "union: [" * 300 + "]" * 300 + "\n",
+    # --- wrong types and missing keys, at every level
+    "type_objects_not_list": "objects: {sphere: {radius: 1}}\n",
+    "type_object_not_mapping": "objects:\n  - 5\n",
+    "type_camera_not_mapping": "camera: [0, 0, 0]\nobjects: []\n",
+    "type_location_two": "camera: {location: [0, 0], look_at: [0, 0, 0]}\nobjects: []\n",
+    "type_lights_not_list": "lights: {location: [1, 1, 1]}\nobjects: []\n",
+    "missing_light_location": "lights:\n  - {color: White}\nobjects: []\n",
+    "missing_objects": "camera: {location: [0, 0, -5], look_at: [0, 0, 0]}\n",
+    "missing_sphere_radius": obj("  - sphere: {center: [0, 0, 0]}\n"),
+    "missing_box_corner": obj("  - box: {corner1: [0, 0, 0]}\n"),
+    "missing_cone_radius": obj("  - cone: {base: 0, base_radius: 1, cap: [0, 1, 0]}\n"),
+    "type_radius_vector": obj("  - sphere: {radius: [1, 2, 3]}\n"),
+    "type_radius_bool": obj("  - sphere: {radius: true}\n"),
+    "type_hollow_string": obj("  - sphere: {radius: 1}\n    hollow: 'yes'\n"),
+    "type_union_not_list": obj("  - union: {sphere: {radius: 1}}\n"),
+    "type_union_empty": obj("  - union: []\n"),
+    "type_matrix_eleven": obj("  - sphere: {radius: 1}\n    matrix: [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0]\n"),
+    "type_transform_two_keys": obj("  - sphere: {radius: 1}\n    transform:\n      - {scale: 2, translate: 1}\n"),
+    "type_material_number": obj("  - sphere: {radius: 1}\n    material: 5\n"),
+    "type_color_map_entry": obj("  - sphere: {radius: 1}\n    material: {pigment: {pattern: bozo, color_map: [[0, Red, 3]]}}\n"),
+    "type_repeat_missing_to": obj("  - repeat: {t: {from: 0}}\n    sphere: {radius: 1}\n"),
+    "type_params_list": "params: {p: [1, 2]}\nobjects: []\n",
+    "type_max_trace_level": "settings: {max_trace_level: 1000}\nobjects: []\n",
+    "type_fog_no_distance": "environment: {fog: {color: White}}\nobjects: []\n",
+    "type_define_not_mapping": "define:\n  thing: 5\nobjects:\n  - thing:\n",
+    "type_params_not_names": "define:\n  t: {params: [1], sphere: {radius: 1}}\nobjects:\n  - t: {}\n",
+    # --- unknown keys and names ("did you mean")
+    "unknown_top_key": "objcts: []\n",
+    "unknown_camera_key": "camera: {location: [0, 0, -5], look_at_: [0, 0, 0]}\nobjects: []\n",
+    "unknown_sphere_field": obj("  - sphere: {radius: 1, centre: [0, 0, 0]}\n"),
+    "unknown_modifier": obj("  - sphere: {radius: 1}\n    tranlsate: [1, 0, 0]\n"),
+    "unknown_kind": obj("  - spher: {radius: 1}\n"),
+    "unknown_material": obj("  - sphere: {radius: 1}\n    material: Chrome_Metl\n"),
+    "unknown_finish": obj("  - sphere: {radius: 1}\n    material: {finish: F_MetalF}\n"),
+    "unknown_colour": obj("  - sphere: {radius: 1}\n    material: {pigment: Rde}\n"),
+    "unknown_pattern": obj("  - sphere: {radius: 1}\n    material: {pigment: {pattern: bozzo, color_map: [[0, Red]]}}\n"),
+    "unknown_param_of_call": "define:\n  dot: {params: [r], sphere: {radius: r}}\nobjects:\n  - dot: {rr: 1}\n",
+    "unknown_radiosity_preset": "settings: {radiosity: Radiosity_Nromal}\nobjects: []\n",
+    "unknown_camera_type": "camera: {type: fisheeye, location: [0, 0, -5]}\nobjects: []\n",
+    "two_kinds": obj("  - sphere: {radius: 1}\n    box: {corner1: 0, corner2: 1}\n"),
+    "no_kind": obj("  - translate: [1, 0, 0]\n"),
+    # --- bad expressions
+    "expr_syntax": obj("  - sphere: {radius: '1 +* 2'}\n"),
+    "expr_unclosed": obj("  - sphere: {radius: 'sin(1'}\n"),
+    "expr_unknown_name": obj("  - sphere: {radius: radius*2}\n"),
+    "expr_unknown_function": obj("  - sphere: {radius: 'sinn(1)'}\n"),
+    "expr_arity": obj("  - sphere: {radius: 'sin(1, 2)'}\n"),
+    "expr_vector_for_number": obj("  - sphere: {radius: 'x + y'}\n"),
+    "expr_number_plus_vector": obj("  - sphere: {radius: 1, center: '1 + x'}\n"),
+    "expr_vector_component": obj("  - sphere: {radius: 1, center: '[x, 0, 0]'}\n"),
+    "expr_chained_compare": "params: {p: 1 < 2 < 3}\nobjects: []\n",
+    "expr_assignment": "params: {p: 'a = 1'}\nobjects: []\n",
+    "expr_empty_parens": obj("  - sphere: {radius: '()'}\n"),
+    "expr_four_vector": obj("  - sphere: {radius: 1, center: '[1, 2, 3, 4]'}\n"),
+    # --- injection
+    "inject_import": obj("  - sphere: {radius: '__import__(\"os\").system(\"true\")'}\n"),
+    "inject_attribute": obj("  - sphere: {radius: 'pi.real'}\n"),
+    "inject_dunder": obj("  - sphere: {radius: '__class__'}\n"),
+    "inject_lambda": obj("  - sphere: {radius: 'lambda: 1'}\n"),
+    "inject_comprehension": obj("  - sphere: {radius: '[i for i in x]'}\n"),
+    "inject_fstring": obj("  - sphere: {radius: 'f\"{pi}\"'}\n"),
+    "inject_string": obj("  - sphere: {radius: \"'1'\"}\n"),
+    "inject_eval_call": obj("  - sphere: {radius: 'eval(1)'}\n"),
+    "inject_subscript": obj("  - sphere: {radius: 'x[0]'}\n"),
+    "inject_long": obj("  - sphere: {radius: '" + "1+" * 3000 + "1'}\n"),
+    "inject_nested": obj("  - sphere: {radius: '" + "(" * 200 + "1" + ")" * 200 + "'}\n"),
+    "inject_semicolon": obj("  - sphere: {radius: '1; 2'}\n"),
+    # --- arithmetic without a finite value
+    "math_div_zero": obj("  - sphere: {radius: 1/0}\n"),
+    "math_sqrt_negative": obj("  - sphere: {radius: 'sqrt(-1)'}\n"),
+    "math_log_zero": obj("  - sphere: {radius: 'log(0)'}\n"),
+    "math_exp_overflow": obj("  - sphere: {radius: 'exp(1000)'}\n"),
+    "math_asin_domain": obj("  - sphere: {radius: 'asin(2)'}\n"),
+    "math_power_zero": obj("  - sphere: {radius: '0^-1'}\n"),
+    "math_in_generator": obj("  - repeat: {t: {from: -1, to: 1}}\n    sphere: {radius: '1/t'}\n"),
+    "math_negative_radius": obj("  - sphere: {radius: -1}\n"),
+    "math_zero_scale": obj("  - sphere: {radius: 1}\n    scale: 0\n"),
+    "math_zero_step": obj("  - repeat: {t: {from: 0, to: 1, step: 0}}\n    sphere: {radius: 1}\n"),
+    # --- runaway recursion and generators
+    "recursion_no_base": "define:\n  t: {params: [n], t: {n: n + 1}}\nobjects:\n  - t: {n: 0}\n",
+    "recursion_exponential": "define:\n  t:\n    params: [n]\n    if: n < 20\n    then:\n      union:\n"
+                             + "".join("        - t: {n: n + 1}\n" for _ in range(5))
+                             + "    else: {sphere: {radius: 1}}\nobjects:\n  - t: {n: 0}\n",
+    "recursion_self_definition": "define:\n  t: {union: [{t: }]}\nobjects:\n  - t:\n",
+    "generator_huge": obj("  - repeat: {t: {from: 0, to: 1e12}}\n    sphere: {radius: 1}\n"),
+    "generator_huge_product": obj("  - repeat: {i: {from: 0, to: 1e6}, j: {from: 0, to: 1e6}}\n    sphere: {radius: 1}\n"),
+    "generator_huge_count": obj("  - repeat: {t: {from: 0, to: 1, count: 1e12}}\n    sphere: {radius: 1}\n"),
+    # --- semantic errors
+    "camera_same_points": "camera: {location: [1, 1, 1], look_at: [1, 1, 1]}\nobjects: []\n",
+    "set_unknown_param_in_file": "params: {a: b}\nobjects: []\n",
+    "cylinder_same_ends": obj("  - cylinder: {base: [0, 0, 0], cap: [0, 0, 0], radius: 1}\n"),
+    "plane_zero_normal": obj("  - plane: {normal: [0, 0, 0]}\n"),
+    "checker_three_colours": obj("  - plane: {normal: y}\n    material: {pigment: {pattern: checker, color_map: [[0, Red], [0.5, Blue], [1, Green]]}}\n"),
+    "pattern_without_map": obj("  - sphere: {radius: 1}\n    material: {pigment: {pattern: bozo}}\n"),
+}
+
+
+def main():
+    record = "--record" in sys.argv
+    path_json = os.path.join(HERE, "expected.json")
+    expected = json.load(open(path_json)) if os.path.exists(path_json) else {}
+    for name, text in CASES.items():
+        data = text if isinstance(text, bytes) else text.encode()
+        with open(os.path.join(HERE, name + ".yaml"), "wb") as f:
+            f.write(data)
+    if record:
+        root = os.path.dirname(os.path.dirname(HERE))
+        for name in CASES:
+            r = subprocess.run([sys.executable, "-m", "gencompile.cli", f"tests/bad/{name}.yaml",
+                                "-o", "-"], capture_output=True, text=True, cwd=root)
+            first = r.stderr.splitlines()[0] if r.stderr else ""
+            prefix = f"tests/bad/{name}.yaml:"
+            expected[name] = first[len(prefix):] if first.startswith(prefix) else first
+            if r.returncode != 2:
+                print(f"{name}: exit {r.returncode}: {r.stderr[-500:]}")
+        with open(path_json, "w") as f:
+            json.dump(dict(sorted(expected.items())), f, indent=1)
+            f.write("\n")
+    print(f"{len(CASES)} cases")
+
+
+if __name__ == "__main__":
+    main()

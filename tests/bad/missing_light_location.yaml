@@ -1,0 +1,3 @@
+lights:
+  - {color: White}
+objects: []

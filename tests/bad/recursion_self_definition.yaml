@@ -1,0 +1,4 @@
+define:
+  t: {union: [{t: }]}
+objects:
+  - t:

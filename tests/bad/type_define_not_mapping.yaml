@@ -1,0 +1,4 @@
+define:
+  thing: 5
+objects:
+  - thing:

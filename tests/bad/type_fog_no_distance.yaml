@@ -1,0 +1,2 @@
+environment: {fog: {color: White}}
+objects: []

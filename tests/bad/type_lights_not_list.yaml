@@ -1,0 +1,2 @@
+lights: {location: [1, 1, 1]}
+objects: []

@@ -1,0 +1,2 @@
+settings: {max_trace_level: 1000}
+objects: []

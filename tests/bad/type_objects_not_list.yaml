@@ -1,0 +1,1 @@
+objects: {sphere: {radius: 1}}

@@ -1,0 +1,2 @@
+camera: {type: fisheeye, location: [0, 0, -5]}
+objects: []

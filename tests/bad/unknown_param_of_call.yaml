@@ -1,0 +1,4 @@
+define:
+  dot: {params: [r], sphere: {radius: r}}
+objects:
+  - dot: {rr: 1}

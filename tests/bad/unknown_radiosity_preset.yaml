@@ -1,0 +1,2 @@
+settings: {radiosity: Radiosity_Nromal}
+objects: []

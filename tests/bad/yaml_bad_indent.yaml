@@ -1,0 +1,4 @@
+objects:
+  - sphere:
+      radius: 1
+     center: [0, 0, 0]

@@ -1,0 +1,1 @@
+objects: !!python/object:os.system []

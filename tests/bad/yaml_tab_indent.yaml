@@ -1,0 +1,2 @@
+objects:
+	- sphere: {radius: 1}

@@ -1,0 +1,50 @@
+"""The bad-scene corpus (tests/bad/): every case exits 2 with its diagnostic at its
+file:line:col, prints no traceback, writes nothing, and stays within 2 s and 512 MiB."""
+import glob
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+BAD = os.path.join(ROOT, "tests", "bad")
+with open(os.path.join(BAD, "expected.json")) as f:
+    EXPECTED = json.load(f)
+
+
+def test_every_case_has_an_expected_diagnostic():
+    files = {os.path.splitext(os.path.basename(p))[0] for p in glob.glob(os.path.join(BAD, "*.yaml"))}
+    assert files == set(EXPECTED)
+    assert len(files) >= 80
+
+
+# Runs the CLI in a child and reports its exit code, wall time, peak memory and stderr.
+_MEASURE = """
+import json, os, subprocess, sys, time
+t0 = time.perf_counter()
+p = subprocess.Popen([sys.executable, "-m", "gencompile.cli", *sys.argv[1:]],
+                     stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+err = p.stderr.read()
+_, status, usage = os.wait4(p.pid, 0)
+print(json.dumps({"code": os.waitstatus_to_exitcode(status), "wall": time.perf_counter() - t0,
+                  "rss_mib": usage.ru_maxrss / 1024, "stderr": err.decode("utf-8", "replace")}))
+"""
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_bad_scene(name, tmp_path):
+    scene = tmp_path / f"{name}.yaml"
+    shutil.copyfile(os.path.join(BAD, f"{name}.yaml"), scene)
+    r = subprocess.run([sys.executable, "-c", _MEASURE, str(scene), "-o", str(tmp_path / "out.pov")],
+                       capture_output=True, text=True, timeout=60, cwd=tmp_path)
+    m = json.loads(r.stdout)
+    assert m["code"] == 2, m["stderr"]
+    assert m["stderr"].splitlines()[0] == f"{scene}:{EXPECTED[name]}", m["stderr"]
+    assert "Traceback" not in m["stderr"]
+    assert os.listdir(tmp_path) == [scene.name]      # no output, no temporary file
+    assert m["wall"] < 2.0, f"took {m['wall']:.2f} s"
+    assert m["rss_mib"] < 512, f"peak memory {m['rss_mib']:.0f} MiB"
