@@ -34,6 +34,7 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--max-instances", type=int, default=d.max_instances)
         p.add_argument("--max-calls", type=int, default=d.max_calls)
         p.add_argument("--max-depth", type=int, default=d.max_depth)
+        p.add_argument("--max-expr-chars", type=int, default=d.max_expr_chars)
         p.add_argument("--max-output-bytes", type=int, default=d.max_output_bytes)
         p.add_argument("--max-file-bytes", type=int, default=d.max_file_bytes)
 
@@ -79,6 +80,7 @@ def _params(pairs) -> dict:
 
 def _limits(a) -> Limits:
     return Limits(max_instances=a.max_instances, max_calls=a.max_calls, max_depth=a.max_depth,
+                  max_expr_chars=a.max_expr_chars,
                   max_output_bytes=a.max_output_bytes, max_file_bytes=a.max_file_bytes)
 
 

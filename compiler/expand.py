@@ -96,7 +96,8 @@ class Expander:
             return Value(False, np.asarray(float(v)))
         if isinstance(v, str):
             try:
-                return evaluate(v, env.names, None, COLOR_NAMES if colors else None)
+                return evaluate(v, env.names, None, COLOR_NAMES if colors else None,
+                                self.limits.max_expr_chars)
             except ExpressionError as e:
                 if e.span is None:
                     e.span = self._expr_span(path, v).at_column(e.offset)

@@ -335,18 +335,39 @@ class _Parser:
 _cache: dict = {}
 
 
-def parse(text: str, span: Span | None = None):
+def parse(text: str, span: Span | None = None, max_chars: int = MAX_EXPR_CHARS):
     """Parse an expression string into a tree (cached per text); errors point into `span`."""
-    if len(text) > MAX_EXPR_CHARS:
+    if len(text) > max_chars:
         raise _error(f"expression of {len(text)} characters is longer than the "
-                     f"limit of {MAX_EXPR_CHARS}", span, 0)
+                     f"limit of {max_chars} (raise it with --max-expr-chars)", span, 0)
     hit = _cache.get(text)
     if hit is not None:
         return hit
     tree = _Parser(text, span).parse()
+    _check_depth(tree, span)
     if len(_cache) < 100_000:
         _cache[text] = tree
     return tree
+
+
+MAX_TREE_DEPTH = 200
+
+
+def _check_depth(tree, span):
+    """Refuse trees deeper than MAX_TREE_DEPTH (a chain like 1+1+...+1 is as deep as it
+    is long), so that evaluation, which recurses, can never exhaust the stack."""
+    stack = [(tree, 1)]
+    while stack:
+        n, d = stack.pop()
+        if d > MAX_TREE_DEPTH:
+            raise _error(f"expression nested deeper than {MAX_TREE_DEPTH} levels "
+                         "(a chain of that many operators counts as nesting)", span, n.pos)
+        if isinstance(n, Binary):
+            stack.extend(((n.left, d + 1), (n.right, d + 1)))
+        elif isinstance(n, Unary):
+            stack.append((n.arg, d + 1))
+        elif isinstance(n, (Call, VecLit)):
+            stack.extend((c, d + 1) for c in (n.args if isinstance(n, Call) else n.items))
 
 
 # ---------------------------------------------------------------- evaluation
@@ -546,6 +567,7 @@ def _mul(a: Value, b: Value):
     return a.a * b.a
 
 
-def evaluate(text: str, names: dict, span: Span | None = None, extra: dict | None = None) -> Value:
+def evaluate(text: str, names: dict, span: Span | None = None, extra: dict | None = None,
+             max_chars: int = MAX_EXPR_CHARS) -> Value:
     """Parse (cached) and evaluate `text` with `names` bound; raises ExpressionError."""
-    return Evaluator(names, span, extra).eval(parse(text, span))
+    return Evaluator(names, span, extra).eval(parse(text, span, max_chars))

@@ -9,5 +9,6 @@ class Limits:
     max_instances: int = 10_000_000     # primitives after expansion (instance sets counted whole)
     max_calls: int = 250_000            # template calls while expanding
     max_depth: int = 64                 # nesting of template calls (recursion depth)
+    max_expr_chars: int = 4000          # characters in one expression
     max_output_bytes: int = 2 * 1024 ** 3
     max_file_bytes: int = 16 * 1024 * 1024

@@ -100,5 +100,6 @@ def _povray_failure(log: str, code: int, sdl_name: str | None, sdl: str) -> str:
         if 1 <= n <= len(sdl_lines):
             detail += f"\n  SDL line {n}: {sdl_lines[n - 1].strip()[:200]}"
     where = f" (SDL kept at {sdl_name})" if sdl_name else " (keep the SDL with --keep-sdl FILE)"
-    signal = f", killed by signal {-code}" if code < 0 else ""
+    signal = f", killed by signal {-code}" if code < 0 else \
+        (f", killed by signal {code - 128}" if code > 128 else "")
     return f"POV-Ray failed (exit code {code}{signal}){where}:\n{detail}"

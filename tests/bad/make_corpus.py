@@ -107,6 +107,7 @@ CASES = {
     "inject_eval_call": obj("  - sphere: {radius: 'eval(1)'}\n"),
     "inject_subscript": obj("  - sphere: {radius: 'x[0]'}\n"),
     "inject_long": obj("  - sphere: {radius: '" + "1+" * 3000 + "1'}\n"),
+    "inject_long_chain": obj("  - sphere: {radius: '" + "+".join(["1"] * 1999) + "'}\n"),
     "inject_nested": obj("  - sphere: {radius: '" + "(" * 200 + "1" + ")" * 200 + "'}\n"),
     "inject_semicolon": obj("  - sphere: {radius: '1; 2'}\n"),
     # --- arithmetic without a finite value
