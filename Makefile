@@ -3,7 +3,7 @@
 #   make test   run the whole test suite
 # Each installs what it needs, idempotently: Python packages into .venv, POV-Ray from
 # Debian's packages; `make test` also the Khronos glTF-Validator (npm) and the real
-# consumers the tests use: PrusaSlicer and OpenSCAD (Debian).
+# consumers the tests use: PrusaSlicer, OpenSCAD and Chromium (Debian).
 
 PYTHON ?= python3
 VENV   := .venv
@@ -21,9 +21,10 @@ APT_INSTALL = SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
 setup: $(STAMP) povray
 
 test-tools: node_modules/.installed
-	@command -v prusa-slicer >/dev/null 2>&1 && command -v openscad >/dev/null 2>&1 || { \
-	  echo "installing PrusaSlicer and OpenSCAD (Debian packages prusa-slicer, openscad)"; \
-	  $(APT_INSTALL) prusa-slicer openscad >/dev/null; }
+	@command -v prusa-slicer >/dev/null 2>&1 && command -v openscad >/dev/null 2>&1 && \
+	  command -v chromium >/dev/null 2>&1 || { \
+	  echo "installing PrusaSlicer, OpenSCAD and Chromium (Debian packages)"; \
+	  $(APT_INSTALL) prusa-slicer openscad chromium >/dev/null; }
 
 node_modules/.installed: package.json
 	@command -v npm >/dev/null 2>&1 || { echo "installing Node.js and npm"; $(APT_INSTALL) nodejs npm >/dev/null; }
@@ -33,7 +34,7 @@ node_modules/.installed: package.json
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[test]'
+	$(PY) -m pip install --quiet -e '.[test,cluster]'
 	touch $(STAMP)
 
 povray:

@@ -13,7 +13,7 @@ from . import __version__
 from .diagnostics import GenCompileError
 from .limits import Limits
 
-COMMANDS = ("compile", "render", "schema", "targets")
+COMMANDS = ("compile", "render", "batch", "schema", "targets")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -62,6 +62,26 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--height", type=int, default=480)
     r.add_argument("--quality", default="normal", choices=["draft", "normal", "high"])
     r.add_argument("--keep-sdl", metavar="FILE", help="also write the SDL that was rendered")
+    r.add_argument("--bands", type=int, default=1,
+                   help="render as N row bands in parallel and stitch them")
+    r.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                   help="render the bands on this Dask cluster")
+
+    b = sub.add_parser("batch", help="compile and render many scenes, in parallel, cached")
+    b.add_argument("paths", nargs="+", metavar="PATH", help="scene files or folders")
+    b.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    b.add_argument("--targets", default="pov,png", help="comma list: pov,png,glb,gltf,obj,stl,3mf")
+    b.add_argument("--jobs", type=int, help="local worker processes (default: the cores)")
+    b.add_argument("--width", type=int, default=320)
+    b.add_argument("--height", type=int, default=240)
+    b.add_argument("--quality", default="normal", choices=["draft", "normal", "high"])
+    b.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
+    b.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask cluster")
+    b.add_argument("--compare", metavar="REFDIR", help="compare renders with REFDIR/<name>.png")
+    b.add_argument("--threshold", type=float, default=40.0, help="PSNR in dB below which a "
+                   "render counts as changed (default 40)")
+    b.add_argument("--update-references", action="store_true",
+                   help="with --compare: write the renders into REFDIR")
 
     sub.add_parser("schema", help="print the scene language's JSON Schema")
     sub.add_parser("targets", help="list the output targets")
@@ -139,6 +159,18 @@ def run(argv) -> int:
             m = backends.get(name)
             print(f"{name:6s} {', '.join(m.EXTENSIONS):12s} {m.DESCRIPTION}")
         return 0
+    if a.command == "batch":
+        from .batch import run_batch, summary
+        results = run_batch(a.paths, a.out, [t.strip() for t in a.targets.split(",") if t.strip()],
+                            a.jobs, a.width, a.height, a.quality, _params(a.set), a.scheduler,
+                            a.compare, a.threshold, a.update_references)
+        for r in results:
+            if r.status == "failed":
+                print(r.message, file=sys.stderr)
+        print(summary(results))
+        print(f"gallery: {os.path.join(a.out, 'index.html')}")
+        failed = any(r.status == "failed" for r in results)
+        return 2 if failed else (1 if any(r.changed for r in results) else 0)
     limits = _limits(a)
     params = _params(a.set)
     if a.command == "compile":
@@ -176,6 +208,16 @@ def run(argv) -> int:
         dest = a.output or _default_output(a.scene, ".png")
         if a.keep_sdl:
             write_atomic(a.keep_sdl, sdl)
+        if a.bands > 1 or a.scheduler:
+            import time
+
+            from .images import render_split
+            t0 = time.perf_counter()
+            ranges = render_split(sdl, dest, a.width, a.height, a.quality, max(a.bands, 1),
+                                  a.scheduler)
+            print(f"{dest}: {a.width}x{a.height} in {len(ranges)} bands in "
+                  f"{time.perf_counter() - t0:.2f} s", file=sys.stderr)
+            return 0
         res = render_sdl(sdl, dest, a.width, a.height, a.quality, keep_sdl=a.keep_sdl)
         print(f"{dest}: {a.width}x{a.height} in {res.seconds:.2f} s", file=sys.stderr)
         return 0
