@@ -43,8 +43,11 @@ def write_gallery(out_dir: str, results) -> str:
     cards = []
     for name, rs in by_scene.items():
         png = next((r for r in rs if r.target == "png" and r.status != "failed"), None)
-        img = (f'<img src="{html.escape(os.path.basename(png.output))}" alt="{html.escape(name)}">'
-               if png else "")
+        img = ""
+        if png:
+            thumb = _thumbnail(png.output, os.path.join(out_dir, "thumbs"))
+            img = (f'<a href="{html.escape(os.path.basename(png.output))}"><img src="thumbs/'
+                   f'{html.escape(os.path.basename(thumb))}" alt="{html.escape(name)}"></a>')
         links = " ".join(f'<a href="{html.escape(os.path.basename(r.output))}">{r.target}</a>'
                          for r in rs if r.status != "failed")
         notes = []
@@ -60,3 +63,19 @@ def write_gallery(out_dir: str, results) -> str:
     path = os.path.join(out_dir, "index.html")
     write_atomic(path, _PAGE.format(count=len(by_scene), cards="\n".join(cards)))
     return path
+
+
+def _thumbnail(png: str, folder: str, size=(240, 180)) -> str:
+    """A small copy of a render for the contact sheet (made again only when older)."""
+    from PIL import Image
+
+    os.makedirs(folder, exist_ok=True)
+    thumb = os.path.join(folder, os.path.basename(png))
+    if not os.path.exists(thumb) or os.path.getmtime(thumb) < os.path.getmtime(png):
+        import io
+        buf = io.BytesIO()
+        with Image.open(png) as im:
+            im.thumbnail(size)
+            im.save(buf, format="PNG")
+        write_atomic(thumb, buf.getvalue())
+    return thumb

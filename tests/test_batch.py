@@ -101,6 +101,7 @@ def test_gallery_loads_in_headless_chromium(scenes, tmp_path):
         shutil.rmtree(profile, ignore_errors=True)
     dom = r.stdout
     assert 'data-images="2/2"' in dom, dom[-2000:]      # every image loaded
+    assert 'src="thumbs/fig03.png"' in dom and (out / "thumbs" / "fig19.png").exists()
     assert dom.count('class="card"') == 3                # broken scene listed too
     assert 'href="fig03.stl"' in dom and "png failed" in dom
     assert "render " in dom
