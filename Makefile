@@ -13,9 +13,9 @@ OUT    := out
 
 .PHONY: demo test bench setup povray test-tools clean
 
+# Used only when a tool is missing, so the package lists are always refreshed first.
 APT_INSTALL = SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
-	{ [ -n "$$(find /var/lib/apt/lists -name '*Packages*' -mmin -1440 2>/dev/null | head -1)" ] || \
-	  $$SUDO apt-get update -qq; } && \
+	$$SUDO apt-get update -qq && \
 	DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq
 
 setup: $(STAMP) povray
