@@ -100,7 +100,7 @@ def task_key(task: Task, povray_version: str) -> str:
 def run_task(task: Task) -> Result:
     """Compile (and for png render) one task; a user error is a failed Result."""
     import gencompile
-    from gencompile.diagnostics import GenCompileError
+    from gencompile.diagnostics import GenCompileError, source_of
 
     t0 = time.perf_counter()
     try:
@@ -110,15 +110,8 @@ def run_task(task: Task) -> Result:
         else:
             gencompile.compile_to_file(task.scene, task.output, task.target, task.params)
     except GenCompileError as e:
-        text = None
-        if e.span is not None:
-            try:
-                with open(e.span.file, encoding="utf-8", errors="replace") as f:
-                    text = f.read()
-            except OSError:
-                pass
         return Result(task.name, task.target, task.output, "failed",
-                      time.perf_counter() - t0, e.format(text))
+                      time.perf_counter() - t0, e.format(source_of(e.span)))
     return Result(task.name, task.target, task.output, "ok", time.perf_counter() - t0)
 
 

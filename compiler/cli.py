@@ -10,7 +10,7 @@ import sys
 import traceback
 
 from . import __version__
-from .diagnostics import GenCompileError
+from .diagnostics import GenCompileError, source_of
 from .limits import Limits
 
 COMMANDS = ("compile", "render", "batch", "schema", "targets")
@@ -126,16 +126,7 @@ def _target_options(a, dest: str) -> dict:
 def _print_warnings(warnings) -> None:
     texts: dict = {}
     for w in warnings:
-        text = None
-        if w.span is not None:
-            if w.span.file not in texts:
-                try:
-                    with open(w.span.file, encoding="utf-8", errors="replace") as f:
-                        texts[w.span.file] = f.read()
-                except OSError:
-                    texts[w.span.file] = None
-            text = texts[w.span.file]
-        print(w.format(text), file=sys.stderr)
+        print(w.format(source_of(w.span, texts)), file=sys.stderr)
 
 
 def run(argv) -> int:
@@ -230,14 +221,7 @@ def main(argv=None) -> None:
     try:
         code = run(argv)
     except GenCompileError as e:
-        text = None
-        if e.span is not None:
-            try:
-                with open(e.span.file, encoding="utf-8", errors="replace") as f:
-                    text = f.read()
-            except OSError:
-                text = None
-        print(e.format(text), file=sys.stderr)
+        print(e.format(source_of(e.span)), file=sys.stderr)
         code = 2
     except KeyboardInterrupt:
         print("gencompile: interrupted", file=sys.stderr)

@@ -79,6 +79,22 @@ class GenCompileError(Exception):
         return "\n".join(lines)
 
 
+def source_of(span: Span | None, cache: dict | None = None) -> str | None:
+    """The text of the file a span points into (None when it cannot be read)."""
+    if span is None:
+        return None
+    if cache is not None and span.file in cache:
+        return cache[span.file]
+    try:
+        with open(span.file, encoding="utf-8", errors="replace") as f:
+            text = f.read()
+    except OSError:
+        text = None
+    if cache is not None:
+        cache[span.file] = text
+    return text
+
+
 class LoadError(GenCompileError):
     """The file could not be read as YAML (syntax, encoding, size, aliases, nesting)."""
 
