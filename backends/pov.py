@@ -47,7 +47,7 @@ class PovGenerator:
         self.includes: set = set()
         self.lines: list = []
         self.cols: list | None = None      # per-instance columns while writing a template
-        self.count = 0
+        self.size = 0                      # bytes of instance text written so far
 
     # ------------------------------------------------------------ values
 
@@ -371,9 +371,15 @@ class PovGenerator:
         fmt = text.replace("%", "%%").replace(_HOLE, "%.8g")
         table = _clean(np.column_stack([np.broadcast_to(c, (count,)) for c in cols]))
         chunks = []
+        limit = self.options.get("max_output_bytes")
         for start in range(0, count, _CHUNK):
             part = table[start:start + _CHUNK]
             chunks.append((fmt * len(part)) % tuple(part.ravel().tolist()))
+            self.size += len(chunks[-1])
+            if limit is not None and self.size > limit:   # stop before the memory is spent
+                from gencompile.diagnostics import LimitError
+                raise LimitError(f"the SDL grows past the output limit of {limit} bytes here "
+                                 "(raise it with --max-output-bytes)", t.span)
         self.lines.append("".join(chunks)[:-1])
 
 

@@ -58,7 +58,9 @@ def compile(source, target: str = "pov", params: dict | None = None,
         raise GenCompileError(f"unknown target '{target}'{did_you_mean(target, backends.TARGETS)}"
                               f" (targets: {', '.join(backends.TARGETS)})")
     scene = build(source, params, limits)
-    out = backends.get(target).emit(scene, {} if options is None else options)
+    options = {} if options is None else options
+    options.setdefault("max_output_bytes", limits.max_output_bytes)
+    out = backends.get(target).emit(scene, options)
     size = sum(map(len, out.values())) if isinstance(out, dict) else len(out)
     if size > limits.max_output_bytes:
         from .diagnostics import LimitError

@@ -87,3 +87,14 @@ def test_large_instance_set_is_one_line_per_instance():
     sdl = gencompile.compile(gencompile.load_string(text, "t.yaml"))
     assert sdl.count("\n  sphere {") == 100000
     assert sdl.count("color Black") == 1  # hoisted onto the union
+
+
+def test_output_limit_stops_at_the_generator_before_the_text_is_built():
+    from gencompile.diagnostics import LimitError
+    from gencompile.limits import Limits
+    text = ("objects:\n  - repeat: {t: {from: 0, to: 1, count: 500000}}\n"
+            "    sphere: {center: '[t, 0, 0]', radius: 0.01}\n")
+    with pytest.raises(LimitError) as e:
+        gencompile.compile(gencompile.load_string(text, "t.yaml"),
+                           limits=Limits(max_output_bytes=100_000))
+    assert e.value.span.line == 2 and "--max-output-bytes" in e.value.message
