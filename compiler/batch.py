@@ -141,37 +141,33 @@ def execute(tasks: list, jobs: int | None = None, scheduler: str | None = None,
             progress: Progress | None = None) -> list:
     """Run tasks on local processes, or on a Dask cluster when `scheduler` is given."""
     results = []
+    for r in _finished(tasks, jobs, scheduler):
+        results.append(r)
+        if progress:
+            progress.step(r)
+    return results
+
+
+def _finished(tasks: list, jobs, scheduler):
+    """Results in the order the tasks finish."""
     if not tasks:
-        return results
+        return
     if scheduler:
         from distributed import Client, as_completed
 
         with Client(scheduler, timeout="30s") as client:
-            futures = client.map(run_task, tasks, pure=False)
-            for fut in as_completed(futures):
-                r = fut.result()
-                results.append(r)
-                if progress:
-                    progress.step(r)
-        return results
+            for fut in as_completed(client.map(run_task, tasks, pure=False)):
+                yield fut.result()
+        return
     jobs = jobs or os.cpu_count() or 1
     if jobs == 1:
-        for t in tasks:
-            r = run_task(t)
-            results.append(r)
-            if progress:
-                progress.step(r)
-        return results
-    from concurrent.futures import ProcessPoolExecutor, as_completed as done
+        yield from map(run_task, tasks)
+        return
+    from concurrent.futures import ProcessPoolExecutor, as_completed
 
     with ProcessPoolExecutor(max_workers=jobs) as pool:
-        futures = [pool.submit(run_task, t) for t in tasks]
-        for fut in done(futures):
-            r = fut.result()
-            results.append(r)
-            if progress:
-                progress.step(r)
-    return results
+        for fut in as_completed([pool.submit(run_task, t) for t in tasks]):
+            yield fut.result()
 
 
 def plan(scenes, targets, out_dir, width, height, quality, params) -> list:
