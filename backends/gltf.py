@@ -81,38 +81,13 @@ class _Buffer:
         return len(self.accessors) - 1
 
 
-def _trs(m: np.ndarray):
-    """(translation, rotation quaternion xyzw, scale) of a matrix, or None if it shears."""
-    t = m[:3, 3]
-    a = m[:3, :3]
-    s = np.linalg.norm(a, axis=0)
-    if np.any(s < 1e-12):
-        return None
-    r = a / s
-    if np.linalg.det(r) < 0:
-        s[0], r[:, 0] = -s[0], -r[:, 0]
-    if not np.allclose(r.T @ r, np.eye(3), atol=1e-6):
-        return None
-    return t, _quaternion(r), s
-
-
-def _quaternion(r: np.ndarray):
-    w = math.sqrt(max(0.0, 1 + r[0, 0] + r[1, 1] + r[2, 2])) / 2
-    x = math.copysign(math.sqrt(max(0.0, 1 + r[0, 0] - r[1, 1] - r[2, 2])) / 2, r[2, 1] - r[1, 2])
-    y = math.copysign(math.sqrt(max(0.0, 1 - r[0, 0] + r[1, 1] - r[2, 2])) / 2, r[0, 2] - r[2, 0])
-    z = math.copysign(math.sqrt(max(0.0, 1 - r[0, 0] - r[1, 1] + r[2, 2])) / 2, r[1, 0] - r[0, 1])
-    q = np.array([x, y, z, w])
-    return q / np.linalg.norm(q)
-
-
 def _node_transform(node: dict, m: np.ndarray) -> bool:
     """Put 4x4 `m` on a glTF node as TRS; False when it is not decomposable."""
     if np.allclose(m, np.eye(4)):
         return True
-    trs = _trs(m)
-    if trs is None:
+    t, q, s, ok = (a[0] for a in _trs_batch(m[None]))
+    if not ok:
         return False
-    t, q, s = trs
     if not np.allclose(t, 0):
         node["translation"] = [float(x) for x in t]
     if not np.allclose(q, [0, 0, 0, 1]):
@@ -123,7 +98,8 @@ def _node_transform(node: dict, m: np.ndarray) -> bool:
 
 
 def _trs_batch(mats: np.ndarray):
-    """Vectorised _trs: (translations, quaternions, scales, decomposable mask)."""
+    """(translations, quaternions xyzw, scales, decomposable mask) of (N, 4, 4) matrices;
+    a matrix that shears is not decomposable."""
     t = mats[:, :3, 3]
     a = mats[:, :3, :3]
     s = np.linalg.norm(a, axis=1)                      # column norms, (N, 3)

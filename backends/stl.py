@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gencompile.mesh import mesh_arrays, to_frame
+from gencompile.mesh import to_frame
 
 from . import _meshio
 
@@ -19,7 +19,7 @@ def emit(scene, options: dict | None = None) -> bytes:
     options = {} if options is None else options
     meshes = []
     for s in _meshio.solids(scene, options):
-        v, f = mesh_arrays(s.manifold)
+        v, f = s.arrays()
         v, f = to_frame(v, f, "zup", options.get("scale", 1.0))
         meshes.append(trimesh.Trimesh(v, f, process=False))
     if not meshes:

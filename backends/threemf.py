@@ -11,7 +11,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from gencompile.mesh import mesh_arrays, to_frame
+from gencompile.mesh import to_frame
 from gencompile.pbr import pbr
 
 from . import _meshio
@@ -59,7 +59,7 @@ def emit(scene, options: dict | None = None) -> bytes:
                    f'displaycolor="{_hex(pbr(s.material, scene.default_finish).base_color)}"/>\n')
     out.append("  </basematerials>\n")
     for k, s in enumerate(solids):
-        v, f = mesh_arrays(s.manifold)
+        v, f = s.arrays()
         v, f = to_frame(v, f, "zup", options.get("scale", 1.0))
         out.append(f'  <object id="{k + 2}" type="model" name={quoteattr(s.name)} '
                    f'pid="1" pindex="{k}">\n   <mesh>\n    <vertices>\n')

@@ -14,7 +14,7 @@ import os
 import shutil
 import sys
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 
 from . import __version__
 
@@ -257,7 +257,3 @@ def _load_cache(out_dir) -> dict:
 def _save_cache(out_dir, cache) -> None:
     from .output import write_atomic
     write_atomic(os.path.join(out_dir, CACHE_FILE), json.dumps(cache, indent=1, sort_keys=True))
-
-
-def results_json(results) -> str:
-    return json.dumps([asdict(r) for r in results], indent=1)

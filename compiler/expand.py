@@ -64,8 +64,7 @@ class Expander:
         self.calls = 0
         self.defs_src = self.data.get("define", {}) or {}
         self.mats_src = self.data.get("materials", {}) or {}
-        self.definitions: dict = {}     # name -> ir.Definition (parameterless, shared)
-        self._def_order: list = []
+        self.definitions: dict = {}     # name -> ir.Definition, in first-use order
         self._mat_cache: dict = {}
         self._mat_stack: list = []
         self._seen: dict = {}
@@ -177,7 +176,7 @@ class Expander:
         return ir.Scene(source_file=self.doc.file, camera=camera, lights=lights,
                         settings=settings, objects=objects, background=background, fog=fog,
                         default_finish=default_finish,
-                        definitions=[self.definitions[n] for n in self._def_order],
+                        definitions=list(self.definitions.values()),
                         params=params)
 
     def _params(self, names: dict) -> dict:
@@ -674,7 +673,6 @@ class Expander:
                                                       children=nodes)
         d = ir.Definition(name=name, body=node, span=self.span(bpath))
         self.definitions[name] = d
-        self._def_order.append(name)
         return d
 
     # ------------------------------------------------------------ batches

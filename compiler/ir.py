@@ -256,11 +256,6 @@ class Scene:
     params: dict = field(default_factory=dict)
 
 
-def batched(a: np.ndarray, base_ndim: int) -> bool:
-    """True when `a` carries a per-instance leading axis beyond its base rank."""
-    return a is not None and np.ndim(a) > base_ndim
-
-
 def transform_matrix(t: Transform) -> np.ndarray:
     """The 4x4 (column-vector, p' = M p) matrix of one unbatched Transform."""
     m = np.eye(4)

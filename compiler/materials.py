@@ -238,8 +238,4 @@ RADIOSITY_KEYS = ("pretrace_start", "pretrace_end", "count", "nearest_count", "e
                   "recursion_limit", "low_error_factor", "gray_threshold", "minimum_reuse",
                   "brightness", "adc_bailout")
 
-PATTERNS = ("bozo", "granite", "agate", "marble", "wood", "spotted", "leopard", "onion",
-            "gradient_x", "gradient_y", "gradient_z", "checker", "wrinkles", "ripples",
-            "waves", "dents", "bumps")
-
 NORMAL_PATTERNS = ("bumps", "dents", "wrinkles", "ripples", "waves")

@@ -74,6 +74,13 @@ class Solid:
     manifold: object
     material: ir.Material | None
     span: object = None
+    _arrays: tuple | None = None
+
+    def arrays(self) -> tuple:
+        """(vertices, triangles) of the manifold, extracted once."""
+        if self._arrays is None:
+            self._arrays = mesh_arrays(self.manifold)
+        return self._arrays
 
 
 @dataclass
@@ -469,13 +476,20 @@ def selected(scene: ir.Scene, only=None) -> list:
 def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
                   progress=None, only=None) -> Evaluation:
     """Meshes for viewers: unions kept as members, instance sets kept as placements."""
+    def one(ev, out, k, obj):
+        _display(ev, obj, np.eye(4), None, _object_name(obj, k), out.parts)
+    return _each_object(scene, quality, strict, progress, only, one)
+
+
+def _each_object(scene, quality, strict, progress, only, visit) -> Evaluation:
+    """Run visit(evaluator, evaluation, index, object) over the selected top-level objects."""
     ev = Evaluator(scene, quality, strict, progress)
     out = Evaluation()
     objs = selected(scene, only)
-    for k, obj in objs:
-        _display(ev, obj, np.eye(4), None, _object_name(obj, k), out.parts)
+    for done, (k, obj) in enumerate(objs, 1):
+        visit(ev, out, k, obj)
         if progress:
-            progress(k + 1, len(objs), "objects")
+            progress(done, len(objs), "objects")
     out.warnings = ev.warnings
     return out
 
@@ -548,18 +562,12 @@ def _material_at(m: ir.Material | None, k: int):
 def print_solids(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
                  progress=None, only=None) -> Evaluation:
     """One closed manifold solid per top-level object (those with a finite mesh)."""
-    ev = Evaluator(scene, quality, strict, progress)
-    out = Evaluation()
-    objs = selected(scene, only)
-    for k, obj in objs:
+    def one(ev, out, k, obj):
         s = ev.solid(obj)
         if s is not None and s.num_tri() > 0:
             out.solids.append(Solid(_object_name(obj, k), ev.check(s, obj, "the object"),
                                     obj.material, obj.span))
-        if progress:
-            progress(k + 1, len(objs), "objects")
-    out.warnings = ev.warnings
-    return out
+    return _each_object(scene, quality, strict, progress, only, one)
 
 
 # ---------------------------------------------------------------- frames

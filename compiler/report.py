@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .mesh import FRAMES, mesh_arrays
+from .mesh import FRAMES
 
 MAX_WALL_SAMPLES = 600
 
@@ -52,7 +52,7 @@ def printability(solids, scale: float = 1.0, min_wall: float = 0.8, units: str =
     frame = FRAMES["zup"] * scale
     for s in solids:
         man = s.manifold
-        v, f = mesh_arrays(man)
+        v, f = s.arrays()
         out_v = v @ frame.T
         lo, hi = out_v.min(axis=0), out_v.max(axis=0)
         parts = len(man.decompose())

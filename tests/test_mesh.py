@@ -121,3 +121,10 @@ def test_sierpinski_matches_openscad(tmp_path, depth):
     ref = _openscad_volume(os.path.join(ROOT, "tests/scad/sierpinski.scad"), tmp_path,
                            depth=depth)
     assert ours.volume() == pytest.approx(ref, rel=1e-9)
+
+
+def test_progress_counts_the_selected_objects():
+    seen = []
+    print_solids(gencompile.build(os.path.join(ROOT, "examples/thesis/fig04.yaml")),
+                 only=["egb_part"], progress=lambda i, n, label: seen.append((i, n, label)))
+    assert seen[-1] == (1, 1, "objects")      # not (4, 1): the part is the 4th object
