@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import ir
+from . import ir, unions
 from .diagnostics import BackendError, Warning_
 
 try:
@@ -294,14 +294,12 @@ class Evaluator:
         return nrm, d
 
     def csg(self, n: ir.CSG, i=None):
-        solids, planes = self._members(n, i)
         if n.op in ("union", "merge"):
-            for _ in planes:
-                self.warn("an infinite plane in a union has no finite mesh; it is left out",
-                          n.span)
-            if not solids:
+            parts = self._union_parts(n, i)
+            if not parts:
                 return None
-            return self.check(m3d.Manifold.batch_boolean(solids, m3d.OpType.Add), n, n.op)
+            return self.check(unions.union_all(parts, self._ticker(n.op)), n, n.op)
+        solids, planes = self._members(n, i)
         if n.op == "intersection":
             if not solids:
                 self.warn("an intersection of planes only is infinite; it is left out", n.span)
@@ -353,66 +351,47 @@ class Evaluator:
 
     def instances(self, n: ir.InstanceSet):
         """All instances unioned into one Manifold (for printing and for CSG)."""
+        parts = self.instance_parts(n)
+        if not parts:
+            return None
+        return self.check(unions.union_all(parts), n, f"the union of {n.count} instances")
+
+    def instance_parts(self, n: ir.InstanceSet) -> list:
+        """Manifolds whose union is the instance set (in the set's own frame): one per
+        colour of a dense chain (unions.chain_parts), else the flat batch union."""
         base, mats = self.template_and_placements(n)
         if base is not None:
             pieces = [base.transform(_affine(m)) for m in mats]
         else:
             pieces = [s for k in range(n.count) if (s := self.solid(n.template, k)) is not None]
         if not pieces:
-            return None
-        if _neighbours_overlap(pieces):
-            tick = None
-            if self.progress is not None:
-                def tick(done, total):
-                    self.progress(done, total, f"union of {n.count} instances")
-            man = union_grouped(pieces, tick=tick)
+            return []
+        what = f"the union of {n.count} instances"
+        if unions.is_dense_chain(pieces):
+            parts = unions.chain_parts(pieces, tick=self._ticker(f"union of {n.count} instances"))
         else:
-            man = m3d.Manifold.batch_boolean(pieces, m3d.OpType.Add)
-        return self.check(man, n, f"the union of {n.count} instances")
+            parts = [m3d.Manifold.batch_boolean(pieces, m3d.OpType.Add)]
+        return [self.check(p, n, what) for p in parts]
 
+    def _union_parts(self, n: ir.CSG, i) -> list:
+        """Manifolds whose union is the union node: an instance set among its members
+        contributes its parts, so all of them are unioned in one order."""
+        parts = []
+        for c in n.children:
+            if isinstance(c, ir.Plane):
+                self.warn("an infinite plane in a union has no finite mesh; it is left out",
+                          n.span)
+            elif isinstance(c, ir.InstanceSet) and i is None:
+                m = _affine(node_matrix(c)) if c.transforms else None
+                parts += [p if m is None else p.transform(m) for p in self.instance_parts(c)]
+            elif (s := self.solid(c, i)) is not None:
+                parts.append(s)
+        return parts
 
-def _neighbours_overlap(pieces: list) -> bool:
-    """Do consecutive pieces mostly overlap (a dense chain, like spheres on a curve)?
-
-    Such chains are unioned in groups (union_grouped); pieces that merely touch, like
-    the Sierpinski leaves, go faster as one flat batch_boolean.
-    """
-    if len(pieces) < 64:
-        return False
-    ks = np.linspace(0, len(pieces) - 2, min(1000, len(pieces) - 1)).astype(int)
-    a = np.array([pieces[k].bounding_box() for k in ks])        # a sample of pairs
-    b = np.array([pieces[k + 1].bounding_box() for k in ks])    # (k, k + 1)
-    inter = np.clip(np.minimum(a[:, 3:], b[:, 3:]) - np.maximum(a[:, :3], b[:, :3]), 0,
-                    None).prod(axis=1)
-    vol = np.minimum((a[:, 3:] - a[:, :3]).prod(axis=1), (b[:, 3:] - b[:, :3]).prod(axis=1))
-    return bool(np.median(inter / np.maximum(vol, 1e-300)) > 0.25)
-
-
-def union_grouped(pieces: list, group: int = 16, tick=None):
-    """Union many solids: small batches of neighbours first, then their results.
-
-    Instances of a generator are usually placed along a curve, so neighbours in the
-    list overlap and distant ones do not. Each level is evaluated before the next one
-    is built: left lazy, manifold3d flattens the whole tree into one batch, which for
-    fig14's 20 001 spheres took 70 s against 13 s this way.
-    """
-    level = list(pieces)
-    total = sum(math.ceil(len(pieces) / group ** k) for k in range(1, 64)
-                if len(pieces) > group ** (k - 1))
-    done = 0
-    while len(level) > 1:
-        nxt = []
-        for k in range(0, len(level), group):
-            chunk = level[k:k + group]
-            man = chunk[0] if len(chunk) == 1 else \
-                m3d.Manifold.batch_boolean(chunk, m3d.OpType.Add)
-            man.num_tri()   # force evaluation (see above)
-            nxt.append(man)
-            done += 1
-            if tick is not None and (done % 8 == 0 or done == total):
-                tick(done, total)
-        level = nxt
-    return level[0]
+    def _ticker(self, label: str):
+        if self.progress is None:
+            return None
+        return lambda done, total: self.progress(done, total, label)
 
 
 def _batched_fields(t: ir.Node) -> list:

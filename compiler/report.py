@@ -6,6 +6,8 @@ zero-width joint) and for walls thinner than `min_wall`.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .mesh import FRAMES
@@ -15,10 +17,12 @@ MAX_WALL_SAMPLES = 600
 
 def _touching_points(v: np.ndarray, f: np.ndarray) -> int:
     """Places where separate vertices share one position: parts meeting at a vertex or edge."""
-    used = np.unique(f)
-    keys = np.round(v[used] / max(float(np.abs(v).max()), 1e-12), 9)
-    _, counts = np.unique(keys, axis=0, return_counts=True)
-    return int(np.sum(counts > 1))
+    used = np.zeros(len(v), dtype=bool)
+    used[f.ravel()] = True
+    keys = np.round(v[used] / max(float(np.abs(v).max()), 1e-12) * 1e9).astype(np.int64)
+    keys = keys[np.lexsort(keys.T)]
+    same = np.all(keys[1:] == keys[:-1], axis=1)          # runs of one position
+    return int(np.sum(same[1:] & ~same[:-1]) + (same[0] if len(same) else 0))
 
 
 def _thinnest_wall(man, v, f, samples: int) -> float:
@@ -35,14 +39,20 @@ def _thinnest_wall(man, v, f, samples: int) -> float:
     n = n[ok] / length[ok, None]
     size = float(np.linalg.norm(v.max(axis=0) - v.min(axis=0)))
     eps = 1e-7 * size
+    first = min(size, 2 * math.sqrt(man.surface_area() / len(f)))
     best = float("inf")
     for c, d in zip(centre, n):
         start = c - d * eps
-        hits = man.ray_cast(tuple(start), tuple(start - d * size))
-        for h in hits:
-            if h.distance * size > 10 * eps:
-                best = min(best, h.distance * size)
+        length = first       # a long diagonal ray is slow to cast: lengthen as needed
+        while True:
+            hits = [h.distance * length for h in
+                    man.ray_cast(tuple(start), tuple(start - d * length))]
+            far = [h for h in hits if h > 10 * eps]
+            if far or length >= size:
                 break
+            length = min(2 * length, size)
+        if far:
+            best = min(best, far[0])
     return best
 
 
