@@ -5,7 +5,8 @@ import sys
 
 import numpy as np
 
-from gencompile.mesh import Quality, display_parts, print_solids
+from gencompile.diagnostics import Warning_
+from gencompile.mesh import Quality, display_parts, print_solids, to_frame
 
 UNITS = {"mm": "millimeter", "cm": "centimeter", "m": "meter", "in": "inch",
          "ft": "foot", "um": "micron"}
@@ -40,6 +41,41 @@ def solids(scene, options):
                                               options.get("min_wall", 0.8),
                                               options.get("units", "mm"))
     return ev.solids
+
+
+def printable_arrays(solid, options: dict) -> tuple:
+    """A solid's (vertices, triangles) as printers read them: z up, scaled, float32.
+
+    STL stores float32 and slicers read 3MF into float32, so vertices that float32
+    makes coincide (slivers of big unions, like fig14's) would read back as triangles
+    with a zero-length edge and edges shared by four triangles. Such vertices are
+    merged here and the triangles they flatten dropped; if an edge is then still not
+    shared by exactly two triangles, a warning says the file is not watertight.
+    Positions stay float64 (3MF writes 9 digits).
+    """
+    v, f = to_frame(*solid.arrays(), "zup", options.get("scale", 1.0))
+    v32 = v.astype(np.float32)
+    order = np.lexsort(v32.T[::-1])
+    sv = v32[order]
+    first = np.r_[True, np.any(sv[1:] != sv[:-1], axis=1)]
+    if first.all():
+        return v, f
+    group = np.empty(len(v), dtype=np.int64)
+    group[order] = np.cumsum(first) - 1
+    keeper = np.full(int(first.sum()), len(v), dtype=np.int64)   # lowest index per group
+    np.minimum.at(keeper, group, np.arange(len(v)))
+    used = np.zeros(len(v), dtype=bool)
+    used[keeper] = True
+    new_index = np.cumsum(used) - 1
+    f = new_index[keeper[group[f]]]
+    f = f[(f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 2] != f[:, 0])]
+    edges = np.sort(f[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+    _, uses = np.unique(edges[:, 0] * int(used.sum()) + edges[:, 1], return_counts=True)
+    if np.any(uses != 2):
+        options.setdefault("warnings", []).append(Warning_(
+            f"'{solid.name}' is not watertight at the file's float32 precision "
+            f"({int(np.sum(uses != 2))} edges)", solid.span))
+    return v[used], f
 
 
 def parts(scene, options):

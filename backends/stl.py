@@ -3,8 +3,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from gencompile.mesh import to_frame
-
 from . import _meshio
 
 NAME = "stl"
@@ -19,8 +17,7 @@ def emit(scene, options: dict | None = None) -> bytes:
     options = {} if options is None else options
     meshes = []
     for s in _meshio.solids(scene, options):
-        v, f = s.arrays()
-        v, f = to_frame(v, f, "zup", options.get("scale", 1.0))
+        v, f = _meshio.printable_arrays(s, options)
         meshes.append(trimesh.Trimesh(v, f, process=False))
     if not meshes:
         from gencompile.diagnostics import BackendError

@@ -11,7 +11,6 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from gencompile.mesh import to_frame
 from gencompile.pbr import pbr
 
 from . import _meshio
@@ -59,8 +58,7 @@ def emit(scene, options: dict | None = None) -> bytes:
                    f'displaycolor="{_hex(pbr(s.material, scene.default_finish).base_color)}"/>\n')
     out.append("  </basematerials>\n")
     for k, s in enumerate(solids):
-        v, f = s.arrays()
-        v, f = to_frame(v, f, "zup", options.get("scale", 1.0))
+        v, f = _meshio.printable_arrays(s, options)
         out.append(f'  <object id="{k + 2}" type="model" name={quoteattr(s.name)} '
                    f'pid="1" pindex="{k}">\n   <mesh>\n    <vertices>\n')
         out.append(_meshio.rows('     <vertex x="%.9g" y="%.9g" z="%.9g"/>\n', v))

@@ -14,6 +14,7 @@ import pytest
 import trimesh
 
 import gencompile
+from gencompile.mesh import print_solids
 
 from conftest import ROOT, requires
 
@@ -183,6 +184,32 @@ def test_stl_is_a_closed_outward_solid_with_scale():
     assert mesh.volume == pytest.approx(283.568453 * 8, rel=1e-5)
     # z up for printing: the part's height (scene y from 9 to 18) is along z
     assert mesh.bounds[:, 2] == pytest.approx([21, 39], abs=1e-4)   # y 10.5..19.5, x2
+
+
+SLIVER = """objects:
+  - union:
+      - box: {corner1: [1, 1, 1], corner2: [2, 2, 2]}
+      - box: {corner1: [1.0000000001, 1.5, 1.5], corner2: [3, 2.5, 2.5]}
+"""
+
+
+def test_vertices_float32_merges_leave_the_stl_and_3mf_watertight():
+    # the union's sliver has vertices 1e-10 apart: one float32 position in the file
+    (s,) = print_solids(gencompile.build(gencompile.load_string(
+        SLIVER, "t.yaml"))).solids
+    v, _ = s.arrays()
+    assert len(np.unique(v.astype(np.float32), axis=0)) < len(v)
+    mesh = trimesh.load(trimesh.util.wrap_as_stream(compile_text(SLIVER, "stl")),
+                        file_type="stl")
+    assert mesh.is_watertight and mesh.is_winding_consistent
+    assert mesh.volume == pytest.approx(2.75, rel=1e-9)
+    with zipfile.ZipFile(trimesh.util.wrap_as_stream(compile_text(SLIVER, "3mf"))) as z:
+        model = z.read("3D/3dmodel.model").decode()
+    import re
+    v = np.array(re.findall(r'x="([^"]+)" y="([^"]+)" z="([^"]+)"', model), dtype=np.float32)
+    f = np.array(re.findall(r'v1="(\d+)" v2="(\d+)" v3="(\d+)"', model), dtype=np.int64)
+    assert len(np.unique(v, axis=0)) == len(v)           # no two vertices at one position
+    assert trimesh.Trimesh(v, f, process=False).is_watertight
 
 
 def test_3mf_names_colours_units_and_determinism():
