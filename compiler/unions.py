@@ -1,24 +1,29 @@
 """Fast unions of many solids with manifold3d (the mesh backends' big booleans).
 
-manifold3d's boolean costs a fixed ~0.25 ms plus ~1 us per triangle of both operands,
-and every boolean reprocesses its operands whole. Three things follow, measured on
-fig14's 20 001 spheres along a curve and 201 cones (bench/run.py --only mesh):
+manifold3d's boolean costs a fixed ~0.25 ms plus ~1 us per triangle of both operands
+(2 cores), and reprocesses its operands whole. Measured on fig14's 20 001 spheres
+along a curve and 201 cones from it (bench/run.py --only mesh):
 
 * `chain_parts`: pieces that overlap their neighbours in the list (spheres along a
-  curve) are cut into runs of `group` consecutive pieces; runs whose bounding boxes do
-  not meet get one colour. Within a colour, the k-th pieces of all runs are disjoint,
-  so they are composed (no boolean) into one Manifold, and the `group` composites are
-  unioned pairwise: each boolean does one small union in every run at once. A colour
-  is then a handful of booleans instead of one per piece (the fixed cost), and its
-  operands are far smaller than the whole chain (the per-triangle cost).
-* `union_all`: parts are unioned smallest first (a Huffman order), each result
-  evaluated before the next boolean is built. Left lazy, manifold3d flattens nested
-  unions into one batch, which for fig14 took 70 s.
-* A part with long triangles (a thin cone from the curve to the centre) unioned with
-  a dense part has huge bounding boxes per triangle, and the boolean tests each
-  against every triangle of the dense part inside its box: 14 s for fig14's cones.
-  Such parts are first refined to edges a few times the dense part's, and the extra
-  coplanar vertices are simplified away after the union (2 s + 1.6 s).
+  curve) are cut into runs of `group` consecutive pieces, and runs whose bounding
+  boxes do not meet share a colour. Within a colour the k-th pieces of all runs are
+  disjoint, so they are composed (no boolean) into one Manifold, and the `group`
+  composites are unioned pairwise, neighbours first: each boolean does one small
+  union in every run of the colour at once. The fixed cost is paid a few hundred
+  times instead of 20 000 (the spheres, with `union_all`: 8.2 s, against 12.9 s for
+  groups of 16 neighbours unioned level by level).
+* `union_all`: the colours (and the other members of the union) are unioned smallest
+  first, each result evaluated before the next boolean is built: left lazy,
+  manifold3d flattens nested unions into one batch (70 s for the spheres).
+* A part with long triangles (a thin cone from the curve to the centre) next to a
+  dense part has a huge bounding box per triangle, and the boolean tests each one
+  against every triangle of the dense part inside it: 14 s for fig14's cones. Such
+  parts are refined first to edges `EDGE_FACTOR` times the dense part's typical
+  edge, and the extra coplanar vertices are simplified away after the union.
+
+What is left is per-triangle work: each of the solid's 1.47M triangles passes
+through about five booleans (log2 of how many spheres overlap one point), about 8 s
+for the spheres on this machine's 2 cores.
 """
 from __future__ import annotations
 
@@ -71,7 +76,7 @@ def colour_disjoint(boxes: np.ndarray) -> np.ndarray:
     return out
 
 
-def chain_parts(pieces: list, group: int = 16, tick=None) -> list:
+def chain_parts(pieces: list, group: int = 32, tick=None) -> list:
     """Manifolds whose union is the union of `pieces` (a dense chain), one per colour
     of runs of `group` consecutive pieces (see the module's docstring)."""
     n = len(pieces)
