@@ -298,7 +298,8 @@ class Evaluator:
             parts = self._union_parts(n, i)
             if not parts:
                 return None
-            return self.check(unions.union_all(parts, self._ticker(n.op)), n, n.op)
+            tick = self._ticker(f"{n.op} of {len(parts)} parts")
+            return self.check(unions.union_all(parts, tick), n, n.op)
         solids, planes = self._members(n, i)
         if n.op == "intersection":
             if not solids:
@@ -354,7 +355,8 @@ class Evaluator:
         parts = self.instance_parts(n)
         if not parts:
             return None
-        return self.check(unions.union_all(parts), n, f"the union of {n.count} instances")
+        return self.check(unions.union_all(parts, self._ticker(f"merging {len(parts)} parts")),
+                          n, f"the union of {n.count} instances")
 
     def instance_parts(self, n: ir.InstanceSet) -> list:
         """Manifolds whose union is the instance set (in the set's own frame): one per
@@ -366,12 +368,13 @@ class Evaluator:
             pieces = [s for k in range(n.count) if (s := self.solid(n.template, k)) is not None]
         if not pieces:
             return []
-        what = f"the union of {n.count} instances"
-        if unions.is_dense_chain(pieces):
-            parts = unions.chain_parts(pieces, tick=self._ticker(f"union of {n.count} instances"))
+        boxes = unions.boxes_of(pieces)
+        if unions.is_dense_chain(boxes):
+            parts = unions.chain_parts(pieces, boxes,
+                                       tick=self._ticker(f"union of {n.count} instances"))
         else:
             parts = [m3d.Manifold.batch_boolean(pieces, m3d.OpType.Add)]
-        return [self.check(p, n, what) for p in parts]
+        return [self.check(p, n, f"the union of {n.count} instances") for p in parts]
 
     def _union_parts(self, n: ir.CSG, i) -> list:
         """Manifolds whose union is the union node: an instance set among its members

@@ -41,17 +41,19 @@ DENSE_TRIANGLES = 100_000     # a part this big makes long triangles elsewhere c
 EDGE_FACTOR = 25.0            # refine long edges to this many typical dense edges
 
 
-def is_dense_chain(pieces: list) -> bool:
-    """Do consecutive pieces mostly overlap (like spheres along a curve)?
+def boxes_of(pieces: list) -> np.ndarray:
+    """(N, 6) bounding boxes (min xyz, max xyz) of Manifolds."""
+    return np.array([p.bounding_box() for p in pieces], dtype=float).reshape(-1, 6)
 
-    Such chains go to `chain_parts`; pieces that merely touch, like the Sierpinski
-    leaves, go faster as one flat batch_boolean (manifold3d composes disjoint ones).
+
+def is_dense_chain(boxes: np.ndarray) -> bool:
+    """Do consecutive pieces (given by their boxes) mostly overlap, like spheres along
+    a curve? Such chains go to `chain_parts`; pieces that merely touch, like the
+    Sierpinski leaves, go faster as one flat batch_boolean (it composes disjoint ones).
     """
-    if len(pieces) < 64:
+    if len(boxes) < 64:
         return False
-    ks = np.linspace(0, len(pieces) - 2, min(1000, len(pieces) - 1)).astype(int)
-    a = np.array([pieces[k].bounding_box() for k in ks])        # a sample of pairs
-    b = np.array([pieces[k + 1].bounding_box() for k in ks])    # (k, k + 1)
+    a, b = boxes[:-1], boxes[1:]                                   # pairs (k, k + 1)
     inter = np.clip(np.minimum(a[:, 3:], b[:, 3:]) - np.maximum(a[:, :3], b[:, :3]), 0,
                     None).prod(axis=1)
     vol = np.minimum((a[:, 3:] - a[:, :3]).prod(axis=1), (b[:, 3:] - b[:, :3]).prod(axis=1))
@@ -76,11 +78,11 @@ def colour_disjoint(boxes: np.ndarray) -> np.ndarray:
     return out
 
 
-def chain_parts(pieces: list, group: int = 32, tick=None) -> list:
-    """Manifolds whose union is the union of `pieces` (a dense chain), one per colour
-    of runs of `group` consecutive pieces (see the module's docstring)."""
+def chain_parts(pieces: list, boxes: np.ndarray, group: int = 32, tick=None) -> list:
+    """Manifolds whose union is the union of `pieces` (a dense chain, with their
+    `boxes_of`), one per colour of runs of `group` consecutive pieces (see the
+    module's docstring)."""
     n = len(pieces)
-    boxes = np.array([p.bounding_box() for p in pieces], dtype=float)
     starts = np.arange(0, n, group)
     run_boxes = np.array([np.r_[boxes[s:s + group, :3].min(axis=0),
                                 boxes[s:s + group, 3:].max(axis=0)] for s in starts])
@@ -121,9 +123,9 @@ def _typical_edge(man) -> float:
 
 
 def _longest_edge(man) -> float:
-    mesh = man.to_mesh()
-    v = np.asarray(mesh.vert_properties, dtype=np.float64)[:, :3]
-    t = v[np.asarray(mesh.tri_verts, dtype=np.int64)]
+    from .mesh import mesh_arrays      # mesh imports this module
+    v, f = mesh_arrays(man)
+    t = v[f]
     if len(t) == 0:
         return 0.0
     return float(np.linalg.norm(t - t[:, [1, 2, 0]], axis=2).max())
