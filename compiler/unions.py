@@ -7,8 +7,8 @@ along a curve and 201 cones from it (bench/run.py --only mesh):
 * `chain_parts`: pieces that overlap their neighbours in the list (spheres along a
   curve) are cut into runs of `group` consecutive pieces, and runs whose bounding
   boxes do not meet share a colour. Within a colour the k-th pieces of all runs are
-  disjoint, so they are composed (no boolean) into one Manifold, and the `group`
-  composites are unioned pairwise, neighbours first: each boolean does one small
+  disjoint, so they are composed into one Manifold (no intersection work), and the
+  `group` composites are unioned pairwise, neighbours first: each boolean does one small
   union in every run of the colour at once. The fixed cost is paid a few hundred
   times instead of 20 000 (the spheres, with `union_all`: 8.2 s, against 12.9 s for
   groups of 16 neighbours unioned level by level).
