@@ -368,9 +368,8 @@ class Evaluator:
             pieces = [s for k in range(n.count) if (s := self.solid(n.template, k)) is not None]
         if not pieces:
             return []
-        boxes = unions.boxes_of(pieces)
-        if unions.is_dense_chain(boxes):
-            parts = unions.chain_parts(pieces, boxes,
+        if unions.is_dense_chain(pieces):
+            parts = unions.chain_parts(pieces,
                                        tick=self._ticker(f"union of {n.count} instances"))
         else:
             parts = [m3d.Manifold.batch_boolean(pieces, m3d.OpType.Add)]

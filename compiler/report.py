@@ -21,8 +21,8 @@ def _touching_points(v: np.ndarray, f: np.ndarray) -> int:
     used[f.ravel()] = True
     keys = np.round(v[used] / max(float(np.abs(v).max()), 1e-12) * 1e9).astype(np.int64)
     keys = keys[np.lexsort(keys.T)]
-    same = np.all(keys[1:] == keys[:-1], axis=1)          # runs of one position
-    return int(np.sum(same[1:] & ~same[:-1]) + (same[0] if len(same) else 0))
+    same = np.all(keys[1:] == keys[:-1], axis=1)          # k + 1 repeats k's position
+    return int(np.sum(same & ~np.r_[False, same[:-1]]))   # count where runs start
 
 
 def _thinnest_wall(man, v, f, samples: int) -> float:

@@ -46,14 +46,16 @@ def boxes_of(pieces: list) -> np.ndarray:
     return np.array([p.bounding_box() for p in pieces], dtype=float).reshape(-1, 6)
 
 
-def is_dense_chain(boxes: np.ndarray) -> bool:
-    """Do consecutive pieces (given by their boxes) mostly overlap, like spheres along
-    a curve? Such chains go to `chain_parts`; pieces that merely touch, like the
-    Sierpinski leaves, go faster as one flat batch_boolean (it composes disjoint ones).
+def is_dense_chain(pieces: list) -> bool:
+    """Do consecutive pieces mostly overlap, like spheres along a curve? (A sample of
+    up to 1000 neighbour pairs decides.) Such chains go to `chain_parts`; pieces that
+    merely touch, like the Sierpinski leaves, go faster as one flat batch_boolean.
     """
-    if len(boxes) < 64:
+    if len(pieces) < 64:
         return False
-    a, b = boxes[:-1], boxes[1:]                                   # pairs (k, k + 1)
+    ks = np.linspace(0, len(pieces) - 2, min(1000, len(pieces) - 1)).astype(int)
+    a = boxes_of([pieces[k] for k in ks])
+    b = boxes_of([pieces[k + 1] for k in ks])
     inter = np.clip(np.minimum(a[:, 3:], b[:, 3:]) - np.maximum(a[:, :3], b[:, :3]), 0,
                     None).prod(axis=1)
     vol = np.minimum((a[:, 3:] - a[:, :3]).prod(axis=1), (b[:, 3:] - b[:, :3]).prod(axis=1))
@@ -78,11 +80,11 @@ def colour_disjoint(boxes: np.ndarray) -> np.ndarray:
     return out
 
 
-def chain_parts(pieces: list, boxes: np.ndarray, group: int = 32, tick=None) -> list:
-    """Manifolds whose union is the union of `pieces` (a dense chain, with their
-    `boxes_of`), one per colour of runs of `group` consecutive pieces (see the
-    module's docstring)."""
+def chain_parts(pieces: list, group: int = 32, tick=None) -> list:
+    """Manifolds whose union is the union of `pieces` (a dense chain), one per colour
+    of runs of `group` consecutive pieces (see the module's docstring)."""
     n = len(pieces)
+    boxes = boxes_of(pieces)
     starts = np.arange(0, n, group)
     run_boxes = np.array([np.r_[boxes[s:s + group, :3].min(axis=0),
                                 boxes[s:s + group, 3:].max(axis=0)] for s in starts])

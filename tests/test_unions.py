@@ -37,9 +37,8 @@ def test_colours_hold_pairwise_disjoint_boxes():
 
 def test_a_self_crossing_chain_unions_to_the_plain_union():
     pieces = curve_spheres(1500)
-    boxes = unions.boxes_of(pieces)
-    assert unions.is_dense_chain(boxes)
-    parts = unions.chain_parts(pieces, boxes, group=16)
+    assert unions.is_dense_chain(pieces)
+    parts = unions.chain_parts(pieces, group=16)
     assert 2 <= len(parts) < 20
     assert all(p.status() == m3d.Error.NoError for p in parts)
     ours = unions.union_all(parts)
@@ -53,8 +52,8 @@ def test_a_self_crossing_chain_unions_to_the_plain_union():
 def test_touching_pieces_are_not_a_dense_chain():
     cube = m3d.Manifold.cube((1, 1, 1))
     row = [cube.translate((float(k), 0, 0)) for k in range(100)]
-    assert not unions.is_dense_chain(unions.boxes_of(row))
-    assert not unions.is_dense_chain(unions.boxes_of(curve_spheres(40)))      # too few to bother
+    assert not unions.is_dense_chain(row)
+    assert not unions.is_dense_chain(curve_spheres(40))      # too few to bother
 
 
 def test_long_triangles_next_to_a_dense_part_are_refined_then_simplified():
