@@ -55,8 +55,10 @@ class _Env:
 class Expander:
     """Turns a validated Document into an ir.Scene."""
 
-    def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits()):
+    def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits(),
+                 vectorise: bool = True):
         self.doc = doc
+        self.vectorise = vectorise
         self.data = doc.data
         self.overrides = dict(overrides or {})
         self.limits = limits
@@ -686,6 +688,8 @@ class Expander:
     # expanded member by member instead.
 
     def _batch_entry(self, vectorised, fallback) -> list:
+        if not self.vectorise:
+            return fallback()
         saved = (self.instances, self.calls)
         try:
             parts = vectorised()
@@ -915,9 +919,13 @@ class _Required:
 _REQUIRED = _Required()
 
 
-def expand(doc: Document, overrides: dict | None = None, limits: Limits = Limits()) -> ir.Scene:
-    """Expand a validated Document into an ir.Scene (params overridden by `overrides`)."""
-    ex = Expander(doc, overrides, limits)
+def expand(doc: Document, overrides: dict | None = None, limits: Limits = Limits(),
+           vectorise: bool = True) -> ir.Scene:
+    """Expand a validated Document into an ir.Scene (params overridden by `overrides`).
+
+    vectorise=False expands every generator member by member (the fallback path).
+    """
+    ex = Expander(doc, overrides, limits, vectorise)
     return ex.scene()
 
 

@@ -86,3 +86,89 @@ scenes = st.builds(
 
 def scene_text(scene: dict) -> str:
     return yaml.safe_dump(scene, sort_keys=False)
+
+# ---------------------------------------------------------------- generative scenes
+#
+# Generators, templates (called alone, in sibling groups, recursively), conditions that
+# differ per instance, per-instance colours and shared definitions: what the batched
+# expansion vectorises and the per-member expansion does value by value.
+
+small = st.integers(-3, 3)
+exprs_t = st.sampled_from(["t", "t*2 - 1", "sin(t*pi)", "a", "a + t", "b*0.5", "k"])
+exprs_num = st.sampled_from(["0.3", "0.2 + 0.1*abs(a)", "0.1 + rand(a + 7)*0.3", "0.25"])
+
+
+def _vec_expr(e1, e2, e3):
+    return f"[{e1}, {e2}, {e3}]"
+
+
+gen_vectors = st.builds(_vec_expr, st.sampled_from(["a", "a*2", "t", "0", "k"]),
+                        st.sampled_from(["b", "0", "t + 1", "a - b"]),
+                        st.sampled_from(["0", "1", "b*t", "k*0.5"]))
+gen_colours = st.sampled_from(["Red", "[0.5, 0.5, 0.5]", "[abs(sin(a)), 0.2, 0.8]",
+                               "White*(0.5 + 0.1*abs(b))"])
+gen_materials = st.one_of(st.sampled_from(["Chrome_Metal", "Blue", "T_Brass_3C"]),
+                          st.builds(lambda c: {"pigment": c}, gen_colours))
+gen_modifiers = st.fixed_dictionaries({}, optional={
+    "translate": gen_vectors, "scale": st.sampled_from([2, "1 + abs(a)*0.1", "[1, 2, 1]"]),
+    "rotate": st.sampled_from([[0, 30, 0], "[a*10, 0, b*5]"]), "material": gen_materials,
+    "hollow": st.just(True)})
+
+gen_primitives = st.one_of(
+    st.builds(lambda c, r: {"sphere": {"center": c, "radius": r}}, gen_vectors, exprs_num),
+    st.builds(lambda c: {"box": {"corner1": c, "corner2": "[a + 1, b + 2, 3]"}},
+              st.just("[a, b, -1]")),
+    st.builds(lambda r: {"cylinder": {"base": "[a, 0, b]", "cap": "[a, 1 + abs(b), b]",
+                                      "radius": r}}, exprs_num),
+    st.builds(lambda r: {"torus": {"major": "1 + abs(a)", "minor": r}}, exprs_num),
+    st.just({"plane": {"normal": "[0, 1, 0]", "distance": "a"}}),
+)
+
+
+def _generative_node(children):
+    """A node in scope of the names a, b (numbers) and t, k (loop variables or params)."""
+    return st.one_of(
+        st.builds(lambda p, m: {**p, **m}, gen_primitives, gen_modifiers),
+        st.builds(lambda op, kids, m: {op: kids, **m},
+                  st.sampled_from(["union", "union", "merge", "intersection", "difference"]),
+                  st.lists(children, min_size=1, max_size=3), gen_modifiers),
+        st.builds(lambda cond, then, other, m: {"if": cond, "then": then,
+                                                **({"else": other} if other else {}), **m},
+                  st.sampled_from(["a > 0", "t > 0.5", "k % 2", "b < a"]), children,
+                  st.one_of(st.none(), children), gen_modifiers),
+        st.builds(lambda spec, body, m: {"repeat": spec, **body, **m},
+                  st.sampled_from([{"k": {"from": 0, "to": 2}}, {"k": [1, 3]},
+                                   {"k": {"from": 0, "to": "abs(a)"}}]),
+                  children.filter(lambda d: "repeat" not in d), gen_modifiers),
+        st.builds(lambda args, m: {"piece": args, **m},
+                  st.fixed_dictionaries({"a": st.sampled_from(["a + 1", "t", "k", "-a"]),
+                                         "b": st.sampled_from(["b", "t*2", "1"])}),
+                  gen_modifiers),
+        st.builds(lambda calls: {"union": [{"piece": c} for c in calls]},
+                  st.lists(st.fixed_dictionaries({"a": st.sampled_from(["a", "t", "k - 1"]),
+                                                  "b": st.sampled_from(["b + 1", "t"])}),
+                           min_size=2, max_size=4)),
+        st.builds(lambda m: {"fixed": None, **m}, gen_modifiers),
+    )
+
+
+gen_nodes = st.recursive(st.builds(lambda p, m: {**p, **m}, gen_primitives, gen_modifiers),
+                         _generative_node, max_leaves=6)
+
+gen_bodies = st.recursive(st.builds(lambda p, m: {**p, **m}, gen_primitives, gen_modifiers),
+                          lambda kids: st.one_of(
+                              st.builds(lambda op, ks: {op: ks},
+                                        st.sampled_from(["union", "intersection"]),
+                                        st.lists(kids, min_size=1, max_size=2)),
+                              st.builds(lambda th, el: {"if": "a > b", "then": th, "else": el},
+                                        kids, kids)),
+                          max_leaves=3)
+
+generative_scenes = st.builds(
+    lambda piece, fixed, objs: {
+        "params": {"a": 1, "b": 0.5, "t": 0.25, "k": 2},
+        "define": {"piece": {"params": {"a": 0, "b": 1}, **piece}, "fixed": fixed},
+        "objects": [{"repeat": {"t": {"from": 0, "to": 1, "count": n}}, **o} if n else o
+                    for n, o in objs]},
+    gen_bodies, gen_bodies.filter(lambda d: "if" not in d),
+    st.lists(st.tuples(st.sampled_from([0, 3, 5]), gen_nodes), min_size=1, max_size=3))
