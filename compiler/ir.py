@@ -14,7 +14,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import kinds as _kinds
 from .diagnostics import Span
+from .nodes import Node as _Node
 
 # ---------------------------------------------------------------- materials
 
@@ -93,63 +95,10 @@ class Material:
 # ---------------------------------------------------------------- geometry
 
 
-@dataclass(eq=False)
-class Node:
-    span: Span
-    material: Material | None = None
-    transforms: list = field(default_factory=list)
-    hollow: bool = False
-    no_shadow: bool = False
-    name: str | None = None
-
-
-@dataclass(eq=False)
-class Sphere(Node):
-    center: np.ndarray = None
-    radius: np.ndarray = None
-
-
-@dataclass(eq=False)
-class Box(Node):
-    corner1: np.ndarray = None
-    corner2: np.ndarray = None
-
-
-@dataclass(eq=False)
-class Cylinder(Node):
-    base: np.ndarray = None
-    cap: np.ndarray = None
-    radius: np.ndarray = None
-    open: bool = False
-
-
-@dataclass(eq=False)
-class Cone(Node):
-    base: np.ndarray = None
-    base_radius: np.ndarray = None
-    cap: np.ndarray = None
-    cap_radius: np.ndarray = None
-    open: bool = False
-
-
-@dataclass(eq=False)
-class Torus(Node):
-    major: np.ndarray = None
-    minor: np.ndarray = None
-
-
-@dataclass(eq=False)
-class Plane(Node):
-    """The half-space n̂·p <= d (POV-Ray's convention: the normal points outside)."""
-
-    normal: np.ndarray = None
-    distance: np.ndarray = None
-
-
-@dataclass(eq=False)
-class CSG(Node):
-    op: str = "union"                     # union, merge, intersection, difference
-    children: list = field(default_factory=list)
+# Node (span, material, transforms, flags) is in .nodes; each kind's class (Sphere, Box,
+# ..., CSG) is made from its declaration in .kinds and exported here under its name.
+Node = _Node
+globals().update(_kinds.CLASSES)
 
 
 @dataclass(eq=False)
@@ -180,7 +129,8 @@ class InstanceSet(Node):
     template: Node = None
 
 
-PRIMITIVES = (Sphere, Box, Cylinder, Cone, Torus, Plane)
+# The kinds without children: one leaf of a CSG tree each.
+PRIMITIVES = tuple(k.node for k in _kinds.KINDS.values() if not k.family)
 
 
 # ---------------------------------------------------------------- the scene

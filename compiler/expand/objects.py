@@ -1,0 +1,201 @@
+"""Objects: kinds from the registry, CSG, `if`, and the modifiers every object takes.
+
+One path for a scalar object and a batch: `parts()` returns Parts (see .generators),
+a scalar object being a batch of one.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import ir, kinds
+from ..diagnostics import ExpandError, LimitError, did_you_mean
+from .generators import Part, gather, gather_env, gather_material, reindexed
+from .values import NeedsLoop
+
+CONTROL = ("if", "then", "else")
+MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
+             "no_shadow", "name", "repeat")
+
+
+def kind_names() -> tuple:
+    """Every kind key an object may have: the registry's kinds, then `if`."""
+    return tuple(kinds.KINDS) + ("if",)
+
+
+class Objects:
+    """Object expansion (mixed into the Expander)."""
+
+    def _kind(self, d, path) -> str:
+        known = kind_names()
+        found = [k for k in d if k in known or k in self.defs_src]
+        if len(found) == 1:
+            kind = found[0]
+            allowed = set(MODIFIERS) | ({"then", "else"} if kind == "if" else set())
+            for k in d:
+                if k != kind and k not in allowed:
+                    raise ExpandError(f"unknown key '{k}' in {kind}"
+                                      f"{did_you_mean(k, allowed)}", self.span(path + (k,), key=True))
+            return kind
+        if len(found) > 1:
+            raise ExpandError(f"an object has one kind, but this one has {len(found)}: "
+                              f"{', '.join(found)} (put them in a union)",
+                              self.span(path + (found[1],), key=True))
+        others = [k for k in d if k not in MODIFIERS]
+        if others:
+            k = others[0]
+            cands = list(known) + list(self.defs_src) + list(MODIFIERS)
+            raise ExpandError(f"unknown object kind or definition '{k}'{did_you_mean(k, cands)}",
+                              self.span(path + (k,), key=True))
+        raise ExpandError("this object has no kind: add one of " + ", ".join(known)
+                          + " or the name of a definition", self.span(path))
+
+    def node(self, d, path, env) -> list:
+        """Expand one object mapping at scalar level into IR nodes (spliced into the parent)."""
+        return [p.node for p in self.parts(d, path, env)]
+
+    def parts(self, d, path, env) -> list:
+        """Expand one object mapping into Parts of env's batch (see .generators)."""
+        kind = self._kind(d, path)
+        if "repeat" in d:
+            return self.generator(d, path, env)
+        if kind == "if":
+            return self._if(d, path, env)
+        if kind in self.defs_src and kind not in kinds.KINDS:
+            return self.call(kind, d, path, env)
+        k = kinds.get(kind)
+        if not k.list_form:
+            node = self._primitive(k, d[kind], path + (kind,), env)
+            return self.modify([Part(node, env.n, None)], d, path, env)
+        parts = self.children(d[kind], kind, path + (kind,), env)
+        if all(p.origin is None for p in parts):
+            node = k.node(span=self.span(path), op=kind, children=[p.node for p in parts])
+            return self.modify([Part(node, env.n, None)], d, path, env)
+        if kind != "union":   # only a union's members may be instance sets of other sizes
+            raise NeedsLoop
+        return self.modify(parts, d, path, env)
+
+    def children(self, items, op, path, env) -> list:
+        """A CSG node's members; in a union, sibling calls of one template expand together."""
+        parts = []
+        groups = self.call_groups(items) if op == "union" else {}
+        grouped = {j for g in groups.values() for j in g}
+        for i, c in enumerate(items):
+            if i in groups:
+                g = groups[i]
+                parts.extend(self.batch(
+                    env, lambda g=g: self.grouped_call(items, g, path, env),
+                    lambda g=g: [n for j in g for n in self.node(items[j], path + (j,), env)]))
+            elif i not in grouped:
+                parts.extend(self.parts(c, path + (i,), env))
+        return parts
+
+    def modify(self, parts, d, path, env) -> list:
+        """Apply the modifiers of mapping `d` to each part, per instance of the batch."""
+        own = self.transforms(d, path, env)
+        mat = self.material(d["material"], path + ("material",), env) if "material" in d else None
+        for p in parts:
+            node = p.node
+            if own:
+                node.transforms = node.transforms + [
+                    ir.Transform(t.op, gather(t.value, p.origin, 2 if t.op == "matrix" else 1))
+                    for t in own]
+            if mat is not None and node.material is None:   # an object's own material wins
+                node.material = gather_material(mat, p.origin)
+            node.hollow = node.hollow or bool(d.get("hollow"))
+            node.no_shadow = node.no_shadow or bool(d.get("no_shadow"))
+        if "name" in d and len(parts) == 1 and parts[0].origin is None:
+            parts[0].node.name = d["name"]
+        return parts
+
+    def group(self, parts, d, path, env) -> list:
+        """Parts of a construct (a call, an `if`) with `d`'s modifiers: one node takes
+        them; at scalar level several nodes become a union that takes them; in a batch
+        they are pushed down to each part."""
+        if len(parts) == 1 and parts[0].origin is None \
+                and not isinstance(parts[0].node, ir.InstanceSet):
+            return self.modify(parts, d, path, env)
+        if env.n is None and parts:
+            wrap = ir.CSG(span=self.span(path), op="union", children=[p.node for p in parts])
+            return self.modify([Part(wrap, None, None)], d, path, env)
+        return self.modify(parts, d, path, env)
+
+    def _count(self, n, path):
+        self.instances += n
+        if self.instances > self.limits.max_instances:
+            raise LimitError(f"the scene makes more than {self.limits.max_instances} objects "
+                             "(raise the limit with --max-instances)", self.span(path))
+
+    def _primitive(self, kind: kinds.Kind, a, path, env) -> ir.Node:
+        """A registry kind's node: each field converted by its type, then its checks."""
+        self._count(env.n or 1, path)
+        values = {}
+        for f in kind.fields:
+            if f.name in a:
+                values[f.name] = self.field(f, a[f.name], path + (f.name,), env)
+            elif f.required:
+                raise ExpandError(f"missing key '{f.name}' in {kind.name}", self.span(path))
+            elif f.rank is not None:
+                values[f.name] = np.asarray(f.default, dtype=float)
+            else:
+                values[f.name] = f.default
+        for f in kind.fields:
+            if f.positive and np.any(values[f.name] <= 0):
+                raise ExpandError(f"the {f.positive} must be positive",
+                                  self.span(path + (f.name,)))
+        if kind.check is not None:
+            def fail(message, field=None):
+                raise ExpandError(message, self.span(path + (field,) if field else path))
+            kind.check(values, fail)
+        return kind.node(span=self.span(path[:-1]), **values)
+
+    def field(self, f: kinds.Field, v, path, env):
+        """One field's value, converted as its type says."""
+        t = f.type
+        if t == "number":
+            return self.number(v, path, env) if f.per_instance \
+                else np.asarray(self.scalar(v, path, env))
+        if t == "vector3":
+            return self.vector(v, path, env)
+        if t == "vector2":
+            return self.vector2(v, path, env)
+        if t in ("points2", "points3"):
+            return self.points(v, path, env, 2 if t == "points2" else 3)
+        if t == "bool":
+            return bool(v)
+        if t == "string":
+            return str(v)
+        if t in ("child", "children"):
+            items = [v] if t == "child" else v
+            parts = [p for i, c in enumerate(items)
+                     for p in self.parts(c, path + ((i,) if t == "children" else ()), env)]
+            if any(p.origin is not None for p in parts):
+                raise NeedsLoop
+            nodes = [p.node for p in parts]
+            if t == "children":
+                return nodes
+            return nodes[0] if len(nodes) == 1 else \
+                ir.CSG(span=self.span(path), op="union", children=nodes)
+        raise AssertionError(t)
+
+    def _branch(self, d, path, cond) -> str | None:
+        branch = "then" if cond != 0 else "else"
+        if "then" not in d:
+            raise ExpandError("an 'if' needs a 'then'", self.span(path))
+        return branch if branch in d else None
+
+    def _if(self, d, path, env) -> list:
+        cond = self.number(d["if"], path + ("if",), env)
+        if cond.ndim == 0 or np.all(cond == cond[0]):
+            branch = self._branch(d, path, cond if cond.ndim == 0 else cond[0])
+            parts = self.parts(d[branch], path + (branch,), env) if branch else []
+        else:          # the condition differs per instance: each branch takes its members
+            self._branch(d, path, 1)
+            parts = []
+            for branch, mask in (("then", cond != 0), ("else", cond == 0)):
+                if branch in d and mask.any():
+                    idx = np.nonzero(mask)[0]
+                    parts += reindexed(self.parts(d[branch], path + (branch,),
+                                                  gather_env(env, idx)), idx)
+        if not any(k in d for k in MODIFIERS):
+            return parts
+        return self.group(parts, d, path, env)

@@ -1,0 +1,149 @@
+"""Definitions and templates: named objects shared by reference, calls with arguments,
+and sibling calls of one template in a union expanded together as one batch."""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import ir
+from ..diagnostics import ExpandError, LimitError, did_you_mean
+from ..expr import Value
+from ..schema import validate_node
+from .generators import Part
+from .values import Env, NeedsLoop
+
+
+class _Required:
+    def __repr__(self):
+        return "<required>"
+
+
+REQUIRED = _Required()
+
+
+class Templates:
+    """Definition uses and template calls (mixed into the Expander)."""
+
+    def _def_parts(self, name):
+        """(params dict name->default or REQUIRED, body mapping, body path) of a definition."""
+        src = self.defs_src[name]
+        path = ("define", name)
+        if not isinstance(src, dict):
+            raise ExpandError(f"definition '{name}' must be a mapping", self.span(path))
+        if "params" not in src:
+            return None, src, path
+        p = src["params"]
+        if isinstance(p, list):
+            for i, pn in enumerate(p):
+                if not isinstance(pn, str) or not pn.isidentifier():
+                    raise ExpandError("a param is a name", self.span(path + ("params", i)))
+            params = {pn: REQUIRED for pn in p}
+        elif isinstance(p, dict):
+            params = dict(p)
+        else:
+            raise ExpandError("params is a list of names or a mapping of defaults",
+                              self.span(path + ("params",)))
+        body = {k: v for k, v in src.items() if k != "params"}
+        if "body" in body and len(body) == 1:
+            return params, body["body"], path + ("body",)
+        return params, body, path
+
+    def _bind(self, name, params, args, path, env, calls: int) -> dict:
+        """Check and evaluate a template call's arguments -> the body's names."""
+        args = args or {}
+        if not isinstance(args, dict):
+            raise ExpandError(f"the arguments of '{name}' are a mapping of param: value",
+                              self.span(path + (name,)))
+        for k in args:
+            if k not in params:
+                raise ExpandError(f"'{name}' has no param '{k}'{did_you_mean(k, params)}",
+                                  self.span(path + (name, k), key=True))
+        self.calls += calls
+        call_span = self.span(path + (name,), key=True)
+        if self.calls > self.limits.max_calls:
+            raise LimitError(f"more than {self.limits.max_calls} template calls "
+                             "(runaway recursion? raise the limit with --max-calls)", call_span)
+        if env.depth >= self.limits.max_depth:
+            raise LimitError(f"template calls nest deeper than {self.limits.max_depth} levels "
+                             "(a recursion without a base case? raise with --max-depth)",
+                             call_span)
+        names = dict(self.global_names)
+        for pn, default in params.items():
+            if pn in args:
+                names[pn] = self.value(args[pn], path + (name, pn), env)
+            elif default is REQUIRED:
+                raise ExpandError(f"missing argument '{pn}' in the call of '{name}'", call_span)
+            else:
+                names[pn] = self.value(default, ("define", name, "params", pn), env)
+        return names
+
+    def call(self, name, d, path, env) -> list:
+        """Parts of a use of definition `name` with the modifiers of mapping `d`."""
+        params, body, bpath = self._def_parts(name)
+        args = d[name]
+        if params is None:
+            if args:
+                k = next(iter(args)) if isinstance(args, dict) else name
+                raise ExpandError(f"definition '{name}' takes no arguments",
+                                  self.span(path + (name, k), key=True))
+            definition = self._definition(name, body, bpath, path)
+            node = ir.Use(span=self.span(path), definition=definition)
+            return self.modify([Part(node, env.n, None)], d, path, env)
+        names = self._bind(name, params, args, path, env, env.n or 1)
+        self._validated_body(name, body, bpath)
+        parts = self.parts(body, bpath, env.child(names, depth=env.depth + 1))
+        if len(parts) == 1 and parts[0].origin is None \
+                and not isinstance(parts[0].node, ir.InstanceSet):
+            parts[0].node.span = self.span(path)  # the call site is the user's line for it
+        return self.group(parts, d, path, env)
+
+    def _validated_body(self, name, body, bpath):
+        key = ("validated", name)
+        if key not in self._seen:
+            validate_node(self.doc, body, bpath)
+            self._seen[key] = True
+
+    def _definition(self, name, body, bpath, use_path) -> ir.Definition:
+        if name in self.definitions:
+            return self.definitions[name]
+        if ("expanding", name) in self._seen:
+            raise ExpandError(f"definition '{name}' uses itself; a recursive definition "
+                              "needs params and a condition", self.span(use_path))
+        self._seen[("expanding", name)] = True
+        self._validated_body(name, body, bpath)
+        nodes = self.node(body, bpath, Env(dict(self.global_names)))
+        node = nodes[0] if len(nodes) == 1 else ir.CSG(span=self.span(bpath), op="union",
+                                                      children=nodes)
+        d = ir.Definition(name=name, body=node, span=self.span(bpath))
+        self.definitions[name] = d
+        return d
+
+    def call_groups(self, items) -> dict:
+        """{first index: indices} of union members that are bare calls of one template."""
+        by_name: dict = {}
+        for i, c in enumerate(items):
+            if isinstance(c, dict) and len(c) == 1:
+                (name, args), = c.items()
+                if name in self.defs_src and (args is None or isinstance(args, dict)) \
+                        and isinstance(self.defs_src[name], dict) and "params" in self.defs_src[name]:
+                    by_name.setdefault(name, []).append(i)
+        return {g[0]: g for g in by_name.values() if len(g) > 1}
+
+    def grouped_call(self, items, group, path, env) -> list:
+        """k sibling calls of one template, expanded as one batch of k*n."""
+        n = env.n or 1
+        name = next(iter(items[group[0]]))
+        params, body, bpath = self._def_parts(name)
+        bound = [self._bind(name, params, items[j][name], path + (j,), env, n) for j in group]
+        names = dict(self.global_names)
+        for pn in params:
+            vals = [b[pn] for b in bound]
+            if any(v.vec != vals[0].vec for v in vals):
+                raise NeedsLoop  # a number here, a vector there: let each call report
+            shape = (n, 3) if vals[0].vec else (n,)
+            names[pn] = Value(vals[0].vec,
+                              np.concatenate([np.broadcast_to(v.a, shape) for v in vals]))
+        self._validated_body(name, body, bpath)
+        parts = self.parts(body, bpath, Env(names, n * len(group), env.depth + 1))
+        member = np.tile(np.arange(n), len(group))
+        return [Part(p.node, p.count, member if p.origin is None else member[p.origin])
+                for p in parts]

@@ -1,0 +1,150 @@
+"""Numbers, vectors, colours and transforms: YAML values and expressions -> arrays."""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import ir
+from .. import materials as lib
+from ..diagnostics import ExpandError, ExpressionError, Span
+from ..expr import Value, evaluate
+
+COLOR_NAMES = {name: Value(True, np.array(rgb, dtype=float)) for name, rgb in lib.COLORS.items()}
+
+
+class Env:
+    """Names in scope and the batch size (None outside a vectorised generator)."""
+
+    __slots__ = ("names", "n", "depth")
+
+    def __init__(self, names: dict, n: int | None = None, depth: int = 0):
+        self.names = names
+        self.n = n
+        self.depth = depth
+
+    def child(self, names: dict, n=None, depth=None) -> "Env":
+        return Env(names, self.n if n is None else n, self.depth if depth is None else depth)
+
+
+class NeedsLoop(Exception):
+    """This batch cannot be expanded over arrays; expand it member by member."""
+
+
+class Values:
+    """Conversion of values at a document path (mixed into the Expander)."""
+
+    def span(self, path, key=False) -> Span:
+        return self.doc.span(path, key=key)
+
+    def _expr_span(self, path, text) -> Span:
+        span = self.span(path)
+        lines = self.doc.lines
+        if 1 <= span.line <= len(lines):
+            line = lines[span.line - 1]
+            i = line.find(text, max(span.column - 1, 0))
+            if i >= 0:
+                return Span(span.file, span.line, i + 1, span.path)
+            if line[span.column - 1:span.column] in ("'", '"'):
+                return span.at_column(1)
+        return span
+
+    def value(self, v, path, env: Env, colors=False) -> Value:
+        """Any number, vector literal or expression -> Value."""
+        if isinstance(v, bool):
+            raise ExpandError("expected a number, found a boolean", self.span(path))
+        if isinstance(v, (int, float)):
+            return Value(False, np.asarray(float(v)))
+        if isinstance(v, str):
+            try:
+                return evaluate(v, env.names, None, COLOR_NAMES if colors else None,
+                                self.limits.max_expr_chars)
+            except ExpressionError as e:
+                if e.span is None:
+                    e.span = self._expr_span(path, v).at_column(e.offset)
+                raise
+        if isinstance(v, list):
+            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
+            return Value(True, np.stack(np.broadcast_arrays(*parts), axis=-1))
+        raise ExpandError(f"expected a number or an expression, found {type(v).__name__}",
+                          self.span(path))
+
+    def number(self, v, path, env) -> np.ndarray:
+        r = self.value(v, path, env)
+        if r.vec:
+            raise ExpandError("expected a number here, but the expression gives a vector",
+                              self.span(path))
+        return r.a
+
+    def vector(self, v, path, env) -> np.ndarray:
+        r = self.value(v, path, env)
+        if not r.vec:  # POV-Ray promotes a number to a vector: scale 2 = scale <2,2,2>
+            return np.repeat(r.a[..., None], 3, axis=-1)
+        return r.a
+
+    def vector2(self, v, path, env) -> np.ndarray:
+        """A 2D vector: a list of two numbers (or one number, promoted)."""
+        if isinstance(v, list):
+            if len(v) != 2:
+                raise ExpandError(f"expected a 2D vector [x, y], found {len(v)} numbers",
+                                  self.span(path))
+            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
+            return np.stack(np.broadcast_arrays(*parts), axis=-1)
+        r = self.value(v, path, env)
+        if r.vec:
+            raise ExpandError("expected a 2D vector [x, y] here, but the expression gives "
+                              "a 3D vector", self.span(path))
+        return np.repeat(r.a[..., None], 2, axis=-1)
+
+    def points(self, v, path, env, dim: int) -> np.ndarray:
+        """A list of 2D or 3D points -> (..., k, dim)."""
+        one = self.vector2 if dim == 2 else self.vector
+        pts = [one(p, path + (i,), env) for i, p in enumerate(v)]
+        return np.stack(np.broadcast_arrays(*pts), axis=-2)
+
+    def color(self, v, path, env) -> ir.Color:
+        if isinstance(v, list):
+            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
+            rgb = np.stack(np.broadcast_arrays(*parts[:3]), axis=-1)
+            f = float(parts[3]) if len(parts) > 3 else 0.0
+            t = float(parts[4]) if len(parts) > 4 else 0.0
+            return ir.Color(rgb, None, f, t)
+        if isinstance(v, str) and v in lib.COLORS and v not in env.names:
+            return ir.Color(np.array(lib.COLORS[v], dtype=float), v)
+        r = self.value(v, path, env, colors=True)
+        if not r.vec:
+            r = Value(True, np.repeat(r.a[..., None], 3, axis=-1))
+        return ir.Color(r.a)
+
+    def integer(self, v, path, env) -> int:
+        a = self.number(v, path, env)
+        if a.ndim and env.n is not None:
+            raise NeedsLoop
+        if a.ndim or a != np.round(a):
+            raise ExpandError("expected a whole number", self.span(path))
+        return int(a)
+
+    def scalar(self, v, path, env) -> float:
+        a = self.number(v, path, env)
+        if a.ndim and env.n is not None:
+            raise NeedsLoop
+        if a.ndim:
+            raise ExpandError("this value cannot differ per instance of a generator",
+                              self.span(path))
+        return float(a)
+
+    def transforms(self, d, path, env) -> list:
+        """The transform modifiers of mapping `d`, in the order written."""
+        out = []
+        for k, v in d.items():
+            if k == "matrix":
+                parts = [self.number(c, path + (k, i), env) for i, c in enumerate(v)]
+                a = np.stack(np.broadcast_arrays(*parts), axis=-1)
+                out.append(ir.Transform("matrix", a.reshape(a.shape[:-1] + (4, 3))))
+            elif k in ("translate", "rotate", "scale"):
+                vv = self.vector(v, path + (k,), env)
+                if k == "scale" and np.any(vv == 0):
+                    raise ExpandError("scale by zero", self.span(path + (k,)))
+                out.append(ir.Transform(k, vv))
+            elif k == "transform":
+                for i, step in enumerate(v):
+                    out.extend(self.transforms(step, path + (k, i), env))
+        return out

@@ -1,0 +1,185 @@
+"""The kind registry: every object kind declared once.
+
+A kind module declares a `Kind` with its `Field`s. From that one declaration come the
+IR node class (`kind.node`), the batch rank of each field (how many axes one value has;
+an instance set adds one in front), the kind's JSON Schema fragment (`kind.schema()`,
+assembled into schemas/scene.schema.json by gencompile.schema_build) and the conversion
+and checks expansion applies (gencompile.expand.objects). Backends keep one handler per
+kind: `PovGenerator.node_<kind>` (or a lowering to mesh2) and a builder in
+`gencompile.mesh_builders` (or a declared `no_mesh` policy).
+
+To add a kind: declare it in a module here (fields, defaults, bounds, checks), add it to
+`MODULES`, write its SDL handler and its mesh builder (or `no_mesh`), an example and its
+tests. tests/test_kinds.py fails until every part is there.
+"""
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field as dc_field, make_dataclass
+from typing import Callable
+
+import numpy as np
+
+from ..nodes import Node
+
+
+class _Required:
+    def __repr__(self):
+        return "<required>"
+
+
+REQUIRED = _Required()
+
+# field type -> (batch rank of one value or None if it cannot vary per instance,
+#                JSON Schema fragment)
+FIELD_TYPES = {
+    "number": (0, {"$ref": "#/$defs/number"}),
+    "vector2": (1, {"$ref": "#/$defs/vector2"}),
+    "vector3": (1, {"$ref": "#/$defs/vector"}),
+    "points2": (2, {"type": "array", "items": {"$ref": "#/$defs/vector2"}, "minItems": 1}),
+    "points3": (2, {"type": "array", "items": {"$ref": "#/$defs/vector"}, "minItems": 1}),
+    "bool": (None, {"type": "boolean"}),
+    "string": (None, {"type": "string"}),
+    "file": (None, {"type": "string", "minLength": 1}),
+    "child": (None, {"$ref": "#/$defs/node"}),
+    "children": (None, {"$ref": "#/$defs/node_list"}),
+}
+
+
+@dataclass(frozen=True)
+class Field:
+    """One argument of a kind.
+
+    `positive`: the value must be > 0; the text names it in the error ("the radius must
+    be positive"). `per_instance`: whether a generator may give each instance its own
+    value (only for types with a batch rank).
+    """
+
+    name: str
+    type: str
+    default: object = REQUIRED
+    positive: str | None = None
+    per_instance: bool = True
+    description: str = ""
+
+    def __post_init__(self):
+        if self.type not in FIELD_TYPES:
+            raise ValueError(f"unknown field type {self.type!r}")
+
+    @property
+    def rank(self) -> int | None:
+        """Axes of one value (0 number, 1 vector, 2 point list); None: never batched."""
+        rank = FIELD_TYPES[self.type][0]
+        return rank if self.per_instance else None
+
+    @property
+    def required(self) -> bool:
+        return self.default is REQUIRED
+
+
+@dataclass(eq=False)
+class Kind:
+    """An object kind: its fields, checks, IR class and backend policies.
+
+    `check(values, fail)` runs after conversion (values: field name -> converted value;
+    fail(message, field=None) raises at the field, or at the kind's mapping). `no_mesh`
+    is the reason a kind has no finite mesh (mesh backends leave it out with a warning),
+    or None when `gencompile.mesh_builders` has a builder for it. `family` names an IR
+    class shared by several kinds (the CSG operations share `CSG`, told apart by `op`).
+    """
+
+    name: str
+    fields: tuple
+    doc: str
+    check: Callable | None = None
+    no_mesh: str | None = None
+    family: str | None = None
+    node: type = dc_field(default=None, repr=False)
+
+    @property
+    def list_form(self) -> bool:
+        """The kind's value is its children list itself (`union: [...]`)."""
+        return len(self.fields) == 1 and self.fields[0].type == "children"
+
+    @property
+    def batch_fields(self) -> tuple:
+        """(field name, rank) of the fields that may vary per instance."""
+        return tuple((f.name, f.rank) for f in self.fields if f.rank is not None)
+
+    def schema(self) -> dict:
+        """This kind's JSON Schema fragment (the value under its key)."""
+        if self.list_form:
+            return dict(FIELD_TYPES["children"][1])
+        props = {f.name: dict(FIELD_TYPES[f.type][1]) for f in self.fields}
+        out = {"type": "object", "properties": props}
+        req = [f.name for f in self.fields if f.required]
+        if req:
+            out["required"] = req
+        out["additionalProperties"] = False
+        return out
+
+    def instance(self, node, i: int | None) -> dict:
+        """The values of instance `i` of a (possibly batched) node of this kind."""
+        out = {}
+        for f in self.fields:
+            v = getattr(node, f.name)
+            if f.rank is not None:
+                v = np.asarray(v, dtype=float)
+                if i is not None and v.ndim > f.rank:
+                    v = v[i]
+            out[f.name] = v
+        return out
+
+
+def _node_class(kind: Kind, class_name: str, extra=()) -> type:
+    fields = list(extra)
+    for f in kind.fields:
+        if f.type == "children":
+            fields.append((f.name, list, dc_field(default_factory=list)))
+        elif f.type == "bool":
+            fields.append((f.name, bool, dc_field(default=bool(f.default)
+                                                  if not f.required else False)))
+        else:
+            fields.append((f.name, object, dc_field(default=None)))
+    cls = make_dataclass(class_name, fields, bases=(Node,), eq=False,
+                         namespace={"__doc__": kind.doc, "__module__": "gencompile.ir"})
+    return cls
+
+
+MODULES = ("shapes", "csg")
+
+KINDS: dict = {}           # name -> Kind, in declaration order
+CLASSES: dict = {}         # IR class name -> class
+
+
+def register(kind: Kind) -> Kind:
+    """Add a kind to the registry and give it its IR class."""
+    if kind.name in KINDS:
+        raise ValueError(f"kind {kind.name!r} declared twice")
+    class_name = kind.family or kind.name.capitalize()
+    if class_name in CLASSES:
+        kind.node = CLASSES[class_name]
+    else:
+        extra = [("op", str, dc_field(default=kind.name))] if kind.family else []
+        kind.node = CLASSES[class_name] = _node_class(kind, class_name, extra)
+        if not kind.family:
+            kind.node.KIND = kind
+    KINDS[kind.name] = kind
+    return kind
+
+
+def get(name: str) -> Kind:
+    """The Kind called `name` (KeyError if there is none)."""
+    return KINDS[name]
+
+
+def of(node) -> Kind | None:
+    """The Kind of an IR node (None for Use, InstanceSet)."""
+    if getattr(type(node), "KIND", None) is not None:
+        return type(node).KIND
+    op = getattr(node, "op", None)
+    return KINDS.get(op) if op is not None else None
+
+
+for _m in MODULES:
+    importlib.import_module(f"{__name__}.{_m}")

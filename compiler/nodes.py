@@ -1,0 +1,18 @@
+"""The base of every IR object node (kept apart so that `kinds` can build on it)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .diagnostics import Span
+
+
+@dataclass(eq=False)
+class Node:
+    """What every object has: its source span, material, transforms and flags."""
+
+    span: Span
+    material: object = None               # ir.Material | None
+    transforms: list = field(default_factory=list)
+    hollow: bool = False
+    no_shadow: bool = False
+    name: str | None = None

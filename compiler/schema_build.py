@@ -1,0 +1,313 @@
+"""The scene language's JSON Schema, generated: the object kinds from the kind registry,
+the rest (document, materials, camera, lights) declared here.
+
+    .venv/bin/python -m gencompile.schema_build --write    # regenerate schemas/scene.schema.json
+
+tests/test_kinds.py checks that the checked-in file equals what this generates.
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+
+from . import kinds
+
+DOCUMENT = {'$schema': 'https://json-schema.org/draft/2020-12/schema',
+ '$id': 'https://gencompile.invalid/schemas/scene.schema.json',
+ 'title': 'gencompile scene',
+ 'description': 'A generative 3D scene for gencompile.',
+ 'type': 'object',
+ 'properties': {'params': {'type': 'object',
+                           'additionalProperties': {'$ref': '#/$defs/number'},
+                           'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$'},
+                           'description': 'Named numbers or vectors; override with --set '
+                                          'name=value.'},
+                'camera': {'$ref': '#/$defs/camera'},
+                'lights': {'type': 'array', 'items': {'$ref': '#/$defs/light'}},
+                'settings': {'type': 'object',
+                             'properties': {'max_trace_level': {'anyOf': [{'type': 'integer',
+                                                                           'minimum': 1,
+                                                                           'maximum': 256},
+                                                                          {'$ref': '#/$defs/expression'}]},
+                                            'assumed_gamma': {'$ref': '#/$defs/number'},
+                                            'ambient_light': {'$ref': '#/$defs/color'},
+                                            'radiosity': {'anyOf': [{'type': 'string'},
+                                                                    {'type': 'object',
+                                                                     'properties': {'preset': {'type': 'string'},
+                                                                                    'pretrace_start': {'$ref': '#/$defs/number'},
+                                                                                    'pretrace_end': {'$ref': '#/$defs/number'},
+                                                                                    'count': {'$ref': '#/$defs/number'},
+                                                                                    'nearest_count': {'$ref': '#/$defs/number'},
+                                                                                    'error_bound': {'$ref': '#/$defs/number'},
+                                                                                    'recursion_limit': {'$ref': '#/$defs/number'},
+                                                                                    'low_error_factor': {'$ref': '#/$defs/number'},
+                                                                                    'gray_threshold': {'$ref': '#/$defs/number'},
+                                                                                    'minimum_reuse': {'$ref': '#/$defs/number'},
+                                                                                    'brightness': {'$ref': '#/$defs/number'},
+                                                                                    'adc_bailout': {'$ref': '#/$defs/number'}},
+                                                                     'additionalProperties': False}]}},
+                             'additionalProperties': False},
+                'environment': {'type': 'object',
+                                'properties': {'background': {'$ref': '#/$defs/color'},
+                                               'fog': {'type': 'object',
+                                                       'properties': {'distance': {'$ref': '#/$defs/number'},
+                                                                      'color': {'$ref': '#/$defs/color'},
+                                                                      'type': {'enum': ['constant',
+                                                                                        'ground']},
+                                                                      'offset': {'$ref': '#/$defs/number'},
+                                                                      'alt': {'$ref': '#/$defs/number'},
+                                                                      'turbulence': {'$ref': '#/$defs/vector'},
+                                                                      'up': {'$ref': '#/$defs/vector'}},
+                                                       'required': ['distance', 'color'],
+                                                       'additionalProperties': False}},
+                                'additionalProperties': False},
+                'default': {'type': 'object',
+                            'properties': {'finish': {'$ref': '#/$defs/finish'}},
+                            'additionalProperties': False},
+                'materials': {'type': 'object',
+                              'additionalProperties': {'$ref': '#/$defs/material'},
+                              'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$'}},
+                'define': {'type': 'object',
+                           'additionalProperties': {'$ref': '#/$defs/definition'},
+                           'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$'}},
+                'objects': {'type': 'array', 'items': {'$ref': '#/$defs/node'}}},
+ 'required': ['objects'],
+ 'additionalProperties': False}
+
+DEFS_BEFORE_NODE = {'expression': {'title': 'expression',
+                'type': 'string',
+                'minLength': 1,
+                'description': 'An expression: numbers, + - * / ^ %, comparisons, x y z, '
+                               'pi, params, loop variables and functions such as sin(t).'},
+ 'number': {'title': 'number or expression',
+            'anyOf': [{'type': 'number'}, {'$ref': '#/$defs/expression'}]},
+ 'vector': {'title': 'vector ([x, y, z] or an expression)',
+            'anyOf': [{'type': 'array',
+                       'items': {'$ref': '#/$defs/number'},
+                       'minItems': 3,
+                       'maxItems': 3},
+                      {'type': 'number'},
+                      {'$ref': '#/$defs/expression'}]},
+ 'color': {'title': 'colour (a name such as White, an expression such as White*0.6, or [r, '
+                    'g, b])',
+           'anyOf': [{'type': 'array',
+                      'items': {'$ref': '#/$defs/number'},
+                      'minItems': 3,
+                      'maxItems': 5},
+                     {'$ref': '#/$defs/expression'}]},
+ 'transform_step': {'title': 'transform step',
+                    'type': 'object',
+                    'minProperties': 1,
+                    'maxProperties': 1,
+                    'properties': {'translate': {'$ref': '#/$defs/vector'},
+                                   'rotate': {'$ref': '#/$defs/vector'},
+                                   'scale': {'$ref': '#/$defs/vector'},
+                                   'matrix': {'$ref': '#/$defs/matrix'}},
+                    'additionalProperties': False},
+ 'matrix': {'title': 'matrix (12 numbers, POV-Ray order)',
+            'type': 'array',
+            'items': {'$ref': '#/$defs/number'},
+            'minItems': 12,
+            'maxItems': 12},
+ 'pattern_transforms': {'translate': {'$ref': '#/$defs/vector'},
+                        'rotate': {'$ref': '#/$defs/vector'},
+                        'scale': {'$ref': '#/$defs/vector'},
+                        'transform': {'type': 'array',
+                                      'items': {'$ref': '#/$defs/transform_step'}}},
+ 'pigment': {'title': 'pigment (a colour, or a pattern mapping)',
+             'anyOf': [{'$ref': '#/$defs/color'},
+                       {'type': 'object',
+                        'properties': {'color': {'$ref': '#/$defs/color'},
+                                       'pattern': {'type': 'string',
+                                                   'enum': ['bozo',
+                                                            'granite',
+                                                            'agate',
+                                                            'marble',
+                                                            'wood',
+                                                            'spotted',
+                                                            'leopard',
+                                                            'onion',
+                                                            'gradient_x',
+                                                            'gradient_y',
+                                                            'gradient_z',
+                                                            'checker',
+                                                            'wrinkles',
+                                                            'ripples',
+                                                            'waves',
+                                                            'dents',
+                                                            'bumps']},
+                                       'turbulence': {'$ref': '#/$defs/number'},
+                                       'color_map': {'type': 'array',
+                                                     'minItems': 1,
+                                                     'items': {'type': 'array',
+                                                               'minItems': 2,
+                                                               'maxItems': 2,
+                                                               'prefixItems': [{'$ref': '#/$defs/number'},
+                                                                               {'$ref': '#/$defs/color'}]}},
+                                       'translate': {'$ref': '#/$defs/vector'},
+                                       'rotate': {'$ref': '#/$defs/vector'},
+                                       'scale': {'$ref': '#/$defs/vector'},
+                                       'transform': {'type': 'array',
+                                                     'items': {'$ref': '#/$defs/transform_step'}}},
+                        'additionalProperties': False}]},
+ 'finish': {'title': 'finish (a library name such as F_MetalE, or a mapping)',
+            'anyOf': [{'type': 'string'},
+                      {'type': 'object',
+                       'properties': {'base': {'type': 'string'},
+                                      'ambient': {'$ref': '#/$defs/number'},
+                                      'diffuse': {'$ref': '#/$defs/number'},
+                                      'specular': {'$ref': '#/$defs/number'},
+                                      'roughness': {'$ref': '#/$defs/number'},
+                                      'brilliance': {'$ref': '#/$defs/number'},
+                                      'reflection': {'$ref': '#/$defs/number'},
+                                      'metallic': {'type': 'boolean'},
+                                      'phong': {'$ref': '#/$defs/number'},
+                                      'emission': {'$ref': '#/$defs/number'}},
+                       'additionalProperties': False}]},
+ 'normal': {'title': 'normal (a pattern with an amount, e.g. {bumps: 0.5, scale: 0.1})',
+            'type': 'object',
+            'properties': {'bumps': {'$ref': '#/$defs/number'},
+                           'dents': {'$ref': '#/$defs/number'},
+                           'wrinkles': {'$ref': '#/$defs/number'},
+                           'ripples': {'$ref': '#/$defs/number'},
+                           'waves': {'$ref': '#/$defs/number'},
+                           'translate': {'$ref': '#/$defs/vector'},
+                           'rotate': {'$ref': '#/$defs/vector'},
+                           'scale': {'$ref': '#/$defs/vector'}},
+            'additionalProperties': False,
+            'minProperties': 1},
+ 'material': {'title': 'material (a library or scene material name, a colour, or a '
+                       'mapping)',
+              'anyOf': [{'type': 'string'},
+                        {'type': 'object',
+                         'properties': {'base': {'type': 'string',
+                                                 'description': 'a library or scene '
+                                                                'material to start from, '
+                                                                'e.g. Chrome_Metal'},
+                                        'pigment': {'$ref': '#/$defs/pigment'},
+                                        'finish': {'$ref': '#/$defs/finish'},
+                                        'normal': {'$ref': '#/$defs/normal'}},
+                         'additionalProperties': False}]},
+ 'range': {'title': 'loop range ({from, to, step} or {from, to, count} or a list of '
+                    'values)',
+           'anyOf': [{'type': 'object',
+                      'properties': {'from': {'$ref': '#/$defs/number'},
+                                     'to': {'$ref': '#/$defs/number'},
+                                     'step': {'$ref': '#/$defs/number'},
+                                     'count': {'$ref': '#/$defs/number'}},
+                      'required': ['from', 'to'],
+                      'additionalProperties': False},
+                     {'type': 'array',
+                      'items': {'$ref': '#/$defs/number'},
+                      'minItems': 1}]},
+ 'node_list': {'type': 'array', 'items': {'$ref': '#/$defs/node'}, 'minItems': 1}}
+
+
+# The generator, conditions and modifiers an object may carry besides its kind.
+DEFS_AFTER_NODE = {'definition': {'title': 'definition (an object, or a template with params)',
+                'type': 'object'},
+ 'camera': {'type': 'object',
+            'properties': {'type': {'enum': ['perspective', 'orthographic', 'fisheye']},
+                           'location': {'$ref': '#/$defs/vector'},
+                           'look_at': {'$ref': '#/$defs/vector'},
+                           'angle': {'$ref': '#/$defs/number'},
+                           'up': {'$ref': '#/$defs/vector'},
+                           'right': {'$ref': '#/$defs/vector'},
+                           'sky': {'$ref': '#/$defs/vector'},
+                           'rotate': {'$ref': '#/$defs/vector'},
+                           'translate': {'$ref': '#/$defs/vector'},
+                           'transform': {'type': 'array',
+                                         'items': {'$ref': '#/$defs/transform_step'}},
+                           'normal': {'$ref': '#/$defs/normal'}},
+            'additionalProperties': False},
+ 'light': {'type': 'object',
+           'properties': {'location': {'$ref': '#/$defs/vector'},
+                          'color': {'$ref': '#/$defs/color'},
+                          'shadowless': {'type': 'boolean'},
+                          'spotlight': {'type': 'object',
+                                        'properties': {'point_at': {'$ref': '#/$defs/vector'},
+                                                       'radius': {'$ref': '#/$defs/number'},
+                                                       'falloff': {'$ref': '#/$defs/number'},
+                                                       'tightness': {'$ref': '#/$defs/number'}},
+                                        'required': ['point_at'],
+                                        'additionalProperties': False}},
+           'required': ['location'],
+           'additionalProperties': False}}
+
+CONTROL = {'if': {'$ref': '#/$defs/number'},
+ 'then': {'$ref': '#/$defs/node'},
+ 'else': {'$ref': '#/$defs/node'},
+ 'repeat': {'type': 'object',
+            'minProperties': 1,
+            'additionalProperties': {'$ref': '#/$defs/range'},
+            'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$'},
+            'description': 'Loop variables, outermost first: the object is made once per '
+                           'value.'}}
+
+MODIFIERS = {'translate': {'$ref': '#/$defs/vector'},
+ 'rotate': {'$ref': '#/$defs/vector'},
+ 'scale': {'$ref': '#/$defs/vector'},
+ 'matrix': {'$ref': '#/$defs/matrix'},
+ 'transform': {'type': 'array', 'items': {'$ref': '#/$defs/transform_step'}},
+ 'material': {'$ref': '#/$defs/material'},
+ 'hollow': {'type': 'boolean'},
+ 'no_shadow': {'type': 'boolean'},
+ 'name': {'type': 'string'}}
+
+CALL = {'anyOf': [{'type': 'object'}, {'type': 'null'}],
+ 'description': 'a call of a definition, with its arguments',
+ 'title': 'call of a definition (a mapping of its arguments, or nothing)'}
+
+NODE = {'title': 'object',
+ 'type': 'object',
+ 'description': "One object: exactly one kind key (a primitive, a CSG operation, 'if' or "
+                'the name of a definition) and optional modifiers.'}
+
+VECTOR2 = {"title": "2D vector ([x, y])", "type": "array", "items": {"$ref": "#/$defs/number"},
+           "minItems": 2, "maxItems": 2}
+
+NAME_PATTERN = "[A-Za-z_][A-Za-z0-9_]*"
+
+
+def node_schema() -> dict:
+    """The object node: one property per kind, then control keys and modifiers."""
+    props = {name: k.schema() for name, k in kinds.KINDS.items()}
+    props.update(CONTROL)
+    props.update(MODIFIERS)
+    reserved = "|".join(props)
+    out = dict(NODE)
+    out["properties"] = props
+    out["patternProperties"] = {f"^(?!({reserved})$){NAME_PATTERN}$": CALL}
+    out["additionalProperties"] = False
+    return out
+
+
+def scene_schema() -> dict:
+    """The whole schema (draft 2020-12) as a dict."""
+    defs = dict(DEFS_BEFORE_NODE)
+    if any(f.type in ("vector2", "points2") for k in kinds.KINDS.values() for f in k.fields):
+        defs["vector2"] = VECTOR2
+    defs["node"] = node_schema()
+    defs.update(DEFS_AFTER_NODE)
+    doc = dict(DOCUMENT)
+    doc["$defs"] = defs
+    return doc
+
+
+def schema_text() -> str:
+    """The schema as the checked-in file holds it."""
+    return json.dumps(scene_schema(), indent=2, ensure_ascii=False) + "\n"
+
+
+def checked_in_path() -> str:
+    return os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                        "schemas", "scene.schema.json")
+
+
+if __name__ == "__main__":
+    if sys.argv[1:] == ["--write"]:
+        with open(checked_in_path(), "w", encoding="utf-8") as f:
+            f.write(schema_text())
+    else:
+        sys.stdout.write(schema_text())
