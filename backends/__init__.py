@@ -1,7 +1,11 @@
-"""The backend registry: target name -> module exposing NAME, EXTENSIONS and emit().
+"""The backend registry: target name -> module exposing NAME, EXTENSIONS, SUPPORTS and
+emit().
 
-`emit(scene, options)` is pure: it returns text, bytes, or a dict of file name to bytes
-for multi-file outputs. Files are written in one place (gencompile.output), atomically.
+`emit(scene, options, result)` is pure: it returns text, bytes, or a dict of file name
+to bytes for multi-file outputs, and reports warnings (and a printability report) into
+the gencompile.result.Result it is given. SUPPORTS declares what the backend writes
+natively; `emit` here lowers the scene to that first (gencompile.lowering). Files are
+written in one place (gencompile.output), atomically.
 """
 from __future__ import annotations
 
@@ -25,3 +29,12 @@ TARGETS = tuple(_MODULES)
 def get(name: str):
     """The backend module for target `name` (KeyError if unknown)."""
     return importlib.import_module(_MODULES[name])
+
+
+def emit(name: str, scene, options: dict, result):
+    """The output of target `name` for `scene`, lowered to what the backend supports."""
+    from gencompile import lowering
+
+    module = get(name)
+    scene = lowering.lower(scene, module.SUPPORTS, result)
+    return module.emit(scene, options, result)

@@ -7,6 +7,10 @@ import numpy as np
 
 from gencompile.diagnostics import Warning_
 from gencompile.mesh import Quality, display_parts, print_solids, to_frame
+from gencompile.result import Result
+
+# What every mesh backend declares to gencompile.lowering: only finite solids.
+SUPPORTS = {"finite_only": True}
 
 UNITS = {"mm": "millimeter", "cm": "centimeter", "m": "meter", "in": "inch",
          "ft": "foot", "um": "micron"}
@@ -31,19 +35,24 @@ def progress(options: dict):
     return show
 
 
-def solids(scene, options):
+def result_of(result: Result | None) -> Result:
+    """The Result a backend reports into (a fresh one when the caller gave none)."""
+    return Result() if result is None else result
+
+
+def solids(scene, options, result: Result):
+    """The printable solids; their warnings and (when asked) the report go to `result`."""
     ev = print_solids(scene, quality(options), options.get("strict", False), progress(options),
                       options.get("only"))
-    options.setdefault("warnings", []).extend(ev.warnings)
+    result.warnings.extend(ev.warnings)
     if options.get("report"):
         from gencompile.report import printability
-        options["report_data"] = printability(ev.solids, options.get("scale", 1.0),
-                                              options.get("min_wall", 0.8),
-                                              options.get("units", "mm"))
+        result.report = printability(ev.solids, options.get("scale", 1.0),
+                                     options.get("min_wall", 0.8), options.get("units", "mm"))
     return ev.solids
 
 
-def printable_arrays(solid, options: dict) -> tuple:
+def printable_arrays(solid, options: dict, result: Result) -> tuple:
     """A solid's (vertices, triangles) as printers read them: z up, scaled, float32.
 
     STL stores float32 and slicers read 3MF into float32, so vertices that float32
@@ -72,16 +81,17 @@ def printable_arrays(solid, options: dict) -> tuple:
     edges = np.sort(f[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
     _, uses = np.unique(edges[:, 0] * int(used.sum()) + edges[:, 1], return_counts=True)
     if np.any(uses != 2):
-        options.setdefault("warnings", []).append(Warning_(
+        result.warnings.append(Warning_(
             f"'{solid.name}' is not watertight at the file's float32 precision "
             f"({int(np.sum(uses != 2))} edges)", solid.span))
     return v[used], f
 
 
-def parts(scene, options):
+def parts(scene, options, result: Result):
+    """The display parts; their warnings go to `result`."""
     ev = display_parts(scene, quality(options), options.get("strict", False), progress(options),
                        options.get("only"))
-    options.setdefault("warnings", []).extend(ev.warnings)
+    result.warnings.extend(ev.warnings)
     return ev.parts
 
 

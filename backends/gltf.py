@@ -23,6 +23,8 @@ from . import _meshio
 NAME = "glb"
 EXTENSIONS = (".glb",)
 DESCRIPTION = "glTF 2.0 binary (y up, PBR materials, camera, KHR_lights_punctual)"
+# glTF has perspective cameras only: gencompile.lowering gives it the nearest one.
+SUPPORTS = dict(_meshio.SUPPORTS, cameras=("perspective",))
 
 # Instance sets at least this large use EXT_mesh_gpu_instancing (one node, binary
 # per-instance TRS); smaller ones get one node per instance, which every viewer reads.
@@ -32,15 +34,15 @@ _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
 _FLOAT, _UINT32 = 5126, 5125
 
 
-def emit(scene, options: dict | None = None) -> bytes:
+def emit(scene, options: dict | None = None, result=None) -> bytes:
     """The scene as a .glb."""
-    doc, blob = build(scene, {} if options is None else options)
+    doc, blob = build(scene, {} if options is None else options, _meshio.result_of(result))
     return glb_bytes(doc, blob)
 
 
-def emit_gltf(scene, options: dict | None = None) -> bytes:
+def emit_gltf(scene, options: dict | None = None, result=None) -> bytes:
     """The scene as a .gltf with its buffer embedded as a data URI."""
-    doc, blob = build(scene, {} if options is None else options)
+    doc, blob = build(scene, {} if options is None else options, _meshio.result_of(result))
     doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + \
         base64.b64encode(blob).decode("ascii")
     return (json.dumps(doc, indent=1, sort_keys=False) + "\n").encode()
@@ -156,11 +158,10 @@ def _look_at(eye, target, up):
     return m
 
 
-def build(scene: ir.Scene, options: dict):
-    """(glTF JSON document, binary buffer)."""
+def build(scene: ir.Scene, options: dict, result):
+    """(glTF JSON document, binary buffer); the camera is a perspective one (lowering)."""
     scale = float(options.get("scale", 1.0))
-    warnings = options.setdefault("warnings", [])
-    parts = _meshio.parts(scene, options)
+    parts = _meshio.parts(scene, options, result)
     buf = _Buffer()
     doc: dict = {"asset": {"version": "2.0", "generator": "gencompile"},
                  "scene": 0, "scenes": [{"name": scene.source_file, "nodes": []}],
@@ -230,7 +231,7 @@ def build(scene: ir.Scene, options: dict):
             node = doc["nodes"][first + int(k)]
             node["mesh"] = mesh(node["name"], vv, ff, p.material)
 
-    _camera(scene, doc, roots, scale, warnings)
+    _camera(scene, doc, roots, scale)
     _lights(scene, doc, roots, scale, extensions)
     if extensions:
         doc["extensionsUsed"] = sorted(extensions)
@@ -248,25 +249,16 @@ def build(scene: ir.Scene, options: dict):
     return doc, b"".join(buf.chunks)
 
 
-def _camera(scene, doc, roots, scale, warnings):
-    from gencompile.diagnostics import Warning_
-
+def _camera(scene, doc, roots, scale):
     c = scene.camera
     up = c.sky if c.sky is not None else (c.up if c.up is not None else np.array([0.0, 1, 0]))
     right_len = float(np.linalg.norm(c.right)) if c.right is not None else 4 / 3
     up_len = float(np.linalg.norm(c.up)) if c.up is not None else 1.0
     aspect = right_len / up_len
-    if c.kind == "fisheye":
-        hfov = min(c.angle if c.angle is not None else 180.0, 150.0)
-        warnings.append(Warning_(f"glTF has no fisheye camera: written as the nearest "
-                                 f"perspective camera ({hfov:g} degrees across)", c.span))
-    elif c.angle is not None:
+    if c.angle is not None:
         hfov = c.angle
     else:
         hfov = math.degrees(2 * math.atan(right_len / 2))   # POV-Ray's direction length 1
-    if c.kind == "orthographic":
-        warnings.append(Warning_("the orthographic camera is written as a perspective one",
-                                 c.span))
     yfov = 2 * math.atan(math.tan(math.radians(hfov) / 2) / aspect)
     s = np.diag([1.0, 1.0, -1.0])
     world = _look_at(s @ c.location * scale, s @ c.look_at * scale, s @ up)

@@ -1,7 +1,7 @@
 """glTF 2.0 as JSON text (.gltf) with its buffer embedded; the writer is gltf.py."""
 from __future__ import annotations
 
-from .gltf import emit_gltf as emit  # noqa: F401  (the backend's emit)
+from .gltf import SUPPORTS, emit_gltf as emit  # noqa: F401  (the backend's emit)
 
 NAME = "gltf"
 EXTENSIONS = (".gltf",)

@@ -15,13 +15,14 @@ from . import _meshio
 NAME = "obj"
 EXTENSIONS = (".obj", ".mtl")
 DESCRIPTION = "Wavefront OBJ with an MTL file of materials (y up)"
+SUPPORTS = _meshio.SUPPORTS
 
 
-def emit(scene, options: dict | None = None) -> dict:
+def emit(scene, options: dict | None = None, result=None) -> dict:
     """{'<stem>.obj': bytes, '<stem>.mtl': bytes}; the caller names the stem."""
     options = {} if options is None else options
     stem = options.get("stem", "scene")
-    parts = _meshio.parts(scene, options)
+    parts = _meshio.parts(scene, options, _meshio.result_of(result))
     materials: dict = {}
     obj = [f"# gencompile from {scene.source_file}\n", f"mtllib {stem}.mtl\n"]
     base = 1

@@ -15,14 +15,10 @@ from gencompile.diagnostics import format_path
 NAME = "pov"
 EXTENSIONS = (".pov",)
 DESCRIPTION = "POV-Ray 3.7 scene description language"
+SUPPORTS: dict = {}      # every kind, camera and environment natively: no lowering
 
 _HOLE = "\x01"          # a per-instance value inside a template, replaced by %.8g
 _CHUNK = 65536          # instances formatted per pass
-
-# POV-Ray's own finish defaults, written out where a scene-wide default finish is active
-# so that an explicit finish means exactly what it says.
-_POV_FINISH_DEFAULTS = dict(ambient=0.1, diffuse=0.6, brilliance=1.0, specular=0.0,
-                            roughness=0.05, reflection=0.0, metallic=False, phong=0.0)
 
 
 def _clean(a):
@@ -35,7 +31,7 @@ def num(x) -> str:
     return "%.8g" % float(_clean(x))
 
 
-def emit(scene: ir.Scene, options: dict | None = None) -> str:
+def emit(scene: ir.Scene, options: dict | None = None, result=None) -> str:
     """The scene as POV-Ray SDL text."""
     return PovGenerator(scene, options or {}).generate()
 
@@ -239,8 +235,10 @@ class PovGenerator:
         needs_full = not default and self.scene.default_finish is not None and f.library is None
         for k in ir.Finish.FIELDS:
             v = getattr(f, k)
-            if v is None and needs_full and k in _POV_FINISH_DEFAULTS:
-                v = _POV_FINISH_DEFAULTS[k]
+            # where a scene-wide default finish is active, POV-Ray's own defaults are
+            # written out, so that an explicit finish means exactly what it says
+            if v is None and needs_full and k in lib.POV_DEFAULT_FINISH:
+                v = lib.POV_DEFAULT_FINISH[k]
             if v is None or (k in base and base[k] == v):
                 continue
             if k == "metallic":

@@ -5,19 +5,22 @@ import numpy as np
 
 from . import _meshio
 
+SUPPORTS = _meshio.SUPPORTS
+
 NAME = "stl"
 EXTENSIONS = (".stl",)
 DESCRIPTION = "binary STL: watertight solids for printing (z up)"
 
 
-def emit(scene, options: dict | None = None) -> bytes:
-    """All printable objects of the scene in one binary STL."""
+def emit(scene, options: dict | None = None, result=None) -> bytes:
+    """All printable objects of the scene in one binary STL (warnings, report: `result`)."""
     import trimesh
 
     options = {} if options is None else options
+    result = _meshio.result_of(result)
     meshes = []
-    for s in _meshio.solids(scene, options):
-        v, f = _meshio.printable_arrays(s, options)
+    for s in _meshio.solids(scene, options, result):
+        v, f = _meshio.printable_arrays(s, options, result)
         meshes.append(trimesh.Trimesh(v, f, process=False))
     if not meshes:
         from gencompile.diagnostics import BackendError

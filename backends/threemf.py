@@ -18,6 +18,7 @@ from . import _meshio
 NAME = "3mf"
 EXTENSIONS = (".3mf",)
 DESCRIPTION = "3MF: named, coloured solids for printing, with units"
+SUPPORTS = _meshio.SUPPORTS
 
 _CONTENT_TYPES = """<?xml version="1.0" encoding="UTF-8"?>
 <Types xmlns="http://schemas.openxmlformats.org/package/2006/content-types">
@@ -38,11 +39,12 @@ def _hex(rgba) -> str:
     return f"#{r:02X}{g:02X}{b:02X}" + (f"{a:02X}" if a < 255 else "")
 
 
-def emit(scene, options: dict | None = None) -> bytes:
-    """The scene's printable solids as a 3MF package."""
+def emit(scene, options: dict | None = None, result=None) -> bytes:
+    """The scene's printable solids as a 3MF package (warnings, report: `result`)."""
     options = {} if options is None else options
+    result = _meshio.result_of(result)
     unit = _meshio.UNITS.get(options.get("units", "mm"), "millimeter")
-    solids = _meshio.solids(scene, options)
+    solids = _meshio.solids(scene, options, result)
     if not solids:
         from gencompile.diagnostics import BackendError
         raise BackendError("the scene has no finite solid to print")
@@ -58,7 +60,7 @@ def emit(scene, options: dict | None = None) -> bytes:
                    f'displaycolor="{_hex(pbr(s.material, scene.default_finish).base_color)}"/>\n')
     out.append("  </basematerials>\n")
     for k, s in enumerate(solids):
-        v, f = _meshio.printable_arrays(s, options)
+        v, f = _meshio.printable_arrays(s, options, result)
         out.append(f'  <object id="{k + 2}" type="model" name={quoteattr(s.name)} '
                    f'pid="1" pindex="{k}">\n   <mesh>\n    <vertices>\n')
         out.append(_meshio.rows('     <vertex x="%.9g" y="%.9g" z="%.9g"/>\n', v))

@@ -43,51 +43,65 @@ def build(source, params: dict | None = None, limits: Limits = Limits()):
     return expand(doc, params, limits)
 
 
-def compile(source, target: str = "pov", params: dict | None = None,
-            limits: Limits = Limits(), options: dict | None = None):
-    """Compile a scene (path or Document) for `target`.
+def compile_result(source, target: str = "pov", params: dict | None = None,
+                   limits: Limits = Limits(), options: dict | None = None):
+    """Compile a scene (path or Document) for `target` -> gencompile.result.Result.
 
-    Returns text (pov), bytes (glb, gltf, stl, 3mf) or a dict of file name to bytes
-    (obj). `options` for mesh targets: quality (gencompile.mesh.Quality), units, scale,
-    strict, progress; warnings found are appended to options["warnings"].
+    Its `output` is text (pov), bytes (glb, gltf, stl, 3mf) or a dict of file name to
+    bytes (obj); `warnings` the warnings found; `report` the printability report (stl,
+    3mf with option report). `options` for mesh targets: quality
+    (gencompile.mesh.Quality), units, scale, strict, progress, only, report. `options`
+    is only read.
     """
     from . import backends
+    from .result import Result
 
     if target not in backends.TARGETS:
         from .diagnostics import did_you_mean
         raise GenCompileError(f"unknown target '{target}'{did_you_mean(target, backends.TARGETS)}"
                               f" (targets: {', '.join(backends.TARGETS)})")
     scene = build(source, params, limits)
-    options = {} if options is None else options
+    options = dict(options or {})
     options.setdefault("max_output_bytes", limits.max_output_bytes)
-    out = backends.get(target).emit(scene, options)
+    result = Result(strict=bool(options.get("strict")))
+    out = backends.emit(target, scene, options, result)
     size = sum(map(len, out.values())) if isinstance(out, dict) else len(out)
     if size > limits.max_output_bytes:
         from .diagnostics import LimitError
         raise LimitError(f"the output would be {size} bytes, more than the limit of "
                          f"{limits.max_output_bytes} (raise it with --max-output-bytes)")
-    return out
+    result.output = out
+    return result
+
+
+def compile(source, target: str = "pov", params: dict | None = None,
+            limits: Limits = Limits(), options: dict | None = None):
+    """Compile a scene (path or Document) for `target`: the output of compile_result."""
+    return compile_result(source, target, params, limits, options).output
 
 
 def compile_to_file(source, output: str, target: str = "pov", params: dict | None = None,
-                    limits: Limits = Limits(), options: dict | None = None) -> None:
+                    limits: Limits = Limits(), options: dict | None = None):
     """Compile and write `output` atomically (nothing is written when compiling fails).
 
-    A multi-file target (obj: .obj and .mtl) writes its files beside `output`.
+    A multi-file target (obj: .obj and .mtl) writes its files beside `output`. Returns
+    the Result (its warnings and report).
     """
     import os
 
     from .output import write_atomic
 
-    options = {} if options is None else options
+    options = dict(options or {})
     options.setdefault("stem", os.path.splitext(os.path.basename(output))[0])
-    out = compile(source, target, params, limits, options)
+    result = compile_result(source, target, params, limits, options)
+    out = result.output
     if isinstance(out, dict):
         folder = os.path.dirname(output)
         for name, data in out.items():
             write_atomic(os.path.join(folder, name), data)
     else:
         write_atomic(output, out)
+    return result
 
 
 def render(source, output: str, width: int = 320, height: int = 240, quality: str = "normal",
@@ -98,5 +112,6 @@ def render(source, output: str, width: int = 320, height: int = 240, quality: st
     return render_sdl(compile(source, "pov", params, limits), output, width, height, quality)
 
 
-__all__ = ["GenCompileError", "Limits", "Span", "build", "compile", "compile_to_file",
+__all__ = ["GenCompileError", "Limits", "Span", "build", "compile", "compile_result",
+           "compile_to_file",
            "load", "load_string", "render", "__version__"]

@@ -119,8 +119,7 @@ def _target_options(a, dest: str) -> dict:
             "scale": a.scale, "strict": a.strict, "progress": sys.stderr.isatty(),
             "stem": os.path.splitext(os.path.basename(dest))[0] if dest != "-" else "scene",
             "only": a.objects.split(",") if a.objects else None,
-            "report": a.report is not None or a.target in ("stl", "3mf"),
-            "warnings": []}
+            "report": a.report is not None or a.target in ("stl", "3mf")}
 
 
 def _print_warnings(warnings) -> None:
@@ -173,7 +172,8 @@ def run(argv) -> int:
         dest = a.output or _default_output(a.scene, backends.get(a.target).EXTENSIONS[0])
         options = _target_options(a, dest)
         if dest == "-":
-            out = gencompile.compile(a.scene, a.target, params, limits, options)
+            result = gencompile.compile_result(a.scene, a.target, params, limits, options)
+            out = result.output
             if isinstance(out, dict):
                 raise GenCompileError(f"target {a.target} writes several files; give -o FILE")
             if isinstance(out, str):
@@ -181,16 +181,16 @@ def run(argv) -> int:
             else:
                 sys.stdout.buffer.write(out)
         else:
-            gencompile.compile_to_file(a.scene, dest, a.target, params, limits, options)
-        _print_warnings(options.get("warnings", []))
-        if options.get("report_data") is not None:
+            result = gencompile.compile_to_file(a.scene, dest, a.target, params, limits, options)
+        _print_warnings(result.warnings)
+        if result.report is not None:
             import json
 
             from .output import write_atomic
             from .report import format_report
-            print(format_report(options["report_data"]), file=sys.stderr)
+            print(format_report(result.report), file=sys.stderr)
             if a.report:
-                write_atomic(a.report, json.dumps(options["report_data"], indent=2) + "\n")
+                write_atomic(a.report, json.dumps(result.report, indent=2) + "\n")
         return 0
     if a.command == "render":
         from .output import write_atomic

@@ -158,6 +158,11 @@ METAL_PIGMENTS = {
 }
 
 # metals.inc finishes: name -> finish values
+# POV-Ray 3.7's default finish: what a material without a finish gets (the SDL backend
+# writes it out where a scene-wide #default finish is active; PBR reads it).
+POV_DEFAULT_FINISH = dict(ambient=0.1, diffuse=0.6, brilliance=1.0, specular=0.0,
+                          roughness=0.05, reflection=0.0, metallic=False, phong=0.0)
+
 METAL_FINISHES = {
     "F_MetalA": dict(ambient=0.35, brilliance=2, diffuse=0.3, metallic=True, specular=0.80,
                      roughness=1 / 20, reflection=0.1),

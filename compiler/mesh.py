@@ -8,10 +8,10 @@ Two views of one scene:
 * `print_solids(scene)`: what a printer gets (STL, 3MF). Each top-level object is one
   closed, manifold solid: every union, instance set and boolean evaluated.
 
-The policy for what has no finite mesh (stated in the README): an infinite plane
-outside intersection/difference, a fog, a background or sky is left out with a
-warning; a plane inside intersection/difference is a half-space and trims the other
-members; an `open` cylinder or cone is meshed closed, with a warning.
+What has no finite mesh is decided by gencompile.lowering.finite (an infinite plane
+outside intersection/difference is left out with a warning; inside, it is a
+half-space that trims the other members); each kind's mesh comes from its builder in
+gencompile.mesh_builders. An `open` cylinder or cone is meshed closed, with a warning.
 """
 from __future__ import annotations
 
@@ -20,8 +20,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import ir, unions
-from .diagnostics import BackendError, Warning_
+from . import ir, kinds, lowering, mesh_builders, unions
+from .diagnostics import BackendError
+from .mesh_builders import affine
+from .result import Result
 
 try:
     import manifold3d as m3d
@@ -133,27 +135,6 @@ def node_matrices(node: ir.Node, count: int) -> np.ndarray:
     return out
 
 
-def _affine(m: np.ndarray):
-    """A 4x4 matrix as manifold3d's 3x4."""
-    return np.ascontiguousarray(m[:3, :4], dtype=np.float64)
-
-
-def _frame_to(direction: np.ndarray) -> np.ndarray:
-    """A rotation taking +z to the unit vector `direction`."""
-    d = direction / np.linalg.norm(direction)
-    z = np.array([0.0, 0.0, 1.0])
-    c = float(np.dot(z, d))
-    if c > 1 - 1e-12:
-        return np.eye(3)
-    if c < -1 + 1e-12:
-        return np.diag([1.0, -1.0, -1.0])
-    axis = np.cross(z, d)
-    s = np.linalg.norm(axis)
-    k = axis / s
-    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + s * K + (1 - c) * (K @ K)
-
-
 # ---------------------------------------------------------------- evaluation
 
 
@@ -167,18 +148,10 @@ class Evaluator:
         self.quality = quality
         self.strict = strict
         self.progress = progress      # progress(done, total, label) or None
-        self.warnings: list = []
+        self._found = Result(strict=strict)
+        self.warnings = self._found.warnings
+        self.warn = self._found.warn  # warn(message, span): once per line; raised under strict
         self._defs: dict = {}
-        self._warned: set = set()
-
-    def warn(self, message: str, span):
-        key = (message, getattr(span, "line", None))
-        if key in self._warned:
-            return
-        self._warned.add(key)
-        if self.strict:
-            raise BackendError(message, span)
-        self.warnings.append(Warning_(message, span))
 
     def check(self, man, node: ir.Node, what: str):
         status = man.status()
@@ -186,57 +159,14 @@ class Evaluator:
             raise BackendError(f"manifold3d failed on {what}: {status.name}", node.span)
         return man
 
-    # -- primitives in their own frame (without the node's transforms)
-
     def primitive(self, n: ir.Node, i: int | None = None):
-        def f(a, base):
-            a = np.asarray(a, dtype=float)
-            return a[i] if a.ndim > base else a
-        Q = self.quality
-        if isinstance(n, ir.Sphere):
-            r = float(f(n.radius, 0))
-            s = m3d.Manifold.sphere(r, Q.circle(r))
-            return s.translate(tuple(f(n.center, 1)))
-        if isinstance(n, ir.Box):
-            a, b = f(n.corner1, 1), f(n.corner2, 1)
-            lo, hi = np.minimum(a, b), np.maximum(a, b)
-            if np.any(hi - lo <= 0):
-                raise BackendError("a box with no volume has no mesh", n.span)
-            return m3d.Manifold.cube(tuple(hi - lo)).translate(tuple(lo))
-        if isinstance(n, (ir.Cylinder, ir.Cone)):
-            base, cap = f(n.base, 1), f(n.cap, 1)
-            if isinstance(n, ir.Cylinder):
-                r0 = r1 = float(f(n.radius, 0))
-            else:
-                r0, r1 = float(f(n.base_radius, 0)), float(f(n.cap_radius, 0))
-            if n.open:
-                self.warn("an open cylinder or cone is meshed closed (a mesh must be a solid)",
-                          n.span)
-            axis = cap - base
-            length = float(np.linalg.norm(axis))
-            c = m3d.Manifold.cylinder(length, r0, r1, Q.circle(max(r0, r1)))
-            m = np.eye(4)
-            m[:3, :3] = _frame_to(axis)
-            m[:3, 3] = base
-            return c.transform(_affine(m))
-        if isinstance(n, ir.Torus):
-            major, minor = float(f(n.major, 0)), float(f(n.minor, 0))
-            if minor >= major:
-                raise BackendError("a torus whose minor radius reaches its axis has no "
-                                   "manifold mesh", n.span)
-            section = m3d.CrossSection.circle(minor, Q.circle(minor)).translate((major, 0))
-            t = m3d.Manifold.revolve(section, Q.circle(major + minor))
-            m = np.eye(4)
-            m[:3, :3] = [[1, 0, 0], [0, 0, 1], [0, -1, 0]]  # revolve's axis z -> POV's y
-            return t.transform(_affine(m))
-        raise AssertionError(type(n))
+        """A kind's node (instance i if batched) in its own frame, by its kind's builder."""
+        kind = kinds.of(n)
+        ctx = mesh_builders.Context(self.quality, self.warn, n)
+        return mesh_builders.BUILDERS[kind.name](kind.instance(n, i), ctx)
 
     def solid(self, n: ir.Node, i: int | None = None):
         """The node as a Manifold in its parent's frame, or None (nothing finite)."""
-        if isinstance(n, ir.Plane):
-            self.warn("an infinite plane outside intersection or difference has no finite "
-                      "mesh; it is left out", n.span)
-            return None
         if isinstance(n, ir.PRIMITIVES):
             man = self.primitive(n, i)
         elif isinstance(n, ir.Use):
@@ -250,7 +180,7 @@ class Evaluator:
         if man is None:
             return None
         if n.transforms:
-            man = man.transform(_affine(node_matrix(n, i)))
+            man = man.transform(affine(node_matrix(n, i)))
         return man
 
     def definition(self, d: ir.Definition):
@@ -262,14 +192,14 @@ class Evaluator:
         """(finite members as Manifolds, half-spaces as (normal, d) in n's frame)."""
         solids, planes = [], []
         for c in n.children:
-            if isinstance(c, ir.Plane):
+            if kinds.of(c) is not None and kinds.of(c).half_space:
                 planes.append(self.plane(c, i))
             elif isinstance(c, ir.InstanceSet) and n.op in ("intersection", "difference"):
                 for k in range(c.count):
                     s = self.solid(c.template, k)
                     if s is not None:
                         if c.transforms:
-                            s = s.transform(_affine(node_matrix(c)))
+                            s = s.transform(affine(node_matrix(c)))
                         solids.append(s)
             else:
                 s = self.solid(c, i)
@@ -302,8 +232,7 @@ class Evaluator:
             return self.check(unions.union_all(parts, tick), n, n.op)
         solids, planes = self._members(n, i)
         if n.op == "intersection":
-            if not solids:
-                self.warn("an intersection of planes only is infinite; it is left out", n.span)
+            if not solids:   # its members were left out (lowering said why)
                 return None
             man = solids[0] if len(solids) == 1 else \
                 self.check(m3d.Manifold.batch_boolean(solids, m3d.OpType.Intersect), n, n.op)
@@ -311,10 +240,7 @@ class Evaluator:
                 man = man.trim_by_plane(tuple(-nrm), -d)
             return self.check(man, n, n.op)
         # difference: the first member minus the rest
-        first = n.children[0] if n.children else None
-        if first is None or isinstance(first, ir.Plane) or not solids:
-            self.warn("a difference that starts with an infinite plane is infinite; it is "
-                      "left out", n.span)
+        if not solids:
             return None
         head, rest = solids[0], solids[1:]
         man = head if not rest else \
@@ -363,7 +289,7 @@ class Evaluator:
         colour of a dense chain (unions.chain_parts), else the flat batch union."""
         base, mats = self.template_and_placements(n)
         if base is not None:
-            pieces = [base.transform(_affine(m)) for m in mats]
+            pieces = [base.transform(affine(m)) for m in mats]
         else:
             pieces = [s for k in range(n.count) if (s := self.solid(n.template, k)) is not None]
         if not pieces:
@@ -380,11 +306,8 @@ class Evaluator:
         contributes its parts, so all of them are unioned in one order."""
         parts = []
         for c in n.children:
-            if isinstance(c, ir.Plane):
-                self.warn("an infinite plane in a union has no finite mesh; it is left out",
-                          n.span)
-            elif isinstance(c, ir.InstanceSet) and i is None:
-                m = _affine(node_matrix(c)) if c.transforms else None
+            if isinstance(c, ir.InstanceSet) and i is None:
+                m = affine(node_matrix(c)) if c.transforms else None
                 parts += [p if m is None else p.transform(m) for p in self.instance_parts(c)]
             elif (s := self.solid(c, i)) is not None:
                 parts.append(s)
@@ -397,18 +320,14 @@ class Evaluator:
 
 
 def _batched_fields(t: ir.Node) -> list:
-    names = {ir.Sphere: (("center", 1), ("radius", 0)),
-             ir.Box: (("corner1", 1), ("corner2", 1)),
-             ir.Cylinder: (("base", 1), ("cap", 1), ("radius", 0)),
-             ir.Cone: (("base", 1), ("cap", 1), ("base_radius", 0), ("cap_radius", 0)),
-             ir.Torus: (("major", 0), ("minor", 0)),
-             ir.Plane: (("normal", 1), ("distance", 0))}.get(type(t))
-    if names is None:
-        if isinstance(t, ir.CSG):
-            return ["children"] if any(_batched_fields(c) or _has_batched_transforms(c)
-                                       for c in t.children) else []
+    """The fields of a template that vary per instance (by the kind's batch ranks)."""
+    if isinstance(t, ir.CSG):
+        return ["children"] if any(_batched_fields(c) or _has_batched_transforms(c)
+                                   for c in t.children) else []
+    kind = kinds.of(t)
+    if kind is None:
         return []
-    return [k for k, base in names if np.ndim(getattr(t, k)) > base]
+    return [k for k, rank in kind.batch_fields if np.ndim(getattr(t, k)) > rank]
 
 
 def _has_batched_transforms(n: ir.Node) -> bool:
@@ -467,8 +386,11 @@ def _each_object(scene, quality, strict, progress, only, visit) -> Evaluation:
     ev = Evaluator(scene, quality, strict, progress)
     out = Evaluation()
     objs = selected(scene, only)
+    finite = lowering.Finite(ev.warn)     # what has no finite mesh is left out here
     for done, (k, obj) in enumerate(objs, 1):
-        visit(ev, out, k, obj)
+        obj = finite.object(obj)
+        if obj is not None:
+            visit(ev, out, k, obj)
         if progress:
             progress(done, len(objs), "objects")
     out.warnings = ev.warnings
@@ -500,9 +422,6 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
             if s is not None:
                 v, f = mesh_arrays(s)
                 parts.append(Part(f"{name}.{k}", v, f, _material_at(tmat, k), m[None], n.span))
-        return
-    if isinstance(n, ir.Plane):
-        ev.warn("an infinite plane has no finite mesh; it is left out", n.span)
         return
     s = ev.solid(n)
     if s is None:

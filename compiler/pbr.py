@@ -19,13 +19,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import ir
+from . import materials as lib
 
 # Library textures that are metals although their finish lacks POV-Ray's `metallic`.
 METAL_LIBRARY = ("Chrome_Metal",)
 
 # POV-Ray's default finish (and the #default finish of the scene, when one is set).
-POV_DEFAULT = ir.Finish(ambient=0.1, diffuse=0.6, specular=0.0, roughness=0.05,
-                        brilliance=1.0, reflection=0.0, metallic=False, phong=0.0)
+POV_DEFAULT = ir.Finish(**lib.POV_DEFAULT_FINISH)
 
 
 @dataclass(frozen=True)

@@ -249,16 +249,15 @@ def test_printability_report(tmp_path, cli):
 
 
 def test_report_warns_of_touching_parts_and_thin_walls(tmp_path):
-    options = {"report": True}
-    compile_text("objects:\n  - union:\n      - box: {corner1: 0, corner2: 1}\n"
-                 "      - box: {corner1: 1, corner2: 2}\n", "stl", options)
-    (obj,) = options["report_data"]["objects"]
+    def report(text):
+        doc = gencompile.load_string(text, "t.yaml")
+        return gencompile.compile_result(doc, "stl", options={"report": True}).report
+
+    (obj,) = report("objects:\n  - union:\n      - box: {corner1: 0, corner2: 1}\n"
+                    "      - box: {corner1: 1, corner2: 2}\n")["objects"]
     assert obj["parts"] == 2
     assert any("touch only at a vertex or an edge" in w for w in obj["warnings"])
-    options = {"report": True}
-    compile_text("objects:\n  - box: {corner1: [0, 0, 0], corner2: [10, 10, 0.2]}\n", "stl",
-                 options)
-    (obj,) = options["report_data"]["objects"]
+    (obj,) = report("objects:\n  - box: {corner1: [0, 0, 0], corner2: [10, 10, 0.2]}\n")["objects"]
     assert any(w.startswith("thin wall: 0.2 mm") for w in obj["warnings"])
 
 

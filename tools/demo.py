@@ -59,11 +59,11 @@ def main() -> int:
         rel = f"examples/thesis/{fig}.yaml"
         for target in ("stl", "3mf"):
             options = {"only": [part], "scale": scale, "report": target == "3mf"}
-            gencompile.compile_to_file(rel, os.path.join(a.out, f"{part}.{target}"), target,
-                                       options=options)
+            result = gencompile.compile_to_file(rel, os.path.join(a.out, f"{part}.{target}"),
+                                                target, options=options)
         write_atomic(os.path.join(a.out, f"{part}.report.json"),
-                     json.dumps(options["report_data"], indent=2) + "\n")
-        reports.append(format_report(options["report_data"]))
+                     json.dumps(result.report, indent=2) + "\n")
+        reports.append(format_report(result.report))
     progress(steps, steps, "done")
     sys.stderr.write("\n")
     print(f"{'scene':<16} {'compile s':>10} {'render s':>10} {'glb s':>8}")

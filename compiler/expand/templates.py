@@ -5,19 +5,12 @@ from __future__ import annotations
 import numpy as np
 
 from .. import ir
+from ..kinds import REQUIRED
 from ..diagnostics import ExpandError, LimitError, did_you_mean
 from ..expr import Value
 from ..schema import validate_node
 from .generators import Part
 from .values import Env, NeedsLoop
-
-
-class _Required:
-    def __repr__(self):
-        return "<required>"
-
-
-REQUIRED = _Required()
 
 
 class Templates:

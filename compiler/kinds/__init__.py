@@ -84,7 +84,8 @@ class Kind:
     `check(values, fail)` runs after conversion (values: field name -> converted value;
     fail(message, field=None) raises at the field, or at the kind's mapping). `no_mesh`
     is the reason a kind has no finite mesh (mesh backends leave it out with a warning),
-    or None when `gencompile.mesh_builders` has a builder for it. `family` names an IR
+    or None when `gencompile.mesh_builders` has a builder for it; `half_space`: as a
+    direct member of an intersection or difference it trims the others. `family` names an IR
     class shared by several kinds (the CSG operations share `CSG`, told apart by `op`).
     """
 
@@ -93,6 +94,7 @@ class Kind:
     doc: str
     check: Callable | None = None
     no_mesh: str | None = None
+    half_space: bool = False
     family: str | None = None
     node: type = dc_field(default=None, repr=False)
 

@@ -63,6 +63,5 @@ register(Kind("plane", (
     Field("normal", "vector3"),
     Field("distance", "number", default=0),
 ), doc="The half-space n̂·p <= d (POV-Ray's convention: the normal points outside).",
-   check=_plane,
-   no_mesh="an infinite plane has no finite mesh (inside intersection or difference it "
-           "is a half-space that trims the other members)"))
+   check=_plane, half_space=True,
+   no_mesh="an infinite plane outside intersection or difference has no finite mesh"))
