@@ -321,6 +321,12 @@ class PovGenerator:
     def node_plane(self, n: ir.Plane, depth, parent, head):
         self._simple("plane", f"{self.vec(n.normal)}, {self.scalar(n.distance)}", n, depth, head)
 
+    def node_disc(self, n: ir.Disc, depth, parent, head):
+        args = f"{self.vec(n.center)}, {self.vec(n.normal)}, {self.scalar(n.radius)}"
+        if np.any(np.asarray(n.hole_radius) != 0):
+            args += f", {self.scalar(n.hole_radius)}"
+        self._simple("disc", args, n, depth, head)
+
     def node_use(self, n: ir.Use, depth, parent, head):
         self._simple("object", self.def_name(n.definition), n, depth, head)
 

@@ -33,11 +33,11 @@ def test_discs_in_a_generator_are_one_instance_set():
 
 @pytest.mark.parametrize("body, message, where", [
     ("  - disc: {normal: [0, 0, 0], radius: 1}\n", "a disc's normal cannot be the zero vector",
-     "d.yaml:4:21"),
+     "d.yaml:3:20"),
     ("  - disc: {radius: 1, hole_radius: 1}\n",
-     "a disc's hole_radius is >= 0 and smaller than its radius", "d.yaml:4:35"),
-    ("  - disc: {radius: -1}\n", "the radius must be positive", "d.yaml:4:21"),
-    ("  - disc: {center: 0}\n", "missing key 'radius' in disc", "d.yaml:4:11"),
+     "a disc's hole_radius is >= 0 and smaller than its radius", "d.yaml:3:36"),
+    ("  - disc: {radius: -1}\n", "the radius must be positive", "d.yaml:3:20"),
+    ("  - disc: {center: 0}\n", "missing key 'radius' in disc", "d.yaml:3:11"),
 ])
 def test_disc_errors_at_their_line(body, message, where):
     with pytest.raises(GenCompileError) as e:
@@ -52,7 +52,7 @@ def test_a_disc_has_no_finite_mesh():
     result = gencompile.compile_result(doc(body), "stl")
     assert [w.message for w in result.warnings] == [
         "a disc is infinitely thin and has no finite solid mesh; it is left out"]
-    assert result.warnings[0].span.line == 4
+    assert result.warnings[0].span.line == 3
     assert len(result.output) == 84 + 50 * 12               # the box alone: 12 triangles
     with pytest.raises(GenCompileError, match="infinitely thin"):
         gencompile.compile(doc(body), "stl", options={"strict": True})

@@ -65,3 +65,21 @@ register(Kind("plane", (
 ), doc="The half-space n̂·p <= d (POV-Ray's convention: the normal points outside).",
    check=_plane, half_space=True,
    no_mesh="an infinite plane outside intersection or difference has no finite mesh"))
+
+
+def _disc(v, fail):
+    if np.any(np.linalg.norm(v["normal"], axis=-1) == 0):
+        fail("a disc's normal cannot be the zero vector", "normal")
+    if np.any(v["hole_radius"] < 0) or np.any(v["hole_radius"] >= v["radius"]):
+        fail("a disc's hole_radius is >= 0 and smaller than its radius", "hole_radius")
+
+
+register(Kind("disc", (
+    Field("center", "vector3", default=(0, 0, 0)),
+    Field("normal", "vector3", default=(0, 1, 0)),
+    Field("radius", "number", positive="radius"),
+    Field("hole_radius", "number", default=0),
+), doc="A flat, infinitely thin disc about `center` facing `normal`, with an optional "
+       "hole (POV-Ray's disc).",
+   check=_disc,
+   no_mesh="a disc is infinitely thin and has no finite solid mesh"))
