@@ -1,5 +1,7 @@
 """The bad-scene corpus (tests/bad/): every case exits 2 with its diagnostic at its
-file:line:col, prints no traceback, writes nothing, and stays within 2 s and 512 MiB."""
+file:line:col, prints no traceback, writes nothing, and stays within 2 s of CPU time and
+512 MiB. CPU time, not wall time, is the bound: it is the work a case costs, whatever else
+the machine is running (wall time is only a guard against a hang)."""
 import glob
 import json
 import os
@@ -22,7 +24,7 @@ def test_every_case_has_an_expected_diagnostic():
     assert len(files) >= 80
 
 
-# Runs the CLI in a child and reports its exit code, wall time, peak memory and stderr.
+# Runs the CLI in a child and reports its exit code, wall and CPU time, peak memory, stderr.
 _MEASURE = """
 import json, os, subprocess, sys, time
 t0 = time.perf_counter()
@@ -31,7 +33,7 @@ p = subprocess.Popen([sys.executable, "-m", "gencompile.cli", *sys.argv[1:]],
 err = p.stderr.read()
 _, status, usage = os.wait4(p.pid, 0)
 print(json.dumps({"code": os.waitstatus_to_exitcode(status), "wall": time.perf_counter() - t0,
-                  "rss_mib": usage.ru_maxrss / 1024, "stderr": err.decode("utf-8", "replace")}))
+                  "cpu": usage.ru_utime + usage.ru_stime, "rss_mib": usage.ru_maxrss / 1024, "stderr": err.decode("utf-8", "replace")}))
 """
 
 
@@ -46,5 +48,6 @@ def test_bad_scene(name, tmp_path):
     assert m["stderr"].splitlines()[0] == f"{scene}:{EXPECTED[name]}", m["stderr"]
     assert "Traceback" not in m["stderr"]
     assert os.listdir(tmp_path) == [scene.name]      # no output, no temporary file
-    assert m["wall"] < 2.0, f"took {m['wall']:.2f} s"
+    assert m["cpu"] < 2.0, f"took {m['cpu']:.2f} s of CPU time"
+    assert m["wall"] < 30.0, f"took {m['wall']:.2f} s (a hang?)"
     assert m["rss_mib"] < 512, f"peak memory {m['rss_mib']:.0f} MiB"
