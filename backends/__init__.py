@@ -36,5 +36,5 @@ def emit(name: str, scene, options: dict, result):
     from gencompile import lowering
 
     module = get(name)
-    scene = lowering.lower(scene, module.SUPPORTS, result)
+    scene = lowering.lower(scene, module.SUPPORTS, result, options)
     return module.emit(scene, options, result)

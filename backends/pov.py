@@ -8,14 +8,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from gencompile import ir
+from gencompile import ir, kinds
 from gencompile import materials as lib
 from gencompile.diagnostics import format_path
 
 NAME = "pov"
 EXTENSIONS = (".pov",)
 DESCRIPTION = "POV-Ray 3.7 scene description language"
-SUPPORTS: dict = {}      # every kind, camera and environment natively: no lowering
 
 _HOLE = "\x01"          # a per-instance value inside a template, replaced by %.8g
 _CHUNK = 65536          # instances formatted per pass
@@ -327,6 +326,21 @@ class PovGenerator:
             args += f", {self.scalar(n.hole_radius)}"
         self._simple("disc", args, n, depth, head)
 
+    def node_trianglemesh(self, n: ir.TriangleMesh, depth, parent, head):
+        """A kind POV-Ray has no object for, as the mesh2 a lowering pass made of it."""
+        self._open("mesh2", head, depth)
+        self.line(f"// {n.source}, as a mesh", depth + 1)
+        v = _clean(n.vertices)
+        self.line(f"vertex_vectors {{ {len(v)},", depth + 1)
+        self.lines.append(_rows("  " * (depth + 2) + "<%.8g, %.8g, %.8g>,\n", v)[:-2])
+        self.line("}", depth + 1)
+        self.line(f"face_indices {{ {len(n.triangles)},", depth + 1)
+        self.lines.append(_rows("  " * (depth + 2) + "<%d, %d, %d>,\n", n.triangles)[:-2])
+        self.line("}", depth + 1)
+        self.line("inside_vector <0, 0, 1>", depth + 1)   # closed: it has an inside for CSG
+        self.modifiers(n, depth + 1)
+        self.line("}", depth)
+
     def node_use(self, n: ir.Use, depth, parent, head):
         self._simple("object", self.def_name(n.definition), n, depth, head)
 
@@ -385,6 +399,17 @@ class PovGenerator:
                 raise LimitError(f"the SDL grows past the output limit of {limit} bytes here "
                                  "(raise it with --max-output-bytes)", t.span)
         self.lines.append("".join(chunks)[:-1])
+
+
+def _rows(fmt: str, table) -> str:
+    table = np.asarray(table)
+    return (fmt * len(table)) % tuple(table.ravel().tolist())
+
+
+# What this backend writes natively (gencompile.lowering makes the rest mesh2): every
+# kind with a node_<kind> handler, every camera and environment.
+SUPPORTS = {"kinds": tuple(k.name for k in kinds.KINDS.values()
+                           if hasattr(PovGenerator, "node_" + k.node.__name__.lower()))}
 
 
 def _material_batched(m: ir.Material) -> bool:

@@ -19,10 +19,13 @@ from .limits import Limits
 
 
 def load(path: str, limits: Limits = Limits()):
-    """Read a scene file into a Document (data plus source positions)."""
-    from .loader import load_file
+    """Read a scene file into a Document (data plus source positions).
 
-    return load_file(path, max_bytes=limits.max_file_bytes)
+    Its `sources` (gencompile.sources.Sources) reads every other file the scene uses.
+    """
+    from .sources import Sources
+
+    return Sources(path, limits).scene()
 
 
 def load_string(text: str, file: str = "<string>"):
@@ -60,7 +63,10 @@ def compile_result(source, target: str = "pov", params: dict | None = None,
         from .diagnostics import did_you_mean
         raise GenCompileError(f"unknown target '{target}'{did_you_mean(target, backends.TARGETS)}"
                               f" (targets: {', '.join(backends.TARGETS)})")
-    scene = build(source, params, limits)
+    from .loader import Document
+
+    doc = source if isinstance(source, Document) else load(source, limits)
+    scene = build(doc, params, limits)
     options = dict(options or {})
     options.setdefault("max_output_bytes", limits.max_output_bytes)
     result = Result(strict=bool(options.get("strict")))
@@ -71,6 +77,7 @@ def compile_result(source, target: str = "pov", params: dict | None = None,
         raise LimitError(f"the output would be {size} bytes, more than the limit of "
                          f"{limits.max_output_bytes} (raise it with --max-output-bytes)")
     result.output = out
+    result.dependencies = doc.sources.dependencies() if doc.sources is not None else []
     return result
 
 

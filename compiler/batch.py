@@ -3,7 +3,8 @@
 Work is a list of Tasks (scene x target). Each runs in a worker process: local
 processes by default (`--jobs`), or the workers of a Dask distributed cluster
 (`--scheduler tcp://HOST:PORT`). Outputs are cached by a content hash of everything
-that decides them; a second run with nothing changed does no work.
+that decides them, and checked against the sha256 of every file the scene read
+(gencompile.sources); a second run with nothing changed does no work.
 """
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ import sys
 import time
 from dataclasses import dataclass, field
 
-from . import __version__
+from . import __version__, sources
 
 TARGET_EXT = {"pov": ".pov", "png": ".png", "glb": ".glb", "gltf": ".gltf", "obj": ".obj",
               "stl": ".stl", "3mf": ".3mf"}
@@ -48,6 +49,7 @@ class Result:
     status: str              # ok, cached, failed
     seconds: float = 0.0
     message: str = ""
+    dependencies: list = field(default_factory=list)   # [path, sha256] of the files read
     psnr: float | None = None
     changed: bool = False
 
@@ -101,18 +103,21 @@ def run_task(task: Task) -> Result:
     """Compile (and for png render) one task; a user error is a failed Result."""
     import gencompile
     from gencompile.diagnostics import GenCompileError, source_of
+    from gencompile.povray import render_sdl
 
     t0 = time.perf_counter()
     try:
         if task.target == "png":
-            gencompile.render(task.scene, task.output, task.width, task.height, task.quality,
-                              task.params)
+            compiled = gencompile.compile_result(task.scene, "pov", task.params)
+            render_sdl(compiled.output, task.output, task.width, task.height, task.quality)
         else:
-            gencompile.compile_to_file(task.scene, task.output, task.target, task.params)
+            compiled = gencompile.compile_to_file(task.scene, task.output, task.target,
+                                                  task.params)
     except GenCompileError as e:
         return Result(task.name, task.target, task.output, "failed",
                       time.perf_counter() - t0, e.format(source_of(e.span)))
-    return Result(task.name, task.target, task.output, "ok", time.perf_counter() - t0)
+    return Result(task.name, task.target, task.output, "ok", time.perf_counter() - t0,
+                  dependencies=[list(d) for d in compiled.dependencies])
 
 
 class Progress:
@@ -197,7 +202,8 @@ def run_batch(paths, out_dir: str, targets=("pov", "png"), jobs: int | None = No
     for t in tasks:
         t.key = task_key(t, pv)
         entry = cache.get(t.output)
-        if entry and entry["key"] == t.key and os.path.exists(t.output):
+        if entry and entry["key"] == t.key and os.path.exists(t.output) \
+                and sources.current(entry.get("sources", [])):
             results.append(Result(t.name, t.target, t.output, "cached", entry.get("seconds", 0)))
         else:
             todo.append(t)
@@ -206,7 +212,8 @@ def run_batch(paths, out_dir: str, targets=("pov", "png"), jobs: int | None = No
     by_output = {t.output: t for t in todo}
     for r in done:
         if r.status == "ok":
-            cache[r.output] = {"key": by_output[r.output].key, "seconds": r.seconds}
+            cache[r.output] = {"key": by_output[r.output].key, "seconds": r.seconds,
+                               "sources": r.dependencies}
         else:
             cache.pop(r.output, None)
     results.extend(done)

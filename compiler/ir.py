@@ -129,6 +129,16 @@ class InstanceSet(Node):
     template: Node = None
 
 
+@dataclass(eq=False)
+class TriangleMesh(Node):
+    """A closed triangle mesh a lowering pass made from a kind the backend lacks
+    (POV-Ray: mesh2). `source` is the kind it stands for."""
+
+    vertices: np.ndarray = None           # (V, 3)
+    triangles: np.ndarray = None          # (T, 3) int, outward (POV-Ray's frame)
+    source: str = ""
+
+
 # The kinds without children: one leaf of a CSG tree each.
 PRIMITIVES = tuple(k.node for k in _kinds.KINDS.values() if not k.family)
 

@@ -31,6 +31,7 @@ class Document:
     data: object
     spans: dict = field(default_factory=dict)      # path -> (line, col) of the value
     key_spans: dict = field(default_factory=dict)  # path -> (line, col) of the mapping key
+    sources: object = None      # the gencompile.sources.Sources it was read through, if any
 
     @property
     def lines(self) -> list:
@@ -191,22 +192,6 @@ def _child_path(stack) -> tuple:
     if isinstance(container, list):
         return path + (len(container),)
     return path + (key,)
-
-
-def load_file(path: str, max_bytes: int = MAX_FILE_BYTES) -> Document:
-    """Read and parse a scene file, checking its size and encoding first."""
-    import os
-
-    try:
-        size = os.path.getsize(path)
-    except OSError as e:
-        raise LoadError(f"cannot read {path}: {e.strerror}") from None
-    if size > max_bytes:
-        raise LoadError(f"{path} is {size} bytes; scene files are limited to {max_bytes} "
-                        "(raise it with --max-file-bytes)", Span(path, 1, 1))
-    with open(path, "rb") as f:
-        raw = f.read()
-    return load_bytes(raw, path)
 
 
 def load_bytes(raw: bytes, file: str) -> Document:

@@ -7,18 +7,31 @@ module): a backend gets a scene it can write entirely.
   of half-spaces only, or a difference that starts with one, is infinite and left out.
 - `camera`: a camera type the backend lacks becomes the nearest perspective camera,
   with a warning (glTF has no fisheye).
+- `meshes`: a kind the backend has no native object for (not in its `kinds`, or named
+  in option `lower_to_mesh`) becomes a TriangleMesh made by the kind's mesh builder
+  (POV-Ray: mesh2); manifold3d is imported only when a scene has such a node.
 """
 from __future__ import annotations
 
 from dataclasses import replace
 
+import numpy as np
+
 from . import ir, kinds
+from .expand.generators import gather_material
 
 FISHEYE_MAX_ANGLE = 150.0   # the widest perspective that still looks like the fisheye
 
 
-def lower(scene: ir.Scene, supports: dict, result) -> ir.Scene:
+def lower(scene: ir.Scene, supports: dict, result, options: dict | None = None) -> ir.Scene:
     """The passes `supports` calls for, in order; warnings go to `result.warn`."""
+    options = options or {}
+    native = supports.get("kinds")
+    if native is not None:           # a backend that writes kinds natively (SDL)
+        forced = set(options.get("lower_to_mesh") or ())
+        lacking = {k for k in kinds.KINDS if k not in native or k in forced}
+        if lacking:
+            scene = meshes(scene, lacking, options.get("quality"))
     if supports.get("finite_only"):
         scene = finite(scene, result.warn)
     cameras = supports.get("cameras")
@@ -86,6 +99,68 @@ class Finite:
                           "it is left out", n.span)
             return None
         return replace(n, children=children)
+
+
+def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
+    """The scene with every node of a kind in `lacking` made a TriangleMesh."""
+    state = {}
+
+    def evaluator():
+        if "ev" not in state:
+            from . import mesh        # manifold3d: only for a scene that needs it
+            state["mesh"] = mesh
+            state["ev"] = mesh.Evaluator(scene, quality or mesh.Quality())
+        return state["ev"]
+
+    def triangles(n, i, template_of=None):
+        ev = evaluator()
+        v, f = state["mesh"].mesh_arrays(ev.check(ev.primitive(n, i), n, "the mesh"))
+        src = template_of or n
+        return ir.TriangleMesh(span=n.span, material=gather_material(n.material, i) if n.material else None,
+                               transforms=[_transform_at(t, i) for t in n.transforms],
+                               hollow=n.hollow, no_shadow=n.no_shadow, name=n.name,
+                               vertices=v, triangles=f, source=kinds.of(src).name)
+
+    defs: dict = {}
+
+    def lowered(n) -> list:
+        """n lowered: a list, as an instance set of varying meshes becomes its members."""
+        if isinstance(n, ir.CSG):
+            return [replace(n, children=[c for k in n.children for c in lowered(k)])]
+        if isinstance(n, ir.Use):
+            d = n.definition
+            if d.name not in defs:
+                (body,) = lowered(d.body) if not isinstance(d.body, ir.InstanceSet) else                     [ir.CSG(span=d.body.span, children=lowered(d.body))]
+                defs[d.name] = replace(d, body=body)
+            return [replace(n, definition=defs[d.name])]
+        if isinstance(n, ir.InstanceSet):
+            t, kind = n.template, kinds.of(n.template)
+            if isinstance(t, ir.CSG) or kind is None or kind.name not in lacking:
+                inner = lowered(t) if isinstance(t, ir.CSG) else [t]
+                return [replace(n, template=inner[0])]
+            if not any(np.ndim(getattr(t, f)) > r for f, r in kind.batch_fields):
+                return [replace(n, template=triangles(t, None))]
+            members = [triangles(t, k) for k in range(n.count)]
+            return [ir.CSG(span=n.span, op="union", children=members, material=n.material,
+                           transforms=n.transforms, hollow=n.hollow, no_shadow=n.no_shadow,
+                           name=n.name)]
+        kind = kinds.of(n)
+        if kind is not None and kind.name in lacking:
+            return [triangles(n, None)]
+        return [n]
+
+    objects = [c for o in scene.objects for c in lowered(o)]
+    for d in scene.definitions:       # definitions no object uses stay as they are
+        if d.name not in defs:
+            lowered(ir.Use(span=d.span, definition=d))
+    return replace(scene, objects=objects,
+                   definitions=[defs.get(d.name, d) for d in scene.definitions])
+
+
+def _transform_at(t: ir.Transform, i):
+    base = 2 if t.op == "matrix" else 1
+    v = np.asarray(t.value)
+    return t if i is None or v.ndim == base else ir.Transform(t.op, v[i])
 
 
 def _is_half_space(n) -> bool:

@@ -9,12 +9,13 @@ from .diagnostics import BackendError, Warning_
 @dataclass
 class Result:
     """output: text, bytes, or {file name: bytes}; warnings: Warning_s in the order found;
-    report: the printability report (stl, 3mf) or None. Under `strict` a warning is
-    raised as an error instead."""
+    report: the printability report (stl, 3mf) or None; dependencies: the files the scene
+    read (gencompile.sources). Under `strict` a warning is raised as an error instead."""
 
     output: object = None
     warnings: list = field(default_factory=list)
     report: dict | None = None
+    dependencies: list = field(default_factory=list)   # [(path, sha256)] of files read
     strict: bool = False
     _seen: set = field(default_factory=set, repr=False)
 

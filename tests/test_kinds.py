@@ -47,7 +47,8 @@ def test_checked_in_schema_is_the_generated_one():
 def test_kind_is_complete(kind):
     assert kind.name in EXAMPLE_KEYS, f"no example in examples/ uses '{kind.name}'"
     handler = "node_" + kind.node.__name__.lower()
-    assert hasattr(PovGenerator, handler), f"PovGenerator has no {handler}"
+    assert hasattr(PovGenerator, handler) or kind.name in mesh_builders.BUILDERS, \
+        f"PovGenerator has no {handler}, and no mesh builder lowers '{kind.name}' to mesh2"
     if not kind.family:
         assert (kind.name in mesh_builders.BUILDERS) != (kind.no_mesh is not None), \
             f"'{kind.name}' needs a mesh builder or a declared no_mesh policy, not both"

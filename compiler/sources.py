@@ -1,0 +1,94 @@
+"""Every file a scene reads, read in one place.
+
+A `Sources` belongs to one scene file. It keeps every path inside the scene's folder
+tree (no `..` out of it, no symlink out of it), enforces the size limit on each file,
+holds one Document per YAML file so that a diagnostic names the file it is in, and
+lists the files read with their sha256 (`dependencies()`), which the batch cache checks.
+The scene file is the first dependency; the language's file references (imports, mesh
+and font files: issues 11 and 12) read through `read()` and `document()`.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+
+from .diagnostics import LoadError, Span
+from .limits import Limits
+from .loader import Document, load_bytes
+
+
+class Sources:
+    """The files of one scene, confined to the folder tree of `scene_path`."""
+
+    def __init__(self, scene_path: str, limits: Limits = Limits()):
+        self.scene_path = scene_path
+        self.root = os.path.realpath(os.path.dirname(os.path.abspath(scene_path)))
+        self.limits = limits
+        self._documents: dict = {}     # real path -> Document
+        self._hashes: dict = {}        # real path -> sha256 of the bytes read, in read order
+
+    def scene(self) -> Document:
+        """The scene file's Document."""
+        return self._document(self.scene_path, self.scene_path, None)
+
+    def resolve(self, name: str, relative_to: str | None = None, span: Span | None = None) -> str:
+        """The real path of `name` (relative to the folder of `relative_to`, by default the
+        scene's), refused with an error at `span` when it leaves the scene's folder tree."""
+        base = os.path.dirname(os.path.abspath(relative_to or self.scene_path))
+        real = os.path.realpath(os.path.join(base, name))
+        if os.path.commonpath([real, self.root]) != self.root:
+            raise LoadError(f"'{name}' is outside the scene's folder ({self.root}); a scene "
+                            "reads only files in its own folder tree", span)
+        return real
+
+    def read(self, name: str, relative_to: str | None = None, span: Span | None = None,
+             max_bytes: int | None = None) -> bytes:
+        """The bytes of file `name`, checked for place and size, recorded as a dependency."""
+        return self._read(self.resolve(name, relative_to, span), name, span, max_bytes)
+
+    def document(self, name: str, relative_to: str | None = None,
+                 span: Span | None = None) -> Document:
+        """The YAML file `name` as a Document (read once per file)."""
+        return self._document(self.resolve(name, relative_to, span), name, span)
+
+    def dependencies(self) -> list:
+        """[(path, sha256)] of every file read so far, the scene file first."""
+        return list(self._hashes.items())
+
+    def _document(self, path: str, shown: str, span) -> Document:
+        real = os.path.realpath(path)
+        if real not in self._documents:
+            self._documents[real] = load_bytes(self._read(real, shown, span, None), shown)
+            self._documents[real].sources = self
+        return self._documents[real]
+
+    def _read(self, real: str, shown: str, span, max_bytes) -> bytes:
+        limit = self.limits.max_file_bytes if max_bytes is None else max_bytes
+        try:
+            size = os.path.getsize(real)
+        except OSError as e:
+            raise LoadError(f"cannot read {shown}: {e.strerror}", span) from None
+        if size > limit:
+            raise LoadError(f"{shown} is {size} bytes; scene files are limited to {limit} "
+                            "(raise it with --max-file-bytes)", span or Span(shown, 1, 1))
+        try:
+            with open(real, "rb") as f:
+                raw = f.read(limit + 1)
+        except OSError as e:
+            raise LoadError(f"cannot read {shown}: {e.strerror}", span) from None
+        if len(raw) > limit:   # it grew since it was measured
+            raise LoadError(f"{shown} is more than {limit} bytes", span or Span(shown, 1, 1))
+        self._hashes[real] = hashlib.sha256(raw).hexdigest()
+        return raw
+
+
+def current(dependencies) -> bool:
+    """Whether every (path, sha256) still holds those bytes (for a cache entry)."""
+    for path, digest in dependencies:
+        try:
+            with open(path, "rb") as f:
+                if hashlib.sha256(f.read()).hexdigest() != digest:
+                    return False
+        except OSError:
+            return False
+    return True
