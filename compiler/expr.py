@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
@@ -31,21 +32,40 @@ MAX_EXPR_CHARS = 4000
 MAX_EXPR_DEPTH = 64
 
 
+# The kinds of value, with the axes one value has (an instance batch adds one in front).
+KINDS = {"number": 0, "vector2": 1, "vector3": 1, "list": None, "string": None,
+         "function": None}
+
+
 class Value:
-    """A number or a 3-vector, each either single or one per instance (leading axis N)."""
+    """A tagged value: a number, a 2D or 3D vector (numpy arrays, single or one per
+    instance with a leading axis N), a list of Values, a string or a Function.
 
-    __slots__ = ("vec", "a")
+    `Value(True, a)` / `Value(False, a)` are a 3-vector / a number (the common case).
+    """
 
-    def __init__(self, vec: bool, a):
-        self.vec = vec
+    __slots__ = ("kind", "a")
+
+    def __init__(self, kind, a):
+        if isinstance(kind, bool):
+            kind = "vector3" if kind else "number"
+        if kind not in KINDS:
+            raise ValueError(f"unknown value kind {kind!r}")
+        self.kind = kind
         self.a = a
 
     @property
+    def vec(self) -> bool:
+        """A 3-vector (what the expression grammar makes besides numbers)."""
+        return self.kind == "vector3"
+
+    @property
     def batched(self) -> bool:
-        return self.a.ndim == (2 if self.vec else 1)
+        rank = KINDS[self.kind]
+        return rank is not None and self.a.ndim == rank + 1
 
     def __repr__(self):
-        return f"Value({'vec' if self.vec else 'num'}, {self.a!r})"
+        return f"Value({self.kind}, {self.a!r})"
 
 
 def num(x) -> Value:
@@ -54,6 +74,11 @@ def num(x) -> Value:
 
 def vec(x) -> Value:
     return Value(True, np.asarray(x, dtype=float))
+
+
+def _kind_name(v: Value) -> str:
+    return {"number": "a number", "vector2": "a 2D vector", "vector3": "a vector",
+            "list": "a list", "string": "a string", "function": "a function"}[v.kind]
 
 
 AXES = {"x": vec([1, 0, 0]), "y": vec([0, 1, 0]), "z": vec([0, 0, 1])}
@@ -384,37 +409,105 @@ def _hash01(a):
     return (z >> np.uint64(11)).astype(np.float64) / float(1 << 53)
 
 
-_FUNCS = {
-    # name: (min args, max args, kinds, implementation, result kind)
-    "sin": (1, 1, np.sin), "cos": (1, 1, np.cos), "tan": (1, 1, np.tan),
-    "asin": (1, 1, np.arcsin), "acos": (1, 1, np.arccos), "atan": (1, 1, np.arctan),
-    "atan2": (2, 2, np.arctan2), "sqrt": (1, 1, np.sqrt), "pow": (2, 2, np.power),
-    "exp": (1, 1, np.exp), "log": (1, 1, np.log), "ln": (1, 1, np.log),
-    "log10": (1, 1, np.log10),
-    "abs": (1, 1, np.abs), "floor": (1, 1, np.floor), "ceil": (1, 1, np.ceil),
-    "int": (1, 1, np.trunc), "round": (1, 1, np.round), "sign": (1, 1, np.sign),
-    "radians": (1, 1, np.radians), "degrees": (1, 1, np.degrees),
-    "sinh": (1, 1, np.sinh), "cosh": (1, 1, np.cosh), "tanh": (1, 1, np.tanh),
-    "mod": (2, 2, np.fmod),
-    "min": (2, 64, None), "max": (2, 64, None), "clamp": (3, 3, None),
-    "rand": (1, 1, None), "if": (3, 3, None),
-    "vlength": (1, 1, None), "vnormalize": (1, 1, None), "vdot": (2, 2, None),
-    "vcross": (2, 2, None), "vx": (1, 1, None), "vy": (1, 1, None), "vz": (1, 1, None),
-    "vec": (3, 3, None),
-}
+@dataclass(frozen=True)
+class Function:
+    """A function expressions may call: its arity, what its arguments must be ("number",
+    "vector", or "any": the implementation checks), and `impl(ev, call, args) -> Value`.
+    The builtins are a table of these; user functions join it (Evaluator `functions`)."""
 
-FUNCTION_NAMES = sorted(_FUNCS)
+    name: str
+    min_args: int
+    max_args: int
+    args: str
+    impl: Callable
 
-_VECTOR_ARGS = {"vlength", "vnormalize", "vdot", "vcross", "vx", "vy", "vz"}
+
+def _elementwise(np_fn):
+    def impl(ev, n, args):
+        with np.errstate(all="ignore"):
+            r = np_fn(*[a.a for a in args])
+        if not np.all(np.isfinite(r)):
+            raise ev.err(f"{n.fn}() has no finite value here (argument out of its domain)", n)
+        return num(r)
+    return impl
+
+
+def _min_max(ev, n, args):
+    r = args[0].a
+    for a in args[1:]:
+        r = np.minimum(r, a.a) if n.fn == "min" else np.maximum(r, a.a)
+    return num(r)
+
+
+def _vnormalize(ev, n, args):
+    length = np.linalg.norm(args[0].a, axis=-1)
+    if np.any(length == 0):
+        raise ev.err("vnormalize() of a zero vector", n)
+    return vec(args[0].a / length[..., None])
+
+
+def _if(ev, n, args):
+    c = args[0]
+    if c.vec:
+        raise ev.err("if() needs a number as its condition", n.args[0])
+    if args[1].vec != args[2].vec:
+        raise ev.err("if() needs both branches of the same kind", n)
+    cond = c.a != 0
+    if args[1].vec:
+        cond = cond[..., None] if cond.ndim else cond
+    return Value(args[1].vec, np.where(cond, args[1].a, args[2].a))
+
+
+def _component(i):
+    return lambda ev, n, args: num(args[0].a[..., i])
+
+
+def _builtins() -> dict:
+    table = [Function(name, 1, 1, "number", _elementwise(f)) for name, f in (
+        ("sin", np.sin), ("cos", np.cos), ("tan", np.tan), ("asin", np.arcsin),
+        ("acos", np.arccos), ("atan", np.arctan), ("sqrt", np.sqrt), ("exp", np.exp),
+        ("log", np.log), ("ln", np.log), ("log10", np.log10), ("abs", np.abs),
+        ("floor", np.floor), ("ceil", np.ceil), ("int", np.trunc), ("round", np.round),
+        ("sign", np.sign), ("radians", np.radians), ("degrees", np.degrees),
+        ("sinh", np.sinh), ("cosh", np.cosh), ("tanh", np.tanh))]
+    table += [Function(name, 2, 2, "number", _elementwise(f)) for name, f in (
+        ("atan2", np.arctan2), ("pow", np.power), ("mod", np.fmod))]
+    table += [
+        Function("min", 2, 64, "number", _min_max),
+        Function("max", 2, 64, "number", _min_max),
+        Function("clamp", 3, 3, "number",
+                 lambda ev, n, a: num(np.clip(a[0].a, a[1].a, a[2].a))),
+        Function("rand", 1, 1, "number", lambda ev, n, a: num(_hash01(a[0].a))),
+        Function("if", 3, 3, "any", _if),
+        Function("vlength", 1, 1, "vector",
+                 lambda ev, n, a: num(np.linalg.norm(a[0].a, axis=-1))),
+        Function("vnormalize", 1, 1, "vector", _vnormalize),
+        Function("vdot", 2, 2, "vector",
+                 lambda ev, n, a: num(np.sum(a[0].a * a[1].a, axis=-1))),
+        Function("vcross", 2, 2, "vector",
+                 lambda ev, n, a: vec(np.cross(*np.broadcast_arrays(a[0].a, a[1].a)))),
+        Function("vx", 1, 1, "vector", _component(0)),
+        Function("vy", 1, 1, "vector", _component(1)),
+        Function("vz", 1, 1, "vector", _component(2)),
+        Function("vec", 3, 3, "any", lambda ev, n, a: ev.vector_of(a, n.args)),
+    ]
+    return {f.name: f for f in table}
+
+
+BUILTINS = _builtins()
+
+FUNCTION_NAMES = sorted(BUILTINS)
 
 
 class Evaluator:
     """Evaluates parsed trees against a name table of Values."""
 
-    def __init__(self, names: dict, span: Span | None = None, extra_names: dict | None = None):
+    def __init__(self, names: dict, span: Span | None = None, extra_names: dict | None = None,
+                 functions: dict | None = None):
         self.names = names
         self.extra = extra_names or {}
         self.span = span
+        self.functions = BUILTINS if functions is None else functions
 
     def err(self, msg, node):
         return _error(msg, self.span, node.pos)
@@ -431,20 +524,17 @@ class Evaluator:
             if v is None:
                 v = self.extra.get(n.id)
             if v is None:
-                if n.id in _FUNCS:
+                if n.id in self.functions:
                     raise self.err(f"'{n.id}' is a function: call it as {n.id}(...)", n)
                 known = list(self.names) + list(self.extra)
                 raise self.err(f"unknown name '{n.id}'{did_you_mean(n.id, known)}", n)
             return v
         if isinstance(n, VecLit):
-            parts = [self._eval(i) for i in n.items]
-            for p, item in zip(parts, n.items):
-                if p.vec:
-                    raise self.err("a vector component must be a number, not a vector", item)
-            arrs = np.broadcast_arrays(*[p.a for p in parts])
-            return vec(np.stack(arrs, axis=-1))
+            return self.vector_of([self._eval(i) for i in n.items], n.items)
         if isinstance(n, Unary):
             a = self._eval(n.arg)
+            if a.kind not in ("number", "vector3"):
+                raise self.err(f"'{n.op}' works on numbers and vectors, not {_kind_name(a)}", n)
             if n.op == "-":
                 return Value(a.vec, -a.a)
             if a.vec:
@@ -459,6 +549,9 @@ class Evaluator:
     def _binary(self, n: Binary) -> Value:
         a, b = self._eval(n.left), self._eval(n.right)
         op = n.op
+        for v in (a, b):
+            if v.kind not in ("number", "vector3"):
+                raise self.err(f"'{op}' works on numbers and vectors, not {_kind_name(v)}", n)
         if op in ("+", "-"):
             if a.vec != b.vec:
                 raise self.err(f"cannot {'add' if op == '+' else 'subtract'} a number and a "
@@ -501,62 +594,32 @@ class Evaluator:
             raise self.err(what, node)
         return v
 
+    def vector_of(self, parts, nodes) -> Value:
+        """A vector from component Values (each a number), as `[a, b, c]` makes it."""
+        for p, item in zip(parts, nodes):
+            if p.kind != "number":
+                raise self.err("a vector component must be a number, not "
+                               + ("a vector" if p.vec else _kind_name(p)), item)
+        return vec(np.stack(np.broadcast_arrays(*[p.a for p in parts]), axis=-1))
+
     def _call(self, n: Call) -> Value:
-        spec = _FUNCS.get(n.fn)
-        if spec is None:
-            raise self.err(f"unknown function '{n.fn}'{did_you_mean(n.fn, _FUNCS)}", n)
-        lo, hi, f = spec
+        f = self.functions.get(n.fn)
+        if f is None:
+            raise self.err(f"unknown function '{n.fn}'{did_you_mean(n.fn, self.functions)}", n)
+        lo, hi = f.min_args, f.max_args
         if not lo <= len(n.args) <= hi:
             want = str(lo) if lo == hi else f"{lo} to {hi}"
             raise self.err(f"{n.fn}() takes {want} argument{'s' if hi > 1 else ''}, "
                            f"not {len(n.args)}", n)
         args = [self._eval(a) for a in n.args]
-        fn = n.fn
-        if fn in _VECTOR_ARGS:
-            for a, node in zip(args, n.args):
-                if not a.vec:
-                    raise self.err(f"{fn}() needs a vector argument", node)
-            if fn == "vlength":
-                return num(np.linalg.norm(args[0].a, axis=-1))
-            if fn == "vnormalize":
-                length = np.linalg.norm(args[0].a, axis=-1)
-                if np.any(length == 0):
-                    raise self.err("vnormalize() of a zero vector", n)
-                return vec(args[0].a / length[..., None])
-            if fn == "vdot":
-                return num(np.sum(args[0].a * args[1].a, axis=-1))
-            if fn == "vcross":
-                return vec(np.cross(*np.broadcast_arrays(args[0].a, args[1].a)))
-            return num(args[0].a[..., "xyz".index(fn[1])])
-        if fn == "vec":
-            return self._eval(VecLit(n.args, n.pos))
-        if fn == "if":
-            c = args[0]
-            if c.vec:
-                raise self.err("if() needs a number as its condition", n.args[0])
-            if args[1].vec != args[2].vec:
-                raise self.err("if() needs both branches of the same kind", n)
-            cond = c.a != 0
-            if args[1].vec:
-                cond = cond[..., None] if cond.ndim else cond
-            return Value(args[1].vec, np.where(cond, args[1].a, args[2].a))
         for a, node in zip(args, n.args):
-            if a.vec:
-                raise self.err(f"{fn}() needs a number, not a vector", node)
-        if fn in ("min", "max"):
-            r = args[0].a
-            for a in args[1:]:
-                r = np.minimum(r, a.a) if fn == "min" else np.maximum(r, a.a)
-            return num(r)
-        if fn == "clamp":
-            return num(np.clip(args[0].a, args[1].a, args[2].a))
-        if fn == "rand":
-            return num(_hash01(args[0].a))
-        with np.errstate(all="ignore"):
-            r = f(*[a.a for a in args])
-        if not np.all(np.isfinite(r)):
-            raise self.err(f"{fn}() has no finite value here (argument out of its domain)", n)
-        return num(r)
+            if f.args == "vector" and not a.vec:
+                raise self.err(f"{n.fn}() needs a vector argument", node)
+            if f.args == "number" and a.kind != "number":
+                raise self.err(f"{n.fn}() needs a number, not {_kind_name(a)}", node)
+            if f.args == "any" and a.kind not in ("number", "vector3"):
+                raise self.err(f"{n.fn}() needs numbers or vectors, not {_kind_name(a)}", node)
+        return f.impl(self, n, args)
 
 
 def _mul(a: Value, b: Value):
@@ -568,6 +631,10 @@ def _mul(a: Value, b: Value):
 
 
 def evaluate(text: str, names: dict, span: Span | None = None, extra: dict | None = None,
-             max_chars: int = MAX_EXPR_CHARS) -> Value:
-    """Parse (cached) and evaluate `text` with `names` bound; raises ExpressionError."""
-    return Evaluator(names, span, extra).eval(parse(text, span, max_chars))
+             max_chars: int = MAX_EXPR_CHARS, functions: dict | None = None) -> Value:
+    """Parse (cached) and evaluate `text` with `names` bound; raises ExpressionError.
+
+    `functions` is the table of callable functions (BUILTINS by default; user functions
+    join it: dict(BUILTINS, **mine)).
+    """
+    return Evaluator(names, span, extra, functions).eval(parse(text, span, max_chars))
