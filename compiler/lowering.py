@@ -43,7 +43,11 @@ def lower(scene: ir.Scene, supports: dict, result, options: dict | None = None) 
 def finite(scene: ir.Scene, warn) -> ir.Scene:
     """The scene without what has no finite mesh (the IR is copied, not changed)."""
     f = Finite(warn)
-    objects = [o for o in map(f.object, scene.objects) if o is not None]
+    # A top-level object left out keeps its place, as an empty union with its name, so
+    # that object names (object<index>) and --objects still refer to the scene as written.
+    objects = [lo if (lo := f.object(o)) is not None else
+               ir.CSG(span=o.span, op="union", children=[], name=o.name)
+               for o in scene.objects]
     definitions = [d for d in map(f.definition, scene.definitions) if d is not None]
     return replace(scene, objects=objects, definitions=definitions)
 

@@ -101,10 +101,11 @@ def test_what_has_no_finite_mesh_is_decided_once():
     assert "no finite mesh" in result.warnings[0].message
     assert "planes only" in result.warnings[2].message
     assert "starts with an infinite plane" in result.warnings[3].message
-    # the union keeps its sphere; the intersection keeps its half-space
-    assert [type(o).__name__ for o in low.objects] == ["CSG", "CSG"]
-    assert [type(c).__name__ for c in low.objects[0].children] == ["Sphere"]
-    assert [type(c).__name__ for c in low.objects[1].children] == ["Sphere", "Plane"]
+    # the union keeps its sphere; the intersection keeps its half-space; what is left
+    # out keeps its place as an empty union (names by index, --objects)
+    assert [len(o.children) for o in low.objects] == [0, 1, 0, 0, 2]
+    assert [type(c).__name__ for c in low.objects[1].children] == ["Sphere"]
+    assert [type(c).__name__ for c in low.objects[4].children] == ["Sphere", "Plane"]
     assert len(scene.objects) == 5 and len(scene.objects[1].children) == 2   # not changed
     assert low.definitions == []
     strict = Result(strict=True)
