@@ -129,7 +129,7 @@ def test_internal_error_is_marked_as_a_bug(tmp_path):
     import subprocess
     import sys
     code = ("import gencompile.cli as c, gencompile\n"
-            "gencompile.compile = lambda *a, **k: 1/0\n"
+            "gencompile.compile_result = lambda *a, **k: 1/0\n"
             "c.main(['x.yaml'])\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path)
     assert r.returncode == 1
