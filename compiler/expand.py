@@ -194,6 +194,11 @@ class Expander:
                     val = evaluate(text, names, None)
                 except Exception as e:  # an ExpressionError without a file position
                     raise ExpandError(f"--set {name}={text}: {getattr(e, 'message', e)}") from None
+            elif isinstance(v, dict):   # {value, min, max, step}: the range is the preview's
+                if "min" in v and "max" in v and v["min"] >= v["max"]:
+                    raise ExpandError(f"param '{name}': min must be less than max",
+                                      self.span(("params", name, "max")))
+                val = self.value(v["value"], ("params", name, "value"), _Env(names))
             else:
                 val = self.value(v, ("params", name), _Env(names))
             names[name] = val

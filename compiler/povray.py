@@ -4,6 +4,7 @@ from __future__ import annotations
 import os
 import re
 import shutil
+import signal
 import subprocess
 import tempfile
 from dataclasses import dataclass
@@ -17,6 +18,11 @@ QUALITY = {
     "normal": ["+Q9", "+A0.3", "+AM1"],
     "high": ["+Q11", "+A0.1", "+AM2", "+R3"],
 }
+
+
+@dataclass
+class RenderCancelled(Exception):
+    """The render was cancelled through its `cancel` event (its POV-Ray process ended)."""
 
 
 @dataclass
@@ -47,12 +53,13 @@ def povray_version() -> str:
 
 def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
                quality: str = "normal", extra_args=(), timeout: float = 3600,
-               keep_sdl: str | None = None) -> RenderResult:
+               keep_sdl: str | None = None, cancel=None) -> RenderResult:
     """Render SDL text to the PNG `output`.
 
     POV-Ray only writes inside its working folder and the system's temporary folder by
     default, so it runs in a fresh temporary folder and the PNG is moved into place
-    atomically afterwards.
+    atomically afterwards. `cancel` (a threading.Event) set while POV-Ray runs kills its
+    process group and raises RenderCancelled; nothing is written then.
     """
     import time
 
@@ -67,22 +74,44 @@ def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
         cmd = [exe, "+Iscene.pov", "+Oimage.png", f"+W{width}", f"+H{height}", "+FN", "-D",
                "-J", "-P", "+V"] + QUALITY[quality] + list(extra_args)
         t0 = time.perf_counter()
-        try:
-            r = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=timeout,
-                               stdin=subprocess.DEVNULL)
-        except subprocess.TimeoutExpired:
-            raise RenderError(f"POV-Ray did not finish within {timeout:.0f} s") from None
+        returncode, log = _run(cmd, work, timeout, cancel)
         seconds = time.perf_counter() - t0
-        log = r.stdout + r.stderr
         image = os.path.join(work, "image.png")
-        if r.returncode != 0 or not os.path.exists(image):
-            raise RenderError(_povray_failure(log, r.returncode, keep_sdl, sdl))
+        if returncode != 0 or not os.path.exists(image):
+            raise RenderError(_povray_failure(log, returncode, keep_sdl, sdl))
         with open(image, "rb") as f:
             write_atomic(output, f.read())
         version = next((ln.strip() for ln in log.splitlines() if ln.startswith("POV-Ray")), "")
         return RenderResult(output=output, seconds=seconds, povray_version=version, log=log)
     finally:
         shutil.rmtree(work, ignore_errors=True)
+
+
+def _run(cmd, work: str, timeout: float, cancel) -> tuple[int, str]:
+    """Run POV-Ray in its own process group; (exit code, log). Ends the whole group on a
+    timeout or when `cancel` is set."""
+    import time
+
+    p = subprocess.Popen(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         stdin=subprocess.DEVNULL, text=True, start_new_session=True)
+    deadline = time.monotonic() + timeout
+    try:
+        while True:
+            try:
+                out, err = p.communicate(timeout=0.05 if cancel is not None else timeout)
+                return p.returncode, out + err
+            except subprocess.TimeoutExpired:
+                if cancel is not None and cancel.is_set():
+                    raise RenderCancelled() from None
+                if time.monotonic() >= deadline:
+                    raise RenderError(f"POV-Ray did not finish within {timeout:.0f} s") from None
+    finally:
+        if p.poll() is None:
+            try:
+                os.killpg(p.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            p.communicate()
 
 
 def _povray_failure(log: str, code: int, sdl_name: str | None, sdl: str) -> str:

@@ -4,7 +4,7 @@ import pytest
 
 import gencompile
 from gencompile import ir
-from gencompile.diagnostics import LimitError
+from gencompile.diagnostics import GenCompileError, LimitError
 from gencompile.limits import Limits
 
 
@@ -122,6 +122,25 @@ def test_set_overrides_params_and_later_params_see_them():
     s = build("params: {s: 2, r: s*2}\nobjects:\n  - sphere: {radius: r}\n", {"s": "5"})
     assert float(s.objects[0].radius) == 10
     assert s.params == {"s": 5.0, "r": 10.0}
+
+
+def test_params_with_a_range_take_their_value_and_set_overrides_them():
+    text = ("params: {fx: {value: 3, min: 1, max: 12, step: 1}, r: fx/2}\n"
+            "objects:\n  - sphere: {radius: r}\n")
+    assert build(text).params == {"fx": 3.0, "r": 1.5}
+    assert build(text, {"fx": "8"}).params == {"fx": 8.0, "r": 4.0}
+
+
+@pytest.mark.parametrize("params, message, col", [
+    ("{fx: {value: 3, min: 12, max: 1}}", "param 'fx': min must be less than max", 38),
+    ("{fx: {value: 3, mn: 1}}", "unknown key 'mn' in fx (did you mean 'min'?)", 24),
+    ("{fx: {min: 1}}", "missing key 'value' in fx", 13),
+])
+def test_bad_param_ranges_are_errors_at_their_line(params, message, col):
+    with pytest.raises(GenCompileError) as e:
+        build(f"params: {params}\nobjects: []\n")
+    assert e.value.message == message
+    assert (e.value.span.line, e.value.span.column) == (1, col + 1)
 
 
 def test_materials_as_data():
