@@ -13,7 +13,7 @@ from . import __version__
 from .diagnostics import GenCompileError, source_of
 from .limits import Limits
 
-COMMANDS = ("compile", "render", "batch", "schema", "targets")
+COMMANDS = ("compile", "render", "batch", "preview", "schema", "targets")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -24,12 +24,14 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--version", action="version", version=f"gencompile {__version__}")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND")
 
-    def common(p):
+    def common(p, output=True):
         p.add_argument("scene", help="the scene file (.yaml)")
-        p.add_argument("-o", "--output", help="output file ('-' for standard output)")
+        if output:
+            p.add_argument("-o", "--output", help="output file ('-' for standard output)")
         p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                        help="override a param of the scene (repeatable)")
-        p.add_argument("--strict", action="store_true", help="treat warnings as errors")
+        if output:
+            p.add_argument("--strict", action="store_true", help="treat warnings as errors")
         d = Limits()
         p.add_argument("--max-instances", type=int, default=d.max_instances)
         p.add_argument("--max-calls", type=int, default=d.max_calls)
@@ -82,6 +84,17 @@ def _parser() -> argparse.ArgumentParser:
                    "render counts as changed (default 40)")
     b.add_argument("--update-references", action="store_true",
                    help="with --compare: write the renders into REFDIR")
+
+    v = sub.add_parser("preview", help="serve a page that shows the scene (3D view, render, "
+                       "diagnostics) and follows every save")
+    common(v, output=False)
+    v.add_argument("--host", default="127.0.0.1",
+                   help="address to serve on (default 127.0.0.1; anything else lets other "
+                   "machines see the scene)")
+    v.add_argument("--port", type=int, default=8000, help="port (default 8000; 0: any free)")
+    v.add_argument("--open", action="store_true", help="open the page in the web browser")
+    v.add_argument("--width", type=int, default=480, help="width of the render (default 480)")
+    v.add_argument("--height", type=int, default=360, help="height of the render (default 360)")
 
     sub.add_parser("schema", help="print the scene language's JSON Schema")
     sub.add_parser("targets", help="list the output targets")
@@ -164,6 +177,10 @@ def run(argv) -> int:
         return 2 if failed else (1 if any(r.changed for r in results) else 0)
     limits = _limits(a)
     params = _params(a.set)
+    if a.command == "preview":
+        from .preview import serve
+        serve(a.scene, params, a.host, a.port, a.open, limits, a.width, a.height)
+        return 0
     if a.command == "compile":
         if a.target not in backends.TARGETS:
             from .diagnostics import did_you_mean
