@@ -25,6 +25,7 @@ from .limits import Limits
 
 PAGE_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "preview_page")
 PREVIEW_FA = 24.0                  # preview tessellation: at most 24 degrees per segment
+PREVIEW_INSTANCING_MIN = 64        # instance sets this large: one three.js InstancedMesh
 EXPORTS = {"pov": "text/plain; charset=utf-8", "png": "image/png",
            "glb": "model/gltf-binary", "stl": "model/stl", "3mf": "model/3mf"}
 CONTENT_TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8",
@@ -205,6 +206,7 @@ class Preview:
             doc = gencompile.load(self.scene, self.limits)
             glb = gencompile.compile(doc, "glb", overrides, self.limits,
                                      {"quality": quality_from(None, PREVIEW_FA, 0.0),
+                                      "gpu_instancing_min": PREVIEW_INSTANCING_MIN,
                                       "warnings": warnings})
             sdl = gencompile.compile(doc, "pov", overrides, self.limits)
             values = gencompile.build(doc, overrides, self.limits).params

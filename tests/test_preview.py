@@ -358,3 +358,18 @@ def test_the_page_follows_saves_params_and_errors_in_chromium(tmp_path):
     assert report["issues"]["numErrors"] == 0, report["issues"]
     with open(png["download"], "rb") as f:
         assert f.read(8) == b"\x89PNG\r\n\x1a\n"
+
+
+@requires(not os.path.isdir(os.path.join(ROOT, "node_modules", "three")),
+          "three is installed into node_modules by `make test`")
+def test_vendored_three_is_the_npm_package_pinned_in_package_json():
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    from vendor_three import DEST, FILES, SOURCE
+    with open(os.path.join(ROOT, "package.json")) as f:
+        pinned = json.load(f)["dependencies"]["three"]
+    with open(os.path.join(SOURCE, "package.json")) as f:
+        assert json.load(f)["version"] == pinned
+    assert sorted(pv.page_files(DEST)) == sorted(FILES)
+    for rel in FILES:
+        with open(os.path.join(SOURCE, rel), "rb") as a, open(os.path.join(DEST, rel), "rb") as b:
+            assert a.read() == b.read(), f"{rel}: run tools/vendor_three.py"

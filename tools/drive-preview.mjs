@@ -1,7 +1,8 @@
 // Drive a `gencompile preview` page in headless Chromium (playwright-core, the system's
 // /usr/bin/chromium) through a list of steps, and print what the page showed as JSON.
 // Usage: node tools/drive-preview.mjs URL STEPS.json
-// STEPS.json: {"scene": path, "downloads": dir, "steps": [step, ...]}, a step being
+// STEPS.json: {"scene": path, "downloads": dir, "initial": wait, "steps": [step, ...]}, the
+// initial wait ("ready" unless given) being one of the "until"s below, and a step being
 //   {"write": text}   write the scene file, then wait for "until"
 //   {"slider": name, "value": v} / {"text": name, "value": v}   change a param control
 //   {"download": kind}   click an export button and save the file into `downloads`
@@ -31,7 +32,7 @@ try {
   const page = context.pages()[0] || await context.newPage();
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(url);
-  await until(page, 'ready', '', 60000);
+  await until(page, spec.initial ?? 'ready', '', 120000);
   results.push(await look(page, { step: 'load' }, 0));
   for (const step of spec.steps) {
     const before = await page.$eval('#view', (el) => el.dataset.build);
@@ -67,6 +68,9 @@ try {
     Object.assign(seen, { download, viewMs });
     results.push(seen);
   }
+} catch (e) {
+  process.stderr.write(`${e.stack}\npage errors: ${JSON.stringify(errors)}\n`);
+  process.exitCode = 1;
 } finally {
   await context.close();
   rmSync(profile, { recursive: true, force: true });
