@@ -209,7 +209,7 @@ class Preview:
                                       "gpu_instancing_min": PREVIEW_INSTANCING_MIN,
                                       "warnings": warnings})
             sdl = gencompile.compile(doc, "pov", overrides, self.limits)
-            values = gencompile.build(doc, overrides, self.limits).params
+            built = gencompile.build(doc, overrides, self.limits)
         except GenCompileError as e:
             self._publish(status="error", building=False, diagnostics=e.format(source_of(e.span)))
             return
@@ -223,7 +223,9 @@ class Preview:
             self.files["scene.pov"] = sdl.encode("utf-8")
             self.files.pop("render.png", None)
         self._publish(status="rendering", diagnostics=diagnostics,
-                      params=param_controls(raw, values, overrides),
+                      params=param_controls(raw, built.params, overrides),
+                      background=None if built.background is None else
+                      [round(float(c), 4) for c in built.background.rgb],
                       view={"build": generation, "seconds": round(time.perf_counter() - t0, 3)})
         for stage in ("draft", "normal"):
             tmp = os.path.join(self._tmpdir(), f"{stage}.png")

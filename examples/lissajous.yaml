@@ -6,7 +6,12 @@
 #   gencompile render lissajous.yaml --set fx=5 --set fy=4 --set phase=45
 #   gencompile render lissajous.yaml --set fx=1 --set fy=2 --set phase=30
 #   gencompile render lissajous.yaml --set fx=5 --set fy=6 --set phase=60
-params: {fx: 3, fy: 2, phase: 90, steps: 20000}
+# In `gencompile preview lissajous.yaml` the params with a range are sliders.
+params:
+  fx: {value: 3, min: 1, max: 8, step: 1}
+  fy: {value: 2, min: 1, max: 8, step: 1}
+  phase: {value: 90, min: 0, max: 360, step: 15}
+  steps: 20000
 environment: {background: White}
 camera: {location: [0, 0, -3], look_at: [0, 0, 0]}
 lights:

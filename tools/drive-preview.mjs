@@ -98,10 +98,12 @@ async function until(page, what, before, timeout) {
   throw new Error(`unknown wait '${what}'`);
 }
 
-// What the page shows: the pixels of both views (the share of the 3D canvas that is not
-// its background, and mean colours), the status, diagnostics, params and command line.
+// What the page shows: the pixels of both views (the share that is not the 3D view's
+// background colour, and mean colours), the status, diagnostics, params and command line.
 async function look(page, step, ms) {
   return page.evaluate(([step, ms]) => {
+    const bg = getComputedStyle(document.querySelector('#view')).backgroundColor
+      .match(/\d+/g).map(Number);
     function stats(el, w, h) {
       const c = document.createElement('canvas');
       c.width = w; c.height = h;
@@ -112,7 +114,7 @@ async function look(page, step, ms) {
       for (let i = 0; i < d.length; i += 4) {
         const px = [d[i], d[i + 1], d[i + 2]];
         for (let k = 0; k < 3; k++) mean[k] += px[k];
-        if (Math.abs(px[0] - 0x20) + Math.abs(px[1] - 0x24) + Math.abs(px[2] - 0x2a) > 12) {
+        if (Math.abs(px[0] - bg[0]) + Math.abs(px[1] - bg[1]) + Math.abs(px[2] - bg[2]) > 12) {
           fg++;
           for (let k = 0; k < 3; k++) fgMean[k] += px[k];
         }

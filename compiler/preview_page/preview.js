@@ -187,6 +187,13 @@ function apply(state) {
   diagnostics.className = `diagnostics ${state.status === 'error' ? 'error' : ''}`;
   $('command').textContent = state.command;
   if (state.params) buildParams(state.params);
+  const background = new THREE.Color(0x20242a);
+  if (state.background) background.setRGB(...state.background, THREE.SRGBColorSpace);
+  if (!background.equals(scene.background)) {
+    scene.background = background;
+    view.style.background = `#${background.getHexString()}`;
+    draw();
+  }
   if (state.view && state.view.build !== shownView) {
     shownView = state.view.build;
     loadView(state.view);

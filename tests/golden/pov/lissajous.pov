@@ -13,10 +13,10 @@ light_source {
   color White
 }
 
-// objects[0] (line 15)
+// objects[0] (line 20)
 plane { <0, 1, 0>, -1.1 pigment { color Red } }
 
-// objects[1] (line 17)
+// objects[1] (line 22)
 union {
   // 20001 instances
   sphere { <1, 0, 0>, 0.01 }
