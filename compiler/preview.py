@@ -134,6 +134,11 @@ class Preview:
             self.stopped = True
             self.cancel.set()
             self.cond.notify_all()
+        if self.worker.is_alive():
+            self.worker.join(10)
+        if hasattr(self, "_tmp"):
+            import shutil
+            shutil.rmtree(self._tmp, ignore_errors=True)
 
     def rebuild(self) -> None:
         """Start a new build; a running render is cancelled."""
@@ -295,7 +300,14 @@ class PreviewServer(ThreadingHTTPServer):
     daemon_threads = True
 
     def __init__(self, preview: Preview, host: str = "127.0.0.1", port: int = 0):
-        super().__init__((host, port), _Handler)
+        if ":" in host:
+            import socket
+            self.address_family = socket.AF_INET6
+        try:
+            super().__init__((host, port), _Handler)
+        except OSError as e:
+            raise GenCompileError(f"cannot serve on {host} port {port}: "
+                                  f"{e.strerror or e}") from None
         self.preview = preview
         self.static = page_files()
         self.tokens: OrderedDict[str, None] = OrderedDict()
@@ -448,6 +460,10 @@ class _Handler(BaseHTTPRequestHandler):
             pass
 
 
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
 def serve(scene: str, overrides: dict, host: str = "127.0.0.1", port: int = 8000,
           open_browser: bool = False, limits: Limits = Limits(), width: int = 480,
           height: int = 360) -> None:
@@ -456,9 +472,12 @@ def serve(scene: str, overrides: dict, host: str = "127.0.0.1", port: int = 8000
 
     if not os.path.isfile(scene):
         raise GenCompileError(f"cannot read {scene}: no such file")
-    preview = Preview(scene, overrides, width, height, limits)
-    server = PreviewServer(preview, host, port)
+    server = PreviewServer(Preview(scene, overrides, width, height, limits), host, port)
+    preview = server.preview
     watcher = Watcher([scene], preview.rebuild)
+    if threading.current_thread() is threading.main_thread():
+        import signal
+        signal.signal(signal.SIGTERM, _interrupt)   # a kill also ends a running POV-Ray
     preview.start()
     watcher.start()
     print(f"gencompile preview: {server.url()} (Ctrl-C stops)", file=sys.stderr, flush=True)
@@ -467,6 +486,8 @@ def serve(scene: str, overrides: dict, host: str = "127.0.0.1", port: int = 8000
         webbrowser.open(server.url())
     try:
         server.serve_forever(poll_interval=0.2)
+    except KeyboardInterrupt:
+        print("gencompile preview: stopped", file=sys.stderr)
     finally:
         watcher.stopped.set()
         preview.stop()

@@ -95,20 +95,20 @@ def test_watcher_fires_once_per_save(tmp_path):
 # ---------------------------------------------------------------- cancelling a render
 
 
-def povray_children() -> set:
-    """Pids of the POV-Ray processes this process started."""
-    out = set()
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            with open(f"/proc/{pid}/stat") as f:
-                fields = f.read().rsplit(")", 1)[1].split()
-            with open(f"/proc/{pid}/comm") as f:
-                comm = f.read().strip()
-        except OSError:
-            continue
-        if int(fields[1]) == os.getpid() and comm.startswith("povray"):
-            out.add(int(pid))
-    return out
+def povray_children(parent=None) -> set:
+    """Pids of the POV-Ray processes that `parent` (default: this process) started."""
+    parent = os.getpid() if parent is None else parent
+    return {int(pid) for pid in filter(str.isdigit, os.listdir("/proc"))
+            if _parent_and_name(pid) == (parent, "povray")}
+
+
+def _parent_and_name(pid):
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            comm, rest = f.read().rsplit(")", 1)
+        return int(rest.split()[1]), comm.split("(", 1)[1][:6]
+    except OSError:
+        return None
 
 
 def wait_for(cond, timeout, step=0.02):
@@ -373,3 +373,43 @@ def test_vendored_three_is_the_npm_package_pinned_in_package_json():
     for rel in FILES:
         with open(os.path.join(SOURCE, rel), "rb") as a, open(os.path.join(DEST, rel), "rb") as b:
             assert a.read() == b.read(), f"{rel}: run tools/vendor_three.py"
+
+
+def test_a_port_in_use_is_an_error_not_a_traceback(cli, server, tmp_path):
+    scene = tmp_path / "scene.yaml"
+    r = cli("preview", str(scene), "--port", str(server.server_address[1]))
+    assert r.returncode == 2 and "cannot serve on 127.0.0.1 port" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_ctrl_c_stops_the_preview_cleanly(tmp_path):
+    import signal
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(SCENE)
+    proc, url = start_preview(scene)
+    time.sleep(0.5)
+    proc.send_signal(signal.SIGINT)
+    assert proc.wait(10) == 0
+    assert "stopped" in proc.stderr.read()
+
+
+@requires(NO_POVRAY, "POV-Ray is installed by `make test`")
+def test_stopping_the_preview_ends_its_povray(tmp_path):
+    scene = tmp_path / "slow.yaml"
+    scene.write_text(SLOW)
+    proc, url = start_preview(scene, "--width", "1600", "--height", "1200")
+    try:
+        assert wait_for(lambda: povray_children(proc.pid), 30)
+        renders = povray_children(proc.pid)
+    finally:
+        proc.terminate()
+        assert proc.wait(10) == 0
+    assert wait_for(lambda: not any(alive(pid) for pid in renders), 3)
+
+
+def alive(pid) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
