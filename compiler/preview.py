@@ -188,16 +188,19 @@ class Preview:
                 overrides = dict(self.overrides)
             try:
                 self._build(done, cancel, overrides)
-            except Exception as e:  # a bug in gencompile: shown, and the server goes on
+            except Exception:  # a bug in gencompile: shown, and the server goes on
                 import traceback
                 self._publish(status="error", building=False,
                               diagnostics="gencompile: internal error: this is a bug in "
-                              f"gencompile, please report it\n{traceback.format_exc()}"
-                              f"{type(e).__name__}")
+                              f"gencompile, please report it\n{traceback.format_exc()}")
 
-    def _current(self, generation: int) -> bool:
+    def _store(self, generation: int, files: dict) -> bool:
+        """Keep these outputs of build `generation`, unless a newer build started."""
         with self.cond:
-            return generation == self.generation and not self.stopped
+            if generation != self.generation or self.stopped:
+                return False
+            self.files.update(files)
+            return True
 
     def _build(self, generation: int, cancel: threading.Event, overrides: dict) -> None:
         import gencompile
@@ -209,52 +212,46 @@ class Preview:
         warnings: list = []
         try:
             doc = gencompile.load(self.scene, self.limits)
+            built = gencompile.build(doc, overrides, self.limits)
             glb = gencompile.compile(doc, "glb", overrides, self.limits,
                                      {"quality": quality_from(None, PREVIEW_FA, 0.0),
                                       "gpu_instancing_min": PREVIEW_INSTANCING_MIN,
                                       "warnings": warnings})
-            sdl = gencompile.compile(doc, "pov", overrides, self.limits)
-            built = gencompile.build(doc, overrides, self.limits)
         except GenCompileError as e:
             self._publish(status="error", building=False, diagnostics=e.format(source_of(e.span)))
             return
         texts: dict = {}
         diagnostics = "\n".join(w.format(source_of(w.span, texts)) for w in warnings)
-        raw = doc.data.get("params") or {} if isinstance(doc.data, dict) else {}
-        with self.cond:
-            if not (generation == self.generation and not self.stopped):
-                return
-            self.files["view.glb"] = glb
-            self.files["scene.pov"] = sdl.encode("utf-8")
-            self.files.pop("render.png", None)
+        raw = (doc.data.get("params") or {}) if isinstance(doc.data, dict) else {}
+        if not self._store(generation, {"view.glb": glb}):
+            return
         self._publish(status="rendering", diagnostics=diagnostics,
                       params=param_controls(raw, built.params, overrides),
                       background=None if built.background is None else
                       [round(float(c), 4) for c in built.background.rgb],
                       view={"build": generation, "seconds": round(time.perf_counter() - t0, 3)})
-        for stage in ("draft", "normal"):
-            tmp = os.path.join(self._tmpdir(), f"{stage}.png")
-            try:
+        try:
+            sdl = gencompile.compile(doc, "pov", overrides, self.limits)
+            if not self._store(generation, {"scene.pov": sdl.encode("utf-8")}):
+                return
+            for stage in ("draft", "normal"):
+                tmp = os.path.join(self._tmpdir(), f"{stage}.png")
                 res = render_sdl(sdl, tmp, self.width, self.height, stage, cancel=cancel)
-            except RenderCancelled:
-                with self.cond:
-                    self.cancelled_renders += 1
-                return
-            except GenCompileError as e:   # POV-Ray's own error
-                self._publish(status="error", building=False, diagnostics=e.format(None))
-                return
-            with open(tmp, "rb") as f:
-                png = f.read()
-            os.unlink(tmp)
-            with self.cond:
-                if not (generation == self.generation and not self.stopped):
+                with open(tmp, "rb") as f:
+                    png = f.read()
+                os.unlink(tmp)
+                if not self._store(generation, {"render.png": png}):
                     return
-                self.files["render.png"] = png
-            last = stage == "normal"
-            self._publish(status="ok" if last else "rendering", building=not last,
-                          render={"build": generation, "stage": "full" if last else "draft",
-                                  "seconds": round(res.seconds, 3),
-                                  "width": self.width, "height": self.height})
+                last = stage == "normal"
+                self._publish(status="ok" if last else "rendering", building=not last,
+                              render={"build": generation, "stage": "full" if last else "draft",
+                                      "seconds": round(res.seconds, 3),
+                                      "width": self.width, "height": self.height})
+        except RenderCancelled:
+            with self.cond:
+                self.cancelled_renders += 1
+        except GenCompileError as e:   # a limit of the SDL, or POV-Ray's own error
+            self._publish(status="error", building=False, diagnostics=e.format(source_of(e.span)))
 
     def _tmpdir(self) -> str:
         if not hasattr(self, "_tmp"):
@@ -268,8 +265,9 @@ class Preview:
         with self.cond:
             overrides = dict(self.overrides)
             if kind == "png":
-                if "render.png" not in self.files or self.state.get("render") is None:
-                    raise GenCompileError("the render is not finished yet")
+                render, view = self.state.get("render"), self.state.get("view")
+                if not render or not view or render["build"] != view["build"]:
+                    raise GenCompileError("the render of the current scene is not finished yet")
                 return self.files["render.png"]
         out = gencompile.compile(self.scene, kind, overrides, self.limits,
                                  {"stem": self.stem(), "warnings": []})

@@ -345,6 +345,10 @@ def test_the_page_follows_saves_params_and_errors_in_chromium(tmp_path):
     assert error["view"]["build"] == blue["view"]["build"]
     assert redness(error["view"]["fgMean"]) < -40 and redness(error["render"]["mean"]) < -40
     assert "error" in error["status"]
+    scene.write_text(broken)
+    by_hand = subprocess.run([sys.executable, "-m", "gencompile.cli", str(scene)], cwd=ROOT,
+                             capture_output=True, text=True)
+    assert by_hand.returncode == 2 and error["diagnostics"] == by_hand.stderr.rstrip("\n")
     # fixed again: red; the slider makes the sphere bigger (more of the canvas drawn)
     assert redness(fixed["view"]["fgMean"]) > 40
     size = next(p for p in fixed["params"] if p["name"] == "size")
