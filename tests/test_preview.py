@@ -318,7 +318,11 @@ def test_the_page_follows_saves_params_and_errors_in_chromium(tmp_path):
     proc, url = start_preview(scene, "--width", "160", "--height", "120")
     try:
         broken = SCENE.replace("radius: size}", "radius: size")
-        load, blue, error, fixed, slider, glb, png = drive(url, scene, [
+        load, orbit, reset, dark, lit, blue, error, fixed, slider, glb, png = drive(url, scene, [
+            {"drag": [150, 40]},
+            {"click": "#reset-camera"},
+            {"click": "#environment"},
+            {"click": "#environment"},
             {"write": SCENE.replace("Red", "Blue"), "until": "render"},
             {"write": broken, "until": "error"},
             {"write": SCENE, "until": "render"},
@@ -335,6 +339,14 @@ def test_the_page_follows_saves_params_and_errors_in_chromium(tmp_path):
     assert load["render"]["stage"] == "full" and load["render"]["width"] == 160
     assert redness(load["render"]["mean"]) > 40
     assert "--set" not in load["command"]
+    # orbiting moves the view; the button puts the scene's camera back
+    assert abs(orbit["view"]["fraction"] - load["view"]["fraction"]) > 0.01 or \
+        orbit["view"]["mean"] != load["view"]["mean"]
+    assert reset["view"]["fraction"] == pytest.approx(load["view"]["fraction"], abs=1e-3)
+    assert reset["view"]["mean"] == pytest.approx(load["view"]["mean"], abs=0.5)
+    # without the neutral environment only the glb's (not yet physical) lights are left
+    assert sum(dark["view"]["fgMean"]) < sum(lit["view"]["fgMean"]) - 30
+    assert lit["view"]["mean"] == pytest.approx(load["view"]["mean"], abs=0.5)
     # a save turns both views blue within 2 s
     assert blue["viewMs"] < 2000
     assert redness(blue["view"]["fgMean"]) < -40 and redness(blue["render"]["mean"]) < -40

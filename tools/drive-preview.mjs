@@ -6,6 +6,8 @@
 //   {"write": text}   write the scene file, then wait for "until"
 //   {"slider": name, "value": v} / {"text": name, "value": v}   change a param control
 //   {"download": kind}   click an export button and save the file into `downloads`
+//   {"drag": [dx, dy]}   drag the mouse across the 3D view (orbit)
+//   {"click": selector}
 //   {"screenshot": path}
 // with "until": "view" (a new 3D view), "render" (its full render), "draft" (its draft
 // render), "error" (the diagnostics show an error) or "ready" (view and full render).
@@ -51,6 +53,15 @@ try {
         page.click(`[data-export="${step.download}"]`)]);
       download = join(spec.downloads, d.suggestedFilename());
       await d.saveAs(download);
+    } else if ('drag' in step) {
+      const box = await page.locator('#view canvas').boundingBox();
+      const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      await page.mouse.move(x + step.drag[0], y + step.drag[1], { steps: 8 });
+      await page.mouse.up();
+    } else if ('click' in step) {
+      await page.click(step.click);
     } else if ('screenshot' in step) {
       await page.screenshot({ path: step.screenshot });
     }
