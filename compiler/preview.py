@@ -30,6 +30,10 @@ EXPORTS = {"pov": "text/plain; charset=utf-8", "png": "image/png",
            "glb": "model/gltf-binary", "stl": "model/stl", "3mf": "model/3mf"}
 CONTENT_TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8",
                  ".css": "text/css; charset=utf-8", "": "text/plain; charset=utf-8"}
+# The page loads nothing but this server's files (the import map is its one inline script).
+PAGE_POLICY = ("default-src 'none'; script-src 'self' 'nonce-{nonce}'; style-src 'self'; "
+               "img-src 'self' blob: data:; connect-src 'self'; frame-ancestors 'none'; "
+               "base-uri 'none'; form-action 'none'")
 MAX_TOKENS = 64
 POLL_SECONDS = 0.05
 
@@ -360,6 +364,7 @@ class _Handler(BaseHTTPRequestHandler):
         self.send_header("Content-Length", str(len(body)))
         self.send_header("Cache-Control", "no-store")
         self.send_header("X-Content-Type-Options", "nosniff")
+        self.send_header("Referrer-Policy", "no-referrer")
         for k, v in (headers or {}).items():
             self.send_header(k, v)
         self.end_headers()
@@ -374,9 +379,12 @@ class _Handler(BaseHTTPRequestHandler):
         if path is None:
             return self._error(403, "forbidden path")
         if path in ("/", "/index.html"):
+            nonce = secrets.token_urlsafe(16)
             with open(self.server.static["index.html"], encoding="utf-8") as f:
-                html = f.read().replace("{{TOKEN}}", self.server.new_token())
-            return self._send(200, html.encode("utf-8"), CONTENT_TYPES[".html"])
+                html = f.read().replace("{{TOKEN}}", self.server.new_token()) \
+                    .replace("{{NONCE}}", nonce)
+            return self._send(200, html.encode("utf-8"), CONTENT_TYPES[".html"],
+                              {"Content-Security-Policy": PAGE_POLICY.format(nonce=nonce)})
         if path.startswith("/static/"):
             name = path[len("/static/"):]
             file = self.server.static.get(name)

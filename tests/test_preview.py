@@ -429,3 +429,12 @@ def alive(pid) -> bool:
             return f.read().rsplit(")", 1)[1].split()[0] != "Z"
     except OSError:
         return False
+
+
+def test_the_page_may_load_only_this_servers_files(server):
+    status, headers, html = request(server, "/")
+    policy = headers["Content-Security-Policy"]
+    assert "default-src 'none'" in policy and "http" not in policy
+    nonce = re.search(r"'nonce-([^']+)'", policy).group(1)
+    assert f'nonce="{nonce}"'.encode() in html
+    assert b"http" not in html

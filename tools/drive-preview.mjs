@@ -33,6 +33,7 @@ const results = [];
 try {
   const page = context.pages()[0] || await context.newPage();
   page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   await page.goto(url);
   await until(page, spec.initial ?? 'ready', '', 120000);
   results.push(await look(page, { step: 'load' }, 0));
