@@ -68,6 +68,8 @@ CASES = {
     "type_fog_no_distance": "environment: {fog: {color: White}}\nobjects: []\n",
     "type_define_not_mapping": "define:\n  thing: 5\nobjects:\n  - thing:\n",
     "type_params_not_names": "define:\n  t: {params: [1], sphere: {radius: 1}}\nobjects:\n  - t: {}\n",
+    "type_param_range_unknown_key": "params: {p: {value: 1, maximum: 2}}\nobjects: []\n",
+    "param_range_min_above_max": "params: {p: {value: 1, min: 2, max: 1}}\nobjects: []\n",
     # --- unknown keys and names ("did you mean")
     "unknown_top_key": "objcts: []\n",
     "unknown_camera_key": "camera: {location: [0, 0, -5], look_at_: [0, 0, 0]}\nobjects: []\n",

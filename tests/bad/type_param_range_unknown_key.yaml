@@ -1,0 +1,2 @@
+params: {p: {value: 1, maximum: 2}}
+objects: []
