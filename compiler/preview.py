@@ -161,9 +161,13 @@ class Preview:
                     self.overrides[name] = value
         self.rebuild()
 
-    def command_line(self) -> str:
-        """The `gencompile render` command that gives the current picture."""
-        sets = "".join(f" --set {shlex.quote(f'{k}={v}')}" for k, v in self.overrides.items())
+    def command_line(self, overrides: dict | None = None) -> str:
+        """The `gencompile render` command that gives the picture of `overrides` (default:
+        the current ones)."""
+        if overrides is None:
+            with self.cond:
+                overrides = dict(self.overrides)
+        sets = "".join(f" --set {shlex.quote(f'{k}={v}')}" for k, v in overrides.items())
         return f"gencompile render {shlex.quote(self.scene)}{sets}"
 
     def _publish(self, **changes) -> None:
@@ -211,7 +215,7 @@ class Preview:
         from .mesh_options import quality_from
         from .povray import RenderCancelled, render_sdl
 
-        self._publish(building=True, status="compiling", command=self.command_line())
+        self._publish(building=True, status="compiling", command=self.command_line(overrides))
         t0 = time.perf_counter()
         warnings: list = []
         try:
