@@ -221,8 +221,8 @@ class Preview:
             doc = gencompile.load(self.scene, self.limits)
             built = gencompile.build(doc, overrides, self.limits)
             shown = gencompile.compile_result(doc, "glb", overrides, self.limits,
-                                             {"quality": quality_from(None, PREVIEW_FA, 0.0),
-                                              "gpu_instancing_min": PREVIEW_INSTANCING_MIN})
+                                              {"quality": quality_from(None, PREVIEW_FA, 0.0),
+                                               "gpu_instancing_min": PREVIEW_INSTANCING_MIN})
             glb, warnings = shown.output, shown.warnings
         except GenCompileError as e:
             self._publish(status="error", building=False, diagnostics=e.format(source_of(e.span)))
