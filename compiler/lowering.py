@@ -18,7 +18,6 @@ from dataclasses import replace
 import numpy as np
 
 from . import ir, kinds
-from .expand.generators import gather_material
 
 FISHEYE_MAX_ANGLE = 150.0   # the widest perspective that still looks like the fisheye
 
@@ -117,6 +116,7 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
         return state["ev"]
 
     def triangles(n, i, template_of=None):
+        from .expand.generators import gather_material
         ev = evaluator()
         v, f = state["mesh"].mesh_arrays(ev.check(ev.primitive(n, i), n, "the mesh"))
         src = template_of or n
