@@ -17,6 +17,7 @@ import numpy as np
 from gencompile import ir
 from gencompile.mesh import matrix_to_frame, node_matrix, to_frame
 from gencompile.pbr import pbr
+from gencompile.text import source_name
 
 from . import _meshio
 
@@ -163,7 +164,7 @@ def build(scene: ir.Scene, options: dict):
     parts = _meshio.parts(scene, options)
     buf = _Buffer()
     doc: dict = {"asset": {"version": "2.0", "generator": "gencompile"},
-                 "scene": 0, "scenes": [{"name": scene.source_file, "nodes": []}],
+                 "scene": 0, "scenes": [{"name": source_name(scene.source_file), "nodes": []}],
                  "nodes": [], "meshes": [], "materials": []}
     roots = doc["scenes"][0]["nodes"]
     mat_index: dict = {}

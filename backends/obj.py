@@ -10,6 +10,8 @@ import numpy as np
 from gencompile.mesh import to_frame
 from gencompile.pbr import pbr
 
+from gencompile.text import obj_comment, obj_token, source_name
+
 from . import _meshio
 
 NAME = "obj"
@@ -23,12 +25,13 @@ def emit(scene, options: dict | None = None) -> dict:
     stem = options.get("stem", "scene")
     parts = _meshio.parts(scene, options)
     materials: dict = {}
-    obj = [f"# gencompile from {scene.source_file}\n", f"mtllib {stem}.mtl\n"]
+    obj = [f"# gencompile from {obj_comment(source_name(scene.source_file))}\n",
+           f"mtllib {obj_token(stem)}.mtl\n"]
     base = 1
     for p in parts:
         key = id(p.material)
         if key not in materials:
-            materials[key] = (_unique(_meshio.material_name(p.material, len(materials)),
+            materials[key] = (_unique(obj_token(_meshio.material_name(p.material, len(materials))),
                                       [n for n, _ in materials.values()]), p.material)
         mname = materials[key][0]
         placements = p.placements if p.placements is not None else np.eye(4)[None]
@@ -39,7 +42,7 @@ def emit(scene, options: dict | None = None) -> dict:
                 f = f[:, ::-1]
             v, f = to_frame(v, f, "gltf", options.get("scale", 1.0))
             name = p.name if len(placements) == 1 else f"{p.name}.{k}"
-            obj.append(f"o {name}\nusemtl {mname}\n")
+            obj.append(f"o {obj_token(name)}\nusemtl {mname}\n")
             if p.colors is not None:   # the common `v x y z r g b` extension
                 obj.append(_meshio.rows("v %.9g %.9g %.9g %.6g %.6g %.6g\n",
                                         np.hstack([v, p.colors])))
@@ -47,7 +50,7 @@ def emit(scene, options: dict | None = None) -> dict:
                 obj.append(_meshio.rows("v %.9g %.9g %.9g\n", v))
             obj.append(_meshio.rows("f %d %d %d\n", f + base))
             base += len(v)
-    mtl = [f"# gencompile from {scene.source_file}\n"]
+    mtl = [f"# gencompile from {obj_comment(source_name(scene.source_file))}\n"]
     for name, m in materials.values():
         q = pbr(m, scene.default_finish)
         r, g, b, a = q.base_color

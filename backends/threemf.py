@@ -7,11 +7,11 @@ from __future__ import annotations
 
 import io
 import zipfile
-from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
 from gencompile.pbr import pbr
+from gencompile.text import source_name, xml_attr, xml_text
 
 from . import _meshio
 
@@ -50,16 +50,16 @@ def emit(scene, options: dict | None = None) -> bytes:
            f'<model unit="{unit}" xml:lang="en-US" '
            'xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02">\n',
            ' <metadata name="Application">gencompile</metadata>\n',
-           f' <metadata name="Title">{_escape(scene.source_file)}</metadata>\n',
+           f' <metadata name="Title">{xml_text(source_name(scene.source_file))}</metadata>\n',
            ' <resources>\n  <basematerials id="1">\n']
     for k, s in enumerate(solids):
         name = _meshio.material_name(s.material, k)
-        out.append(f'   <base name={quoteattr(name)} '
+        out.append(f'   <base name={xml_attr(name)} '
                    f'displaycolor="{_hex(pbr(s.material, scene.default_finish).base_color)}"/>\n')
     out.append("  </basematerials>\n")
     for k, s in enumerate(solids):
         v, f = _meshio.printable_arrays(s, options)
-        out.append(f'  <object id="{k + 2}" type="model" name={quoteattr(s.name)} '
+        out.append(f'  <object id="{k + 2}" type="model" name={xml_attr(s.name)} '
                    f'pid="1" pindex="{k}">\n   <mesh>\n    <vertices>\n')
         out.append(_meshio.rows('     <vertex x="%.9g" y="%.9g" z="%.9g"/>\n', v))
         out.append("    </vertices>\n    <triangles>\n")
@@ -78,7 +78,3 @@ def emit(scene, options: dict | None = None) -> bytes:
             info.external_attr = 0o644 << 16
             z.writestr(info, data)
     return buf.getvalue()
-
-
-def _escape(text: str) -> str:
-    return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")

@@ -48,6 +48,7 @@ class GenCompileError(Exception):
     """A problem in the user's input. The CLI prints it and exits 2."""
 
     kind = "error"
+    multiline = False    # True: the message's own line breaks are kept (a tool's log)
 
     def __init__(self, message: str, span: Span | None = None, hint: str | None = None):
         super().__init__(message)
@@ -56,26 +57,36 @@ class GenCompileError(Exception):
         self.hint = hint
 
     def format(self, source_text: str | None = None) -> str:
-        """Compiler-style text: location, message, the source line and a caret."""
+        """Compiler-style text: location, message, the source line and a caret.
+
+        Text from the scene (names, its source line, its file name) is printed with
+        control characters escaped, so no byte of a scene reaches the terminal raw.
+        """
+        from .text import source_lines, visible
+
+        message = "\n".join(visible(m) for m in str(self.message).split("\n")) \
+            if self.multiline else visible(self.message)
         if self.span is None:
-            return f"gencompile: {self.kind}: {self.message}"
+            return f"gencompile: {self.kind}: {message}"
         s = self.span
-        head = f"{s.file}:{s.line}:{s.column}: {self.kind}: {self.message}"
+        head = f"{visible(s.file)}:{s.line}:{s.column}: {self.kind}: {message}"
         lines = [head]
         if s.path:
-            lines.append(f"  in {format_path(s.path)}")
+            lines.append(f"  in {visible(format_path(s.path))}")
         if source_text is not None:
-            src_lines = source_text.splitlines()
+            src_lines = source_lines(source_text)
             if 1 <= s.line <= len(src_lines):
-                text = src_lines[s.line - 1]
+                raw = src_lines[s.line - 1]
+                before = visible(raw[:max(s.column - 1, 0)])
+                text = visible(raw)
                 if len(text) > 200:
                     text = text[:200] + "..."
                 gutter = f"{s.line:5d} | "
                 lines.append(gutter + text)
-                caret_col = min(max(s.column - 1, 0), len(text))
+                caret_col = min(len(before), len(text))
                 lines.append(" " * (len(gutter) - 2) + "| " + " " * caret_col + "^")
         if self.hint:
-            lines.append(f"  hint: {self.hint}")
+            lines.append(f"  hint: {visible(self.hint)}")
         return "\n".join(lines)
 
 
@@ -85,10 +96,11 @@ def source_of(span: Span | None, cache: dict | None = None) -> str | None:
         return None
     if cache is not None and span.file in cache:
         return cache[span.file]
+    from .loader import read_scene_bytes   # bounded, and never blocks on a FIFO
+
     try:
-        with open(span.file, encoding="utf-8", errors="replace") as f:
-            text = f.read()
-    except OSError:
+        text = read_scene_bytes(span.file, 1 << 30).decode("utf-8", errors="replace")
+    except GenCompileError:
         text = None
     if cache is not None:
         cache[span.file] = text
@@ -127,6 +139,8 @@ class BackendError(GenCompileError):
 
 class RenderError(GenCompileError):
     """POV-Ray is missing, failed, or reported an error."""
+
+    multiline = True
 
 
 @dataclass

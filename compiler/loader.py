@@ -36,7 +36,8 @@ class Document:
     def lines(self) -> list:
         """The source text split into lines (computed once)."""
         if not hasattr(self, "_lines"):
-            self._lines = self.text.splitlines()
+            from .text import source_lines
+            self._lines = source_lines(self.text)
         return self._lines
 
     def span(self, path, key: bool = False) -> Span:
@@ -167,6 +168,9 @@ def load_text(text: str, file: str = "<string>") -> Document:
             msg = f"{e.context.strip()}: {e.problem.strip()}" if "while" not in e.context else msg
         raise LoadError(f"YAML syntax error: {msg}",
                         at(mark) if mark else Span(file, 1, 1)) from None
+    except yaml.reader.ReaderError as e:
+        raise LoadError(f"the file holds a control character (U+{e.character:04X}), which "
+                        "YAML does not allow", _position_span(text, e.position, file)) from None
     except yaml.YAMLError as e:
         raise LoadError(f"YAML error: {e}", Span(file, 1, 1)) from None
     if not root_set or root is None:
@@ -193,20 +197,59 @@ def _child_path(stack) -> tuple:
     return path + (key,)
 
 
-def load_file(path: str, max_bytes: int = MAX_FILE_BYTES) -> Document:
-    """Read and parse a scene file, checking its size and encoding first."""
+def _position_span(text: str, position: int, file: str) -> Span:
+    """The line:col of character `position` of `text`, counted as YAML counts lines."""
+    from .text import source_lines
+
+    before = source_lines(text[:position])
+    return Span(file, len(before), len(before[-1]) + 1)
+
+
+def read_scene_bytes(path: str, max_bytes: int = MAX_FILE_BYTES) -> bytes:
+    """The bytes of a scene file: a regular file (a symlink is followed to one) of at
+    most `max_bytes`, read with a bounded read. A device, a FIFO or a folder is refused
+    without being read (opened non-blocking, so a FIFO with no writer cannot hang)."""
     import os
+    import stat
 
     try:
-        size = os.path.getsize(path)
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0))
     except OSError as e:
         raise LoadError(f"cannot read {path}: {e.strerror}") from None
-    if size > max_bytes:
-        raise LoadError(f"{path} is {size} bytes; scene files are limited to {max_bytes} "
-                        "(raise it with --max-file-bytes)", Span(path, 1, 1))
-    with open(path, "rb") as f:
-        raw = f.read()
-    return load_bytes(raw, path)
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            kind = ("a folder" if stat.S_ISDIR(st.st_mode) else
+                    "a FIFO" if stat.S_ISFIFO(st.st_mode) else
+                    "a device" if stat.S_ISCHR(st.st_mode) or stat.S_ISBLK(st.st_mode) else
+                    "a socket" if stat.S_ISSOCK(st.st_mode) else "not a regular file")
+            raise LoadError(f"{path} is {kind}, not a regular file: a scene is a file")
+        if st.st_size > max_bytes:
+            raise _too_big(path, st.st_size, max_bytes)
+        chunks, total = [], 0
+        while True:                         # the file may grow while it is read
+            chunk = os.read(fd, min(1 << 20, max_bytes + 1 - total))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            total += len(chunk)
+            if total > max_bytes:
+                raise _too_big(path, total, max_bytes, "at least ")
+    except OSError as e:
+        raise LoadError(f"cannot read {path}: {e.strerror}") from None
+    finally:
+        os.close(fd)
+    return b"".join(chunks)
+
+
+def _too_big(path, size, max_bytes, prefix="") -> LoadError:
+    return LoadError(f"{path} is {prefix}{size} bytes; scene files are limited to {max_bytes} "
+                     "(raise it with --max-file-bytes)", Span(path, 1, 1))
+
+
+def load_file(path: str, max_bytes: int = MAX_FILE_BYTES) -> Document:
+    """Read and parse a scene file, checking its kind, size and encoding first."""
+    return load_bytes(read_scene_bytes(path, max_bytes), path)
 
 
 def load_bytes(raw: bytes, file: str) -> Document:

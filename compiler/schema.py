@@ -24,13 +24,37 @@ def schema_text() -> str:
     return json.dumps(scene_schema(), indent=2) + "\n"
 
 
+def _python_regex(pattern: str) -> str:
+    """A JSON Schema (ECMA-262) regex for Python's `re.search`: ECMA's final `$` is the
+    end of the text, Python's also matches before a trailing newline (`'ball\\n'`)."""
+    if pattern.endswith("$") and not pattern.endswith("\\$"):
+        return pattern[:-1] + r"\Z"
+    return pattern
+
+
+def _for_python(node):
+    """The schema with every `pattern` and `patternProperties` key made exact for Python."""
+    if isinstance(node, list):
+        return [_for_python(x) for x in node]
+    if not isinstance(node, dict):
+        return node
+    out = {}
+    for k, v in node.items():
+        if k == "pattern" and isinstance(v, str):
+            out[k] = _python_regex(v)
+        elif k == "patternProperties" and isinstance(v, dict):
+            out[k] = {_python_regex(p): _for_python(s) for p, s in v.items()}
+        else:
+            out[k] = _for_python(v)
+    return out
+
+
 @lru_cache(maxsize=4)
 def _validator(ref: str | None = None):
-    schema = scene_schema()
+    schema = _for_python(scene_schema())
     cls = jsonschema.Draft202012Validator
     if ref is None:
         return cls(schema)
-    sub = dict(schema)
     sub = {"$schema": schema["$schema"], "$defs": schema["$defs"], "$ref": ref}
     return cls(sub)
 
@@ -105,7 +129,7 @@ def _to_diagnostic(doc: Document, base: tuple, e) -> SchemaError:
         if schema.get("patternProperties"):
             import re
             pats = list(schema["patternProperties"])
-            extra = [k for k in extra if not any(re.search(p, k) for p in pats)]
+            extra = [k for k in extra if not any(re.search(_python_regex(p), k) for p in pats)]
         key = extra[0] if extra else "?"
         return SchemaError(f"unknown key '{key}'{_where(path)}{did_you_mean(key, allowed)}",
                            doc.span(path + (key,), key=True))
@@ -116,6 +140,13 @@ def _to_diagnostic(doc: Document, base: tuple, e) -> SchemaError:
         bad = e.instance
         return SchemaError(f"'{bad}' is not a valid name (letters, digits and '_', "
                            "not starting with a digit)", doc.span(path + (bad,), key=True))
+    if v == "pattern" and "propertyNames" in e.schema_path:
+        return SchemaError(f"'{e.instance}' is not a valid name (letters, digits and '_', "
+                           "not starting with a digit)", doc.span(path + (e.instance,), key=True))
+    if v == "pattern" and path and path[-1] == "name":
+        return SchemaError("a name is one line of text without control characters", span)
+    if v == "maxLength" and path and path[-1] == "name":
+        return SchemaError(f"a name has at most {e.validator_value} characters", span)
     if v in ("type", "anyOf", "oneOf"):
         title = schema.get("title")
         if not title and v == "type":

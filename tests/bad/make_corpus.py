@@ -137,6 +137,20 @@ CASES = {
     "plane_zero_normal": obj("  - plane: {normal: [0, 0, 0]}\n"),
     "checker_three_colours": obj("  - plane: {normal: y}\n    material: {pigment: {pattern: checker, color_map: [[0, Red], [0.5, Blue], [1, Green]]}}\n"),
     "pattern_without_map": obj("  - sphere: {radius: 1}\n    material: {pigment: {pattern: bozo}}\n"),
+    # --- strings that would reach an output's syntax (SDL, OBJ, XML, HTML, a terminal)
+    "name_newline_obj_lines": obj('  - sphere: {radius: 1}\n    name: "cube\\nmtllib ../evil.mtl\\nv 1e9 1e9 1e9"\n'),
+    "name_control_char": obj('  - sphere: {radius: 1}\n    name: "a\\x01b"\n'),
+    "name_escape_sequence": obj('  - sphere: {radius: 1}\n    name: "\\e[2J\\e]0;pwned\\a"\n'),
+    "name_line_separator": obj('  - sphere: {radius: 1}\n    name: "a\\Lb"\n'),
+    "name_too_long": obj("  - sphere: {radius: 1}\n    name: " + "n" * 201 + "\n"),
+    "define_key_trailing_newline": 'define:\n  "ball\\n": {sphere: {radius: 1}}\nobjects:\n  - ball:\n',
+    "define_key_sdl_directive": 'define:\n  "b\\n#fopen F \\"p.txt\\" write": {sphere: {radius: 1}}\nobjects: []\n',
+    "material_key_trailing_newline": 'materials:\n  "red\\n": {pigment: Red}\nobjects: []\n',
+    "param_key_trailing_newline": 'params:\n  "p\\n": 1\nobjects: []\n',
+    "repeat_var_trailing_newline": obj('  - repeat: {"t\\n": {from: 0, to: 1}}\n    sphere: {radius: 1}\n'),
+    "call_key_trailing_newline": 'define:\n  ball: {sphere: {radius: 1}}\nobjects:\n  - "ball\\n":\n',
+    "control_char_line_six": obj("  - sphere: {radius: 1}\n    name: a\x07b\n"),
+    "escape_byte_in_source": obj("  - sphere: {radius: 1, centre: 0}  # \x1b[2J\n"),
 }
 
 

@@ -1,0 +1,4 @@
+define:
+  ball: {sphere: {radius: 1}}
+objects:
+  - "ball\n":

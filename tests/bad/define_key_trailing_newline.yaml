@@ -1,0 +1,4 @@
+define:
+  "ball\n": {sphere: {radius: 1}}
+objects:
+  - ball:

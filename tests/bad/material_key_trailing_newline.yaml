@@ -1,0 +1,3 @@
+materials:
+  "red\n": {pigment: Red}
+objects: []

@@ -1,0 +1,3 @@
+params:
+  "p\n": 1
+objects: []
