@@ -23,6 +23,11 @@ def emit(scene, options: dict | None = None) -> dict:
     """{'<stem>.obj': bytes, '<stem>.mtl': bytes}; the caller names the stem."""
     options = {} if options is None else options
     stem = options.get("stem", "scene")
+    if obj_token(stem) != stem:
+        from gencompile.diagnostics import BackendError
+        raise BackendError(f"the OBJ names its MTL file in an 'mtllib' line, which cannot hold "
+                           f"'{stem}.mtl': choose an output file name without spaces, '#' or "
+                           "control characters")
     parts = _meshio.parts(scene, options)
     materials: dict = {}
     obj = [f"# gencompile from {obj_comment(source_name(scene.source_file))}\n",

@@ -6,12 +6,16 @@ a million Python calls.
 """
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from gencompile import ir
 from gencompile import materials as lib
 from gencompile.diagnostics import format_path
 from gencompile.text import sdl_comment, source_name
+
+_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 NAME = "pov"
 EXTENSIONS = (".pov",)
@@ -116,6 +120,9 @@ class PovGenerator:
         self.lines.append("  " * depth + text if text else "")
 
     def def_name(self, d: ir.Definition) -> str:
+        if not _IDENTIFIER.fullmatch(str(d.name)):   # the loader's grammar guarantees it
+            from gencompile.diagnostics import BackendError
+            raise BackendError(f"definition name '{d.name}' is not an SDL identifier", d.span)
         return f"Def_{d.name}"
 
     # ------------------------------------------------------------ environment

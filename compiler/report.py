@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from .mesh import FRAMES
+from .text import visible
 
 MAX_WALL_SAMPLES = 600
 
@@ -93,9 +94,9 @@ def format_report(report: dict) -> str:
     lines = []
     for o in report["objects"]:
         size = " x ".join(f"{x:.4g}" for x in o["bounding_box"]["size"])
-        lines.append(f"{o['name']}: volume {o['volume']:.6g} {u}^3, area {o['surface_area']:.6g} "
+        lines.append(f"{visible(o['name'])}: volume {o['volume']:.6g} {u}^3, area {o['surface_area']:.6g} "
                      f"{u}^2, size {size} {u}, genus {o['genus']}, {o['parts']} part"
                      f"{'s' if o['parts'] != 1 else ''}, {o['triangles']} triangles")
         for w in o["warnings"]:
-            lines.append(f"  warning: {w}")
+            lines.append(f"  warning: {visible(w)}")
     return "\n".join(lines)

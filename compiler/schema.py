@@ -143,6 +143,9 @@ def _to_diagnostic(doc: Document, base: tuple, e) -> SchemaError:
     if v == "pattern" and "propertyNames" in e.schema_path:
         return SchemaError(f"'{e.instance}' is not a valid name (letters, digits and '_', "
                            "not starting with a digit)", doc.span(path + (e.instance,), key=True))
+    if v == "maxLength" and "propertyNames" in e.schema_path:
+        return SchemaError(f"the name '{e.instance[:20]}...' is longer than {e.validator_value} "
+                           "characters", doc.span(path + (e.instance,), key=True))
     if v == "pattern" and path and path[-1] == "name":
         return SchemaError("a name is one line of text without control characters", span)
     if v == "maxLength" and path and path[-1] == "name":

@@ -149,6 +149,7 @@ CASES = {
     "param_key_trailing_newline": 'params:\n  "p\\n": 1\nobjects: []\n',
     "repeat_var_trailing_newline": obj('  - repeat: {"t\\n": {from: 0, to: 1}}\n    sphere: {radius: 1}\n'),
     "call_key_trailing_newline": 'define:\n  ball: {sphere: {radius: 1}}\nobjects:\n  - "ball\\n":\n',
+    "define_key_too_long": "define:\n  " + "d" * 252 + ": {sphere: {radius: 1}}\nobjects: []\n",
     "control_char_line_six": obj("  - sphere: {radius: 1}\n    name: a\x07b\n"),
     "escape_byte_in_source": obj("  - sphere: {radius: 1, centre: 0}  # \x1b[2J\n"),
 }
