@@ -5,6 +5,7 @@ Exit codes: 0 success, 2 a problem in the user's input, 1 an internal error (a b
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 import traceback
@@ -14,72 +15,122 @@ from .diagnostics import GenCompileError, source_of
 from .limits import Limits
 
 COMMANDS = ("compile", "render", "batch", "schema", "targets")
+MAX_IMAGE_SIDE = 32768     # pixels; POV-Ray keeps a whole row set in memory
+QUALITIES = ["draft", "normal", "high"]
+
+
+def _number(kind, low, high=None, low_open=False):
+    """An argparse type: a finite int or float in [low, high] (or (low, high])."""
+    def parse(text: str):
+        try:
+            v = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"expected {'a whole number' if kind is int else 'a number'}, not '{text}'") \
+                from None
+        if kind is float and not math.isfinite(v):
+            raise argparse.ArgumentTypeError(f"expected a finite number, not '{text}'")
+        if (v <= low) if low_open else (v < low):
+            raise argparse.ArgumentTypeError(
+                f"must be {'greater than' if low_open else 'at least'} {low:g}, not {text}")
+        if high is not None and v > high:
+            raise argparse.ArgumentTypeError(f"must be at most {high:g}, not {text}")
+        return v
+    return parse
+
+
+_positive_int = _number(int, 1)
+_positive = _number(float, 0, low_open=True)
 
 
 def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog="gencompile",
-        description="Compile generative 3D scenes (YAML) to POV-Ray SDL and render them.",
-        epilog="With no command, 'compile' is assumed: gencompile scene.yaml --target pov")
+        description="Compile generative 3D scenes (YAML) to POV-Ray SDL, glTF, OBJ, STL and "
+                    "3MF, and render them with POV-Ray.",
+        epilog="With no command, 'compile' is assumed: gencompile scene.yaml --target pov. "
+               "Each command's options: gencompile COMMAND --help.",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     ap.add_argument("--version", action="version", version=f"gencompile {__version__}")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND")
+    fmt = argparse.ArgumentDefaultsHelpFormatter
 
     def common(p):
         p.add_argument("scene", help="the scene file (.yaml)")
-        p.add_argument("-o", "--output", help="output file ('-' for standard output)")
+        p.add_argument("-o", "--output", help="output file ('-' for standard output; default: "
+                       "next to the scene, with the target's extension)")
         p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                        help="override a param of the scene (repeatable)")
         p.add_argument("--strict", action="store_true", help="treat warnings as errors")
         d = Limits()
-        p.add_argument("--max-instances", type=int, default=d.max_instances)
-        p.add_argument("--max-calls", type=int, default=d.max_calls)
-        p.add_argument("--max-depth", type=int, default=d.max_depth)
-        p.add_argument("--max-expr-chars", type=int, default=d.max_expr_chars)
-        p.add_argument("--max-output-bytes", type=int, default=d.max_output_bytes)
-        p.add_argument("--max-file-bytes", type=int, default=d.max_file_bytes)
+        g = p.add_argument_group("limits (a scene hitting one is refused at its line)")
+        g.add_argument("--max-instances", type=_positive_int, default=d.max_instances,
+                       help="objects after expansion")
+        g.add_argument("--max-calls", type=_positive_int, default=d.max_calls,
+                       help="template calls while expanding")
+        g.add_argument("--max-depth", type=_positive_int, default=d.max_depth,
+                       help="nesting of template calls")
+        g.add_argument("--max-expr-chars", type=_positive_int, default=d.max_expr_chars,
+                       help="characters in one expression")
+        g.add_argument("--max-output-bytes", type=_positive_int, default=d.max_output_bytes,
+                       help="bytes of output")
+        g.add_argument("--max-file-bytes", type=_positive_int, default=d.max_file_bytes,
+                       help="bytes of the scene file")
 
-    c = sub.add_parser("compile", help="compile a scene for a target")
+    def image(p, width, height):
+        p.add_argument("--width", type=_number(int, 1, MAX_IMAGE_SIDE), default=width,
+                       help="image width in pixels")
+        p.add_argument("--height", type=_number(int, 1, MAX_IMAGE_SIDE), default=height,
+                       help="image height in pixels")
+        p.add_argument("--quality", default="normal", choices=QUALITIES,
+                       help="POV-Ray quality and anti-aliasing preset")
+
+    c = sub.add_parser("compile", help="compile a scene for a target (the default command)",
+                       formatter_class=fmt)
     common(c)
     c.add_argument("-t", "--target", default="pov",
-                   help="output target: pov (default), glb, gltf, obj, stl, 3mf")
+                   help="output target: pov, glb, gltf, obj, stl, 3mf")
     m = c.add_argument_group("mesh targets")
-    m.add_argument("--segments", type=int, help="segments per full circle (overrides --fa/--fs)")
-    m.add_argument("--fa", type=float, default=12.0,
-                   help="largest angle per segment, degrees (default 12)")
-    m.add_argument("--fs", type=float, default=0.0,
+    m.add_argument("--segments", type=_number(int, 3),
+                   help="segments per full circle (overrides --fa/--fs)")
+    m.add_argument("--fa", type=_number(float, 0, 180, low_open=True), default=12.0,
+                   help="largest angle per segment, degrees")
+    m.add_argument("--fs", type=_positive, default=None,
                    help="largest segment length, scene units (default: off)")
     m.add_argument("--units", default="mm", choices=["mm", "cm", "m", "in", "ft", "um"],
-                   help="what one scene unit is in the 3MF file (default mm)")
-    m.add_argument("--scale", type=float, default=1.0, help="scale the mesh output by this")
+                   help="what one scene unit is in the 3MF file")
+    m.add_argument("--scale", type=_positive, default=1.0, help="scale the mesh output by this")
     m.add_argument("--objects", metavar="NAME,...",
                    help="only these top-level objects (by their name:)")
     m.add_argument("--report", metavar="FILE.json",
-                   help="stl/3mf: write the printability report as JSON (also printed)")
+                   help="stl/3mf: write the printability report as JSON ('-': standard "
+                        "output; it is also printed on standard error)")
 
-    r = sub.add_parser("render", help="compile a scene and render it with POV-Ray")
+    r = sub.add_parser("render", help="compile a scene and render it with POV-Ray",
+                       formatter_class=fmt)
     common(r)
-    r.add_argument("--width", type=int, default=640)
-    r.add_argument("--height", type=int, default=480)
-    r.add_argument("--quality", default="normal", choices=["draft", "normal", "high"])
+    image(r, 640, 480)
     r.add_argument("--keep-sdl", metavar="FILE", help="also write the SDL that was rendered")
-    r.add_argument("--bands", type=int, default=1,
+    r.add_argument("--bands", type=_number(int, 1, MAX_IMAGE_SIDE), default=1,
                    help="render as N row bands in parallel and stitch them")
     r.add_argument("--scheduler", metavar="tcp://HOST:PORT",
-                   help="render the bands on this Dask cluster")
+                   help="render the bands on this Dask cluster (needs gencompile[cluster])")
 
-    b = sub.add_parser("batch", help="compile and render many scenes, in parallel, cached")
+    b = sub.add_parser("batch", help="compile and render many scenes, in parallel, cached",
+                       formatter_class=fmt)
     b.add_argument("paths", nargs="+", metavar="PATH", help="scene files or folders")
     b.add_argument("--out", required=True, metavar="DIR", help="output folder")
     b.add_argument("--targets", default="pov,png", help="comma list: pov,png,glb,gltf,obj,stl,3mf")
-    b.add_argument("--jobs", type=int, help="local worker processes (default: the cores)")
-    b.add_argument("--width", type=int, default=320)
-    b.add_argument("--height", type=int, default=240)
-    b.add_argument("--quality", default="normal", choices=["draft", "normal", "high"])
-    b.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
-    b.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask cluster")
+    b.add_argument("--jobs", type=_number(int, 1, 1024),
+                   help="local worker processes (default: the cores)")
+    image(b, 320, 240)
+    b.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="override a param of every scene (repeatable)")
+    b.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                   help="run on this Dask cluster (needs gencompile[cluster])")
     b.add_argument("--compare", metavar="REFDIR", help="compare renders with REFDIR/<name>.png")
-    b.add_argument("--threshold", type=float, default=40.0, help="PSNR in dB below which a "
-                   "render counts as changed (default 40)")
+    b.add_argument("--threshold", type=_number(float, 0), default=40.0,
+                   help="PSNR in dB below which a render counts as changed")
     b.add_argument("--update-references", action="store_true",
                    help="with --compare: write the renders into REFDIR")
 
@@ -114,13 +165,31 @@ def _target_options(a, dest: str) -> dict:
     quality = None
     if a.target in MESH_TARGETS:   # imports manifold3d; `--target pov` stays light
         from .mesh_options import quality_from
-        quality = quality_from(a.segments, a.fa, a.fs)
+        quality = quality_from(a.segments, a.fa, a.fs or 0.0)
     return {"quality": quality, "units": a.units,
             "scale": a.scale, "strict": a.strict, "progress": sys.stderr.isatty(),
             "stem": os.path.splitext(os.path.basename(dest))[0] if dest != "-" else "scene",
             "only": a.objects.split(",") if a.objects else None,
             "report": a.report is not None or a.target in ("stl", "3mf"),
             "warnings": []}
+
+
+def _check_destinations(output: str, other: str | None) -> None:
+    """Refuse, before any work, an output that is a folder or two outputs on stdout."""
+    for path in (output, other):
+        if path and path != "-" and os.path.isdir(path):
+            raise GenCompileError(f"{path} is a folder: give an output file name")
+    if output == "-" and other == "-":
+        raise GenCompileError("only one output can go to standard output ('-')")
+
+
+def _write(path: str, text: str) -> None:
+    """A secondary output (report, kept SDL): a file written atomically, or stdout for '-'."""
+    if path == "-":
+        sys.stdout.write(text)
+        return
+    from .output import write_atomic
+    write_atomic(path, text)
 
 
 def _print_warnings(warnings) -> None:
@@ -137,6 +206,12 @@ def run(argv) -> int:
     argv = list(argv)
     if argv and argv[0] not in COMMANDS and not argv[0].startswith("-"):
         argv.insert(0, "compile")
+    if argv in (["-h"], ["--help"]):     # the default command's options belong here too
+        parser = _parser()
+        parser.print_help()
+        compile_help = parser._subparsers._group_actions[0].choices["compile"].format_help()
+        print("\nThe default command, compile:\n\n" + compile_help)
+        return 0
     a = _parser().parse_args(argv)
     if a.command is None:
         _parser().print_help()
@@ -152,6 +227,8 @@ def run(argv) -> int:
         return 0
     if a.command == "batch":
         from .batch import run_batch, summary
+        if a.out == "-":
+            raise GenCompileError("batch writes many files: --out is a folder, not '-'")
         results = run_batch(a.paths, a.out, [t.strip() for t in a.targets.split(",") if t.strip()],
                             a.jobs, a.width, a.height, a.quality, _params(a.set), a.scheduler,
                             a.compare, a.threshold, a.update_references)
@@ -171,6 +248,7 @@ def run(argv) -> int:
                                   f"{did_you_mean(a.target, backends.TARGETS)} "
                                   f"(targets: {', '.join(backends.TARGETS)})")
         dest = a.output or _default_output(a.scene, backends.get(a.target).EXTENSIONS[0])
+        _check_destinations(dest, a.report)
         options = _target_options(a, dest)
         if dest == "-":
             out = gencompile.compile(a.scene, a.target, params, limits, options)
@@ -190,27 +268,39 @@ def run(argv) -> int:
             from .report import format_report
             print(format_report(options["report_data"]), file=sys.stderr)
             if a.report:
-                write_atomic(a.report, json.dumps(options["report_data"], indent=2) + "\n")
+                _write(a.report, json.dumps(options["report_data"], indent=2) + "\n")
         return 0
     if a.command == "render":
-        from .output import write_atomic
-        from .povray import render_sdl
-        sdl = gencompile.compile(a.scene, "pov", params, limits)
-        dest = a.output or _default_output(a.scene, ".png")
-        if a.keep_sdl:
-            write_atomic(a.keep_sdl, sdl)
-        if a.bands > 1 or a.scheduler:
-            import time
+        import tempfile
 
-            from .images import render_split
-            t0 = time.perf_counter()
-            ranges = render_split(sdl, dest, a.width, a.height, a.quality, max(a.bands, 1),
-                                  a.scheduler)
-            print(f"{dest}: {a.width}x{a.height} in {len(ranges)} bands in "
-                  f"{time.perf_counter() - t0:.2f} s", file=sys.stderr)
-            return 0
-        res = render_sdl(sdl, dest, a.width, a.height, a.quality, keep_sdl=a.keep_sdl)
-        print(f"{dest}: {a.width}x{a.height} in {res.seconds:.2f} s", file=sys.stderr)
+        from .povray import render_sdl
+        from .text import visible
+        dest = a.output or _default_output(a.scene, ".png")
+        _check_destinations(dest, a.keep_sdl)
+        if a.bands > a.height:
+            raise GenCompileError(f"--bands {a.bands} is more than the image's {a.height} rows")
+        sdl = gencompile.compile(a.scene, "pov", params, limits)
+        if a.keep_sdl:
+            _write(a.keep_sdl, sdl)
+        with tempfile.TemporaryDirectory(prefix="gencompile-stdout-") as tmp:
+            target = os.path.join(tmp, "image.png") if dest == "-" else dest
+            if a.bands > 1 or a.scheduler:
+                import time
+
+                from .images import render_split
+                t0 = time.perf_counter()
+                ranges = render_split(sdl, target, a.width, a.height, a.quality, a.bands,
+                                      a.scheduler)
+                took = f"in {len(ranges)} bands in {time.perf_counter() - t0:.2f} s"
+            else:
+                res = render_sdl(sdl, target, a.width, a.height, a.quality,
+                                 keep_sdl=a.keep_sdl)
+                took = f"in {res.seconds:.2f} s"
+            if dest == "-":
+                with open(target, "rb") as f:
+                    sys.stdout.buffer.write(f.read())
+                sys.stdout.flush()
+        print(f"{visible(dest)}: {a.width}x{a.height} {took}", file=sys.stderr)
         return 0
     raise AssertionError(a.command)
 

@@ -93,8 +93,8 @@ def render_split(sdl: str, output: str, width: int, height: int, quality: str, c
     ranges = bands(height, count)
     args = [(sdl, width, height, quality, s, e) for s, e in ranges]
     if scheduler:
-        from distributed import Client
-        with Client(scheduler, timeout="30s") as client:
+        from .cluster import client as dask_client
+        with dask_client(scheduler) as client:
             futures = [client.submit(render_band, *a, pure=False) for a in args]
             pngs = client.gather(futures)
     else:

@@ -11,11 +11,27 @@ def write_atomic(path: str, data) -> None:
     On Linux the bytes go to an unnamed file (O_TMPFILE) in the target folder, which is
     given a name only once complete, so a compile killed with SIGKILL part-way leaves
     no partial file at all; elsewhere a hidden temporary file is renamed into place.
+    The one window left, a kill between naming the file and renaming it over `path`,
+    leaves `.NAME.PID.tmp`: the next write of `path` removes those of dead processes.
+    A file system's refusal (a folder in the way, no permission, a full disk) is a
+    GenCompileError naming the path.
     """
+    from .diagnostics import GenCompileError
+
     if isinstance(data, str):
         data = data.encode("utf-8")
+    if os.path.isdir(path):
+        raise GenCompileError(f"cannot write {path}: it is a folder")
+    try:
+        _write_atomic(path, data)
+    except OSError as e:
+        raise GenCompileError(f"cannot write {path}: {e.strerror or e}") from None
+
+
+def _write_atomic(path: str, data: bytes) -> None:
     folder = os.path.dirname(os.path.abspath(path))
     os.makedirs(folder, exist_ok=True)
+    remove_stale_temporaries(path)
     if hasattr(os, "O_TMPFILE"):
         try:
             fd = os.open(folder, os.O_TMPFILE | os.O_WRONLY, 0o666 & ~_umask())
@@ -31,8 +47,8 @@ def write_atomic(path: str, data) -> None:
             if named:
                 _replace(tmp, path)
                 return
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp",
-                               dir=folder)
+    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.{os.getpid()}.",
+                               suffix=".tmp", dir=folder)
     done = False
     try:
         os.chmod(tmp, 0o666 & ~_umask())   # mkstemp makes 0600; give the usual mode
@@ -42,6 +58,30 @@ def write_atomic(path: str, data) -> None:
     finally:
         if not done:
             _unlink(tmp)
+
+
+def remove_stale_temporaries(path: str) -> None:
+    """Remove `.NAME.PID[.x].tmp` files beside `path` left by processes no longer alive."""
+    folder, base = os.path.split(os.path.abspath(path))
+    prefix = f".{base}."
+    try:
+        names = [n for n in os.listdir(folder) if n.startswith(prefix) and n.endswith(".tmp")]
+    except OSError:
+        return
+    for n in names:
+        pid = n[len(prefix):-len(".tmp")].split(".")[0]
+        if pid.isdigit() and int(pid) != os.getpid() and not _alive(int(pid)):
+            _unlink(os.path.join(folder, n))
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 def _name_unnamed(fd: int, name: str) -> bool:

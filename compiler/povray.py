@@ -59,7 +59,8 @@ def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
     exe = find_povray()
     if quality not in QUALITY:
         raise RenderError(f"unknown quality '{quality}' (one of {', '.join(QUALITY)})")
-    work = tempfile.mkdtemp(prefix="gencompile-render-")
+    remove_abandoned_work_folders()
+    work, lock_fd = _work_folder()
     try:
         scene = os.path.join(work, "scene.pov")
         with open(scene, "w", encoding="utf-8") as f:
@@ -69,7 +70,7 @@ def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
         t0 = time.perf_counter()
         try:
             r = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=timeout,
-                               stdin=subprocess.DEVNULL)
+                               stdin=subprocess.DEVNULL, preexec_fn=die_with_parent)
         except subprocess.TimeoutExpired:
             raise RenderError(f"POV-Ray did not finish within {timeout:.0f} s") from None
         seconds = time.perf_counter() - t0
@@ -83,6 +84,61 @@ def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
         return RenderResult(output=output, seconds=seconds, povray_version=version, log=log)
     finally:
         shutil.rmtree(work, ignore_errors=True)
+        os.close(lock_fd)
+
+
+WORK_PREFIX = "gencompile-render-"
+
+
+def die_with_parent() -> None:
+    """In a child process: be killed (SIGKILL) when the process that started it dies,
+    so a killed gencompile leaves no POV-Ray (or batch worker) running (Linux)."""
+    import ctypes
+    import signal
+
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL))   # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
+def _work_folder() -> tuple:
+    """A fresh temporary folder, and a descriptor holding an flock on its `.lock` file
+    for as long as this render runs (so a sweeper can tell an abandoned folder)."""
+    import fcntl
+
+    work = tempfile.mkdtemp(prefix=WORK_PREFIX)
+    fd = os.open(os.path.join(work, ".lock"), os.O_RDWR | os.O_CREAT, 0o600)
+    fcntl.flock(fd, fcntl.LOCK_EX)
+    return work, fd
+
+
+def remove_abandoned_work_folders() -> None:
+    """Remove the work folders of renders whose process was killed (SIGKILL cannot be
+    cleaned up after): a folder whose lock nobody holds any more."""
+    import fcntl
+    import time
+
+    base = tempfile.gettempdir()
+    try:
+        names = [n for n in os.listdir(base) if n.startswith(WORK_PREFIX)]
+    except OSError:
+        return
+    for n in names:
+        folder = os.path.join(base, n)
+        try:
+            fd = os.open(os.path.join(folder, ".lock"), os.O_RDWR)
+        except OSError:
+            continue            # being created right now, or not ours
+        try:
+            if time.time() - os.fstat(fd).st_mtime < 2:
+                raise BlockingIOError   # just made: its render may not hold the lock yet
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            os.close(fd)        # a render is running in it
+            continue
+        shutil.rmtree(folder, ignore_errors=True)
+        os.close(fd)
 
 
 def _povray_failure(log: str, code: int, sdl_name: str | None, sdl: str) -> str:

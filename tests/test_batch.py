@@ -41,7 +41,7 @@ def test_batch_runs_everything_reports_failures_and_summarises(scenes, tmp_path)
     assert r.returncode == 2                        # one scene failed
     assert "broken.yaml:2:5: error: unknown object kind or definition 'spher'" in r.stderr
     assert "9 outputs: 6 made, 0 cached, 3 failed, 0 changed" in r.stdout
-    for name in ("fig03", "fig19"):
+    for name in ("fig03", "sub/fig19"):          # names mirror the folders searched
         for ext in (".pov", ".png", ".glb"):
             assert (out / (name + ext)).exists()
     lines = [ln for ln in r.stdout.splitlines() if ln.startswith("fig03 ")]
@@ -81,7 +81,8 @@ def test_compare_with_references_and_difference_images(scenes, tmp_path):
     r = batch(*args, "--compare", str(refs))
     assert r.returncode == 1 and "1 changed" in r.stdout
     assert "CHANGED" in [ln for ln in r.stdout.splitlines() if ln.startswith("fig03")][0]
-    assert (out / "fig03.diff.png").exists() and not (out / "fig19.diff.png").exists()
+    diffs = out / ".gencompile" / "diffs"
+    assert (diffs / "fig03.png").exists() and not (diffs / "fig19.png").exists()
 
 
 @requires(shutil.which("chromium") is None, "Chromium is installed by `make test`")
@@ -101,7 +102,8 @@ def test_gallery_loads_in_headless_chromium(scenes, tmp_path):
         shutil.rmtree(profile, ignore_errors=True)
     dom = r.stdout
     assert 'data-images="2/2"' in dom, dom[-2000:]      # every image loaded
-    assert 'src="thumbs/fig03.png"' in dom and (out / "thumbs" / "fig19.png").exists()
+    assert 'src=".gencompile/thumbs/fig03.png"' in dom
+    assert (out / ".gencompile" / "thumbs" / "sub" / "fig19.png").exists()
     assert dom.count('class="card"') == 3                # broken scene listed too
     assert 'href="fig03.stl"' in dom and "png failed" in dom
     assert "render " in dom
