@@ -78,7 +78,6 @@ def run_task(task: Task) -> Result:
     """Compile (and for png render) one task from its bytes, on whatever machine runs
     it; the outputs come back in Result.files. A user error is a failed Result, and so
     is a bug (reported as one), so one scene never stops the batch."""
-    import tempfile
     import traceback
 
     import gencompile
@@ -92,11 +91,8 @@ def run_task(task: Task) -> Result:
         if task.target == "png":
             from gencompile.povray import render_sdl
             sdl = gencompile.compile(doc, "pov", task.params)
-            with tempfile.TemporaryDirectory(prefix="gencompile-task-") as tmp:
-                render_sdl(sdl, os.path.join(tmp, "image.png"), task.width, task.height,
-                           task.quality)
-                with open(os.path.join(tmp, "image.png"), "rb") as f:
-                    files = {task.output_name: f.read()}
+            files = {task.output_name: render_sdl(sdl, None, task.width, task.height,
+                                                  task.quality).data}
         else:
             stem = os.path.basename(task.name)
             out = gencompile.compile(doc, task.target, task.params, options={"stem": stem})
@@ -168,9 +164,8 @@ def _finished(tasks: list, jobs, scheduler):
     if not tasks:
         return
     if scheduler:
-        from distributed import as_completed
-
-        from .cluster import client as dask_client
+        from .cluster import client as dask_client, require_dask
+        as_completed = require_dask().as_completed
         with dask_client(scheduler) as client:
             futures = client.map(run_task, tasks, pure=False)
             by_future = dict(zip(futures, tasks))
@@ -265,6 +260,9 @@ def run_batch(paths, out_dir: str, targets=("pov", "png"), jobs: int | None = No
         if t not in TARGET_EXT:
             from .diagnostics import GenCompileError, did_you_mean
             raise GenCompileError(f"unknown batch target '{t}'{did_you_mean(t, TARGET_EXT)}")
+    if scheduler:
+        from .cluster import require_dask
+        require_dask()
     scenes = found_scenes(paths, _warn)
     tasks = plan(scenes, targets, out_dir, width, height, quality, params or {})
     with FolderLock(out_dir, lambda: _warn(f"waiting for another batch writing {out_dir}")):

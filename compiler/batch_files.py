@@ -29,7 +29,7 @@ def find_scenes(paths, warn=None) -> list:
     """Found scenes for `paths` (files and folders), in a stable order, each real file
     once, with unique output names; raises GenCompileError on a name collision."""
     warn = warn or (lambda message: None)
-    found, seen = [], set()
+    found, seen = [], {}
     for p in paths:
         if os.path.isdir(p):
             entries = _walk(p, warn)
@@ -37,9 +37,12 @@ def find_scenes(paths, warn=None) -> list:
             entries = [(p, os.path.splitext(os.path.basename(p))[0] or os.path.basename(p))]
         for path, name in entries:
             ident = _identity(path)
-            if ident in seen:
+            if ident in seen:     # one real file: keep the file itself over a link to it
+                k = seen[ident]
+                if os.path.islink(found[k].path) and not os.path.islink(path):
+                    found[k] = Found(path, name)
                 continue
-            seen.add(ident)
+            seen[ident] = len(found)
             found.append(Found(path, name))
     _refuse_collisions(found)
     return found

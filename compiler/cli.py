@@ -174,6 +174,16 @@ def _target_options(a, dest: str) -> dict:
             "warnings": []}
 
 
+def _batch_exit_code(results) -> int:
+    """1 when a scene hit a bug in gencompile, else 2 when one failed, else 1 when
+    --compare found a change, else 0."""
+    if any(r.internal for r in results):
+        return 1
+    if any(r.status == "failed" for r in results):
+        return 2
+    return 1 if any(r.changed for r in results) else 0
+
+
 def _check_destinations(output: str, other: str | None) -> None:
     """Refuse, before any work, an output that is a folder or two outputs on stdout."""
     for path in (output, other):
@@ -236,9 +246,9 @@ def run(argv) -> int:
             if r.status == "failed":
                 print(r.message, file=sys.stderr)
         print(summary(results))
-        print(f"gallery: {os.path.join(a.out, 'index.html')}")
-        failed = any(r.status == "failed" for r in results)
-        return 2 if failed else (1 if any(r.changed for r in results) else 0)
+        from .text import visible
+        print(f"gallery: {visible(os.path.join(a.out, 'index.html'))}")
+        return _batch_exit_code(results)
     limits = _limits(a)
     params = _params(a.set)
     if a.command == "compile":
@@ -271,35 +281,33 @@ def run(argv) -> int:
                 _write(a.report, json.dumps(options["report_data"], indent=2) + "\n")
         return 0
     if a.command == "render":
-        import tempfile
-
         from .povray import render_sdl
         from .text import visible
         dest = a.output or _default_output(a.scene, ".png")
         _check_destinations(dest, a.keep_sdl)
+        if a.scheduler:
+            from .cluster import require_dask
+            require_dask()
         if a.bands > a.height:
             raise GenCompileError(f"--bands {a.bands} is more than the image's {a.height} rows")
         sdl = gencompile.compile(a.scene, "pov", params, limits)
         if a.keep_sdl:
             _write(a.keep_sdl, sdl)
-        with tempfile.TemporaryDirectory(prefix="gencompile-stdout-") as tmp:
-            target = os.path.join(tmp, "image.png") if dest == "-" else dest
-            if a.bands > 1 or a.scheduler:
-                import time
+        target = None if dest == "-" else dest       # None: the PNG's bytes come back
+        if a.bands > 1 or a.scheduler:
+            import time
 
-                from .images import render_split
-                t0 = time.perf_counter()
-                ranges = render_split(sdl, target, a.width, a.height, a.quality, a.bands,
-                                      a.scheduler)
-                took = f"in {len(ranges)} bands in {time.perf_counter() - t0:.2f} s"
-            else:
-                res = render_sdl(sdl, target, a.width, a.height, a.quality,
-                                 keep_sdl=a.keep_sdl)
-                took = f"in {res.seconds:.2f} s"
-            if dest == "-":
-                with open(target, "rb") as f:
-                    sys.stdout.buffer.write(f.read())
-                sys.stdout.flush()
+            from .images import render_split
+            t0 = time.perf_counter()
+            got = render_split(sdl, target, a.width, a.height, a.quality, a.bands, a.scheduler)
+            ranges, data = got if target is None else (got, None)
+            took = f"in {len(ranges)} bands in {time.perf_counter() - t0:.2f} s"
+        else:
+            res = render_sdl(sdl, target, a.width, a.height, a.quality, keep_sdl=a.keep_sdl)
+            data, took = res.data, f"in {res.seconds:.2f} s"
+        if target is None:
+            sys.stdout.buffer.write(data)
+            sys.stdout.flush()
         print(f"{visible(dest)}: {a.width}x{a.height} {took}", file=sys.stderr)
         return 0
     raise AssertionError(a.command)

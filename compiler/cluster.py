@@ -10,14 +10,20 @@ from __future__ import annotations
 from .diagnostics import GenCompileError
 
 
-def client(address: str):
-    """A `distributed.Client` for `address`; a GenCompileError when Dask is missing or
-    the scheduler cannot be reached."""
+def require_dask():
+    """The `distributed` module, or a GenCompileError naming the extra to install."""
     try:
-        from distributed import Client
+        import distributed
     except ImportError:
         raise GenCompileError("--scheduler needs Dask's distributed package: install the "
                               "cluster extra, pip install 'gencompile[cluster]'") from None
+    return distributed
+
+
+def client(address: str):
+    """A `distributed.Client` for `address`; a GenCompileError when Dask is missing or
+    the scheduler cannot be reached."""
+    Client = require_dask().Client
     try:
         return Client(address, timeout="30s")
     except (OSError, TimeoutError, ValueError) as e:

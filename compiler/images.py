@@ -13,15 +13,19 @@ def load_rgb(path: str) -> np.ndarray:
         return np.asarray(im.convert("RGB"))
 
 
-def save_rgb(path: str, rgb: np.ndarray) -> None:
+def png_bytes(rgb: np.ndarray) -> bytes:
     import io
 
     from PIL import Image
 
-    from .output import write_atomic
     buf = io.BytesIO()
     Image.fromarray(np.ascontiguousarray(rgb, dtype=np.uint8)).save(buf, format="PNG")
-    write_atomic(path, buf.getvalue())
+    return buf.getvalue()
+
+
+def save_rgb(path: str, rgb: np.ndarray) -> None:
+    from .output import write_atomic
+    write_atomic(path, png_bytes(rgb))
 
 
 def psnr(a: np.ndarray, b: np.ndarray) -> float:
@@ -60,14 +64,9 @@ def bands(height: int, count: int) -> list:
 
 def render_band(sdl: str, width: int, height: int, quality: str, start: int, end: int) -> bytes:
     """Render rows start..end of the full image; returns the PNG bytes (other rows black)."""
-    import tempfile
-
     from .povray import render_sdl
-    with tempfile.TemporaryDirectory() as tmp:
-        out = os.path.join(tmp, "band.png")
-        render_sdl(sdl, out, width, height, quality, extra_args=(f"+SR{start}", f"+ER{end}"))
-        with open(out, "rb") as f:
-            return f.read()
+    return render_sdl(sdl, None, width, height, quality,
+                      extra_args=(f"+SR{start}", f"+ER{end}")).data
 
 
 def stitch(pngs: list, ranges: list) -> np.ndarray:
@@ -85,11 +84,12 @@ def stitch(pngs: list, ranges: list) -> np.ndarray:
     return out
 
 
-def render_split(sdl: str, output: str, width: int, height: int, quality: str, count: int,
+def render_split(sdl: str, output: str | None, width: int, height: int, quality: str, count: int,
                  scheduler: str | None = None, jobs: int | None = None) -> list:
     """One image rendered as `count` row bands in parallel (local processes or Dask
     workers) and stitched; the same pixels as an unsplit render (jitter is always off;
-    use quality draft or high, whose anti-aliasing does not look across band edges)."""
+    use quality draft or high, whose anti-aliasing does not look across band edges).
+    Returns the bands' row ranges; with `output` None, (ranges, the PNG's bytes)."""
     ranges = bands(height, count)
     args = [(sdl, width, height, quality, s, e) for s, e in ranges]
     if scheduler:
@@ -99,7 +99,11 @@ def render_split(sdl: str, output: str, width: int, height: int, quality: str, c
             pngs = client.gather(futures)
     else:
         from concurrent.futures import ProcessPoolExecutor
-        with ProcessPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
+        from .povray import die_with_parent
+        with ProcessPoolExecutor(max_workers=jobs or os.cpu_count() or 1,
+                                 initializer=die_with_parent) as pool:
             pngs = list(pool.map(render_band, *zip(*args)))
+    if output is None:
+        return ranges, png_bytes(stitch(pngs, ranges))
     save_rgb(output, stitch(pngs, ranges))
     return ranges

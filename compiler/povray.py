@@ -25,6 +25,7 @@ class RenderResult:
     seconds: float
     povray_version: str
     log: str
+    data: bytes | None = None     # the PNG, when rendered with output None
 
 
 def find_povray() -> str:
@@ -45,14 +46,16 @@ def povray_version() -> str:
     return "POV-Ray (unknown version)"
 
 
-def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
+def render_sdl(sdl: str, output: str | None, width: int = 320, height: int = 240,
                quality: str = "normal", extra_args=(), timeout: float = 3600,
                keep_sdl: str | None = None) -> RenderResult:
     """Render SDL text to the PNG `output`.
 
     POV-Ray only writes inside its working folder and the system's temporary folder by
     default, so it runs in a fresh temporary folder and the PNG is moved into place
-    atomically afterwards.
+    atomically afterwards (with `output` None it is returned in RenderResult.data).
+    POV-Ray is killed if this process dies; a folder left by a killed render is removed
+    by the next render.
     """
     import time
 
@@ -79,9 +82,12 @@ def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
         if r.returncode != 0 or not os.path.exists(image):
             raise RenderError(_povray_failure(log, r.returncode, keep_sdl, sdl))
         with open(image, "rb") as f:
-            write_atomic(output, f.read())
+            data = f.read()
+        if output is not None:
+            write_atomic(output, data)
         version = next((ln.strip() for ln in log.splitlines() if ln.startswith("POV-Ray")), "")
-        return RenderResult(output=output, seconds=seconds, povray_version=version, log=log)
+        return RenderResult(output=output, seconds=seconds, povray_version=version, log=log,
+                            data=None if output is not None else data)
     finally:
         shutil.rmtree(work, ignore_errors=True)
         os.close(lock_fd)

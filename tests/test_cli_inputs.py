@@ -32,8 +32,8 @@ def _refused(r, *words):
     (["-t", "stl", "--scale", "0"], ["--scale"]),
     (["-t", "stl", "--scale", "-2"], ["--scale"]),
     (["-t", "stl", "--scale", "inf"], ["--scale"]),
-    (["--max-instances", "0"], ["--max-instances"]),
-    (["--max-file-bytes", "-1"], ["--max-file-bytes"]),
+    (["--max-instances", "0"], ["--max-instances", "at least 1"]),
+    (["--max-file-bytes", "-1"], ["--max-file-bytes", "at least 1"]),
 ])
 def test_bad_compile_option_values(args, words, tmp_path):
     r = run_cli(SCENE, "-o", str(tmp_path / "out.x"), *args)
