@@ -39,6 +39,17 @@ def _number(kind, low, high=None, low_open=False):
     return parse
 
 
+class _Help(argparse.HelpFormatter):
+    """Help text with each option's default, where it has one worth saying."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if action.default not in (None, False, [], argparse.SUPPRESS) and \
+                "default" not in text and action.option_strings:
+            text += " (default: %(default)s)"
+        return text
+
+
 _positive_int = _number(int, 1)
 _positive = _number(float, 0, low_open=True)
 
@@ -50,10 +61,10 @@ def _parser() -> argparse.ArgumentParser:
                     "3MF, and render them with POV-Ray.",
         epilog="With no command, 'compile' is assumed: gencompile scene.yaml --target pov. "
                "Each command's options: gencompile COMMAND --help.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+        formatter_class=_Help)
     ap.add_argument("--version", action="version", version=f"gencompile {__version__}")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND")
-    fmt = argparse.ArgumentDefaultsHelpFormatter
+    fmt = _Help
 
     def common(p):
         p.add_argument("scene", help="the scene file (.yaml)")

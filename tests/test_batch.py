@@ -120,10 +120,12 @@ def dask_cluster(tmp_path):
     """A real Dask scheduler and two workers, as separate processes on loopback."""
     dask = os.path.join(os.path.dirname(sys.executable), "dask")
     port = _free_port()
+    elsewhere = tmp_path / "workers-run-here"     # not where the client runs
+    elsewhere.mkdir()
     address = f"tcp://127.0.0.1:{port}"
     procs = [subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", str(port),
                                "--no-dashboard"], stdout=subprocess.DEVNULL,
-                              stderr=subprocess.DEVNULL, cwd=tmp_path)]
+                              stderr=subprocess.DEVNULL, cwd=elsewhere)]
     try:
         deadline = time.time() + 60
         while time.time() < deadline:
@@ -136,7 +138,7 @@ def dask_cluster(tmp_path):
             procs.append(subprocess.Popen([dask, "worker", address, "--nthreads", "1",
                                            "--no-dashboard", "--name", f"w{k}"],
                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                                          cwd=tmp_path))
+                                          cwd=elsewhere))
         from distributed import Client
         with Client(address, timeout="60s") as c:
             c.wait_for_workers(2, timeout=60)
@@ -173,6 +175,22 @@ def test_batch_and_split_render_on_a_dask_cluster(dask_cluster, scenes, tmp_path
     assert a.std() > 5          # a real picture, not an empty one
 
 
+def test_cluster_batch_with_relative_paths_from_another_folder(dask_cluster, scenes, tmp_path):
+    """The workers run in another folder: the client sends the scenes' bytes and writes
+    the outputs it gets back, so relative paths mean the client's folder."""
+    r = batch("scenes", "--out", "out", "--width", "48", "--height", "36",
+              "--targets", "pov,png,obj", "--scheduler", dask_cluster, cwd=tmp_path)
+    assert r.returncode == 2, r.stderr                  # broken.yaml, as diagnosed locally
+    assert "scenes/broken.yaml:2:5: error: unknown object kind" in r.stderr
+    assert "Traceback" not in r.stderr
+    out = tmp_path / "out"
+    for f in ("fig03.pov", "fig03.png", "fig03.obj", "fig03.mtl", "sub/fig19.png",
+              "sub/fig19.obj", "sub/fig19.mtl", "index.html"):
+        assert (out / f).is_file(), f
+    assert not os.path.exists(tmp_path / "workers-run-here" / "out")
+    assert (out / ".gencompile" / "thumbs" / "fig03.png").exists()
+
+
 def test_split_render_locally_matches_unsplit(tmp_path):
     from gencompile.images import bands, render_split
     from gencompile.povray import render_sdl
@@ -182,3 +200,55 @@ def test_split_render_locally_matches_unsplit(tmp_path):
     render_sdl(sdl, str(tmp_path / "w.png"), 96, 72, "draft")
     render_split(sdl, str(tmp_path / "s.png"), 96, 72, "draft", 3, jobs=2)
     assert psnr(load_rgb(str(tmp_path / "w.png")), load_rgb(str(tmp_path / "s.png"))) == float("inf")
+
+
+JS_NAME = "javascript:parent.postMessage('pwned','*');var a={x:1}"
+
+_HARNESS = """<!DOCTYPE html><html><body>
+<iframe id="g" src="index.html" width="800" height="600"></iframe>
+<script>
+window.addEventListener("message", e => { document.body.dataset.ran = String(e.data); });
+const g = document.getElementById("g");
+g.addEventListener("load", () => {
+  const doc = g.contentDocument;
+  if (!doc || !doc.body.dataset.images) return;     // a later load: a link was followed
+  document.body.dataset.images = doc.body.dataset.images;
+  const links = [...doc.querySelectorAll("a")].filter(a => a.getAttribute("href").includes("postMessage"));
+  document.body.dataset.links = String(links.length);
+  for (const a of links) a.click();
+  setTimeout(() => { document.body.dataset.done = "yes"; }, 1500);
+}, {once: false});
+</script></body></html>
+"""
+
+
+@requires(shutil.which("chromium") is None, "Chromium is installed by `make test`")
+def test_gallery_names_are_text_and_links_in_headless_chromium(tmp_path):
+    d = tmp_path / "scenes"
+    d.mkdir()
+    names = [JS_NAME, "hash#tag", "what?now", "per%41cent",
+             "<img src=x onerror=parent.postMessage('tag','*')> & q"]
+    for n in names:
+        shutil.copy(os.path.join(ROOT, "examples/thesis/fig03.yaml"), d / (n + ".yaml"))
+    out = tmp_path / "out"
+    r = batch(str(d), "--out", str(out), "--width", "32", "--height", "24", "--targets", "png")
+    assert r.returncode == 0, r.stderr
+    (out / "harness.html").write_text(_HARNESS)
+    profile = tempfile.mkdtemp()
+    try:
+        r = subprocess.run(["chromium", "--headless", "--no-sandbox", "--disable-gpu",
+                            "--allow-file-access-from-files", "--no-first-run",
+                            "--disable-background-networking", "--disable-component-update",
+                            "--disable-sync", f"--user-data-dir={profile}",
+                            "--virtual-time-budget=15000", "--dump-dom",
+                            (out / "harness.html").as_uri()],
+                           capture_output=True, text=True, timeout=120)
+    finally:
+        shutil.rmtree(profile, ignore_errors=True)
+    dom = r.stdout
+    assert 'data-done="yes"' in dom, dom[-3000:]
+    assert 'data-images="5/5"' in dom, dom[-3000:]     # '#', '?', '%' thumbnails load
+    assert 'data-links="4"' in dom                       # image and png link of two cards
+    assert "data-ran" not in dom                         # clicking them ran no script
+    page = (out / "index.html").read_text()
+    assert "<img src=x" not in page and "&lt;img src=x onerror" in page

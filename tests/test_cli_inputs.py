@@ -128,11 +128,11 @@ def test_help_shows_every_option_with_its_default():
     assert top.returncode == 0
     for opt in ("--target", "--segments", "--max-instances", "(default: 12.0)"):
         assert opt in top.stdout
-    r = run_cli("render", "--help").stdout
+    r = " ".join(run_cli("render", "--help").stdout.split())
     for text in ("--width", "(default: 640)", "(default: 480)", "(default: normal)",
                  "(default: 10000000)", "--max-calls"):
         assert text in r
-    b = run_cli("batch", "--help").stdout
+    b = " ".join(run_cli("batch", "--help").stdout.split())
     assert "(default: 320)" in b and "(default: 40.0)" in b
 
 
