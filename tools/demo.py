@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """`make demo`: compile every example (the thesis gallery first), render it, export meshes.
 
-Writes OUT/<name>.pov, OUT/<name>.png and OUT/<name>.glb for every scene, and
+Writes OUT/<name>.pov, OUT/<name>.png and OUT/<name>.glb for every scene (no glb over
+32 MiB), and
 OUT/<part>.stl, .3mf and .report.json for the thesis' two printable parts (the fig04 CSG
 part and the fig18 Sierpinski pyramid). Shows progress while it works.
 """
@@ -16,9 +17,18 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+GLB_LIMIT = 32 * 1024 * 1024   # bytes: keep the demo's folder small
+
+
 def progress(i: int, n: int, label: str, width: int = 30) -> None:
-    done = int(width * i / n)
-    sys.stderr.write(f"\r[{'#' * done}{'.' * (width - done)}] {i}/{n} {label:<24}")
+    """A bar on a terminal; one line per step in a log (stderr not a terminal)."""
+    if sys.stderr.isatty():
+        done = int(width * i / n)
+        sys.stderr.write(f"\r[{'#' * done}{'.' * (width - done)}] {i}/{n} {label:<24}")
+        if i == n:
+            sys.stderr.write("\n")
+    else:
+        sys.stderr.write(f"[{i}/{n}] {label}\n")
     sys.stderr.flush()
 
 
@@ -40,7 +50,7 @@ def main() -> int:
     os.makedirs(a.out, exist_ok=True)
     prints = [("fig04", "egb_part", 3.0), ("fig18", "pyramid", 10.0)]
     steps = len(scenes) + len(prints)
-    rows = []
+    rows, skipped = [], []
     for i, path in enumerate(scenes):
         name = os.path.splitext(os.path.basename(path))[0]
         progress(i, steps, name)
@@ -51,8 +61,14 @@ def main() -> int:
         write_atomic(os.path.join(a.out, name + ".pov"), sdl)
         res = render_sdl(sdl, os.path.join(a.out, name + ".png"), a.width, a.height)
         t2 = time.perf_counter()
-        gencompile.compile_to_file(rel, os.path.join(a.out, name + ".glb"), "glb")
-        rows.append((name, t1 - t0, res.seconds, time.perf_counter() - t2))
+        try:
+            gencompile.compile_to_file(rel, os.path.join(a.out, name + ".glb"), "glb",
+                                       limits=gencompile.Limits(max_output_bytes=GLB_LIMIT))
+            glb = f"{time.perf_counter() - t2:8.2f}"
+        except gencompile.GenCompileError:
+            glb = "skipped"   # over GLB_LIMIT: per-instance colours baked into one mesh
+            skipped.append(name)
+        rows.append((name, t1 - t0, res.seconds, glb))
     reports = []
     for j, (fig, part, scale) in enumerate(prints):
         progress(len(scenes) + j, steps, f"{fig} {part}")
@@ -65,10 +81,12 @@ def main() -> int:
                      json.dumps(options["report_data"], indent=2) + "\n")
         reports.append(format_report(options["report_data"]))
     progress(steps, steps, "done")
-    sys.stderr.write("\n")
     print(f"{'scene':<16} {'compile s':>10} {'render s':>10} {'glb s':>8}")
     for name, c, r, g in rows:
-        print(f"{name:<16} {c:>10.3f} {r:>10.2f} {g:>8.2f}")
+        print(f"{name:<16} {c:>10.3f} {r:>10.2f} {g:>8}")
+    if skipped:
+        print(f"\nno .glb for {', '.join(skipped)}: it would be over "
+              f"{GLB_LIMIT // 2 ** 20} MiB")
     print("\nprintable parts (mm):")
     print("\n".join(reports))
     print(f"\nwrote {len(rows)} scenes and {len(prints)} printable parts to {a.out}/")
