@@ -99,7 +99,7 @@ def source_of(span: Span | None, cache: dict | None = None) -> str | None:
     from .loader import read_scene_bytes   # bounded, and never blocks on a FIFO
 
     try:
-        text = read_scene_bytes(span.file, 1 << 30).decode("utf-8", errors="replace")
+        text = read_scene_bytes(span.file, 1 << 28).decode("utf-8", errors="replace")
     except GenCompileError:
         text = None
     if cache is not None:

@@ -86,8 +86,13 @@ def write_gallery(out_dir: str, results, records=()) -> str:
 def _card_html(out_dir: str, card: _Card) -> str:
     img = ""
     png = card.outputs.get("png")
+    thumb = None
     if png and os.path.isfile(os.path.join(out_dir, png[0])):
-        thumb = _thumbnail(out_dir, png[0])
+        try:
+            thumb = _thumbnail(out_dir, png[0])
+        except (OSError, ValueError):     # the file is no longer a readable PNG
+            thumb = None
+    if thumb:
         img = (f'<a href="{url_path(png[0])}"><img src="{url_path(thumb)}" '
                f'alt="{html_text(card.name)}"></a>')
     links = " ".join(f'<a href="{url_path(rel)}">{html_text(t)}</a>'

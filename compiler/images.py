@@ -42,7 +42,10 @@ def compare_to_reference(image: str, reference: str, threshold: float, diff_path
     a = load_rgb(image)
     if not os.path.exists(reference):
         return 0.0, True
-    b = load_rgb(reference)
+    try:
+        b = load_rgb(reference)
+    except (OSError, ValueError):    # not an image (PIL.UnidentifiedImageError is an OSError)
+        return 0.0, True
     value = psnr(a, b)
     changed = value < threshold
     if changed and a.shape == b.shape:
