@@ -256,6 +256,9 @@ def run_batch(paths, out_dir: str, targets=("pov", "png"), jobs: int | None = No
     from .batch_files import find_scenes as found_scenes
     from .povray import povray_version
 
+    if not targets:
+        from .diagnostics import GenCompileError
+        raise GenCompileError(f"--targets names no target (targets: {', '.join(TARGET_EXT)})")
     for t in targets:
         if t not in TARGET_EXT:
             from .diagnostics import GenCompileError, did_you_mean

@@ -252,20 +252,24 @@ def load_file(path: str, max_bytes: int = MAX_FILE_BYTES) -> Document:
     return load_bytes(read_scene_bytes(path, max_bytes), path)
 
 
+def _byte_span(raw: bytes, offset: int, file: str) -> Span:
+    """The line:col (in characters, as an editor counts them) of byte `offset`."""
+    before = raw[:offset]
+    start = before.rfind(b"\n") + 1
+    column = len(before[start:].decode("utf-8", errors="replace")) + 1
+    return Span(file, before.count(b"\n") + 1, column)
+
+
 def load_bytes(raw: bytes, file: str) -> Document:
     """Decode UTF-8 bytes (reporting the first bad byte's line) and parse them."""
     if b"\x00" in raw:
-        line = raw[: raw.index(b"\x00")].count(b"\n") + 1
         raise LoadError("the file is binary (it holds a NUL byte), not a YAML scene",
-                        Span(file, line, 1))
+                        _byte_span(raw, raw.index(b"\x00"), file))
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as e:
-        before = raw[: e.start]
-        line = before.count(b"\n") + 1
-        col = len(before) - (before.rfind(b"\n") + 1) + 1
         raise LoadError(f"the file is not valid UTF-8 (byte 0x{raw[e.start]:02x})",
-                        Span(file, line, col)) from None
+                        _byte_span(raw, e.start, file)) from None
     if text.startswith("\ufeff"):
         text = text[1:]
     return load_text(text, file)

@@ -54,6 +54,7 @@ def test_bad_render_option_values(args, words, tmp_path):
 @pytest.mark.parametrize("args, words", [
     (["--jobs", "-3"], ["--jobs"]), (["--jobs", "0"], ["--jobs"]),
     (["--width", "0"], ["--width"]), (["--threshold", "nan"], ["--threshold"]),
+    (["--targets", ","], ["--targets names no target"]),
 ])
 def test_bad_batch_option_values(args, words, tmp_path):
     _refused(run_cli("batch", SCENE, "--out", str(tmp_path / "out"), *args), *words)

@@ -150,6 +150,8 @@ CASES = {
     "repeat_var_trailing_newline": obj('  - repeat: {"t\\n": {from: 0, to: 1}}\n    sphere: {radius: 1}\n'),
     "call_key_trailing_newline": 'define:\n  ball: {sphere: {radius: 1}}\nobjects:\n  - "ball\\n":\n',
     "define_key_too_long": "define:\n  " + "d" * 252 + ": {sphere: {radius: 1}}\nobjects: []\n",
+    "nul_byte_mid_line": obj("  - sphere: {radius: 1}\n    name: ab") + "\x00\n",
+    "non_utf8_after_accents": b"objects: []  # caf" + "\u00e9 cr\u00e8me".encode() + b" \xff\n",
     "control_char_line_six": obj("  - sphere: {radius: 1}\n    name: a\x07b\n"),
     "escape_byte_in_source": obj("  - sphere: {radius: 1, centre: 0}  # \x1b[2J\n"),
 }
