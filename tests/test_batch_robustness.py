@@ -236,3 +236,35 @@ def test_concurrent_batches_on_one_folder_keep_every_record_and_card(tmp_path):
     r = batch(*(str(tmp_path / f"set{k}") for k in range(3)), "--out", str(out),
               "--targets", "pov,png", *SMALL)
     assert "12 outputs: 0 made, 12 cached" in r.stdout
+
+
+def test_a_worker_killed_mid_task_fails_that_task_alone(tmp_path, monkeypatch):
+    """A worker process that dies (a segfault, the OOM killer) breaks the whole process
+    pool: the tasks it took down are run again alone, and only the culprit is lost."""
+    import multiprocessing
+
+    from gencompile import batch as batch_module
+    from gencompile.backends import pov
+
+    if multiprocessing.get_start_method() != "fork":
+        pytest.skip("the crash is injected into forked workers")
+    real = pov.emit
+
+    def crash(scene, options=None):
+        if scene.source_file.endswith("crash.yaml"):
+            os.kill(os.getpid(), signal.SIGKILL)
+        return real(scene, options)
+
+    monkeypatch.setattr(pov, "emit", crash)
+    scenes = tmp_path / "scenes"
+    scenes.mkdir()
+    shutil.copy(FIG03, scenes / "crash.yaml")
+    for k in range(3):
+        shutil.copy(FIG04, scenes / f"fine{k}.yaml")
+    out = tmp_path / "out"
+    results = batch_module.run_batch([str(scenes)], str(out), ["pov"], jobs=2, progress=False)
+    by_name = {r.name: r for r in results}
+    assert by_name["crash"].status == "failed" and by_name["crash"].internal
+    assert "worker process died" in by_name["crash"].message
+    for k in range(3):
+        assert by_name[f"fine{k}"].status == "ok" and (out / f"fine{k}.pov").exists()
