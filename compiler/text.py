@@ -7,13 +7,9 @@ line-separator characters become `\\xNN` / `\\uNNNN` escapes (a tab stays a tab)
 """
 from __future__ import annotations
 
-import html
 import os
 import re
 import unicodedata
-from urllib.parse import quote
-from xml.sax.saxutils import escape as _xml_escape
-from xml.sax.saxutils import quoteattr as _xml_quoteattr
 
 _HIDDEN_CATEGORIES = ("Cc", "Cf", "Cs", "Co", "Cn", "Zl", "Zp")
 
@@ -56,22 +52,24 @@ def obj_comment(text: str) -> str:
 
 def xml_text(text: str) -> str:
     """Character data for XML: escaped, and no character XML 1.0 forbids."""
-    return _xml_escape(visible(text))
+    return visible(text).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
 
 
 def xml_attr(text: str) -> str:
     """A quoted XML attribute value (quotes included)."""
-    return _xml_quoteattr(visible(text))
+    return '"' + xml_text(text).replace('"', "&quot;") + '"'
 
 
 def html_text(text: str) -> str:
     """Text (or an attribute value) for HTML."""
+    import html
     return html.escape(visible(text), quote=True)
 
 
 def url_path(relative: str) -> str:
     """A relative path as a URL for href/src: every character that could end it, start a
     query or fragment, or make it a scheme (`javascript:`) is percent-encoded."""
+    from urllib.parse import quote
     parts = str(relative).replace(os.sep, "/").split("/")
     encoded = "/".join(quote(p, safe="") for p in parts)
     return encoded if not encoded.startswith("/") else "." + encoded
