@@ -14,7 +14,7 @@ from . import __version__
 from .diagnostics import GenCompileError, source_of
 from .limits import Limits
 
-COMMANDS = ("compile", "render", "batch", "schema", "targets")
+COMMANDS = ("compile", "render", "batch", "preview", "schema", "targets")
 MAX_IMAGE_SIDE = 32768     # pixels; POV-Ray keeps a whole row set in memory
 QUALITIES = ["draft", "normal", "high"]
 
@@ -66,13 +66,15 @@ def _parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", metavar="COMMAND")
     fmt = _Help
 
-    def common(p):
+    def common(p, output=True):
         p.add_argument("scene", help="the scene file (.yaml)")
-        p.add_argument("-o", "--output", help="output file ('-' for standard output; default: "
-                       "next to the scene, with the target's extension)")
+        if output:
+            p.add_argument("-o", "--output", help="output file ('-' for standard output; "
+                           "default: next to the scene, with the target's extension)")
         p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                        help="override a param of the scene (repeatable)")
-        p.add_argument("--strict", action="store_true", help="treat warnings as errors")
+        if output:
+            p.add_argument("--strict", action="store_true", help="treat warnings as errors")
         d = Limits()
         g = p.add_argument_group("limits (a scene hitting one is refused at its line)")
         g.add_argument("--max-instances", type=_positive_int, default=d.max_instances,
@@ -144,6 +146,20 @@ def _parser() -> argparse.ArgumentParser:
                    help="PSNR in dB below which a render counts as changed")
     b.add_argument("--update-references", action="store_true",
                    help="with --compare: write the renders into REFDIR")
+
+    v = sub.add_parser("preview", help="serve a page that shows the scene (3D view, render, "
+                       "diagnostics) and follows every save", formatter_class=fmt)
+    common(v, output=False)
+    v.add_argument("--host", default="127.0.0.1",
+                   help="address to serve on (default 127.0.0.1; anything else lets other "
+                   "machines see the scene)")
+    v.add_argument("--port", type=_number(int, 0, 65535), default=8000,
+                   help="port (default 8000; 0: any free)")
+    v.add_argument("--open", action="store_true", help="open the page in the web browser")
+    v.add_argument("--width", type=_number(int, 1, MAX_IMAGE_SIDE), default=480,
+                   help="width of the render (default 480)")
+    v.add_argument("--height", type=_number(int, 1, MAX_IMAGE_SIDE), default=360,
+                   help="height of the render (default 360)")
 
     sub.add_parser("schema", help="print the scene language's JSON Schema")
     sub.add_parser("targets", help="list the output targets")
@@ -262,6 +278,10 @@ def run(argv) -> int:
         return _batch_exit_code(results)
     limits = _limits(a)
     params = _params(a.set)
+    if a.command == "preview":
+        from .preview import serve
+        serve(a.scene, params, a.host, a.port, a.open, limits, a.width, a.height)
+        return 0
     if a.command == "compile":
         if a.target not in backends.TARGETS:
             from .diagnostics import did_you_mean
