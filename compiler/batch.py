@@ -190,8 +190,9 @@ def _pooled(tasks: list, jobs: int):
     from concurrent.futures import ProcessPoolExecutor, as_completed
     from concurrent.futures.process import BrokenProcessPool
 
-    from .povray import die_with_parent
+    from .povray import _load_prctl, die_with_parent
 
+    _load_prctl()
     rounds = [(tasks, jobs)]
     while rounds:
         todo, workers = rounds.pop(0)

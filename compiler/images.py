@@ -102,7 +102,8 @@ def render_split(sdl: str, output: str | None, width: int, height: int, quality:
             pngs = client.gather(futures)
     else:
         from concurrent.futures import ProcessPoolExecutor
-        from .povray import die_with_parent
+        from .povray import _load_prctl, die_with_parent
+        _load_prctl()
         with ProcessPoolExecutor(max_workers=jobs or os.cpu_count() or 1,
                                  initializer=die_with_parent) as pool:
             pngs = list(pool.map(render_band, *zip(*args)))

@@ -70,6 +70,7 @@ def render_sdl(sdl: str, output: str | None, width: int = 320, height: int = 240
     if quality not in QUALITY:
         raise RenderError(f"unknown quality '{quality}' (one of {', '.join(QUALITY)})")
     remove_abandoned_work_folders()
+    _load_prctl()
     work, lock_fd = _work_folder()
     try:
         scene = os.path.join(work, "scene.pov")
@@ -98,16 +99,28 @@ def render_sdl(sdl: str, output: str | None, width: int = 320, height: int = 240
 WORK_PREFIX = "gencompile-render-"
 
 
+_prctl = None
+
+
+def _load_prctl():
+    """libc's prctl, looked up in the parent: a child between fork and exec must not
+    import anything (another thread may hold the import lock)."""
+    global _prctl
+    if _prctl is None:
+        import ctypes
+        try:
+            _prctl = ctypes.CDLL(None, use_errno=True).prctl
+        except (OSError, AttributeError):
+            _prctl = False
+    return _prctl
+
+
 def die_with_parent() -> None:
     """In a child process: be killed (SIGKILL) when the process that started it dies,
     so a killed gencompile leaves no POV-Ray (or batch worker) running (Linux)."""
-    import ctypes
-    import signal
-
-    try:
-        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL))   # PR_SET_PDEATHSIG
-    except (OSError, AttributeError):
-        pass
+    prctl = _prctl if _prctl is not None else _load_prctl()
+    if prctl:
+        prctl(1, 9)         # PR_SET_PDEATHSIG, SIGKILL
 
 
 def _work_folder() -> tuple:
