@@ -19,14 +19,15 @@ DOCUMENT = {'$schema': 'https://json-schema.org/draft/2020-12/schema',
  'description': 'A generative 3D scene for gencompile.',
  'type': 'object',
  'properties': {'params': {'type': 'object',
-                            'additionalProperties': {'if': {'type': 'object'},
-                                                     'then': {'$ref': '#/$defs/param_control'},
-                                                     'else': {'$ref': '#/$defs/number'}},
-                            'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$'},
-                            'description': 'Named numbers or vectors; override with --set '
-                                           'name=value. {value, min, max, step} also gives '
-                                           "the range of the param's slider in `gencompile "
-                                           'preview`.'},
+                           'additionalProperties': {'if': {'type': 'object'},
+                                                    'then': {'$ref': '#/$defs/param_control'},
+                                                    'else': {'$ref': '#/$defs/number'}},
+                           'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$',
+                                             'maxLength': 200},
+                           'description': 'Named numbers or vectors; override with --set '
+                                          'name=value. {value, min, max, step} also gives '
+                                          "the range of the param's slider in `gencompile "
+                                          'preview`.'},
                 'camera': {'$ref': '#/$defs/camera'},
                 'lights': {'type': 'array', 'items': {'$ref': '#/$defs/light'}},
                 'settings': {'type': 'object',
@@ -71,10 +72,12 @@ DOCUMENT = {'$schema': 'https://json-schema.org/draft/2020-12/schema',
                             'additionalProperties': False},
                 'materials': {'type': 'object',
                               'additionalProperties': {'$ref': '#/$defs/material'},
-                              'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$'}},
+                              'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$',
+                                                'maxLength': 200}},
                 'define': {'type': 'object',
                            'additionalProperties': {'$ref': '#/$defs/definition'},
-                           'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$'}},
+                           'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$',
+                                             'maxLength': 200}},
                 'objects': {'type': 'array', 'items': {'$ref': '#/$defs/node'}}},
  'required': ['objects'],
  'additionalProperties': False}
@@ -217,8 +220,6 @@ DEFS_BEFORE_NODE = {'expression': {'title': 'expression',
                       'minItems': 1}]},
  'node_list': {'type': 'array', 'items': {'$ref': '#/$defs/node'}, 'minItems': 1}}
 
-
-# The generator, conditions and modifiers an object may carry besides its kind.
 DEFS_AFTER_NODE = {'definition': {'title': 'definition (an object, or a template with params)',
                 'type': 'object'},
  'camera': {'type': 'object',
@@ -249,13 +250,14 @@ DEFS_AFTER_NODE = {'definition': {'title': 'definition (an object, or a template
            'required': ['location'],
            'additionalProperties': False}}
 
+# The generator, conditions and modifiers an object may carry besides its kind.
 CONTROL = {'if': {'$ref': '#/$defs/number'},
  'then': {'$ref': '#/$defs/node'},
  'else': {'$ref': '#/$defs/node'},
  'repeat': {'type': 'object',
             'minProperties': 1,
             'additionalProperties': {'$ref': '#/$defs/range'},
-            'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$'},
+            'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$', 'maxLength': 200},
             'description': 'Loop variables, outermost first: the object is made once per '
                            'value.'}}
 
@@ -267,7 +269,11 @@ MODIFIERS = {'translate': {'$ref': '#/$defs/vector'},
  'material': {'$ref': '#/$defs/material'},
  'hollow': {'type': 'boolean'},
  'no_shadow': {'type': 'boolean'},
- 'name': {'type': 'string'}}
+ 'name': {'type': 'string',
+          'pattern': '^[^\\u0000-\\u001f\\u007f-\\u009f\\u2028\\u2029]*$',
+          'maxLength': 200,
+          'description': "The object's name in mesh outputs and reports: one line of text, "
+                         'no control characters.'}}
 
 CALL = {'anyOf': [{'type': 'object'}, {'type': 'null'}],
  'description': 'a call of a definition, with its arguments',

@@ -5,7 +5,9 @@ tree (no `..` out of it, no symlink out of it), enforces the size limit on each 
 holds one Document per YAML file so that a diagnostic names the file it is in, and
 lists the files read with their sha256 (`dependencies()`), which the batch cache checks.
 The scene file is the first dependency; the language's file references (imports, mesh
-and font files: issues 11 and 12) read through `read()` and `document()`.
+and font files: issues 11 and 12) read through `read()` and `document()`. (The batch
+cache does not use the list yet: its workers compile from the scene's bytes alone, and
+will need the bytes of each dependency once a scene can refer to other files.)
 """
 from __future__ import annotations
 
@@ -14,7 +16,7 @@ import os
 
 from .diagnostics import LoadError, Span
 from .limits import Limits
-from .loader import Document, load_bytes
+from .loader import Document, load_bytes, read_scene_bytes
 
 
 class Sources:
@@ -63,21 +65,16 @@ class Sources:
         return self._documents[real]
 
     def _read(self, real: str, shown: str, span, max_bytes) -> bytes:
+        """The file's bytes through the loader's bounded read of regular files (errors name
+        the file as the user wrote it; at `span` for a file the scene refers to)."""
         limit = self.limits.max_file_bytes if max_bytes is None else max_bytes
+        scene_file = shown == self.scene_path
         try:
-            size = os.path.getsize(real)
-        except OSError as e:
-            raise LoadError(f"cannot read {shown}: {e.strerror}", span) from None
-        if size > limit:
-            raise LoadError(f"{shown} is {size} bytes; scene files are limited to {limit} "
-                            "(raise it with --max-file-bytes)", span or Span(shown, 1, 1))
-        try:
-            with open(real, "rb") as f:
-                raw = f.read(limit + 1)
-        except OSError as e:
-            raise LoadError(f"cannot read {shown}: {e.strerror}", span) from None
-        if len(raw) > limit:   # it grew since it was measured
-            raise LoadError(f"{shown} is more than {limit} bytes", span or Span(shown, 1, 1))
+            raw = read_scene_bytes(shown if scene_file else real, limit)
+        except LoadError as e:
+            if scene_file:
+                raise
+            raise LoadError(f"{shown}: {e.message}", span or e.span) from None
         self._hashes[real] = hashlib.sha256(raw).hexdigest()
         return raw
 

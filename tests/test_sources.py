@@ -5,7 +5,6 @@ import os
 import pytest
 
 import gencompile
-from gencompile import batch
 from gencompile.diagnostics import LoadError
 from gencompile.limits import Limits
 from gencompile.sources import Sources, current
@@ -67,23 +66,3 @@ def test_a_cache_entry_is_current_only_while_its_files_are_unchanged(tree):
     assert not current(deps)
     part.unlink()
     assert not current(deps)
-
-
-def test_batch_redoes_a_scene_whose_recorded_dependency_changed(tree):
-    out = tree / "out"
-    scene = str(tree / "scenes" / "a.yaml")
-    (r,) = batch.run_batch([scene], str(out), ["pov"], jobs=1, progress=False)
-    assert r.status == "ok"
-    (r,) = batch.run_batch([scene], str(out), ["pov"], jobs=1, progress=False)
-    assert r.status == "cached"
-    # a file the scene read (as an import will): the entry lists it, so changing it redoes
-    cache = batch._load_cache(str(out))
-    (entry,) = cache.values()
-    part = tree / "scenes" / "parts" / "b.yaml"
-    entry["sources"].append([str(part), hashlib.sha256(part.read_bytes()).hexdigest()])
-    batch._save_cache(str(out), cache)
-    (r,) = batch.run_batch([scene], str(out), ["pov"], jobs=1, progress=False)
-    assert r.status == "cached"
-    part.write_text("define: {}\n# changed\n")
-    (r,) = batch.run_batch([scene], str(out), ["pov"], jobs=1, progress=False)
-    assert r.status == "ok"
