@@ -179,10 +179,10 @@ def test_an_internal_error_in_one_scene_leaves_the_rest_of_the_batch_complete(tm
 
     real = pov.emit
 
-    def buggy(scene, options=None):
+    def buggy(scene, options=None, result=None):   # a backend's emit
         if scene.source_file.endswith("bug.yaml"):
             raise ZeroDivisionError("a bug in a backend")
-        return real(scene, options)
+        return real(scene, options, result)
 
     monkeypatch.setattr(pov, "emit", buggy)
     scenes = tmp_path / "scenes"
@@ -250,10 +250,10 @@ def test_a_worker_killed_mid_task_fails_that_task_alone(tmp_path, monkeypatch):
         pytest.skip("the crash is injected into forked workers")
     real = pov.emit
 
-    def crash(scene, options=None):
+    def crash(scene, options=None, result=None):   # a backend's emit
         if scene.source_file.endswith("crash.yaml"):
             os.kill(os.getpid(), signal.SIGKILL)
-        return real(scene, options)
+        return real(scene, options, result)
 
     monkeypatch.setattr(pov, "emit", crash)
     scenes = tmp_path / "scenes"
