@@ -151,7 +151,8 @@ def test_a_save_during_a_render_ends_its_povray_and_starts_the_new_build(tmp_pat
         assert p.cancelled_renders == 1
         assert wait_for(lambda: p.state["view"]["build"] != old_build, 5)
         assert b"Blue" not in p.files["view.glb"]   # the glb has numbers, not names
-        assert "Blue" in p.files["scene.pov"].decode()
+        # the view is published before the SDL is compiled: wait for the new build's SDL
+        assert wait_for(lambda: "Blue" in p.files.get("scene.pov", b"").decode(), 5)
     finally:
         w.stopped.set()
         p.stop()
