@@ -317,6 +317,20 @@ def item_plan(invs: list) -> list:
     return plan
 
 
+def strata_markdown() -> str:
+    """Candidates and places per category, for both packages."""
+    lines = ["| package | category | candidates | sampled |", "|---|---|---|---|"]
+    for pkg, cands in (("povray-examples", povray_candidates()[0]),
+                       ("openscad", openscad_candidates()[0])):
+        sizes = {}
+        for _, cat in cands:
+            sizes[cat] = sizes.get(cat, 0) + 1
+        share = allocate(sizes, PER_PACKAGE)
+        lines += [f"| {pkg} | {c} | {sizes[c]} | {share[c]} |" for c in sorted(sizes)]
+        lines.append(f"| {pkg} | all | {len(cands)} | {PER_PACKAGE} |")
+    return "\n".join(lines) + "\n"
+
+
 def markdown(seed: int, invs: dict) -> str:
     lines = [f"Seed {seed}; {PER_PACKAGE} scenes from each package.", ""]
     everyone = invs["povray"] + invs["openscad"]
@@ -336,6 +350,11 @@ def markdown(seed: int, invs: dict) -> str:
               "### Blocking features, by the number of sampled scenes they block", "",
               "| feature | issue | scenes blocked | of which it alone blocks |", "|---|---|---|---|"]
     lines += [f"| {f} | {i} | {n} | {a} |" for f, i, n, a in ranking(everyone)]
+    near = [inv for inv in everyone if len({i for i in inv.blockers.values()}) == 1]
+    lines += ["", "### Scenes one item away", "",
+              "| scene | the one item | its features |", "|---|---|---|"]
+    lines += [f"| `{inv.path}` | {next(iter(inv.blockers.values()))} | "
+              f"{'; '.join(sorted(inv.blockers))} |" for inv in near]
     lines += ["", "### A build order over the issues' items", "",
               "Each step adds the item that makes the most sampled scenes fully expressible "
               "(ties: the one blocking most scenes).", "",
@@ -361,11 +380,29 @@ def as_json(seed: int, invs: dict) -> dict:
                                      for p, v in invs.items()}}
 
 
+def update_readme(path: str, seed: int, invs: dict) -> None:
+    """Replace each `<!-- corpus_sample: NAME -->` ... `<!-- /corpus_sample -->` block of
+    the README with the generated text NAME (strata, excluded, inventory)."""
+    parts = {"strata": strata_markdown, "excluded": excluded_markdown,
+             "inventory": lambda: markdown(seed, invs)}
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+
+    def fill(m):
+        return f"{m.group(1)}\n{parts[m.group(2)]()}{m.group(3)}"
+    new = re.sub(r"(<!-- corpus_sample: (\w+) -->)\n.*?(<!-- /corpus_sample -->)", fill, text,
+                 flags=re.S)
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(new)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seed", type=int, default=SEED)
     ap.add_argument("--json", metavar="FILE", help="write the inventory as JSON")
     ap.add_argument("--all", action="store_true", help="scan every candidate, print counts")
+    ap.add_argument("--update-readme", metavar="README",
+                    help="rewrite the generated parts of README (between its markers)")
     ap.add_argument("--unreviewed", action="store_true",
                     help="print the scan even where REVIEW does not match the sample")
     ap.add_argument("--excluded", action="store_true", help="list the files that are no "
@@ -385,6 +422,9 @@ def main(argv=None) -> int:
             print(f"{n:4d} {100 * n / len(invs):5.1f}%  {f} ({i})")
         return 0
     invs = inventory(draw(args.seed), reviewed=not args.unreviewed)
+    if args.update_readme:
+        update_readme(args.update_readme, args.seed, invs)
+        return 0
     if args.json:
         with open(args.json, "w") as f:
             json.dump(as_json(args.seed, invs), f, indent=1, sort_keys=True)

@@ -1,0 +1,183 @@
+"""The peer-scene corpus: real POV-Ray and OpenSCAD sample scenes beside their gencompile
+translations (tests/corpus/README.md says which, and why the others are not there yet).
+
+A POV-Ray original and its translation are rendered the same way by the real POV-Ray
+(160x120, single-threaded, anti-aliasing 0.3, jitter off) and must agree to PSNR >= 40 dB.
+An OpenSCAD original is exported to STL by OpenSCAD at `$fn = N` and its translation by
+gencompile at `--segments N`: volumes within 0.5%, bounding boxes within 1% of the size.
+Only the copies committed under tests/corpus/ are used, so no package is needed beyond the
+tools `make test` installs.
+"""
+from __future__ import annotations
+
+import glob
+import os
+import shutil
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+import trimesh
+
+import gencompile
+from gencompile.images import load_rgb, psnr
+
+from conftest import ROOT, THESIS, requires
+
+CORPUS = os.path.join(ROOT, "tests", "corpus")
+PSNR_MIN = 40.0
+VOLUME_TOLERANCE = 0.005
+BBOX_TOLERANCE = 0.01
+SEGMENTS = 64
+# manifold3d's and OpenSCAD's spheres are different polyhedra at one segment count (at 64:
+# 0.56% and 0.40% below the exact volume); a cube minus a sphere keeps the difference at
+# 9x its share of the result, so that scene is compared where both are finer.
+SEGMENTS_FOR = {"Old/example004": 128}
+
+
+def pairs(package: str, ext: str) -> list:
+    """The originals under tests/corpus/<package>/ that have a translation beside them,
+    as paths relative to that folder without the extension."""
+    root = os.path.join(CORPUS, package)
+    return sorted(os.path.relpath(p, root)[:-len(ext)]
+                  for p in glob.glob(os.path.join(root, "**", "*" + ext), recursive=True)
+                  if os.path.exists(p[:-len(ext)] + ".yaml"))
+
+
+POVRAY_PAIRS = pairs("povray", ".pov")
+OPENSCAD_PAIRS = pairs("openscad", ".scad")
+
+needs_povray = requires(shutil.which("povray") is None, "POV-Ray is installed by `make setup`")
+needs_openscad = requires(shutil.which("openscad") is None, "OpenSCAD is installed by `make test`")
+
+
+# ----------------------------------------------------------------------------- POV-Ray
+
+def render_pov(pov: str, png: str) -> np.ndarray:
+    """Render a .pov in its own folder (its #includes beside it) at 160x120, one thread."""
+    cmd = ["povray", f"+I{os.path.basename(pov)}", f"+O{png}", "+W160", "+H120", "-D",
+           "+A0.3", "-J", "+WT1", "-GA", "+FN"]
+    r = subprocess.run(cmd, cwd=os.path.dirname(os.path.abspath(pov)), capture_output=True,
+                       text=True, timeout=600)
+    assert r.returncode == 0 and os.path.exists(png), f"POV-Ray failed on {pov}:\n{r.stderr[-2000:]}"
+    return load_rgb(png)
+
+
+def render_psnr(original_pov: str, translation_yaml: str, tmp_path) -> float:
+    """PSNR between the render of the original and that of the translation's SDL, both in
+    a copy of the original's folder so that both find the same files."""
+    work = tmp_path / "scene"
+    shutil.copytree(os.path.dirname(os.path.abspath(original_pov)), work)
+    sdl = work / "translation-by-gencompile.pov"
+    gencompile.compile_to_file(translation_yaml, str(sdl))
+    ours = render_pov(str(sdl), str(tmp_path / "translation.png"))
+    theirs = render_pov(str(work / os.path.basename(original_pov)), str(tmp_path / "original.png"))
+    return psnr(theirs, ours)
+
+
+if POVRAY_PAIRS:   # none yet: no sampled POV-Ray scene is expressible today (README)
+    @needs_povray
+    @pytest.mark.parametrize("name", POVRAY_PAIRS)
+    def test_povray_translation_renders_like_the_original(name, tmp_path):
+        base = os.path.join(CORPUS, "povray", name)
+        assert render_psnr(base + ".pov", base + ".yaml", tmp_path) >= PSNR_MIN
+
+
+@needs_povray
+def test_the_render_comparison_tells_a_wrong_translation(tmp_path):
+    # The harness on a pair that exists today, the thesis' fig03 and its translation; a
+    # sphere 5% larger must fail it.
+    original = os.path.join(THESIS, "fig03.pov")
+    good = os.path.join(ROOT, "examples", "thesis", "fig03.yaml")
+    assert render_psnr(original, good, tmp_path / "good") >= PSNR_MIN
+    text = open(good, encoding="utf-8").read()
+    wrong = tmp_path / "wrong.yaml"
+    wrong.write_text(text.replace("radius: 1}", "radius: 1.05}"), encoding="utf-8")
+    assert wrong.read_text(encoding="utf-8") != text
+    assert render_psnr(original, str(wrong), tmp_path / "wrong") < PSNR_MIN
+
+
+# ----------------------------------------------------------------------------- OpenSCAD
+
+def openscad_stl(scad: str, out: str, segments: int) -> str:
+    r = subprocess.run(["openscad", "-D", f"$fn={segments}", "-o", out, scad],
+                       capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0 and os.path.exists(out), f"OpenSCAD failed on {scad}:\n{r.stderr[-2000:]}"
+    return out
+
+
+def gencompile_stl(yaml_path: str, out: str, segments: int) -> str:
+    r = subprocess.run([sys.executable, "-m", "gencompile.cli", yaml_path, "-t", "stl",
+                        "--segments", str(segments), "-o", out],
+                       capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, f"gencompile failed on {yaml_path}:\n{r.stderr[-2000:]}"
+    return out
+
+
+def mesh_mismatch(ours: str, theirs: str) -> list:
+    """What differs beyond the tolerances between two STL files (empty when they agree)."""
+    a, b = trimesh.load(ours), trimesh.load(theirs)
+    size = float((b.bounds[1] - b.bounds[0]).max())
+    problems = []
+    if abs(a.volume - b.volume) > VOLUME_TOLERANCE * abs(b.volume):
+        problems.append(f"volume {a.volume:.6g} vs OpenSCAD's {b.volume:.6g}")
+    off = float(np.abs(a.bounds - b.bounds).max())
+    if off > BBOX_TOLERANCE * size:
+        problems.append(f"bounding box {a.bounds.tolist()} vs OpenSCAD's {b.bounds.tolist()}")
+    return problems
+
+
+@pytest.fixture(scope="module")
+def openscad_exports(request, tmp_path_factory):
+    """The originals the selected tests compare with, exported by OpenSCAD two at a time
+    (OpenSCAD 2021's CGAL takes over a minute for the Menger sponge)."""
+    wanted = set()
+    for item in request.session.items:
+        if "openscad_exports" in getattr(item, "fixturenames", ()):
+            params = getattr(getattr(item, "callspec", None), "params", {})
+            wanted.add(params.get("name", "Old/example004"))
+    out = tmp_path_factory.mktemp("openscad")
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        futures = {n: pool.submit(openscad_stl, os.path.join(CORPUS, "openscad", n + ".scad"),
+                                  str(out / (n.replace("/", "_") + ".stl")),
+                                  SEGMENTS_FOR.get(n, SEGMENTS)) for n in sorted(wanted)}
+        return {n: f.result() for n, f in futures.items()}
+
+
+@needs_openscad
+@pytest.mark.parametrize("name", OPENSCAD_PAIRS)
+def test_openscad_translation_exports_like_the_original(name, openscad_exports, tmp_path):
+    ours = gencompile_stl(os.path.join(CORPUS, "openscad", name + ".yaml"),
+                          str(tmp_path / "ours.stl"), SEGMENTS_FOR.get(name, SEGMENTS))
+    assert mesh_mismatch(ours, openscad_exports[name]) == []
+
+
+@needs_openscad
+def test_the_mesh_comparison_tells_a_wrong_translation(openscad_exports, tmp_path):
+    text = open(os.path.join(CORPUS, "openscad", "Old", "example004.yaml"),
+                encoding="utf-8").read()
+    wrong = tmp_path / "wrong.yaml"
+    wrong.write_text(text.replace("radius: 20", "radius: 20.2"), encoding="utf-8")
+    ours = gencompile_stl(str(wrong), str(tmp_path / "wrong.stl"), 128)
+    assert any("volume" in p for p in mesh_mismatch(ours, openscad_exports["Old/example004"]))
+    moved = tmp_path / "moved.yaml"
+    moved.write_text(text.replace("  - example004:\n", "  - example004:\n    translate: [0, 0, 1]\n"),
+                     encoding="utf-8")
+    ours = gencompile_stl(str(moved), str(tmp_path / "moved.stl"), 128)
+    assert any("bounding box" in p for p in mesh_mismatch(ours, openscad_exports["Old/example004"]))
+
+
+# ----------------------------------------------------------------------------- the folder
+
+def test_every_corpus_file_is_an_original_with_its_translation():
+    files = [os.path.relpath(p, CORPUS) for p in glob.glob(os.path.join(CORPUS, "**", "*"),
+                                                           recursive=True) if os.path.isfile(p)]
+    originals = {f"povray/{n}" for n in POVRAY_PAIRS} | {f"openscad/{n}" for n in OPENSCAD_PAIRS}
+    for f in files:
+        stem, ext = os.path.splitext(f)
+        if f == "README.md" or ext == ".inc":      # an original's own include files
+            continue
+        assert stem in originals, f"{f} has no original or no translation beside it"
+    assert len(OPENSCAD_PAIRS) >= 1
