@@ -94,8 +94,8 @@ POVRAY_FEATURES = [
     Feature("pattern: gradient <vector>", "12.3", r"\bgradient\s+(?![xyz]\b)", inside="pigment"),
     Feature("pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)", "12.3",
             words("octaves", "omega", "lambda", "frequency", "phase", "warp", "ramp_wave",
-                  "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave", "poly_wave",
-                  "noise_generator")),
+                  "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave", "poly_wave"),
+            unless=r"\bfog\s*\{[^{}]*\}"),                # a fog's own (counted as fog's)
     Feature("maps (pigment_map, normal_map, texture_map, material_map, slope_map)", "12.3",
             words("pigment_map", "normal_map", "texture_map", "material_map", "slope_map",
                   "density_map")),
@@ -111,9 +111,10 @@ POVRAY_FEATURES = [
     Feature("rainbow", "12.5", shape("rainbow")),
     Feature("fog: octaves/omega/lambda", "12.5", r"\b(?:octaves|omega|lambda)\b", inside="fog"),
     Feature("photons", "12.5", shape("photons")),
-    Feature("global_settings: charset/max_intersections/number_of_waves/irid/hf_gray_16", "12.5",
+    Feature("global_settings: charset/max_intersections/number_of_waves/irid/hf_gray_16/"
+            "noise_generator", "12.5",
             words("charset", "max_intersections", "number_of_waves", "irid_wavelength",
-                      "hf_gray_16"), inside="global_settings"),
+                  "hf_gray_16", "noise_generator"), inside="global_settings"),
     Feature("radiosity: normal/media/always_sample/max_sample/save/load", "12.5",
             words("normal", "media", "always_sample", "max_sample", "save_file",
                   "load_file"), inside="radiosity"),
@@ -324,8 +325,7 @@ REVIEW: dict = {
         "a back plane, three shapes twice); an agate normal and phong_size block it"},
     "povray/textures/patterns/gradient.pov": {"note": "pignorm.inc's stage; gradient x "
         "pigment and normal, reflection {0.1}, phong_size"},
-    "povray/textures/patterns/slopemt_dat_37.pov": {"drop": ["pattern modifiers (octaves, "
-        "omega, lambda, frequency, phase, warp, waves)"], "note": "noise_generator and "
+    "povray/textures/patterns/slopemt_dat_37.pov": {"note": "noise_generator and "
         "hf_gray_16 are global settings (counted there); a layered texture with a "
         "transmitting spherical pattern over wrinkles"},
     "povray/textures/patterns/spotted.pov": {"note": "pignorm.inc's stage; a spotted "
