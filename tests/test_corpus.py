@@ -58,7 +58,7 @@ needs_openscad = requires(shutil.which("openscad") is None, "OpenSCAD is install
 def render_pov(pov: str, png: str) -> np.ndarray:
     """Render a .pov in its own folder (its #includes beside it) at 160x120, one thread."""
     cmd = ["povray", f"+I{os.path.basename(pov)}", f"+O{png}", "+W160", "+H120", "-D",
-           "+A0.3", "-J", "+WT1", "-GA", "+FN"]
+           "+A0.3", "-J", "+WT1", "+FN"]
     r = subprocess.run(cmd, cwd=os.path.dirname(os.path.abspath(pov)), capture_output=True,
                        text=True, timeout=600)
     assert r.returncode == 0 and os.path.exists(png), f"POV-Ray failed on {pov}:\n{r.stderr[-2000:]}"
