@@ -118,6 +118,11 @@ POVRAY_FEATURES = [
     Feature("radiosity: normal/media/always_sample/max_sample/save/load", "12.5",
             words("normal", "media", "always_sample", "max_sample", "save_file",
                   "load_file"), inside="radiosity"),
+    # 3.7 renders an older scene that sets no assumed_gamma at the machine's gamma (no
+    # gamma handling); gencompile writes #version 3.7, where that means assumed_gamma 1.0
+    # (assumed_gamma 2.2 only approximates the legacy look)
+    Feature("#version before 3.7 without assumed_gamma", "12.5",
+            r"^(?![\s\S]*\bassumed_gamma\b)[\s\S]*#version\s+3\.[0-6]\b"),
     # --- lights (item 6)
     Feature("light: area_light", "12.6", words("area_light")),
     Feature("light: cylinder/parallel/fade/looks_like/projected_through", "12.6",
