@@ -32,8 +32,9 @@ VOLUME_TOLERANCE = 0.005
 BBOX_TOLERANCE = 0.01
 SEGMENTS = 64
 # manifold3d's and OpenSCAD's spheres are different polyhedra at one segment count (at 64:
-# 0.56% and 0.40% below the exact volume); a cube minus a sphere keeps the difference at
-# 9x its share of the result, so that scene is compared where both are finer.
+# 0.56% and 0.40% below the exact volume). example004, a cube minus a sphere, keeps 8% of
+# the cube, so the spheres' difference weighs 11 times more in its volume: it is compared
+# where both spheres are finer.
 SEGMENTS_FOR = {"Old/example004": 128}
 
 
