@@ -25,6 +25,8 @@ CSG_KINDS = ("union", "merge", "intersection", "difference")
 KINDS = PRIMITIVE_KINDS + CSG_KINDS + ("if",)
 MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
              "no_shadow", "name", "repeat")
+# Every backend walks the CSG tree recursively: deeper trees would exhaust the stack.
+MAX_CSG_NESTING = 100
 TRANSFORM_KEYS = ("translate", "rotate", "scale", "matrix", "transform")
 
 COLOR_NAMES = {name: Value(True, np.array(rgb, dtype=float)) for name, rgb in lib.COLORS.items()}
@@ -62,9 +64,11 @@ class Expander:
         self.limits = limits
         self.instances = 0
         self.calls = 0
+        self.csg_depth = 0      # CSG nodes open around the one being expanded
         self.defs_src = self.data.get("define", {}) or {}
         self.mats_src = self.data.get("materials", {}) or {}
         self.definitions: dict = {}     # name -> ir.Definition, in first-use order
+        self._def_sizes: dict = {}      # name -> (objects it stands for, CSG nesting)
         self._mat_cache: dict = {}
         self._mat_stack: list = []
         self._seen: dict = {}
@@ -92,7 +96,17 @@ class Expander:
         if isinstance(v, bool):
             raise ExpandError("expected a number, found a boolean", self.span(path))
         if isinstance(v, (int, float)):
-            return Value(False, np.asarray(float(v)))
+            try:
+                f = float(v)
+            except OverflowError:
+                f = float("inf")
+            if isinstance(v, int) and not np.isfinite(f):
+                raise ExpandError(f"this {len(str(v))}-digit integer is too large (numbers "
+                                  "are at most about 1.8e308)", self.span(path))
+            if not np.isfinite(f):
+                raise ExpandError(f"'{_YAML_SPECIAL.get(str(f), f)}' is not a finite number "
+                                  "(every number must be finite)", self.span(path))
+            return Value(False, np.asarray(f))
         if isinstance(v, str):
             try:
                 return evaluate(v, env.names, None, COLOR_NAMES if colors else None,
@@ -288,7 +302,11 @@ class Expander:
         out = []
         for k, v in d.items():
             if k == "matrix":
-                out.append(ir.Transform("matrix", self._matrix(v, path + (k,), env)))
+                m = self._matrix(v, path + (k,), env)
+                if np.any(np.linalg.det(m[..., :3, :]) == 0):
+                    raise ExpandError("this matrix is singular (it flattens space, like a "
+                                      "scale by zero)", self.span(path + (k,)))
+                out.append(ir.Transform("matrix", m))
             elif k in ("translate", "rotate", "scale"):
                 vv = self.vector(v, path + (k,), env)
                 if k == "scale" and np.any(vv == 0):
@@ -462,8 +480,12 @@ class Expander:
         if kind in PRIMITIVE_KINDS:
             node = self._primitive(kind, d[kind], path + (kind,), env)
         elif kind in CSG_KINDS:
-            node = ir.CSG(span=self.span(path), op=kind,
-                          children=self._children(d[kind], kind, path + (kind,), env))
+            self._enter_csg(path)
+            try:
+                node = ir.CSG(span=self.span(path), op=kind,
+                              children=self._children(d[kind], kind, path + (kind,), env))
+            finally:
+                self.csg_depth -= 1
         else:
             node = self._call(kind, d[kind], path, env)
             if node is None:
@@ -509,6 +531,12 @@ class Expander:
         node.no_shadow = node.no_shadow or bool(d.get("no_shadow"))
         if "name" in d:
             node.name = d["name"]
+
+    def _enter_csg(self, path):
+        self.csg_depth += 1
+        if self.csg_depth > MAX_CSG_NESTING:
+            raise LimitError(f"CSG nests deeper than {MAX_CSG_NESTING} levels (through "
+                             "templates or definitions)", self.span(path))
 
     def _count(self, n, path):
         self.instances += n
@@ -643,6 +671,7 @@ class Expander:
                 raise ExpandError(f"definition '{name}' takes no arguments",
                                   self.span(path + (name, k), key=True))
             definition = self._definition(name, body, bpath, path)
+            self._count_use(definition, path, env)
             return ir.Use(span=self.span(path), definition=definition)
         names = self._bind(name, params, args, path, env, 1)
         self._validated_body(name, body, bpath)
@@ -668,12 +697,34 @@ class Expander:
                               "needs params and a condition", self.span(use_path))
         self._seen[("expanding", name)] = True
         self._validated_body(name, body, bpath)
-        nodes = self.node(body, bpath, _Env(dict(self.global_names)))
+        # The body is built once but counted at every use (_count_use), so neither its
+        # objects nor the CSG around the first use count here.
+        saved = self.instances, self.csg_depth
+        self.csg_depth = 0
+        try:
+            nodes = self.node(body, bpath, _Env(dict(self.global_names)))
+        finally:
+            self.instances, self.csg_depth = saved
         node = nodes[0] if len(nodes) == 1 else ir.CSG(span=self.span(bpath), op="union",
                                                       children=nodes)
         d = ir.Definition(name=name, body=node, span=self.span(bpath))
+        self._def_sizes[name] = (_leaves(node, self._def_sizes), _csg_depth(node, self._def_sizes))
         self.definitions[name] = d
         return d
+
+    def _count_use(self, d: ir.Definition, path, env):
+        """Count a use of a definition as all the objects it stands for, and its nesting."""
+        leaves, depth = self._def_sizes[d.name]
+        uses = env.n or 1
+        self.instances += leaves * uses
+        if self.instances > self.limits.max_instances:
+            these = f"these {uses} uses bring" if uses > 1 else "this use brings"
+            raise LimitError(f"'{d.name}' stands for {leaves} objects: {these} the scene to "
+                             f"more than the limit of {self.limits.max_instances} objects "
+                             "(raise it with --max-instances)", self.span(path))
+        if self.csg_depth + depth > MAX_CSG_NESTING:
+            raise LimitError(f"CSG nests deeper than {MAX_CSG_NESTING} levels here (through "
+                             f"the definition '{d.name}')", self.span(path))
 
     # ------------------------------------------------------------ batches
     #
@@ -705,7 +756,11 @@ class Expander:
             self._modify(node, d, path, env)
             return [_Part(node, env.n, None)]
         if kind in CSG_KINDS:
-            parts = self._bchildren(d[kind], kind, path + (kind,), env)
+            self._enter_csg(path)
+            try:
+                parts = self._bchildren(d[kind], kind, path + (kind,), env)
+            finally:
+                self.csg_depth -= 1
             if all(p.origin is None for p in parts):
                 node = ir.CSG(span=self.span(path), op=kind, children=[p.node for p in parts])
                 self._modify(node, d, path, env)
@@ -826,7 +881,8 @@ class Expander:
                         raise ExpandError("a range's count is a whole number >= 1",
                                           self.span(vpath + ("count",)))
                     self._check_total(cnt, vpath)
-                    step = np.where(cnt > 1, (stop - start) / np.maximum(cnt - 1, 1), 0.0)
+                    with np.errstate(all="ignore"):
+                        step = np.where(cnt > 1, (stop - start) / np.maximum(cnt - 1, 1), 0.0)
                     counts = cnt.astype(np.int64)
                 else:
                     step = np.broadcast_to(self.number(spec.get("step", 1), vpath + ("step",), sub), (m,))
@@ -838,7 +894,11 @@ class Expander:
                 idx = np.repeat(np.arange(m), counts)
                 offsets = np.cumsum(counts) - counts
                 local = np.arange(int(counts.sum())) - np.repeat(offsets, counts)
-                new = start[idx] + local * step[idx]
+                with np.errstate(all="ignore"):
+                    new = start[idx] + local * step[idx]
+            if not np.all(np.isfinite(new)):
+                raise ExpandError("this range's values are not finite numbers (they overflow)",
+                                  self.span(vpath))
             cols = {k: v[idx] for k, v in cols.items()}
             cols[var] = new
             origin = origin[idx]
@@ -872,6 +932,31 @@ class Expander:
             scope.update({k: Value(False, np.asarray(v[i])) for k, v in cols.items()})
             out.extend(self.node(body, path, env.child(scope)))
         return out
+
+
+def _leaves(n: ir.Node, def_sizes: dict) -> int:
+    """How many primitives an IR node stands for, uses of definitions expanded."""
+    if isinstance(n, ir.CSG):
+        return sum(_leaves(c, def_sizes) for c in n.children)
+    if isinstance(n, ir.InstanceSet):
+        return n.count * _leaves(n.template, def_sizes)
+    if isinstance(n, ir.Use):
+        return def_sizes[n.definition.name][0]
+    return 1
+
+
+def _csg_depth(n: ir.Node, def_sizes: dict) -> int:
+    """How deeply CSG nodes nest in an IR node, through uses of definitions."""
+    if isinstance(n, ir.CSG):
+        return 1 + max((_csg_depth(c, def_sizes) for c in n.children), default=0)
+    if isinstance(n, ir.InstanceSet):
+        return _csg_depth(n.template, def_sizes)
+    if isinstance(n, ir.Use):
+        return def_sizes[n.definition.name][1]
+    return 0
+
+
+_YAML_SPECIAL = {"nan": ".nan", "inf": ".inf", "-inf": "-.inf"}
 
 
 class _Part:

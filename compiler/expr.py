@@ -425,6 +425,8 @@ class Evaluator:
 
     def _eval(self, n) -> Value:
         if isinstance(n, Num):
+            if not math.isfinite(n.value):
+                raise self.err("this number is too large (numbers are at most about 1.8e308)", n)
             return num(n.value)
         if isinstance(n, Name):
             v = self.names.get(n.id)
@@ -463,22 +465,25 @@ class Evaluator:
             if a.vec != b.vec:
                 raise self.err(f"cannot {'add' if op == '+' else 'subtract'} a number and a "
                                "vector (write the number as a vector, e.g. 2*x)", n)
-            r = a.a + b.a if op == "+" else a.a - b.a
-            return Value(a.vec, r)
+            with np.errstate(all="ignore"):
+                r = a.a + b.a if op == "+" else a.a - b.a
+            return self._finite(Value(a.vec, r), n)
         if op == "*":
-            if a.vec and b.vec:
-                return vec(a.a * b.a)  # componentwise, as POV-Ray does
-            return Value(a.vec or b.vec, _mul(a, b))
+            with np.errstate(all="ignore"):
+                # vector * vector is componentwise, as POV-Ray does
+                r = a.a * b.a if a.vec and b.vec else _mul(a, b)
+            return self._finite(Value(a.vec or b.vec, r), n)
         if op in ("/", "%"):
             if b.vec and not a.vec:
                 raise self.err("cannot divide a number by a vector", n)
             if np.any(b.a == 0):
                 raise self.err("division by zero" if op == "/" else "modulo by zero", n)
-            if a.vec and not b.vec:
-                bb = b.a[..., None] if b.a.ndim else b.a
-                r = a.a / bb if op == "/" else np.fmod(a.a, bb)
-            else:
-                r = a.a / b.a if op == "/" else np.fmod(a.a, b.a)
+            with np.errstate(all="ignore"):
+                if a.vec and not b.vec:
+                    bb = b.a[..., None] if b.a.ndim else b.a
+                    r = a.a / bb if op == "/" else np.fmod(a.a, bb)
+                else:
+                    r = a.a / b.a if op == "/" else np.fmod(a.a, b.a)
             return self._finite(Value(a.vec, r), n)
         if op == "^":
             if a.vec or b.vec:
@@ -496,7 +501,7 @@ class Evaluator:
             return num(f(a.a, b.a).astype(float))
         raise AssertionError(op)
 
-    def _finite(self, v: Value, node, what="the result is not a finite number"):
+    def _finite(self, v: Value, node, what="the result is not a finite number (it overflows)"):
         if not np.all(np.isfinite(v.a)):
             raise self.err(what, node)
         return v
@@ -511,7 +516,12 @@ class Evaluator:
             raise self.err(f"{n.fn}() takes {want} argument{'s' if hi > 1 else ''}, "
                            f"not {len(n.args)}", n)
         args = [self._eval(a) for a in n.args]
+        with np.errstate(all="ignore"):
+            return self._finite(self._apply(n, args), n, f"{n.fn}() has no finite value here")
+
+    def _apply(self, n: Call, args) -> Value:
         fn = n.fn
+        f = _FUNCS[fn][2]
         if fn in _VECTOR_ARGS:
             for a, node in zip(args, n.args):
                 if not a.vec:
@@ -569,5 +579,9 @@ def _mul(a: Value, b: Value):
 
 def evaluate(text: str, names: dict, span: Span | None = None, extra: dict | None = None,
              max_chars: int = MAX_EXPR_CHARS) -> Value:
-    """Parse (cached) and evaluate `text` with `names` bound; raises ExpressionError."""
+    """Parse (cached) and evaluate `text` with `names` bound; raises ExpressionError.
+
+    Every result is finite: an overflow or an undefined value is an error at the
+    operation that made it.
+    """
     return Evaluator(names, span, extra).eval(parse(text, span, max_chars))

@@ -72,6 +72,9 @@ def _scalar(event: ev.ScalarEvent, file: str):
         return _constructor.construct_object(node, deep=True)
     except yaml.constructor.ConstructorError as e:
         raise LoadError(f"YAML error: {e.problem}", _mark_span(event.start_mark, file)) from None
+    except ValueError:  # Python refuses integers of more than 4300 digits
+        raise LoadError("this integer is too large (numbers are at most about 1.8e308)",
+                        _mark_span(event.start_mark, file)) from None
 
 
 def _bad_tag(event, file: str) -> LoadError:

@@ -468,11 +468,32 @@ def _each_object(scene, quality, strict, progress, only, visit) -> Evaluation:
     out = Evaluation()
     objs = selected(scene, only)
     for done, (k, obj) in enumerate(objs, 1):
+        n_parts, n_solids = len(out.parts), len(out.solids)
         visit(ev, out, k, obj)
+        _check_coordinates(out.parts[n_parts:], out.solids[n_solids:], obj)
         if progress:
             progress(done, len(objs), "objects")
     out.warnings = ev.warnings
     return out
+
+
+# Mesh files store float32 coordinates: anything beyond its range is not a number there.
+_LARGEST_COORDINATE = float(np.finfo(np.float32).max) / 16
+
+
+def _check_coordinates(parts, solids, obj: ir.Node) -> None:
+    """Refuse an object whose mesh coordinates overflow (e.g. a radius of 1e300)."""
+    def bad(a):
+        a = np.asarray(a)
+        return a.size and not (np.all(np.isfinite(a)) and np.abs(a).max() <= _LARGEST_COORDINATE)
+    for p in parts:
+        if bad(p.vertices) or (p.placements is not None and bad(p.placements)):
+            break
+    else:
+        if not any(bad(np.asarray(s.manifold.bounding_box())) for s in solids):
+            return
+    raise BackendError(f"this object's mesh coordinates exceed {_LARGEST_COORDINATE:.0e} or "
+                       "are not finite (a mesh file holds float32 numbers)", obj.span)
 
 
 def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, parts):

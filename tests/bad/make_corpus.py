@@ -121,7 +121,32 @@ CASES = {
     "math_negative_radius": obj("  - sphere: {radius: -1}\n"),
     "math_zero_scale": obj("  - sphere: {radius: 1}\n    scale: 0\n"),
     "math_zero_step": obj("  - repeat: {t: {from: 0, to: 1, step: 0}}\n    sphere: {radius: 1}\n"),
+    "math_literal_nan": obj("  - sphere: {radius: .nan}\n"),
+    "math_literal_inf": obj("  - sphere: {center: [0, -.inf, 0], radius: 1}\n"),
+    "math_literal_overflow": obj("  - sphere: {radius: 1e999}\n"),
+    "math_huge_integer": obj("  - sphere: {radius: " + "1" * 400 + "}\n"),
+    "math_huge_integer_digits": obj("  - sphere: {radius: " + "1" * 5000 + "}\n"),
+    "math_product_overflow": obj("  - sphere: {radius: '1e308*10'}\n"),
+    "math_vector_overflow": obj("  - sphere: {radius: 1, center: '[1, 2, 3]*1e308'}\n"),
+    "math_function_overflow": obj("  - sphere: {radius: 'vlength([1e200, 1e200, 0]*1e108)'}\n"),
+    "math_param_overflow": "params: {big: 1e308}\n" + obj("  - sphere: {radius: 'big + big'}\n"),
+    "math_range_overflow": obj("  - repeat: {t: {from: -1e308, to: 1e308, count: 3}}\n    sphere: {radius: 1}\n"),
+    "math_singular_matrix": obj("  - intersection:\n      - sphere: {radius: 1}\n"
+                                "      - plane: {normal: y, distance: 0}\n"
+                                "        matrix: [1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0]\n"),
     # --- runaway recursion and generators
+    "recursion_csg_nesting": "define:\n  t:\n    params: [n]\n    if: n > 0\n    then: "
+                             "{intersection: [{difference: [{intersection: [{difference: [{union: "
+                             "[{intersection: [{t: {n: n - 1}}]}]}, {sphere: {radius: 1}}]}]}, "
+                             "{box: {corner1: -2, corner2: 2}}]}]}\n    else: {sphere: {radius: 1}}\n"
+                             "objects:\n  - t: {n: 63}\n",
+    "recursion_csg_definitions": "define:\n  d0: {sphere: {radius: 1}}\n" + "".join(
+        f"  d{k}: {{intersection: [{{d{k - 1}: }}, {{sphere: {{radius: 1.5}}}}]}}\n"
+        for k in range(1, 101)) + "objects:\n  - union: [{d100: }]\n",
+    "definitions_bomb": "define:\n  l0: {sphere: {radius: 0.1}}\n" + "".join(
+        f"  l{k}:\n    union:\n" + "".join(f"      - l{k - 1}:\n        translate: [{j}, 0, 0]\n"
+                                           for j in range(10)) for k in range(1, 10))
+                        + "objects:\n  - l9:\n",
     "recursion_no_base": "define:\n  t: {params: [n], t: {n: n + 1}}\nobjects:\n  - t: {n: 0}\n",
     "recursion_exponential": "define:\n  t:\n    params: [n]\n    if: n < 20\n    then:\n      union:\n"
                              + "".join("        - t: {n: n + 1}\n" for _ in range(5))

@@ -1,0 +1,50 @@
+"""Limits that count what is really built, and numbers that stay finite, through every
+target (the cases the bad corpus cannot express: mesh targets, nesting at the limit)."""
+import pytest
+
+from conftest import run_cli
+
+HEAD = "camera: {location: [0, 0, -5], look_at: [0, 0, 0]}\nlights:\n  - {location: [9, 9, -9]}\n"
+
+
+@pytest.mark.parametrize("target", ["stl", "3mf", "glb", "obj"])
+def test_coordinates_beyond_float32_are_refused_in_mesh_targets(target, scene_file, tmp_path):
+    scene = scene_file(HEAD + "objects:\n  - sphere: {radius: 1e300}\n")
+    out = tmp_path / f"out.{target}"
+    r = run_cli(scene, "-t", target, "-o", str(out))
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith(f"{scene}:5:5: error: this object's mesh coordinates exceed")
+    assert "Traceback" not in r.stderr
+    assert not out.exists()
+
+
+NESTED = HEAD + """define:
+  t:
+    params: [n]
+    if: n > 0
+    then: {intersection: [{t: {n: n - 1}}, {sphere: {radius: 1}}]}
+    else: {sphere: {radius: 1}}
+objects:
+  - t: {n: N}
+"""
+
+
+@pytest.mark.parametrize("target", ["pov", "stl", "glb"])
+def test_csg_nested_to_the_limit_compiles_in_every_backend(target, scene_file, tmp_path):
+    scene = scene_file(NESTED.replace("N", "100"))
+    r = run_cli(scene, "-t", target, "-o", str(tmp_path / f"out.{target}"), "--max-depth", "128")
+    assert r.returncode == 0, r.stderr
+    deeper = scene_file(NESTED.replace("N", "101"), "deeper.yaml")
+    r = run_cli(deeper, "-t", target, "-o", str(tmp_path / f"out.{target}"), "--max-depth", "128")
+    assert r.returncode == 2 and "CSG nests deeper than 100 levels" in r.stderr, r.stderr
+
+
+def test_uses_of_definitions_count_against_max_instances(scene_file, tmp_path):
+    text = HEAD + "define:\n  ball: {sphere: {radius: 0.1}}\n  row:\n    union:\n" + "".join(
+        f"      - ball:\n        translate: [{j}, 0, 0]\n" for j in range(10)) + \
+        "objects:\n  - row:\n  - row:\n    translate: [0, 1, 0]\n"
+    scene = scene_file(text)
+    assert run_cli(scene, "-o", str(tmp_path / "a.pov"), "--max-instances", "20").returncode == 0
+    r = run_cli(scene, "-o", str(tmp_path / "b.pov"), "--max-instances", "19")
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith(f"{scene}:30:5: error: 'row' stands for 10 objects"), r.stderr
