@@ -253,8 +253,11 @@ def _camera(scene, doc, roots, scale, warnings):
 
     c = scene.camera
     up = c.sky if c.sky is not None else (c.up if c.up is not None else np.array([0.0, 1, 0]))
-    right_len = float(np.linalg.norm(c.right)) if c.right is not None else 4 / 3
+    # Without `right`, the SDL fits the image's aspect ratio (POV-Ray's 1.33 at 4:3), so
+    # the glTF camera leaves aspectRatio to the viewport; an `angle` (POV-Ray's
+    # horizontal view) is turned into yfov at the default 640x480.
     up_len = float(np.linalg.norm(c.up)) if c.up is not None else 1.0
+    right_len = float(np.linalg.norm(c.right)) if c.right is not None else 1.33 * up_len
     aspect = right_len / up_len
     if c.kind == "fisheye":
         hfov = min(c.angle if c.angle is not None else 180.0, 150.0)
@@ -274,9 +277,10 @@ def _camera(scene, doc, roots, scale, warnings):
     post[:3, 3] *= scale
     node = {"name": "camera", "camera": 0}
     _node_transform(node, post @ world)
-    doc["cameras"] = [{"type": "perspective", "name": "camera",
-                       "perspective": {"yfov": yfov, "znear": 0.01 * scale,
-                                       "aspectRatio": aspect}}]
+    perspective = {"yfov": yfov, "znear": 0.01 * scale}
+    if c.right is not None:
+        perspective["aspectRatio"] = aspect
+    doc["cameras"] = [{"type": "perspective", "name": "camera", "perspective": perspective}]
     roots.append(len(doc["nodes"]))
     doc["nodes"].append(node)
 

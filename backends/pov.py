@@ -21,6 +21,9 @@ _CHUNK = 65536          # instances formatted per pass
 
 # POV-Ray's own finish defaults, written out where a scene-wide default finish is active
 # so that an explicit finish means exactly what it says.
+# Pattern names of the language that are not single POV-Ray keywords.
+_POV_PATTERN = {"gradient_x": "gradient x", "gradient_y": "gradient y", "gradient_z": "gradient z"}
+
 _POV_FINISH_DEFAULTS = dict(ambient=0.1, diffuse=0.6, brilliance=1.0, specular=0.0,
                             roughness=0.05, reflection=0.0, metallic=False, phong=0.0)
 
@@ -167,6 +170,12 @@ class PovGenerator:
             v = getattr(c, k)
             if v is not None:
                 self.line(f"{k} {self.vec(v)}", 1)
+        if c.right is None:
+            # POV-Ray's default right (1.33, for 4:3 images) scaled to the image's aspect
+            # ratio: the same picture as the default at 4:3, the same proportions at others.
+            up = 1.0 if c.up is None else float(np.linalg.norm(c.up))
+            scale = "" if up == 1.0 else f"*{num(up)}"
+            self.line(f"right 1.33*x*(image_width/image_height)/(4/3){scale}", 1)
         if c.angle is not None:
             self.line(f"angle {num(c.angle)}", 1)
         self.line(f"look_at {self.vec(c.look_at)}", 1)
@@ -217,7 +226,7 @@ class PovGenerator:
     def pigment(self, p: ir.Pigment) -> str:
         if p.pattern is None:
             return f"pigment {{ {self.color(p.color)} }}"
-        items = [p.pattern]
+        items = [_POV_PATTERN.get(p.pattern, p.pattern)]
         if p.turbulence is not None:
             items.append(f"turbulence {num(p.turbulence)}")
         if p.pattern == "checker":  # takes its two colours directly, not a color_map

@@ -221,6 +221,8 @@ class Expander:
             cam.location = self.vector(c["location"], path + ("location",), env)
         if "look_at" in c:
             cam.look_at = self.vector(c["look_at"], path + ("look_at",), env)
+        else:   # POV-Ray's camera looks along +z (direction <0, 0, 1>) without a look_at
+            cam.look_at = cam.location + np.array([0.0, 0.0, 1.0])
         if np.allclose(cam.location, cam.look_at):
             raise ExpandError("the camera's location and look_at are the same point",
                               self.span(path + ("look_at",) if "look_at" in c else path))

@@ -130,7 +130,10 @@ def test_camera_has_povrays_field_of_view_and_lights_are_punctual():
     doc = glb_json(gencompile.compile(os.path.join(ROOT, "examples/thesis/fig04.yaml"), "glb"))
     cam = doc["cameras"][0]["perspective"]
     assert cam["yfov"] == pytest.approx(2 * math.atan(0.5))        # POV-Ray's default view
-    assert cam["aspectRatio"] == pytest.approx(4 / 3)
+    assert "aspectRatio" not in cam      # the viewport's, as the SDL follows the image's
+    wide = glb_json(compile_text("camera: {location: [0, 0, -5], look_at: [0, 0, 0], "
+                                 "right: [2, 0, 0]}\nobjects:\n  - sphere: {radius: 1}\n", "glb"))
+    assert wide["cameras"][0]["perspective"]["aspectRatio"] == pytest.approx(2)
     (node,) = [n for n in doc["nodes"] if "camera" in n]
     assert node["translation"] == pytest.approx([40, 40, 70])       # z negated
     lights = doc["extensions"]["KHR_lights_punctual"]["lights"]

@@ -10,6 +10,7 @@ global_settings {
 background { rgb <0.1, 0.1, 0.15> }
 camera {
   location <0, 3, -9>
+  right 1.33*x*(image_width/image_height)/(4/3)
   look_at <0, 1, 0>
   normal { bumps 0.08 scale <0.6, 0.6, 0.6> translate <0.3, 0.1, 0> }
 }

@@ -5,6 +5,7 @@
 
 camera {
   location <5, 4, 0>
+  right 1.33*x*(image_width/image_height)/(4/3)
   look_at <0, 0, 0>
 }
 light_source {

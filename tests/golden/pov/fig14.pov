@@ -10,6 +10,7 @@ global_settings {
 background { color White }
 camera {
   location <5, 1, -3>
+  right 1.33*x*(image_width/image_height)/(4/3)
   look_at <1, 0, 0>
 }
 light_source {

@@ -10,6 +10,7 @@ global_settings {
 }
 camera {
   location <-7, 2, 6>
+  right 1.33*x*(image_width/image_height)/(4/3)
   look_at <0, 2, 0>
 }
 light_source {

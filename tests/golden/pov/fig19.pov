@@ -9,6 +9,7 @@ global_settings {
 }
 camera {
   location <0, -1.5, 0>
+  right 1.33*x*(image_width/image_height)/(4/3)
   look_at <0, 0, -0.1>
   rotate <0, 180, 0>
 }

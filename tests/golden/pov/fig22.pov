@@ -10,6 +10,7 @@ global_settings {
 camera {
   fisheye
   location <0, -1, 0>
+  right 1.33*x*(image_width/image_height)/(4/3)
   angle 60
   look_at <0, 0, -0.01>
   rotate <0, 60, 0>

@@ -8,6 +8,7 @@ background { rgb <0.05, 0.05, 0.1> }
 camera {
   fisheye
   location <0, 0.2, 0>
+  right 1.33*x*(image_width/image_height)/(4/3)
   angle 180
   look_at <0, 0.2, 1>
 }

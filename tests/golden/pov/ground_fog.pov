@@ -14,6 +14,7 @@ fog {
 }
 camera {
   location <0, 2.2, -9>
+  right 1.33*x*(image_width/image_height)/(4/3)
   look_at <0, 0.6, 0>
 }
 light_source {

@@ -6,6 +6,7 @@
 background { color White }
 camera {
   location <0, 0, -3>
+  right 1.33*x*(image_width/image_height)/(4/3)
   look_at <0, 0, 0>
 }
 light_source {

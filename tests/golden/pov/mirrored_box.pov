@@ -6,6 +6,7 @@ global_settings {
 }
 camera {
   location <1.6, 0.9, -2.2>
+  right 1.33*x*(image_width/image_height)/(4/3)
   angle 75
   look_at <0, 0, 0>
 }

@@ -23,6 +23,7 @@ global_settings {
 }
 camera {
   location <0, 1.5, -4.5>
+  right 1.33*x*(image_width/image_height)/(4/3)
   angle 60
   look_at <0, 1.2, 0>
 }
