@@ -116,6 +116,8 @@ class Expander:
                     e.span = self._expr_span(path, v).at_column(e.offset)
                 raise
         if isinstance(v, list):
+            if len(v) != 3:
+                raise ExpandError(f"a vector has 3 components, not {len(v)}", self.span(path))
             parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
             return Value(True, np.stack(np.broadcast_arrays(*parts), axis=-1))
         raise ExpandError(f"expected a number or an expression, found {type(v).__name__}",
@@ -136,10 +138,10 @@ class Expander:
 
     def color(self, v, path, env) -> ir.Color:
         if isinstance(v, list):
-            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
-            rgb = np.stack(np.broadcast_arrays(*parts[:3]), axis=-1)
-            f = float(parts[3]) if len(parts) > 3 else 0.0
-            t = float(parts[4]) if len(parts) > 4 else 0.0
+            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v[:3])]
+            rgb = np.stack(np.broadcast_arrays(*parts), axis=-1)
+            f = self.scalar(v[3], path + (3,), env) if len(v) > 3 else 0.0
+            t = self.scalar(v[4], path + (4,), env) if len(v) > 4 else 0.0
             return ir.Color(rgb, None, f, t)
         if isinstance(v, str) and v in lib.COLORS and v not in env.names:
             return ir.Color(np.array(lib.COLORS[v], dtype=float), v)
@@ -327,6 +329,8 @@ class Expander:
     # ------------------------------------------------------------ materials
 
     def material(self, v, path, env) -> ir.Material:
+        if isinstance(v, list):   # a colour: [r, g, b] (with filter and transmit)
+            return ir.Material(pigment=ir.Pigment(color=self.color(v, path, env)))
         if isinstance(v, str):
             if v in self.mats_src:
                 return self._scene_material(v, path, env)

@@ -172,3 +172,19 @@ def test_limits_are_hit_before_the_memory_is_spent():
     with pytest.raises(LimitError, match="more than the limit of 100 objects"):
         build("objects:\n  - repeat: {i: {from: 1, to: 200}}\n    sphere: {radius: 1}\n",
               limits=Limits(max_instances=100))
+
+
+def test_a_yaml_list_is_a_vector_in_params_materials_and_template_args():
+    s = build("params: {c: [1, 0, '2*2'], k: [0.5, 0.25, 1]}\n"
+              "define:\n  dot: {params: [p, q], sphere: {center: p + q, radius: 1}}\n"
+              "objects:\n  - sphere: {center: c, radius: 1}\n    material: [1, 0, 0]\n"
+              "  - dot: {p: [1, 2, 3], q: k}\n"
+              "    material: {pigment: {pattern: bozo, color_map: [[0, [1, 0, 0]], [1, k]]}}\n")
+    a, b = s.objects
+    assert a.center.tolist() == [1, 0, 4]
+    assert a.material.pigment.color.rgb.tolist() == [1, 0, 0]
+    assert b.center.tolist() == [1.5, 2.25, 4]
+    assert b.material.pigment.color_map[1][1].rgb.tolist() == [0.5, 0.25, 1]
+    with pytest.raises(gencompile.GenCompileError, match="a vector has 3 components, not 2"):
+        build("define:\n  dot: {params: [p], sphere: {center: p, radius: 1}}\n"
+              "objects:\n  - dot: {p: [1, 2]}\n")
