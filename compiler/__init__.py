@@ -22,7 +22,8 @@ def load(path: str, limits: Limits = Limits()):
     """Read a scene file into a Document (data plus source positions)."""
     from .loader import load_file
 
-    return load_file(path, max_bytes=limits.max_file_bytes)
+    return load_file(path, max_bytes=limits.max_file_bytes, max_values=limits.max_values,
+                     max_alias_values=limits.max_alias_values)
 
 
 def load_string(text: str, file: str = "<string>"):

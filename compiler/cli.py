@@ -37,6 +37,11 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--max-expr-chars", type=int, default=d.max_expr_chars)
         p.add_argument("--max-output-bytes", type=int, default=d.max_output_bytes)
         p.add_argument("--max-file-bytes", type=int, default=d.max_file_bytes)
+        p.add_argument("--max-values", type=int, default=d.max_values,
+                       help=f"values written in the scene file (default {d.max_values})")
+        p.add_argument("--max-alias-values", type=int, default=d.max_alias_values,
+                       help="values repeated by YAML aliases (default "
+                            f"{d.max_alias_values})")
 
     c = sub.add_parser("compile", help="compile a scene for a target")
     common(c)
@@ -101,7 +106,8 @@ def _params(pairs) -> dict:
 def _limits(a) -> Limits:
     return Limits(max_instances=a.max_instances, max_calls=a.max_calls, max_depth=a.max_depth,
                   max_expr_chars=a.max_expr_chars,
-                  max_output_bytes=a.max_output_bytes, max_file_bytes=a.max_file_bytes)
+                  max_output_bytes=a.max_output_bytes, max_file_bytes=a.max_file_bytes,
+                  max_values=a.max_values, max_alias_values=a.max_alias_values)
 
 
 def _default_output(scene: str, ext: str) -> str:

@@ -8,6 +8,7 @@ paths give the same scene.
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import replace
 
 import numpy as np
@@ -38,6 +39,45 @@ def _range_count(start, stop, step):
         q = (stop - start) / step
     q = np.where(np.isfinite(q), q, -1)
     return np.where(q < -1e-9, 0, np.floor(q + 1e-9 * np.maximum(1.0, np.abs(q))) + 1)
+
+
+class Scope(Mapping):
+    """Names in scope: the scene's shared names (constants and params, never batched)
+    under a small local layer (template arguments, loop variables). Entering a template
+    or a generator copies only the local layer, however many params the scene has."""
+
+    __slots__ = ("base", "local")
+
+    def __init__(self, base: dict, local: dict | None = None):
+        self.base = base
+        self.local = {} if local is None else local
+
+    def __getitem__(self, k):
+        v = self.local.get(k)
+        return self.base[k] if v is None else v
+
+    def get(self, k, default=None):
+        v = self.local.get(k)
+        return self.base.get(k, default) if v is None else v
+
+    def __contains__(self, k):
+        return k in self.local or k in self.base
+
+    def __iter__(self):
+        yield from self.local
+        yield from (k for k in self.base if k not in self.local)
+
+    def __len__(self):
+        return len(self.base) + sum(1 for k in self.local if k not in self.base)
+
+    def copy(self) -> "Scope":
+        return Scope(self.base, dict(self.local))
+
+    def __setitem__(self, k, v):
+        self.local[k] = v
+
+    def update(self, names: dict) -> None:
+        self.local.update(names)
 
 
 class _Env:
@@ -174,7 +214,7 @@ class Expander:
         names = dict(CONSTANTS)
         params = self._params(names)
         self.global_names = names   # what definitions and templates see: constants, params
-        env = _Env(names)
+        env = _Env(Scope(names))
         d = self.data
         camera = self._camera(d.get("camera", {}), ("camera",), env)
         lights = [self._light(li, ("lights", i), env) for i, li in enumerate(d.get("lights", []))]
@@ -211,7 +251,7 @@ class Expander:
                 except Exception as e:  # an ExpressionError without a file position
                     raise ExpandError(f"--set {name}={text}: {getattr(e, 'message', e)}") from None
             else:
-                val = self.value(v, ("params", name), _Env(names))
+                val = self.value(v, ("params", name), _Env(Scope(names)))
             names[name] = val
             out[name] = val.a.tolist()
         return out
@@ -659,7 +699,7 @@ class Expander:
             raise LimitError(f"template calls nest deeper than {self.limits.max_depth} levels "
                              "(a recursion without a base case? raise with --max-depth)",
                              call_span)
-        names = dict(self.global_names)
+        names = Scope(self.global_names)
         for pn, default in params.items():
             if pn in args:
                 names[pn] = self.value(args[pn], path + (name, pn), env)
@@ -708,7 +748,7 @@ class Expander:
         saved = self.instances, self.csg_depth
         self.csg_depth = 0
         try:
-            nodes = self.node(body, bpath, _Env(dict(self.global_names)))
+            nodes = self.node(body, bpath, _Env(Scope(self.global_names)))
         finally:
             self.instances, self.csg_depth = saved
         node = nodes[0] if len(nodes) == 1 else ir.CSG(span=self.span(bpath), op="union",
@@ -805,7 +845,7 @@ class Expander:
         name = next(iter(items[group[0]]))
         params, body, bpath = self._def_parts(name)
         bound = [self._bind(name, params, items[j][name], path + (j,), env, n) for j in group]
-        names = dict(self.global_names)
+        names = Scope(self.global_names)
         for pn in params:
             vals = [b[pn] for b in bound]
             if any(v.vec != vals[0].vec for v in vals):
@@ -868,7 +908,7 @@ class Expander:
             if var in CONSTANTS:
                 raise ExpandError(f"'{var}' is a built-in name; pick another loop variable",
                                   self.span(vpath, key=True))
-            sub = _gather_env(env, origin) if env.n else _Env(dict(env.names), m, env.depth)
+            sub = _gather_env(env, origin) if env.n else _Env(env.names.copy(), m, env.depth)
             sub.names.update({k: Value(False, v) for k, v in cols.items()})
             if isinstance(spec, list):
                 vals = np.array([self.scalar(v, vpath + (i,), sub) for i, v in enumerate(spec)])
@@ -916,7 +956,7 @@ class Expander:
         if m == 0:
             return []
         body = {k: v for k, v in d.items() if k != "repeat"}
-        sub = _gather_env(env, origin) if env.n else _Env(dict(env.names), m, env.depth)
+        sub = _gather_env(env, origin) if env.n else _Env(env.names.copy(), m, env.depth)
         sub.names.update({k: Value(False, v) for k, v in cols.items()})
         parts = self._bnode(body, path, sub)
         return [_Part(p.node, p.count, origin if p.origin is None else origin[p.origin])
@@ -934,7 +974,7 @@ class Expander:
         body = {k: v for k, v in d.items() if k != "repeat"}
         out = []
         for i in range(m):
-            scope = dict(env.names)
+            scope = env.names.copy()
             scope.update({k: Value(False, np.asarray(v[i])) for k, v in cols.items()})
             out.extend(self.node(body, path, env.child(scope)))
         return out
@@ -982,8 +1022,8 @@ def _gather(a, idx, base_ndim):
 
 
 def _gather_env(env: _Env, idx) -> _Env:
-    names = {k: (Value(v.vec, v.a[idx]) if v.batched else v) for k, v in env.names.items()}
-    return _Env(names, len(idx), env.depth)
+    local = {k: (Value(v.vec, v.a[idx]) if v.batched else v) for k, v in env.names.local.items()}
+    return _Env(Scope(env.names.base, local), len(idx), env.depth)
 
 
 def _gather_material(m: ir.Material, idx) -> ir.Material:

@@ -16,7 +16,8 @@ from .diagnostics import LoadError, Span
 
 MAX_FILE_BYTES = 16 * 1024 * 1024
 MAX_DEPTH = 200
-MAX_NODES = 2_000_000  # values after alias expansion
+MAX_VALUES = 4_000_000        # values written in the file (raised with --max-values)
+MAX_ALIAS_VALUES = 1_000_000  # values that aliases repeat (raised with --max-alias-values)
 
 _resolver = yaml.resolver.Resolver()
 _constructor = yaml.constructor.SafeConstructor()
@@ -86,8 +87,37 @@ def _mark_span(mark, file: str) -> Span:
     return Span(file, mark.line + 1, mark.column + 1)
 
 
-def load_text(text: str, file: str = "<string>") -> Document:
-    """Parse YAML `text` into a Document; raises LoadError at the offending line."""
+def load_text(text: str, file: str = "<string>", max_values: int = MAX_VALUES,
+              max_alias_values: int = MAX_ALIAS_VALUES) -> Document:
+    """Parse YAML `text` into a Document; raises LoadError at the offending line.
+
+    Values written in the file and values that aliases repeat are counted apart, so a
+    big plain file and an alias bomb each meet their own limit. LibYAML parses when
+    present; a syntax error is then reported by PyYAML's parser, whose messages the
+    diagnostics are written for.
+    """
+    limits = (max_values, max_alias_values)
+    if getattr(yaml, "CSafeLoader", None) is not None:
+        try:
+            return _load(text, file, _c_events(text), limits)
+        except _CSyntaxError:
+            pass
+    return _load(text, file, yaml.parse(text, Loader=yaml.SafeLoader), limits)
+
+
+class _CSyntaxError(Exception):
+    """LibYAML refused the text: parse it again with PyYAML for the message."""
+
+
+def _c_events(text: str):
+    try:
+        yield from yaml.parse(text, Loader=yaml.CSafeLoader)
+    except yaml.YAMLError:
+        raise _CSyntaxError from None
+
+
+def _load(text: str, file: str, events, limits) -> Document:
+    max_values, max_alias_values = limits
     doc = Document(file=file, text=text, data=None)
 
     def at(mark, path=()):
@@ -96,17 +126,14 @@ def load_text(text: str, file: str = "<string>") -> Document:
     # Each stack frame: [container, path, pending_key, size, key_mark]
     stack: list = []
     anchors: dict = {}   # anchor -> (value, expanded size)
-    total = 0
+    written = 0          # values in the file's own text
+    repeated = 0         # values that aliases repeat
     root = None
     root_set = False
     documents = 0
 
     def add(value, size, mark, anchor):
-        nonlocal root, root_set, total
-        total += size
-        if total > MAX_NODES:
-            raise LoadError(f"the document expands to more than {MAX_NODES} values "
-                            "(an alias bomb?)", at(mark))
+        nonlocal root, root_set
         if not stack:
             root, root_set = value, True
             doc.spans[()] = (mark.line + 1, mark.column + 1)
@@ -138,23 +165,36 @@ def load_text(text: str, file: str = "<string>") -> Document:
             anchors[anchor] = (value, size)
 
     try:
-        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+        for event in events:
             if isinstance(event, ev.DocumentStartEvent):
                 documents += 1
                 if documents > 1:
                     raise LoadError("a scene file holds one YAML document", at(event.start_mark))
             elif isinstance(event, ev.ScalarEvent):
+                written += 1
+                if written > max_values:
+                    raise LoadError(f"the file holds more than {max_values} values (raise "
+                                    "the limit with --max-values)", at(event.start_mark))
                 add(_scalar(event, file), 1, event.start_mark, event.anchor)
             elif isinstance(event, ev.AliasEvent):
                 if event.anchor not in anchors:
                     raise LoadError(f"unknown alias '*{event.anchor}'", at(event.start_mark))
                 value, size = anchors[event.anchor]
+                repeated += size
+                if repeated > max_alias_values:
+                    raise LoadError(f"aliases repeat more than {max_alias_values} values (an "
+                                    "alias bomb? raise the limit with --max-alias-values)",
+                                    at(event.start_mark))
                 add(value, size, event.start_mark, None)
             elif isinstance(event, (ev.MappingStartEvent, ev.SequenceStartEvent)):
                 if event.tag not in _COLLECTION_TAGS:
                     raise _bad_tag(event, file)
                 if len(stack) >= MAX_DEPTH:
                     raise LoadError(f"nesting deeper than {MAX_DEPTH} levels", at(event.start_mark))
+                written += 1
+                if written > max_values:
+                    raise LoadError(f"the file holds more than {max_values} values (raise "
+                                    "the limit with --max-values)", at(event.start_mark))
                 container = {} if isinstance(event, ev.MappingStartEvent) else []
                 path = _child_path(stack)
                 if stack and isinstance(stack[-1][0], dict) and stack[-1][2] is _NO_KEY:
@@ -196,7 +236,7 @@ def _child_path(stack) -> tuple:
     return path + (key,)
 
 
-def load_file(path: str, max_bytes: int = MAX_FILE_BYTES) -> Document:
+def load_file(path: str, max_bytes: int = MAX_FILE_BYTES, **counts) -> Document:
     """Read and parse a scene file, checking its size and encoding first."""
     import os
 
@@ -209,10 +249,10 @@ def load_file(path: str, max_bytes: int = MAX_FILE_BYTES) -> Document:
                         "(raise it with --max-file-bytes)", Span(path, 1, 1))
     with open(path, "rb") as f:
         raw = f.read()
-    return load_bytes(raw, path)
+    return load_bytes(raw, path, **counts)
 
 
-def load_bytes(raw: bytes, file: str) -> Document:
+def load_bytes(raw: bytes, file: str, **counts) -> Document:
     """Decode UTF-8 bytes (reporting the first bad byte's line) and parse them."""
     if b"\x00" in raw:
         line = raw[: raw.index(b"\x00")].count(b"\n") + 1
@@ -228,4 +268,4 @@ def load_bytes(raw: bytes, file: str) -> Document:
                         Span(file, line, col)) from None
     if text.startswith("\ufeff"):
         text = text[1:]
-    return load_text(text, file)
+    return load_text(text, file, **counts)

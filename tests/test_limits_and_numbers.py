@@ -48,3 +48,30 @@ def test_uses_of_definitions_count_against_max_instances(scene_file, tmp_path):
     r = run_cli(scene, "-o", str(tmp_path / "b.pov"), "--max-instances", "19")
     assert r.returncode == 2, r.stderr
     assert r.stderr.startswith(f"{scene}:30:5: error: 'row' stands for 10 objects"), r.stderr
+
+
+def _spheres(n):
+    return HEAD + "objects:\n" + "".join(
+        f"  - sphere: {{center: [{i}, 0, 0], radius: 0.5}}\n    material: {{pigment: [1, 0, 0]}}\n"
+        for i in range(n))
+
+
+def test_values_written_in_the_file_have_their_own_raisable_limit(scene_file, tmp_path):
+    scene = scene_file(_spheres(200))      # about 2000 values, no alias
+    out = str(tmp_path / "out.pov")
+    r = run_cli(scene, "-o", out, "--max-values", "1000")
+    assert r.returncode == 2, r.stderr
+    assert "the file holds more than 1000 values (raise the limit with --max-values)" in r.stderr
+    assert "alias" not in r.stderr
+    assert run_cli(scene, "-o", out, "--max-values", "5000").returncode == 0
+
+
+def test_alias_expansions_are_counted_apart_from_written_values(scene_file, tmp_path):
+    text = HEAD + "objects:\n  - &s {sphere: {center: [0, 0, 0], radius: 1}}\n" + \
+        "  - *s\n" * 100                # 100 aliases repeat 7 values each
+    scene = scene_file(text)
+    out = str(tmp_path / "out.pov")
+    r = run_cli(scene, "-o", out, "--max-alias-values", "699", "--max-values", "200")
+    assert r.returncode == 2 and "aliases repeat more than 699 values" in r.stderr, r.stderr
+    r = run_cli(scene, "-o", out, "--max-alias-values", "700", "--max-values", "200")
+    assert r.returncode == 0, r.stderr
