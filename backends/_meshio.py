@@ -33,7 +33,7 @@ def progress(options: dict):
 
 def solids(scene, options):
     ev = print_solids(scene, quality(options), options.get("strict", False), progress(options),
-                      options.get("only"))
+                      options.get("only"), options.get("max_triangles"))
     options.setdefault("warnings", []).extend(ev.warnings)
     if options.get("report"):
         from gencompile.report import printability
@@ -80,7 +80,7 @@ def printable_arrays(solid, options: dict) -> tuple:
 
 def parts(scene, options):
     ev = display_parts(scene, quality(options), options.get("strict", False), progress(options),
-                       options.get("only"))
+                       options.get("only"), options.get("max_triangles"))
     options.setdefault("warnings", []).extend(ev.warnings)
     return ev.parts
 

@@ -250,14 +250,12 @@ class PovGenerator:
             v = getattr(f, k)
             if v is None and needs_full and k in _POV_FINISH_DEFAULTS:
                 v = _POV_FINISH_DEFAULTS[k]
-            if v is None or (k in base and base[k] == v):
+            if v is None or (np.ndim(v) == 0 and k in base and base[k] == v):
                 continue
             if k == "metallic":
                 items.append("metallic" if v else "metallic 0")
-            elif k == "emission":
-                items.append(f"emission {num(v)}")
-            else:
-                items.append(f"{k} {num(v)}")
+            else:   # one value, or a column of per-instance values inside instances()
+                items.append(f"{k} {self.scalar(v)}")
         return f"finish {{ {' '.join(items)} }}"
 
     def normal(self, n: ir.Normal) -> str:
@@ -393,6 +391,8 @@ class PovGenerator:
 
 
 def _material_batched(m: ir.Material) -> bool:
+    if m.finish is not None and any(np.ndim(getattr(m.finish, k)) for k in ir.Finish.FIELDS):
+        return True
     p = m.pigment
     if p is not None:
         if p.color is not None and np.ndim(p.color.rgb) > 1:

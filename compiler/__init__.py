@@ -61,6 +61,7 @@ def compile(source, target: str = "pov", params: dict | None = None,
     scene = build(source, params, limits)
     options = {} if options is None else options
     options.setdefault("max_output_bytes", limits.max_output_bytes)
+    options.setdefault("max_triangles", limits.max_triangles)
     out = backends.get(target).emit(scene, options)
     size = sum(map(len, out.values())) if isinstance(out, dict) else len(out)
     if size > limits.max_output_bytes:

@@ -37,6 +37,8 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--max-expr-chars", type=int, default=d.max_expr_chars)
         p.add_argument("--max-output-bytes", type=int, default=d.max_output_bytes)
         p.add_argument("--max-file-bytes", type=int, default=d.max_file_bytes)
+        p.add_argument("--max-triangles", type=int, default=d.max_triangles,
+                       help=f"triangles in a mesh output (default {d.max_triangles})")
         p.add_argument("--max-values", type=int, default=d.max_values,
                        help=f"values written in the scene file (default {d.max_values})")
         p.add_argument("--max-alias-values", type=int, default=d.max_alias_values,
@@ -107,7 +109,8 @@ def _limits(a) -> Limits:
     return Limits(max_instances=a.max_instances, max_calls=a.max_calls, max_depth=a.max_depth,
                   max_expr_chars=a.max_expr_chars,
                   max_output_bytes=a.max_output_bytes, max_file_bytes=a.max_file_bytes,
-                  max_values=a.max_values, max_alias_values=a.max_alias_values)
+                  max_values=a.max_values, max_alias_values=a.max_alias_values,
+                  max_triangles=a.max_triangles)
 
 
 def _default_output(scene: str, ext: str) -> str:

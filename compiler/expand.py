@@ -403,7 +403,7 @@ class Expander:
         if "finish" in v:
             m.finish = self._finish(v["finish"], path + ("finish",), env)
             over.append("finish")
-            m.self_lit = bool(m.finish.ambient == 1 and m.finish.diffuse == 0)
+            m.self_lit = bool(np.all(m.finish.ambient == 1) and np.all(m.finish.diffuse == 0))
         if "normal" in v:
             m.normal = self._normal(v["normal"], path + ("normal",), env)
             over.append("normal")
@@ -479,8 +479,16 @@ class Expander:
             f = ir.Finish(library=name, **lib.METAL_FINISHES[name])
         for k in ir.Finish.FIELDS:
             if k in v:
-                setattr(f, k, bool(v[k]) if k == "metallic" else self.scalar(v[k], path + (k,), env))
+                setattr(f, k, bool(v[k]) if k == "metallic" else self._per_instance(v[k], path + (k,), env))
         return f
+
+    def _per_instance(self, v, path, env):
+        """A number that may differ per instance of a generator (a column, as colours)."""
+        a = self.number(v, path, env)
+        if a.ndim and env.n is None:
+            raise ExpandError("this value cannot differ per instance of a generator",
+                              self.span(path))
+        return a if a.ndim else float(a)
 
     def _normal(self, v, path, env) -> ir.Normal:
         pats = [k for k in v if k in lib.NORMAL_PATTERNS]
@@ -1027,6 +1035,11 @@ def _gather_env(env: _Env, idx) -> _Env:
 
 
 def _gather_material(m: ir.Material, idx) -> ir.Material:
+    if idx is not None and m.finish is not None:
+        f = m.finish
+        fields = {k: getattr(f, k)[idx] for k in ir.Finish.FIELDS if np.ndim(getattr(f, k)) == 1}
+        if fields:
+            m = replace(m, finish=replace(f, **fields))
     p = m.pigment
     if idx is None or p is None:
         return m

@@ -30,6 +30,9 @@ except ImportError as e:  # only the mesh targets need it
     _IMPORT_ERROR = e
 
 
+MAX_SEGMENTS = 1024     # per full circle: a sphere of 1024 segments is ~1M triangles
+
+
 @dataclass(frozen=True)
 class Quality:
     """Tessellation: `segments` per full circle, or OpenSCAD-style angle and edge size.
@@ -42,6 +45,17 @@ class Quality:
     fa: float = 12.0          # degrees per segment at most
     fs: float = 0.0           # segment length at most, in scene units (0: off)
     min_segments: int = 8
+
+    def __post_init__(self):
+        from .diagnostics import GenCompileError
+        if self.segments is not None and not 3 <= self.segments <= MAX_SEGMENTS:
+            raise GenCompileError(f"--segments must be between 3 and {MAX_SEGMENTS}, not "
+                                  f"{self.segments}")
+        if not (math.isfinite(self.fa) and 360 / MAX_SEGMENTS <= self.fa <= 360):
+            raise GenCompileError(f"--fa must be between {360 / MAX_SEGMENTS:g} and 360 "
+                                  f"degrees (at most {MAX_SEGMENTS} segments), not {self.fa:g}")
+        if not (math.isfinite(self.fs) and self.fs >= 0):
+            raise GenCompileError(f"--fs must be 0 (off) or a positive length, not {self.fs:g}")
 
     def circle(self, radius: float) -> int:
         if self.segments:
@@ -455,18 +469,20 @@ def selected(scene: ir.Scene, only=None) -> list:
 
 
 def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
-                  progress=None, only=None) -> Evaluation:
+                  progress=None, only=None, max_triangles=None) -> Evaluation:
     """Meshes for viewers: unions kept as members, instance sets kept as placements."""
     def one(ev, out, k, obj):
         _display(ev, obj, np.eye(4), None, _object_name(obj, k), out.parts)
-    return _each_object(scene, quality, strict, progress, only, one)
+    return _each_object(scene, quality, strict, progress, only, one, max_triangles)
 
 
-def _each_object(scene, quality, strict, progress, only, visit) -> Evaluation:
+def _each_object(scene, quality, strict, progress, only, visit, max_triangles) -> Evaluation:
     """Run visit(evaluator, evaluation, index, object) over the selected top-level objects."""
     ev = Evaluator(scene, quality, strict, progress)
     out = Evaluation()
     objs = selected(scene, only)
+    if max_triangles is not None:
+        check_triangle_budget([o for _, o in objs], quality, max_triangles)
     for done, (k, obj) in enumerate(objs, 1):
         n_parts, n_solids = len(out.parts), len(out.solids)
         visit(ev, out, k, obj)
@@ -508,11 +524,12 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
         t = n.template
         tmat = _resolve_material(t, mat)
         base, mats = ev.template_and_placements(n)
-        if base is not None and not _material_varies(tmat):
+        if base is not None and not _material_varies(tmat) and not _finish_varies(tmat):
             v, f = mesh_arrays(ev.check(base, n, "the instance template"))
             parts.append(Part(n.name or name, v, f, tmat, m @ mats, n.span))
             return
-        if base is not None:   # one colour per instance: one mesh with vertex colours
+        if base is not None and not _finish_varies(tmat):   # one colour per instance: one
+            # mesh with vertex colours
             v, f = mesh_arrays(ev.check(base, n, "the instance template"))
             parts.append(_baked(n.name or name, v, f, tmat, m @ mats, n.span))
             return
@@ -553,23 +570,76 @@ def _material_varies(m: ir.Material | None) -> bool:
     return np.ndim(m.pigment.color.rgb) > 1
 
 
+def _finish_varies(m: ir.Material | None) -> bool:
+    return m is not None and m.finish is not None and \
+        any(np.ndim(getattr(m.finish, k)) for k in ir.Finish.FIELDS)
+
+
 def _material_at(m: ir.Material | None, k: int):
+    from dataclasses import replace
+    if _finish_varies(m):
+        f = m.finish
+        m = replace(m, finish=replace(f, **{name: float(getattr(f, name)[k])
+                                             for name in ir.Finish.FIELDS
+                                             if np.ndim(getattr(f, name))}))
     if not _material_varies(m):
         return m
-    from dataclasses import replace
     c = m.pigment.color
     return replace(m, pigment=replace(m.pigment, color=replace(c, rgb=c.rgb[k])))
 
 
 def print_solids(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
-                 progress=None, only=None) -> Evaluation:
+                 progress=None, only=None, max_triangles=None) -> Evaluation:
     """One closed manifold solid per top-level object (those with a finite mesh)."""
     def one(ev, out, k, obj):
         s = ev.solid(obj)
         if s is not None and s.num_tri() > 0:
             out.solids.append(Solid(_object_name(obj, k), ev.check(s, obj, "the object"),
                                     obj.material, obj.span))
-    return _each_object(scene, quality, strict, progress, only, one)
+    return _each_object(scene, quality, strict, progress, only, one, max_triangles)
+
+
+# ---------------------------------------------------------------- budget
+
+
+def check_triangle_budget(objects, quality: Quality, max_triangles: int) -> None:
+    """Refuse, before any mesh is built, objects whose tessellation would make more than
+    `max_triangles` triangles (an upper estimate: every primitive meshed in full)."""
+    from .diagnostics import LimitError
+    defs: dict = {}
+    total = 0
+    for obj in objects:
+        total += estimated_triangles(obj, quality, defs)
+        if total > max_triangles:
+            raise LimitError(f"the mesh output would have about {total:.3g} triangles, more "
+                             f"than the limit of {max_triangles} (lower --segments or --fa, "
+                             "or raise it with --max-triangles)", obj.span)
+
+
+def estimated_triangles(n: ir.Node, q: Quality, defs: dict) -> float:
+    """An upper estimate of the triangles meshing node `n` makes."""
+    def circle(r):
+        return q.circle(float(np.max(np.abs(np.asarray(r, dtype=float)))))
+    if isinstance(n, ir.CSG):
+        return sum(estimated_triangles(c, q, defs) for c in n.children)
+    if isinstance(n, ir.InstanceSet):
+        return n.count * estimated_triangles(n.template, q, defs)
+    if isinstance(n, ir.Use):
+        name = n.definition.name
+        if name not in defs:
+            defs[name] = estimated_triangles(n.definition.body, q, defs)
+        return defs[name]
+    if isinstance(n, ir.Sphere):
+        k = circle(n.radius)
+        return k * k / 2.0
+    if isinstance(n, ir.Cylinder):
+        return 4.0 * circle(n.radius)
+    if isinstance(n, ir.Cone):
+        return 4.0 * circle(np.maximum(np.max(n.base_radius), np.max(n.cap_radius)))
+    if isinstance(n, ir.Torus):
+        major = np.asarray(n.major, dtype=float) + np.asarray(n.minor, dtype=float)
+        return 2.0 * circle(major) * circle(n.minor)
+    return 12.0     # a box; a plane trims and adds a face
 
 
 # ---------------------------------------------------------------- frames

@@ -188,3 +188,13 @@ def test_a_yaml_list_is_a_vector_in_params_materials_and_template_args():
     with pytest.raises(gencompile.GenCompileError, match="a vector has 3 components, not 2"):
         build("define:\n  dot: {params: [p], sphere: {center: p, radius: 1}}\n"
               "objects:\n  - dot: {p: [1, 2]}\n")
+
+
+def test_per_instance_finish_values_are_columns_not_a_python_loop():
+    s = build("params: {N: 1000}\nobjects:\n  - repeat: {t: {from: 1, to: N}}\n"
+              "    sphere: {radius: 0.3, center: [t, 0, 0]}\n"
+              "    material: {pigment: Red, finish: {ambient: t/N, phong: 0.5}}\n")
+    (inst,) = s.objects
+    assert isinstance(inst, ir.InstanceSet) and inst.count == 1000
+    fin = inst.template.material.finish
+    assert fin.ambient.shape == (1000,) and fin.ambient[-1] == 1 and fin.phong == 0.5

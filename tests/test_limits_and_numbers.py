@@ -75,3 +75,27 @@ def test_alias_expansions_are_counted_apart_from_written_values(scene_file, tmp_
     assert r.returncode == 2 and "aliases repeat more than 699 values" in r.stderr, r.stderr
     r = run_cli(scene, "-o", out, "--max-alias-values", "700", "--max-values", "200")
     assert r.returncode == 0, r.stderr
+
+
+@pytest.mark.parametrize("option", [["--segments", "20000"], ["--segments", "2"], ["--fa", "0"],
+                                    ["--fa", "0.01"], ["--fs", "-1"]])
+def test_tessellation_options_are_bounded(option, scene_file, tmp_path):
+    scene = scene_file(HEAD + "objects:\n  - sphere: {radius: 1}\n")
+    r = run_cli(scene, "-t", "stl", "-o", str(tmp_path / "out.stl"), *option)
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith(f"gencompile: error: {option[0]} must be"), r.stderr
+
+
+def test_a_mesh_output_is_refused_before_it_is_built_when_too_many_triangles(scene_file, tmp_path):
+    # 100 000 per-instance-coloured spheres of 64 segments: about 2e8 triangles (baked
+    # into one mesh, this was a MemoryError).
+    scene = scene_file(HEAD + "objects:\n  - repeat: {i: {from: 1, to: 100000}}\n"
+                       "    sphere: {radius: 1, center: [i, 0, 0]}\n    material: [i/100000, 0, 0]\n")
+    for target in ("glb", "stl"):
+        r = run_cli(scene, "-t", target, "-o", str(tmp_path / f"out.{target}"), "--segments", "64")
+        assert r.returncode == 2, r.stderr
+        assert r.stderr.startswith(f"{scene}:5:5: error: the mesh output would have about 2.05e+08 "
+                                   "triangles, more than the limit of 20000000"), r.stderr
+    r = run_cli(scene, "-t", "glb", "-o", str(tmp_path / "small.glb"), "--segments", "8",
+                "--max-triangles", "4000000")
+    assert r.returncode == 0, r.stderr
