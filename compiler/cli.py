@@ -37,6 +37,9 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--max-expr-chars", type=int, default=d.max_expr_chars)
         p.add_argument("--max-output-bytes", type=int, default=d.max_output_bytes)
         p.add_argument("--max-file-bytes", type=int, default=d.max_file_bytes)
+        p.add_argument("--max-loop-objects", type=int, default=d.max_loop_objects,
+                       help="objects from generators that expand one instance at a time "
+                            f"(default {d.max_loop_objects})")
         p.add_argument("--max-triangles", type=int, default=d.max_triangles,
                        help=f"triangles in a mesh output (default {d.max_triangles})")
         p.add_argument("--max-values", type=int, default=d.max_values,
@@ -110,7 +113,7 @@ def _limits(a) -> Limits:
                   max_expr_chars=a.max_expr_chars,
                   max_output_bytes=a.max_output_bytes, max_file_bytes=a.max_file_bytes,
                   max_values=a.max_values, max_alias_values=a.max_alias_values,
-                  max_triangles=a.max_triangles)
+                  max_triangles=a.max_triangles, max_loop_objects=a.max_loop_objects)
 
 
 def _default_output(scene: str, ext: str) -> str:

@@ -28,6 +28,8 @@ MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", 
              "no_shadow", "name", "repeat")
 # Every backend walks the CSG tree recursively: deeper trees would exhaust the stack.
 MAX_CSG_NESTING = 100
+# What one object costs when a generator expands member by member (measured).
+LOOP_BYTES, LOOP_SECONDS = 2000, 100e-6
 TRANSFORM_KEYS = ("translate", "rotate", "scale", "matrix", "transform")
 
 COLOR_NAMES = {name: Value(True, np.array(rgb, dtype=float)) for name, rgb in lib.COLORS.items()}
@@ -984,8 +986,25 @@ class Expander:
         for i in range(m):
             scope = env.names.copy()
             scope.update({k: Value(False, np.asarray(v[i])) for k, v in cols.items()})
-            out.extend(self.node(body, path, env.child(scope)))
+            nodes = self.node(body, path, env.child(scope))
+            if i == 0:
+                each = max(1, sum(_leaves(n, self._def_sizes) for n in nodes))
+                self._check_loop_budget(m, each, path)
+            out.extend(nodes)
         return out
+
+    def _check_loop_budget(self, members, each, path):
+        """Refuse a generator expanded member by member whose estimated cost (about
+        LOOP_BYTES and LOOP_SECONDS per object) passes --max-loop-objects."""
+        total = members * each
+        if total > self.limits.max_loop_objects:
+            raise LimitError(
+                f"this generator cannot be evaluated over arrays (a value that must be one "
+                f"number differs per instance, or CSG other than a union holds a generator) "
+                f"and expands one instance at a time: {total} objects, about "
+                f"{total * LOOP_BYTES / 1e9:.1f} GB and {total * LOOP_SECONDS:.0f} s, more "
+                f"than the limit of {self.limits.max_loop_objects} (raise it with "
+                "--max-loop-objects)", self.span(path + ("repeat",)))
 
 
 def _leaves(n: ir.Node, def_sizes: dict) -> int:

@@ -12,6 +12,7 @@ class Limits:
     max_expr_chars: int = 4000          # characters in one expression
     max_output_bytes: int = 2 * 1024 ** 3
     max_file_bytes: int = 16 * 1024 * 1024
+    max_loop_objects: int = 500_000     # from generators expanded one member at a time
     max_triangles: int = 20_000_000     # in one mesh output (estimated before meshing)
     max_values: int = 4_000_000         # values written in the scene file
     max_alias_values: int = 1_000_000   # values repeated by YAML aliases

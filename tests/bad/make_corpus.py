@@ -154,6 +154,9 @@ CASES = {
     "recursion_self_definition": "define:\n  t: {union: [{t: }]}\nobjects:\n  - t:\n",
     "generator_huge": obj("  - repeat: {t: {from: 0, to: 1e12}}\n    sphere: {radius: 1}\n"),
     "generator_huge_product": obj("  - repeat: {i: {from: 0, to: 1e6}, j: {from: 0, to: 1e6}}\n    sphere: {radius: 1}\n"),
+    "generator_slow_fallback": obj("  - repeat: {t: {from: 1, to: 1000000}}\n    sphere: {radius: 0.3}\n"
+                                   "    material: {pigment: {pattern: bozo, turbulence: t, "
+                                   "color_map: [[0, Red], [1, Blue]]}}\n"),
     "generator_huge_count": obj("  - repeat: {t: {from: 0, to: 1, count: 1e12}}\n    sphere: {radius: 1}\n"),
     # --- semantic errors
     "camera_same_points": "camera: {location: [1, 1, 1], look_at: [1, 1, 1]}\nobjects: []\n",
