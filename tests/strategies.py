@@ -32,11 +32,41 @@ pos = st.floats(0.1, 3, allow_nan=False).map(lambda v: round(v, 3))
 coord = st.floats(-3, 3, allow_nan=False).map(lambda v: round(v, 3))
 vec3 = st.lists(coord, min_size=3, max_size=3)
 colours = st.sampled_from(["Red", "Green", "Blue", "White", "Yellow", "[0.2, 0.4, 0.6]",
-                           "White*0.5"])
+                           "White*0.5", [0.9, 0.5, 0.1], [0.2, 0.8, 0.4, 0, 0.3]])
+PATTERNS = ["bozo", "granite", "agate", "marble", "wood", "spotted", "leopard", "onion",
+            "gradient_x", "gradient_y", "gradient_z", "checker", "wrinkles", "ripples",
+            "waves", "dents", "bumps"]
+NORMALS = ["bumps", "dents", "wrinkles", "ripples", "waves"]
+FINISH_BASES = ["F_MetalA", "F_MetalB", "F_MetalC", "F_MetalD", "F_MetalE"]
+amount = st.sampled_from([0, 0.1, 0.5, 1])
+
+
+def _pigment(pattern, turb, scale):
+    cmap = [[0, "Red"], [1, "Blue"]] if pattern == "checker" else [[0, "Red"], [0.5, "White"],
+                                                                    [1, [0, 0, 1]]]
+    p = {"pattern": pattern, "color_map": cmap, "scale": scale}
+    if turb:
+        p["turbulence"] = turb
+    return p
+
+
+pigments = st.one_of(colours, st.builds(_pigment, st.sampled_from(PATTERNS),
+                                        st.sampled_from([0, 0.5]), pos))
+finishes = st.one_of(
+    st.sampled_from(FINISH_BASES),
+    st.fixed_dictionaries({}, optional={
+        "base": st.sampled_from(FINISH_BASES), "ambient": amount, "diffuse": amount,
+        "specular": amount, "roughness": st.sampled_from([0.01, 0.05]),
+        "brilliance": st.sampled_from([1, 6]), "reflection": amount,
+        "metallic": st.booleans(), "phong": amount, "emission": amount}))
+normals = st.builds(lambda k, a, sc: {k: a, "scale": sc}, st.sampled_from(NORMALS), amount, pos)
 materials = st.one_of(
     st.sampled_from(["Chrome_Metal", "T_Chrome_5E", "T_Brass_3C", "Red", "Blue"]),
     st.builds(lambda c, r: {"pigment": c, "finish": {"reflection": r, "specular": 0.5}},
               colours, st.sampled_from([0, 0.2, 0.8])),
+    st.fixed_dictionaries({}, optional={
+        "base": st.sampled_from(["Chrome_Metal", "T_Copper_2A"]), "pigment": pigments,
+        "finish": finishes, "normal": normals}),
 )
 
 
@@ -66,22 +96,76 @@ def _with_modifiers(node, mods):
 
 
 modifiers = st.fixed_dictionaries({}, optional={
-    "translate": vec3, "rotate": vec3, "scale": pos, "material": materials})
+    "translate": vec3, "rotate": vec3, "scale": st.one_of(pos, st.lists(pos, min_size=3, max_size=3)),
+    "material": materials, "hollow": st.booleans(), "no_shadow": st.booleans(),
+    "matrix": st.just([1, 0, 0, 0.2, 1, 0, 0, 0, 1, 0, 0.5, 0]),
+    "transform": st.just([{"rotate": [0, 30, 0]}, {"translate": [0.5, 0, 0]}, {"scale": 1.2}])})
 
 leaf_nodes = st.builds(_with_modifiers, primitives, modifiers)
 nodes = st.recursive(
     leaf_nodes,
-    lambda children: st.builds(
-        lambda op, kids, mods: _with_modifiers({op: kids}, mods),
-        st.sampled_from(["union", "merge", "intersection", "difference"]),
-        st.lists(children, min_size=1, max_size=3), modifiers),
+    lambda children: st.one_of(
+        st.builds(lambda op, kids, mods: _with_modifiers({op: kids}, mods),
+                  st.sampled_from(["union", "merge", "intersection", "difference"]),
+                  st.lists(children, min_size=1, max_size=3), modifiers),
+        st.builds(lambda op, kid, n, d: {op: [kid, {"plane": {"normal": n, "distance": d}}]},
+                  st.sampled_from(["intersection", "difference"]), children,
+                  st.sampled_from(["y", [1, 1, 0], "-z"]), st.sampled_from([0, 0.5])),
+        st.builds(lambda c, a, b: {"if": c, "then": a, "else": b},
+                  st.sampled_from(["1", "0", "k > 1"]), children, children),
+        st.builds(lambda kid: {"repeat": {"i": [0, 1, 2]}, "union": [kid], "translate": "[i, 0, 0]"},
+                  children),
+    ),
     max_leaves=5)
 
+cameras = st.builds(
+    lambda kind, loc, extra: {"type": kind, "location": loc, **extra},
+    st.sampled_from(["perspective", "orthographic", "fisheye"]),
+    st.sampled_from([[0, 2, -8], [5, 5, -5], [-6, 3, 2]]),
+    st.fixed_dictionaries({"look_at": st.just([0, 0, 0])}, optional={
+        "angle": st.sampled_from([40, 90]), "sky": st.just([0, 1, 0.1]),
+        "up": st.just([0, 1, 0]), "right": st.just([1.5, 0, 0]),
+        "rotate": st.just([0, 10, 0]), "normal": st.just({"bumps": 0.05, "scale": 0.5})}))
+lights = st.lists(st.one_of(
+    st.just({"location": [10, 10, -10]}),
+    st.builds(lambda c, sh: {"location": [-5, 8, -5], "color": c, "shadowless": sh},
+              colours, st.booleans()),
+    st.just({"location": [0, 10, 0], "color": "White*0.8",
+             "spotlight": {"point_at": [0, 0, 0], "radius": 10, "falloff": 20, "tightness": 5}})),
+    min_size=1, max_size=3)
+settings = st.fixed_dictionaries({}, optional={
+    "max_trace_level": st.sampled_from([5, 25]), "assumed_gamma": st.just(1.0),
+    "ambient_light": colours,
+    "radiosity": st.one_of(st.sampled_from(["Radiosity_Fast", "Radiosity_Debug"]),
+                           st.just({"preset": "Radiosity_Debug", "count": 20}))})
+environments = st.fixed_dictionaries({}, optional={
+    "background": colours,
+    "fog": st.one_of(st.just({"distance": 20, "color": [0.9, 0.9, 1]}),
+                     st.just({"type": "ground", "distance": 5, "color": "White",
+                              "offset": 0.5, "alt": 1, "turbulence": [0.5, 0.2, 0.5]}))})
+DEFINITIONS = {"ball": {"sphere": {"radius": 0.4}},
+               "stack": {"params": {"n": 2, "c": [0, 0, 0]}, "if": "n > 0",
+                         "then": {"union": [{"box": {"corner1": "c", "corner2": "c + [1, 0.3, 1]"}},
+                                            {"stack": {"n": "n - 1", "c": "c + 0.3*y"}}]},
+                         "else": {"ball": None, "translate": "c"}}}
+uses = st.builds(lambda which, mods: _with_modifiers(which, mods),
+                 st.sampled_from([{"ball": None}, {"stack": {"n": 2}}, {"stack": {"n": "k"}}]),
+                 modifiers)
+
+
+def _scene(objs, cam, lights_, settings_, env, default):
+    scene = {"params": {"k": 2}, "camera": cam, "lights": lights_, "define": DEFINITIONS,
+             "objects": objs}
+    for key, value in (("settings", settings_), ("environment", env), ("default", default)):
+        if value:
+            scene[key] = value
+    return scene
+
+
 scenes = st.builds(
-    lambda objs, cam: {"camera": {"location": cam, "look_at": [0, 0, 0]},
-                       "lights": [{"location": [10, 10, -10]}], "objects": objs},
-    st.lists(nodes, min_size=1, max_size=3),
-    st.sampled_from([[0, 2, -8], [5, 5, -5], [-6, 3, 2]]))
+    _scene, st.lists(st.one_of(nodes, uses), min_size=1, max_size=3), cameras, lights,
+    settings, environments,
+    st.one_of(st.just({}), st.builds(lambda f: {"finish": f}, finishes)))
 
 
 def scene_text(scene: dict) -> str:

@@ -1,9 +1,10 @@
 """Property-based tests and bounded fuzzing (hypothesis); bench/fuzz.py runs them longer.
 
 - the expression parser and the loader only ever raise the user-error family;
-- random valid scenes compile to every target without an internal error, twice to the
-  same bytes; a sample of their SDL is parsed by the real POV-Ray; STL outputs are
-  closed, manifold solids.
+- random valid scenes (every documented construct: patterns, normals, finishes, lights,
+  camera types, fog, settings, definitions, templates) compile to every target without
+  an internal error, twice to the same bytes; a sample of their SDL is rendered by the
+  real POV-Ray; STL outputs are closed, manifold solids.
 """
 import os
 import shutil
@@ -90,3 +91,15 @@ def test_regressions_found_by_fuzzing():
     # A chain of 2000 additions once overflowed the evaluator's recursion.
     with pytest.raises(GenCompileError, match="nested deeper"):
         evaluate("+".join(["1"] * 2000), NAMES)
+
+
+def test_random_scenes_draw_from_every_documented_pattern_normal_and_finish():
+    import json
+
+    from gencompile import materials as lib
+    from gencompile.schema import schema_text
+    text = schema_text()
+    start = text.index('"pattern": {')
+    assert S.PATTERNS == json.loads(text[text.index("[", start):text.index("]", start) + 1])
+    assert S.NORMALS == list(lib.NORMAL_PATTERNS)
+    assert S.FINISH_BASES == list(lib.METAL_FINISHES)
