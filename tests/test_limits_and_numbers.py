@@ -83,7 +83,9 @@ def test_tessellation_options_are_bounded(option, scene_file, tmp_path):
     scene = scene_file(HEAD + "objects:\n  - sphere: {radius: 1}\n")
     r = run_cli(scene, "-t", "stl", "-o", str(tmp_path / "out.stl"), *option)
     assert r.returncode == 2, r.stderr
-    assert r.stderr.startswith(f"gencompile: error: {option[0]} must be"), r.stderr
+    # Refused by the option's own check (argparse) or by the tessellation's bounds.
+    assert f"{option[0]} must be" in r.stderr or f"argument {option[0]}: must be" in r.stderr, \
+        r.stderr
 
 
 def test_a_mesh_output_is_refused_before_it_is_built_when_too_many_triangles(scene_file, tmp_path):

@@ -68,6 +68,8 @@ CASES = {
     "type_fog_no_distance": "environment: {fog: {color: White}}\nobjects: []\n",
     "type_define_not_mapping": "define:\n  thing: 5\nobjects:\n  - thing:\n",
     "type_params_not_names": "define:\n  t: {params: [1], sphere: {radius: 1}}\nobjects:\n  - t: {}\n",
+    "type_param_range_unknown_key": "params: {p: {value: 1, maximum: 2}}\nobjects: []\n",
+    "param_range_min_above_max": "params: {p: {value: 1, min: 2, max: 1}}\nobjects: []\n",
     # --- unknown keys and names ("did you mean")
     "unknown_top_key": "objcts: []\n",
     "unknown_camera_key": "camera: {location: [0, 0, -5], look_at_: [0, 0, 0]}\nobjects: []\n",
@@ -165,6 +167,23 @@ CASES = {
     "plane_zero_normal": obj("  - plane: {normal: [0, 0, 0]}\n"),
     "checker_three_colours": obj("  - plane: {normal: y}\n    material: {pigment: {pattern: checker, color_map: [[0, Red], [0.5, Blue], [1, Green]]}}\n"),
     "pattern_without_map": obj("  - sphere: {radius: 1}\n    material: {pigment: {pattern: bozo}}\n"),
+    # --- strings that would reach an output's syntax (SDL, OBJ, XML, HTML, a terminal)
+    "name_newline_obj_lines": obj('  - sphere: {radius: 1}\n    name: "cube\\nmtllib ../evil.mtl\\nv 1e9 1e9 1e9"\n'),
+    "name_control_char": obj('  - sphere: {radius: 1}\n    name: "a\\x01b"\n'),
+    "name_escape_sequence": obj('  - sphere: {radius: 1}\n    name: "\\e[2J\\e]0;pwned\\a"\n'),
+    "name_line_separator": obj('  - sphere: {radius: 1}\n    name: "a\\Lb"\n'),
+    "name_too_long": obj("  - sphere: {radius: 1}\n    name: " + "n" * 201 + "\n"),
+    "define_key_trailing_newline": 'define:\n  "ball\\n": {sphere: {radius: 1}}\nobjects:\n  - ball:\n',
+    "define_key_sdl_directive": 'define:\n  "b\\n#fopen F \\"p.txt\\" write": {sphere: {radius: 1}}\nobjects: []\n',
+    "material_key_trailing_newline": 'materials:\n  "red\\n": {pigment: Red}\nobjects: []\n',
+    "param_key_trailing_newline": 'params:\n  "p\\n": 1\nobjects: []\n',
+    "repeat_var_trailing_newline": obj('  - repeat: {"t\\n": {from: 0, to: 1}}\n    sphere: {radius: 1}\n'),
+    "call_key_trailing_newline": 'define:\n  ball: {sphere: {radius: 1}}\nobjects:\n  - "ball\\n":\n',
+    "define_key_too_long": "define:\n  " + "d" * 252 + ": {sphere: {radius: 1}}\nobjects: []\n",
+    "nul_byte_mid_line": obj("  - sphere: {radius: 1}\n    name: ab") + "\x00\n",
+    "non_utf8_after_accents": b"objects: []  # caf" + "\u00e9 cr\u00e8me".encode() + b" \xff\n",
+    "control_char_line_six": obj("  - sphere: {radius: 1}\n    name: a\x07b\n"),
+    "escape_byte_in_source": obj("  - sphere: {radius: 1, centre: 0}  # \x1b[2J\n"),
 }
 
 
