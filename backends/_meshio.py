@@ -39,8 +39,20 @@ def solids(scene, options):
         from gencompile.report import printability
         options["report_data"] = printability(ev.solids, options.get("scale", 1.0),
                                               options.get("min_wall", 0.8),
-                                              options.get("units", "mm"))
+                                              options.get("units", "mm"),
+                                              quality(options).fuse_contacts)
     return ev.solids
+
+
+def finish_report(options: dict) -> None:
+    """Give the report its `warnings`: every warning the compile prints, the file-level
+    ones (such as float32 watertightness, known only once the file is written) and each
+    object's."""
+    report = options.get("report_data")
+    if report is None:
+        return
+    report["warnings"] = [w.message for w in options.get("warnings", [])] + \
+        [f"'{o['name']}': {w}" for o in report["objects"] for w in o["warnings"]]
 
 
 def printable_arrays(solid, options: dict) -> tuple:

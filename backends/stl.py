@@ -19,6 +19,7 @@ def emit(scene, options: dict | None = None) -> bytes:
     for s in _meshio.solids(scene, options):
         v, f = _meshio.printable_arrays(s, options)
         meshes.append(trimesh.Trimesh(v, f, process=False))
+    _meshio.finish_report(options)
     if not meshes:
         from gencompile.diagnostics import BackendError
         raise BackendError("the scene has no finite solid to print")

@@ -65,6 +65,7 @@ def emit(scene, options: dict | None = None) -> bytes:
         out.append("    </vertices>\n    <triangles>\n")
         out.append(_meshio.rows('     <triangle v1="%d" v2="%d" v3="%d"/>\n', f))
         out.append("    </triangles>\n   </mesh>\n  </object>\n")
+    _meshio.finish_report(options)
     out.append(" </resources>\n <build>\n")
     for k in range(len(solids)):
         out.append(f'  <item objectid="{k + 2}"/>\n')

@@ -30,6 +30,7 @@ except ImportError as e:  # only the mesh targets need it
     _IMPORT_ERROR = e
 
 
+MAX_FUSE = 0.1          # --fuse-contacts: at most 10% of a part's size
 MAX_SEGMENTS = 1024     # per full circle: a sphere of 1024 segments is ~1M triangles
 
 
@@ -45,6 +46,7 @@ class Quality:
     fa: float = 12.0          # degrees per segment at most
     fs: float = 0.0           # segment length at most, in scene units (0: off)
     min_segments: int = 8
+    fuse_contacts: float = 0.0  # each union member grows by this fraction of its size
 
     def __post_init__(self):
         from .diagnostics import GenCompileError
@@ -54,6 +56,9 @@ class Quality:
         if not (math.isfinite(self.fa) and 360 / MAX_SEGMENTS <= self.fa <= 360):
             raise GenCompileError(f"--fa must be between {360 / MAX_SEGMENTS:g} and 360 "
                                   f"degrees (at most {MAX_SEGMENTS} segments), not {self.fa:g}")
+        if not (math.isfinite(self.fuse_contacts) and 0 <= self.fuse_contacts <= MAX_FUSE):
+            raise GenCompileError(f"--fuse-contacts must be between 0 and {MAX_FUSE:g} (a "
+                                  f"fraction of each part's size), not {self.fuse_contacts:g}")
         if not (math.isfinite(self.fs) and self.fs >= 0):
             raise GenCompileError(f"--fs must be 0 (off) or a positive length, not {self.fs:g}")
 
@@ -380,6 +385,8 @@ class Evaluator:
             pieces = [base.transform(_affine(m)) for m in mats]
         else:
             pieces = [s for k in range(n.count) if (s := self.solid(n.template, k)) is not None]
+        if not _is_union(n.template):
+            pieces = [self.fused(p) for p in pieces]
         if not pieces:
             return []
         if unions.is_dense_chain(pieces):
@@ -401,13 +408,30 @@ class Evaluator:
                 m = _affine(node_matrix(c)) if c.transforms else None
                 parts += [p if m is None else p.transform(m) for p in self.instance_parts(c)]
             elif (s := self.solid(c, i)) is not None:
-                parts.append(s)
+                parts.append(s if _is_union(c) else self.fused(s))
         return parts
+
+    def fused(self, man):
+        """`man` grown about its bounding box's centre by the fraction `fuse_contacts`
+        of its size, so union members that touch only at an edge or a vertex overlap."""
+        f = self.quality.fuse_contacts
+        if not f:
+            return man
+        box = np.asarray(man.bounding_box(), dtype=float)
+        centre = tuple((box[:3] + box[3:]) / 2)
+        return man.translate(tuple(-c for c in centre)).scale((1 + f,) * 3).translate(centre)
 
     def _ticker(self, label: str):
         if self.progress is None:
             return None
         return lambda done, total: self.progress(done, total, label)
+
+
+def _is_union(n: ir.Node) -> bool:
+    """Is `n` a union whose own members are fused (so it is not grown again)?"""
+    if isinstance(n, ir.Use):
+        return _is_union(n.definition.body)
+    return isinstance(n, ir.InstanceSet) or (isinstance(n, ir.CSG) and n.op in ("union", "merge"))
 
 
 def _batched_fields(t: ir.Node) -> list:

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 
-def quality_from(segments, fa, fs):
+def quality_from(segments, fa, fs, fuse_contacts=0.0):
     """A gencompile.mesh.Quality, imported only when a mesh target needs it."""
     from .mesh import Quality
-    return Quality(segments=segments, fa=fa, fs=fs)
+    return Quality(segments=segments, fa=fa, fs=fs, fuse_contacts=fuse_contacts)

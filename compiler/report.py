@@ -57,8 +57,10 @@ def _thinnest_wall(man, v, f, samples: int) -> float:
     return best
 
 
-def printability(solids, scale: float = 1.0, min_wall: float = 0.8, units: str = "mm") -> dict:
-    """The report for `solids` (gencompile.mesh.Solid), in output units (after `scale`)."""
+def printability(solids, scale: float = 1.0, min_wall: float = 0.8, units: str = "mm",
+                 fuse_contacts: float = 0.0) -> dict:
+    """The report for `solids` (gencompile.mesh.Solid), in output units (after `scale`);
+    `fuse_contacts` is the fraction by which union members were grown (--fuse-contacts)."""
     objects = []
     frame = FRAMES["zup"] * scale
     for s in solids:
@@ -85,13 +87,17 @@ def printability(solids, scale: float = 1.0, min_wall: float = 0.8, units: str =
             "thinnest_wall_sampled": None if not np.isfinite(wall) else wall,
             "warnings": warnings,
         })
-    return {"units": units, "frame": "z up, right-handed", "objects": objects}
+    return {"units": units, "frame": "z up, right-handed", "fuse_contacts": fuse_contacts,
+            "objects": objects}
 
 
 def format_report(report: dict) -> str:
     """The report as a few lines of text."""
     u = report["units"]
     lines = []
+    if report.get("fuse_contacts"):
+        lines.append(f"contacts fused: every union member grown by {report['fuse_contacts']:g} "
+                     "of its size (--fuse-contacts)")
     for o in report["objects"]:
         size = " x ".join(f"{x:.4g}" for x in o["bounding_box"]["size"])
         lines.append(f"{visible(o['name'])}: volume {o['volume']:.6g} {u}^3, area {o['surface_area']:.6g} "

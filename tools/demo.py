@@ -18,6 +18,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 GLB_LIMIT = 32 * 1024 * 1024   # bytes: keep the demo's folder small
+FUSE_PYRAMID = 0.01            # --fuse-contacts for the printable Sierpinski pyramid
 
 
 def progress(i: int, n: int, label: str, width: int = 30) -> None:
@@ -38,6 +39,8 @@ def main() -> int:
     import gencompile
     from gencompile.output import write_atomic
     from gencompile.povray import render_sdl
+    from gencompile.diagnostics import source_of
+    from gencompile.mesh_options import quality_from
     from gencompile.report import format_report
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -48,7 +51,8 @@ def main() -> int:
     scenes = sorted(glob.glob(os.path.join(ROOT, "examples", "thesis", "*.yaml"))) + \
         sorted(glob.glob(os.path.join(ROOT, "examples", "*.yaml")))
     os.makedirs(a.out, exist_ok=True)
-    prints = [("fig04", "egb_part", 3.0), ("fig18", "pyramid", 10.0)]
+    # (figure, object, scale, --fuse-contacts): the pyramid's leaves touch at edges
+    prints = [("fig04", "egb_part", 3.0, 0.0), ("fig18", "pyramid", 10.0, FUSE_PYRAMID)]
     steps = len(scenes) + len(prints)
     rows, skipped = [], []
     for i, path in enumerate(scenes):
@@ -70,16 +74,22 @@ def main() -> int:
             skipped.append(name)
         rows.append((name, t1 - t0, res.seconds, glb))
     reports = []
-    for j, (fig, part, scale) in enumerate(prints):
+    for j, (fig, part, scale, fuse) in enumerate(prints):
         progress(len(scenes) + j, steps, f"{fig} {part}")
         rel = f"examples/thesis/{fig}.yaml"
+        printed = []
         for target in ("stl", "3mf"):
-            options = {"only": [part], "scale": scale, "report": target == "3mf"}
+            options = {"only": [part], "scale": scale, "report": True,
+                       "quality": quality_from(None, 12.0, 0.0, fuse)}
             gencompile.compile_to_file(rel, os.path.join(a.out, f"{part}.{target}"), target,
                                        options=options)
+            for w in options["warnings"]:
+                text = f"{part}.{target}: " + w.format(source_of(w.span, {}))
+                if text not in printed:
+                    printed.append(text)
         write_atomic(os.path.join(a.out, f"{part}.report.json"),
                      json.dumps(options["report_data"], indent=2) + "\n")
-        reports.append(format_report(options["report_data"]))
+        reports.append("\n".join(printed + [format_report(options["report_data"])]))
     progress(steps, steps, "done")
     print(f"{'scene':<16} {'compile s':>10} {'render s':>10} {'glb s':>8}")
     for name, c, r, g in rows:

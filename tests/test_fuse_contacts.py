@@ -1,0 +1,91 @@
+"""--fuse-contacts: parts of a union that touch only at an edge or a vertex become one
+solid a slicer takes without repair; the report says so, and lists every warning."""
+import json
+import re
+import shutil
+import subprocess
+import zipfile
+
+import numpy as np
+
+import pytest
+import trimesh
+
+from conftest import requires, run_cli
+
+HEAD = "camera: {location: [0, 0, -5], look_at: [0, 0, 0]}\nlights:\n  - {location: [9, 9, -9]}\n"
+# Two unit cubes sharing only the edge x = 1, y = 1, and a third meeting the first at a vertex.
+EDGE_AND_VERTEX = HEAD + """objects:
+  - union:
+      - box: {corner1: [0, 0, 0], corner2: [1, 1, 1]}
+      - box: {corner1: [1, 1, 0], corner2: [2, 2, 1]}
+      - box: {corner1: [-1, -1, 1], corner2: [0, 0, 2]}
+    name: part
+"""
+
+
+def _read_back(path):
+    """The file as a slicer reads it: float32 positions, vertices merged by position."""
+    if path.suffix == ".stl":
+        return trimesh.load(path, force="mesh")
+    with zipfile.ZipFile(path) as z:
+        model = z.read("3D/3dmodel.model").decode()
+    v = np.array(re.findall(r'x="([^"]+)" y="([^"]+)" z="([^"]+)"', model), dtype=np.float32)
+    f = np.array(re.findall(r'v1="(\d+)" v2="(\d+)" v3="(\d+)"', model), dtype=np.int64)
+    return trimesh.Trimesh(v, f)        # process=True merges vertices at one position
+
+
+def _compile(scene, tmp_path, target, *extra):
+    out, report = tmp_path / f"part.{target}", tmp_path / "report.json"
+    r = run_cli(scene, "-t", target, "-o", str(out), "--report", str(report), *extra)
+    assert r.returncode == 0, r.stderr
+    return out, json.loads(report.read_text()), r.stderr
+
+
+def test_without_fusing_the_report_lists_the_watertightness_warning_it_prints(scene_file,
+                                                                               tmp_path):
+    out, report, stderr = _compile(scene_file(EDGE_AND_VERTEX), tmp_path, "stl")
+    assert "'part' is not watertight at the file's float32 precision" in stderr
+    assert any("not watertight at the file's float32 precision" in w
+               for w in report["warnings"]), report
+    assert any("touch only at a vertex or an edge" in w for w in report["warnings"])
+    printed = [line.split("warning: ", 1)[1] for line in stderr.splitlines()
+               if "warning: " in line]
+    assert printed and all(any(p in w for w in report["warnings"]) for p in printed)
+    assert report["fuse_contacts"] == 0
+    assert not _read_back(out).is_watertight
+
+
+@pytest.mark.parametrize("target", ["stl", "3mf"])
+def test_fused_contacts_read_back_watertight(scene_file, tmp_path, target):
+    out, report, stderr = _compile(scene_file(EDGE_AND_VERTEX), tmp_path, target,
+                                   "--fuse-contacts", "0.01")
+    assert "warning" not in stderr, stderr
+    assert "contacts fused: every union member grown by 0.01 of its size" in stderr
+    assert report["fuse_contacts"] == 0.01 and report["warnings"] == []
+    (obj,) = report["objects"]
+    assert obj["parts"] == 1
+    # each cube grew by 1% about its centre: 0.005 on every side (z up: y and z swap)
+    assert obj["bounding_box"]["size"] == pytest.approx([3.01, 2.01, 3.01], abs=1e-9)
+    mesh = _read_back(out)
+    assert mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0
+
+
+def test_fuse_contacts_is_bounded(scene_file, tmp_path):
+    for value in ("-0.01", "0.5", "nan"):
+        r = run_cli(scene_file(EDGE_AND_VERTEX), "-t", "stl", "-o", str(tmp_path / "x.stl"),
+                    "--fuse-contacts", value)
+        assert r.returncode == 2 and "argument --fuse-contacts: must be" in r.stderr, r.stderr
+        assert not (tmp_path / "x.stl").exists()
+
+
+@requires(shutil.which("prusa-slicer") is None, "PrusaSlicer is installed by `make test`")
+def test_prusaslicer_slices_fused_contacts_without_repair(scene_file, tmp_path):
+    out, _, _ = _compile(scene_file(EDGE_AND_VERTEX), tmp_path,
+                         "stl", "--fuse-contacts", "0.01", "--scale", "10")
+    gcode = tmp_path / "out.gcode"
+    r = subprocess.run(["prusa-slicer", "--export-gcode", str(out), "--output", str(gcode)],
+                       capture_output=True, text=True, timeout=600)
+    log = (r.stdout + r.stderr).lower()
+    assert r.returncode == 0, log[-2000:]
+    assert "error" not in log and "repair" not in log and "manifold" not in log, log[-2000:]
