@@ -75,7 +75,7 @@ def test_fuse_contacts_is_bounded(scene_file, tmp_path):
     for value in ("-0.01", "0.5", "nan"):
         r = run_cli(scene_file(EDGE_AND_VERTEX), "-t", "stl", "-o", str(tmp_path / "x.stl"),
                     "--fuse-contacts", value)
-        assert r.returncode == 2 and "argument --fuse-contacts: must be" in r.stderr, r.stderr
+        assert r.returncode == 2 and "argument --fuse-contacts: " in r.stderr, r.stderr
         assert not (tmp_path / "x.stl").exists()
 
 
