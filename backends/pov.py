@@ -26,6 +26,9 @@ _CHUNK = 65536          # instances formatted per pass
 
 # POV-Ray's own finish defaults, written out where a scene-wide default finish is active
 # so that an explicit finish means exactly what it says.
+# Pattern names of the language that are not single POV-Ray keywords.
+_POV_PATTERN = {"gradient_x": "gradient x", "gradient_y": "gradient y", "gradient_z": "gradient z"}
+
 _POV_FINISH_DEFAULTS = dict(ambient=0.1, diffuse=0.6, brilliance=1.0, specular=0.0,
                             roughness=0.05, reflection=0.0, metallic=False, phong=0.0)
 
@@ -176,6 +179,12 @@ class PovGenerator:
             v = getattr(c, k)
             if v is not None:
                 self.line(f"{k} {self.vec(v)}", 1)
+        if c.right is None:
+            # POV-Ray's default right (1.33, for 4:3 images) scaled to the image's aspect
+            # ratio: the same picture as the default at 4:3, the same proportions at others.
+            up = 1.0 if c.up is None else float(np.linalg.norm(c.up))
+            scale = "" if up == 1.0 else f"*{num(up)}"
+            self.line(f"right 1.33*x*(image_width/image_height)/(4/3){scale}", 1)
         if c.angle is not None:
             self.line(f"angle {num(c.angle)}", 1)
         self.line(f"look_at {self.vec(c.look_at)}", 1)
@@ -226,7 +235,7 @@ class PovGenerator:
     def pigment(self, p: ir.Pigment) -> str:
         if p.pattern is None:
             return f"pigment {{ {self.color(p.color)} }}"
-        items = [p.pattern]
+        items = [_POV_PATTERN.get(p.pattern, p.pattern)]
         if p.turbulence is not None:
             items.append(f"turbulence {num(p.turbulence)}")
         if p.pattern == "checker":  # takes its two colours directly, not a color_map
@@ -250,14 +259,12 @@ class PovGenerator:
             v = getattr(f, k)
             if v is None and needs_full and k in _POV_FINISH_DEFAULTS:
                 v = _POV_FINISH_DEFAULTS[k]
-            if v is None or (k in base and base[k] == v):
+            if v is None or (np.ndim(v) == 0 and k in base and base[k] == v):
                 continue
             if k == "metallic":
                 items.append("metallic" if v else "metallic 0")
-            elif k == "emission":
-                items.append(f"emission {num(v)}")
-            else:
-                items.append(f"{k} {num(v)}")
+            else:   # one value, or a column of per-instance values inside instances()
+                items.append(f"{k} {self.scalar(v)}")
         return f"finish {{ {' '.join(items)} }}"
 
     def normal(self, n: ir.Normal) -> str:
@@ -393,6 +400,8 @@ class PovGenerator:
 
 
 def _material_batched(m: ir.Material) -> bool:
+    if m.finish is not None and any(np.ndim(getattr(m.finish, k)) for k in ir.Finish.FIELDS):
+        return True
     p = m.pigment
     if p is not None:
         if p.color is not None and np.ndim(p.color.rgb) > 1:
