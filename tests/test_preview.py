@@ -406,7 +406,9 @@ def test_ctrl_c_stops_the_preview_cleanly(tmp_path):
     proc, url = start_preview(scene)
     time.sleep(0.5)
     proc.send_signal(signal.SIGINT)
-    assert proc.wait(10) == 0
+    # stopping waits for a build in progress (compiles are not interrupted, renders are):
+    # generous, since a loaded machine makes that build slow; a hang still fails
+    assert proc.wait(60) == 0
     assert "stopped" in proc.stderr.read()
 
 
