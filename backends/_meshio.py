@@ -103,3 +103,46 @@ def material_name(m, index: int) -> str:
     if c is not None and c.name and m.finish is None and m.normal is None:
         return c.name
     return f"material{index}"
+
+
+def placed_bounds(parts) -> tuple | None:
+    """(low, high) corners of the box around every part as placed, or None."""
+    lows, highs = [], []
+    for p in parts:
+        lo, hi = p.vertices.min(axis=0), p.vertices.max(axis=0)
+        if p.placements is None:
+            lows.append(lo)
+            highs.append(hi)
+            continue
+        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                            for z in (lo[2], hi[2])])
+        placed = np.einsum("nij,cj->nci", p.placements[:, :3, :3], corners) + \
+            p.placements[:, None, :3, 3]
+        lows.append(placed.min(axis=(0, 1)))
+        highs.append(placed.max(axis=(0, 1)))
+    if not lows:
+        return None
+    return np.min(lows, axis=0), np.max(highs, axis=0)
+
+
+def contains_point(part, point: np.ndarray) -> bool:
+    """Whether `point` (scene frame) is inside the closed mesh of `part`, or of any of
+    its placements: the winding number of the triangles around it is 1."""
+    v, f = part.vertices, part.triangles
+    lo, hi = v.min(axis=0), v.max(axis=0)
+    if part.placements is None:
+        local = point[None]
+    else:
+        inv = np.linalg.inv(part.placements)
+        local = np.einsum("nij,j->ni", inv[:, :3, :3], point) + inv[:, :3, 3]
+    near = local[np.all((local >= lo) & (local <= hi), axis=1)]
+    for q in near:
+        a, b, c = (v[f[:, k]] - q for k in range(3))
+        la, lb, lc = (np.linalg.norm(x, axis=1) for x in (a, b, c))
+        det = np.einsum("ij,ij->i", a, np.cross(b, c))
+        div = la * lb * lc + np.einsum("ij,ij->i", a, b) * lc + \
+            np.einsum("ij,ij->i", a, c) * lb + np.einsum("ij,ij->i", b, c) * la
+        winding = np.sum(2 * np.arctan2(det, div)) / (4 * np.pi)
+        if abs(winding) > 0.5:
+            return True
+    return False

@@ -11,6 +11,7 @@ import base64
 import json
 import math
 import struct
+from dataclasses import replace
 
 import numpy as np
 
@@ -27,6 +28,12 @@ DESCRIPTION = "glTF 2.0 binary (y up, PBR materials, camera, KHR_lights_punctual
 # Instance sets at least this large use EXT_mesh_gpu_instancing (one node, binary
 # per-instance TRS); smaller ones get one node per instance, which every viewer reads.
 GPU_INSTANCING_MIN = 100_000
+
+# An instance set whose colour varies gets one mesh (sharing one geometry) per distinct
+# colour while it has at most this many, which every viewer reads; with more, one
+# EXT_mesh_gpu_instancing node carries each instance's colour in `_COLOR_0`, so the file
+# grows with the instances, not with their triangles.
+COLOUR_MESHES_MAX = 64
 
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
 _FLOAT, _UINT32 = 5126, 5125
@@ -121,17 +128,18 @@ def _trs_batch(mats: np.ndarray):
     return t, q, s, ok
 
 
-def _instance_nodes(name, mesh_index, t, q, s, ok) -> list:
-    """One glTF node per instance, with only the TRS parts that differ from identity."""
+def _instance_nodes(name, meshes: np.ndarray, t, q, s, ok) -> list:
+    """One glTF node per instance, `name[k]`, with mesh `meshes[k]` and only the TRS
+    parts that differ from identity."""
     has_t = ~np.all(np.abs(t) < 1e-12, axis=1)
     has_q = ~np.all(np.abs(q - [0, 0, 0, 1]) < 1e-9, axis=1)
     has_s = ~np.all(np.abs(s - 1) < 1e-9, axis=1)
-    tl, ql, sl = t.tolist(), q.tolist(), s.tolist()
+    tl, ql, sl, ml = t.tolist(), q.tolist(), s.tolist(), meshes.tolist()
     nodes = []
     for k in range(len(t)):
         node = {"name": f"{name}[{k}]"}
         if ok[k]:
-            node["mesh"] = mesh_index
+            node["mesh"] = ml[k]
             if has_t[k]:
                 node["translation"] = tl[k]
             if has_q[k]:
@@ -161,81 +169,30 @@ def build(scene: ir.Scene, options: dict):
     scale = float(options.get("scale", 1.0))
     warnings = options.setdefault("warnings", [])
     parts = _meshio.parts(scene, options)
-    buf = _Buffer()
-    doc: dict = {"asset": {"version": "2.0", "generator": "gencompile"},
-                 "scene": 0, "scenes": [{"name": scene.source_file, "nodes": []}],
-                 "nodes": [], "meshes": [], "materials": []}
+    w = _Writer(scene, options)
+    doc, buf = w.doc, w.buf
     roots = doc["scenes"][0]["nodes"]
-    mat_index: dict = {}
-    extensions: set = set()
-
-    def material(m):
-        q = pbr(m, scene.default_finish)
-        name = _meshio.material_name(m, len(mat_index))
-        key = (name, q)
-        if key not in mat_index:
-            entry = {"name": name, "pbrMetallicRoughness": {
-                "baseColorFactor": [round(x, 6) for x in q.base_color],
-                "metallicFactor": round(q.metallic, 6), "roughnessFactor": round(q.roughness, 6)}}
-            if any(q.emissive):
-                entry["emissiveFactor"] = [round(x, 6) for x in q.emissive]
-            if q.base_color[3] < 1:
-                entry["alphaMode"] = "BLEND"
-            mat_index[key] = len(doc["materials"])
-            doc["materials"].append(entry)
-        return mat_index[key]
-
-    def mesh(name, v, f, mat, colors=None):
-        attrs = {"POSITION": buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT,
-                                     minmax=True)}
-        if colors is not None:
-            attrs["COLOR_0"] = buf.add(colors.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT)
-        idx = buf.add(f.astype(np.uint32).ravel(), _ELEMENT_ARRAY_BUFFER, "SCALAR", _UINT32)
-        doc["meshes"].append({"name": name, "primitives": [
-            {"attributes": attrs, "indices": idx, "material": material(mat)}]})
-        return len(doc["meshes"]) - 1
-
+    camera = np.asarray(scene.camera.location, dtype=float)
+    group_node = None
     for p in parts:
-        v, f = to_frame(p.vertices, p.triangles, "gltf", scale)
-        if p.placements is None:
-            roots.append(len(doc["nodes"]))
-            doc["nodes"].append({"name": p.name, "mesh": mesh(p.name, v, f, p.material, p.colors)})
+        node = w.part(p, _meshio.contains_point(p, camera))
+        if p.group is None:
+            group_node = None
+            roots.append(node)
             continue
-        mats = matrix_to_frame(p.placements, "gltf")
-        mats[:, :3, 3] *= scale
-        t, q, sc, ok = _trs_batch(mats)
-        if len(mats) >= options.get("gpu_instancing_min", GPU_INSTANCING_MIN) and ok.all():
-            # One node, per-instance TRS in the binary buffer: EXT_mesh_gpu_instancing.
-            attrs = {"TRANSLATION": buf.add(t.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT),
-                     "ROTATION": buf.add(q.astype(np.float32), _ARRAY_BUFFER, "VEC4", _FLOAT),
-                     "SCALE": buf.add(sc.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT)}
-            for a in attrs.values():
-                buf.views[buf.accessors[a]["bufferView"]].pop("target")
-            roots.append(len(doc["nodes"]))
-            doc["nodes"].append({"name": p.name, "mesh": mesh(p.name, v, f, p.material),
-                                 "extensions": {"EXT_mesh_gpu_instancing": {"attributes": attrs}}})
-            extensions.add("EXT_mesh_gpu_instancing")
-            continue
-        parent = {"name": p.name, "children": []}
-        roots.append(len(doc["nodes"]))
-        doc["nodes"].append(parent)
-        shared = mesh(p.name, v, f, p.material) if ok.any() else None
-        first = len(doc["nodes"])
-        doc["nodes"].extend(_instance_nodes(p.name, shared, t, q, sc, ok))
-        parent["children"] = list(range(first, len(doc["nodes"])))
-        for k in np.nonzero(~ok)[0]:   # a shear: bake it into this instance's vertices
-            m = mats[k]
-            vv = v @ m[:3, :3].T + m[:3, 3]
-            ff = f[:, ::-1] if np.linalg.det(m[:3, :3]) < 0 else f
-            node = doc["nodes"][first + int(k)]
-            node["mesh"] = mesh(node["name"], vv, ff, p.material)
+        if group_node is None or doc["nodes"][group_node]["name"] != p.group:
+            group_node = len(doc["nodes"])
+            doc["nodes"].append({"name": p.group, "children": []})
+            roots.append(group_node)
+        doc["nodes"][group_node]["children"].append(node)
 
     _camera(scene, doc, roots, scale, warnings)
-    _lights(scene, doc, roots, scale, extensions)
-    if extensions:
-        doc["extensionsUsed"] = sorted(extensions)
-    if "EXT_mesh_gpu_instancing" in extensions:   # without it, a viewer shows one instance
-        doc["extensionsRequired"] = ["EXT_mesh_gpu_instancing"]
+    _lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(parts))
+    _surroundings(scene, doc)
+    if w.extensions:
+        doc["extensionsUsed"] = sorted(w.extensions)
+    if w.required:   # without it, a viewer would show one instance
+        doc["extensionsRequired"] = sorted(w.required)
     if not doc["meshes"]:
         for k in ("meshes", "materials"):
             doc.pop(k)
@@ -246,6 +203,147 @@ def build(scene: ir.Scene, options: dict):
         for k in ("buffers", "bufferViews", "accessors"):
             doc.pop(k)
     return doc, b"".join(buf.chunks)
+
+
+class _Writer:
+    """Accumulates one document's nodes, meshes, materials and buffer."""
+
+    def __init__(self, scene: ir.Scene, options: dict):
+        self.scene = scene
+        self.scale = float(options.get("scale", 1.0))
+        self.gpu_min = options.get("gpu_instancing_min", GPU_INSTANCING_MIN)
+        self.buf = _Buffer()
+        self.doc = {"asset": {"version": "2.0", "generator": "gencompile"},
+                    "scene": 0, "scenes": [{"name": scene.source_file, "nodes": []}],
+                    "nodes": [], "meshes": [], "materials": []}
+        self.extensions: set = set()
+        self.required: set = set()
+        self._materials: dict = {}
+
+    def material(self, m, double_sided: bool, rgb=None) -> int:
+        q = pbr(m, self.scene.default_finish)
+        if rgb is not None:
+            q = replace(q, base_color=tuple(float(x) for x in rgb) + q.base_color[3:])
+        name = _meshio.material_name(m, len(self._materials)) if rgb is None else \
+            "rgb(" + ",".join(f"{x:.3g}" for x in rgb) + ")"
+        key = (name, q, double_sided)
+        if key not in self._materials:
+            entry = {"name": name, "pbrMetallicRoughness": {
+                "baseColorFactor": [round(x, 6) for x in q.base_color],
+                "metallicFactor": round(q.metallic, 6), "roughnessFactor": round(q.roughness, 6)}}
+            if any(q.emissive):
+                entry["emissiveFactor"] = [round(x, 6) for x in q.emissive]
+            if q.base_color[3] < 1:
+                entry["alphaMode"] = "BLEND"
+            if double_sided:
+                entry["doubleSided"] = True
+            self._materials[key] = len(self.doc["materials"])
+            self.doc["materials"].append(entry)
+        return self._materials[key]
+
+    def geometry(self, v, f, n) -> dict:
+        """A primitive's attributes and indices in the buffer (shared by meshes)."""
+        buf = self.buf
+        return {"attributes": {
+            "POSITION": buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT, minmax=True),
+            "NORMAL": buf.add(n.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT)},
+            "indices": buf.add(f.astype(np.uint32).ravel(), _ELEMENT_ARRAY_BUFFER, "SCALAR",
+                               _UINT32)}
+
+    def mesh(self, name, geometry: dict, material: int) -> int:
+        self.doc["meshes"].append({"name": name, "primitives": [
+            {"attributes": dict(geometry["attributes"]), "indices": geometry["indices"],
+             "material": material}]})
+        return len(self.doc["meshes"]) - 1
+
+    def node(self, entry: dict) -> int:
+        self.doc["nodes"].append(entry)
+        return len(self.doc["nodes"]) - 1
+
+    def part(self, p, double_sided: bool) -> int:
+        """The nodes of one part; returns the index of its root node."""
+        v, f = to_frame(p.vertices, p.triangles, "gltf", self.scale)
+        n = to_frame(p.normals, p.triangles, "gltf")[0]
+        geometry = self.geometry(v, f, n)
+        if p.placements is None:
+            return self.node({"name": p.name, "mesh": self.mesh(
+                p.name, geometry, self.material(p.material, double_sided))})
+        mats = matrix_to_frame(p.placements, "gltf")
+        mats[:, :3, 3] *= self.scale
+        t, q, sc, ok = _trs_batch(mats)
+        if p.instance_colors is None:
+            groups = [(None, np.arange(len(mats)))]
+        else:
+            groups = _colour_groups(p.instance_colors)
+        if groups is None:        # many colours: per-instance colours on GPU instancing
+            if ok.all():
+                return self._gpu_node(p.name, geometry, self.material(p.material, double_sided),
+                                      t, q, sc, p.instance_colors)
+            groups = [(p.instance_colors[k], np.array([k])) for k in range(len(mats))]
+        meshes = np.zeros(len(mats), dtype=np.int64)
+        group_meshes = []
+        for rgb, idx in groups:
+            mi = self.mesh(p.name, geometry, self.material(p.material, double_sided, rgb))
+            meshes[idx] = mi
+            group_meshes.append(mi)
+        if len(mats) == 1 and ok[0]:
+            entry = {"name": p.name, "mesh": int(meshes[0])}
+            _node_transform(entry, mats[0])
+            return self.node(entry)
+        parent = {"name": p.name, "children": []}
+        root = self.node(parent)
+        for (rgb, idx), mi in zip(groups, group_meshes):
+            if len(idx) >= self.gpu_min and ok[idx].all():
+                name = p.name if len(groups) == 1 else f"{p.name}:{mi}"
+                parent["children"].append(self._gpu_node(name, None, None, t[idx], q[idx],
+                                                         sc[idx], None, mesh=mi))
+                meshes[idx] = -1
+        rest = np.nonzero(meshes >= 0)[0]
+        first = len(self.doc["nodes"])
+        nodes = _instance_nodes(p.name, meshes[rest], t[rest], q[rest], sc[rest], ok[rest])
+        for node, k in zip(nodes, rest.tolist()):
+            node["name"] = f"{p.name}[{k}]"
+        self.doc["nodes"].extend(nodes)
+        parent["children"] += list(range(first, len(self.doc["nodes"])))
+        for j in np.nonzero(~ok[rest])[0]:   # a shear: bake it into this instance's vertices
+            m = mats[rest[j]]
+            vv = v @ m[:3, :3].T + m[:3, 3]
+            nn = n @ np.linalg.inv(m[:3, :3])
+            nn /= np.maximum(np.linalg.norm(nn, axis=1, keepdims=True), 1e-300)
+            ff = f[:, ::-1] if np.linalg.det(m[:3, :3]) < 0 else f
+            node = self.doc["nodes"][first + int(j)]
+            material = self.doc["meshes"][int(meshes[rest[j]])]["primitives"][0]["material"]
+            node["mesh"] = self.mesh(node["name"], self.geometry(vv, ff, nn), material)
+        return root
+
+    def _gpu_node(self, name, geometry, material, t, q, s, colors, mesh=None) -> int:
+        """One node drawing every instance: EXT_mesh_gpu_instancing, with `_COLOR_0`
+        (which three.js reads as instance colours) when colours vary."""
+        buf = self.buf
+        attrs = {"TRANSLATION": buf.add(t.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT),
+                 "ROTATION": buf.add(q.astype(np.float32), _ARRAY_BUFFER, "VEC4", _FLOAT),
+                 "SCALE": buf.add(s.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT)}
+        if colors is not None:
+            attrs["_COLOR_0"] = buf.add(colors.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT)
+        for a in attrs.values():
+            buf.views[buf.accessors[a]["bufferView"]].pop("target")
+        self.extensions.add("EXT_mesh_gpu_instancing")
+        self.required.add("EXT_mesh_gpu_instancing")
+        if mesh is None:
+            mesh = self.mesh(name, geometry, material)
+        return self.node({"name": name, "mesh": mesh,
+                          "extensions": {"EXT_mesh_gpu_instancing": {"attributes": attrs}}})
+
+
+def _colour_groups(colors: np.ndarray):
+    """[(rgb, instance indices)] per distinct colour, or None when there are more than
+    COLOUR_MESHES_MAX of them (then the colours go on the instances, see the module)."""
+    key = np.round(colors, 6)
+    uniq, inverse = np.unique(key, axis=0, return_inverse=True)
+    if len(uniq) > COLOUR_MESHES_MAX:
+        return None
+    inverse = inverse.ravel()
+    return [(uniq[j], np.nonzero(inverse == j)[0]) for j in range(len(uniq))]
 
 
 def _camera(scene, doc, roots, scale, warnings):
@@ -281,7 +379,25 @@ def _camera(scene, doc, roots, scale, warnings):
     doc["nodes"].append(node)
 
 
-def _lights(scene, doc, roots, scale, extensions):
+def light_intensity(light: ir.Light, bounds, scale: float = 1.0) -> float:
+    """A POV-Ray light's KHR_lights_punctual intensity in candela (see the README).
+
+    POV-Ray's lights do not fade with distance: a surface facing a light of colour c
+    receives c whatever the distance. A punctual light's illuminance falls off as
+    I/d^2, and viewers shade a Lambertian surface with irradiance/pi, so the light
+    gets I = c * pi * d^2, with d the distance from the light to the centre of the box
+    around the scene's meshes (in output units): the objects there are lit as brightly
+    as in POV-Ray, nearer ones more, farther ones less.
+    """
+    peak = float(np.max(np.clip(np.broadcast_to(light.color.rgb, (3,)), 0, None)))
+    if bounds is None:
+        return peak
+    centre = (bounds[0] + bounds[1]) / 2
+    d = float(np.linalg.norm(np.asarray(light.location, dtype=float) - centre)) * scale
+    return peak * math.pi * max(d, 1e-3 * scale) ** 2
+
+
+def _lights(scene, doc, roots, scale, extensions, bounds):
     lights = []
     s = np.diag([1.0, 1.0, -1.0])
     for k, li in enumerate(scene.lights):
@@ -289,7 +405,7 @@ def _lights(scene, doc, roots, scale, extensions):
         peak = float(rgb.max())
         entry = {"name": f"light{k}", "type": "point",
                  "color": [float(x) for x in (rgb / peak if peak > 0 else rgb)],
-                 "intensity": peak}
+                 "intensity": round(light_intensity(li, bounds, scale), 6)}
         node = {"name": f"light{k}", "extensions": {"KHR_lights_punctual": {"light": k}}}
         loc = s @ li.location * scale
         if li.spotlight is not None:
@@ -308,3 +424,17 @@ def _lights(scene, doc, roots, scale, extensions):
     if lights:
         extensions.add("KHR_lights_punctual")
         doc["extensions"] = {"KHR_lights_punctual": {"lights": lights}}
+
+
+def _surroundings(scene, doc):
+    """The background and ambient light, which glTF has no place for, kept as the
+    scene's `extras` for tools that want them (viewers ignore them)."""
+    extras = {}
+    if scene.background is not None:
+        extras["background"] = [round(float(x), 6) for x in
+                                np.broadcast_to(scene.background.rgb, (3,))]
+    ambient = scene.settings.ambient_light if scene.settings is not None else None
+    if ambient is not None:
+        extras["ambient_light"] = [round(float(x), 6) for x in np.broadcast_to(ambient.rgb, (3,))]
+    if extras:
+        doc["scenes"][0]["extras"] = extras

@@ -1,7 +1,9 @@
 """Wavefront OBJ with its MTL: one `o` group per mesh, materials carried across.
 
 Right-handed and y up (the OBJ convention), so z is negated from POV-Ray's frame.
-Instance sets are written out instance by instance (OBJ has no instancing).
+Instance sets are written out instance by instance (OBJ has no instancing), named
+`name[k]`; a colour that varies per instance goes on its vertices (`v x y z r g b`).
+Vertex normals (`vn`) are smooth on curved surfaces and split along sharp edges.
 """
 from __future__ import annotations
 
@@ -34,18 +36,22 @@ def emit(scene, options: dict | None = None) -> dict:
         placements = p.placements if p.placements is not None else np.eye(4)[None]
         for k, m in enumerate(placements):
             v = p.vertices @ m[:3, :3].T + m[:3, 3]
+            n = p.normals @ np.linalg.inv(m[:3, :3])      # normals: the inverse transpose
+            n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
             f = p.triangles
             if np.linalg.det(m[:3, :3]) < 0:
                 f = f[:, ::-1]
             v, f = to_frame(v, f, "gltf", options.get("scale", 1.0))
-            name = p.name if len(placements) == 1 else f"{p.name}.{k}"
+            n = to_frame(n, f, "gltf")[0]
+            name = p.name if len(placements) == 1 else f"{p.name}[{k}]"
             obj.append(f"o {name}\nusemtl {mname}\n")
-            if p.colors is not None:   # the common `v x y z r g b` extension
-                obj.append(_meshio.rows("v %.9g %.9g %.9g %.6g %.6g %.6g\n",
-                                        np.hstack([v, p.colors])))
+            if p.instance_colors is not None:   # the common `v x y z r g b` extension
+                rgb = np.broadcast_to(p.instance_colors[k], v.shape)
+                obj.append(_meshio.rows("v %.9g %.9g %.9g %.6g %.6g %.6g\n", np.hstack([v, rgb])))
             else:
                 obj.append(_meshio.rows("v %.9g %.9g %.9g\n", v))
-            obj.append(_meshio.rows("f %d %d %d\n", f + base))
+            obj.append(_meshio.rows("vn %.6g %.6g %.6g\n", n))
+            obj.append(_meshio.rows("f %d//%d %d//%d %d//%d\n", np.repeat(f + base, 2, axis=1)))
             base += len(v)
     mtl = [f"# gencompile from {scene.source_file}\n"]
     for name, m in materials.values():

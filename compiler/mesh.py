@@ -23,6 +23,11 @@ import numpy as np
 from . import ir, unions
 from .diagnostics import BackendError, Warning_
 
+# Edges whose faces meet at more than this angle (degrees) keep one normal per side:
+# a box's 90 degrees and the Sierpinski pyramid's 60 degrees stay sharp, while the
+# 45 degrees between the facets of the coarsest curved primitive (8 segments) are smoothed.
+SHARP_ANGLE = 50.0
+
 try:
     import manifold3d as m3d
 except ImportError as e:  # only the mesh targets need it
@@ -63,7 +68,9 @@ class Part:
     material: ir.Material | None
     placements: np.ndarray | None   # (N, 4, 4) for an instance set, else None (identity)
     span: object = None
-    colors: np.ndarray | None = None  # (V, 3) per-vertex rgb, when colour varies per instance
+    normals: np.ndarray | None = None          # (V, 3) unit vertex normals, as vertices
+    instance_colors: np.ndarray | None = None  # (N, 3) rgb per placement, when it varies
+    group: str | None = None   # the top-level object's name, when it yields several parts
 
 
 @dataclass
@@ -152,6 +159,19 @@ def _frame_to(direction: np.ndarray) -> np.ndarray:
     k = axis / s
     K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
     return np.eye(3) + s * K + (1 - c) * (K @ K)
+
+
+def _frames_to(d: np.ndarray) -> np.ndarray:
+    """(N, 3, 3) rotations taking +z to each unit vector of `d` (N, 3), as _frame_to."""
+    c = d[:, 2]
+    k = np.zeros((len(d), 3, 3))           # cross(z, d) as a matrix, unnormalised
+    k[:, 0, 2], k[:, 1, 2] = d[:, 0], d[:, 1]
+    k[:, 2, 0], k[:, 2, 1] = -d[:, 0], -d[:, 1]
+    near = c < -1 + 1e-12
+    w = 1 / np.where(near, 1.0, 1 + c)
+    r = np.eye(3) + k + (k @ k) * w[:, None, None]
+    r[near] = np.diag([1.0, -1.0, -1.0])
+    return r
 
 
 # ---------------------------------------------------------------- evaluation
@@ -348,7 +368,39 @@ class Evaluator:
             place[:, 0, 0], place[:, 1, 1], place[:, 2, 2] = size[:, 0], size[:, 1], size[:, 2]
             place[:, :3, 3] = lo
             return m3d.Manifold.cube((1, 1, 1)), mats @ place
+        if isinstance(t, (ir.Cylinder, ir.Cone)) and set(fields) <= {
+                "base", "cap", "radius", "base_radius", "cap_radius"}:
+            return self._unit_cone(t, n.count, mats)
         return None, None
+
+    def _unit_cone(self, t, count: int, mats: np.ndarray):
+        """A cylinder or cone whose instances differ by their axis and by one common
+        factor on both radii, as one unit template (height 1 along z) and placements."""
+        def each(a, shape):
+            return np.broadcast_to(np.asarray(a, dtype=float), (count,) + shape)
+        base, cap = each(t.base, (3,)), each(t.cap, (3,))
+        if isinstance(t, ir.Cylinder):
+            r0 = r1 = each(t.radius, ())
+        else:
+            r0, r1 = each(t.base_radius, ()), each(t.cap_radius, ())
+        size = np.maximum(r0, r1)
+        axis = cap - base
+        length = np.linalg.norm(axis, axis=1)
+        if np.any(size <= 0) or np.any(length <= 0):
+            return None, None
+        u0, u1 = r0 / size, r1 / size
+        if np.ptp(u0) > 1e-12 or np.ptp(u1) > 1e-12:
+            return None, None
+        if t.open:
+            self.warn("an open cylinder or cone is meshed closed (a mesh must be a solid)",
+                      t.span)
+        unit = m3d.Manifold.cylinder(1.0, float(u0[0]), float(u1[0]),
+                                     self.quality.circle(float(size.max())))
+        place = np.broadcast_to(np.eye(4), (count, 4, 4)).copy()
+        place[:, :3, :3] = _frames_to(axis / length[:, None]) * \
+            np.stack([size, size, length], axis=1)[:, None, :]
+        place[:, :3, 3] = base
+        return unit, mats @ place
 
     def instances(self, n: ir.InstanceSet):
         """All instances unioned into one Manifold (for printing and for CSG)."""
@@ -420,6 +472,25 @@ def _without_transforms(t: ir.Node) -> ir.Node:
     return replace(t, transforms=[])
 
 
+def display_arrays(man, sphere: np.ndarray | None = None) -> tuple:
+    """(vertices, triangles, unit vertex normals) of a Manifold for viewers.
+
+    Normals are smooth across edges flatter than SHARP_ANGLE and split along sharper
+    ones (manifold3d's calculate_normals), so boxes and CSG edges stay crisp. With
+    `sphere` = (4, 4) local-to-parent matrix of a sphere of centre 0 in its own frame,
+    the normals are the sphere's exact ones instead.
+    """
+    mesh = man.calculate_normals(0, SHARP_ANGLE).to_mesh64()
+    props = np.asarray(mesh.vert_properties, dtype=np.float64)
+    v, n = props[:, :3], props[:, 3:6]
+    f = np.asarray(mesh.tri_verts, dtype=np.int64)
+    if sphere is not None:
+        inv = np.linalg.inv(sphere)
+        n = (v @ inv[:3, :3].T + inv[:3, 3]) @ inv[:3, :3]   # inverse transpose
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    return v, f, n / np.where(length > 0, length, 1)
+
+
 def mesh_arrays(man) -> tuple:
     """(vertices float64 (V, 3), triangles int64 (T, 3)) of a Manifold."""
     mesh = man.to_mesh64() if hasattr(man, "to_mesh64") else man.to_mesh()
@@ -456,9 +527,21 @@ def selected(scene: ir.Scene, only=None) -> list:
 
 def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
                   progress=None, only=None) -> Evaluation:
-    """Meshes for viewers: unions kept as members, instance sets kept as placements."""
+    """Meshes for viewers: unions kept as members, instance sets kept as placements.
+
+    A top-level object that yields one part gives it its name; one that yields several
+    puts its name on their `group`.
+    """
     def one(ev, out, k, obj):
-        _display(ev, obj, np.eye(4), None, _object_name(obj, k), out.parts)
+        name = _object_name(obj, k)
+        parts: list = []
+        _display(ev, obj, np.eye(4), None, name, parts)
+        if len(parts) == 1:
+            parts[0].name = name
+        else:
+            for p in parts:
+                p.group = name
+        out.parts.extend(parts)
     return _each_object(scene, quality, strict, progress, only, one)
 
 
@@ -477,7 +560,9 @@ def _each_object(scene, quality, strict, progress, only, visit) -> Evaluation:
 
 def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, parts):
     mat = _resolve_material(n, inherited)
-    if isinstance(n, ir.CSG) and n.op in ("union", "merge"):
+    if isinstance(n, ir.CSG) and n.op in ("union", "merge") and not (
+            n.op == "merge" and not any(_has_material(c) for c in n.children)):
+        # a merge of one material is one surface (below), as POV-Ray draws it
         m = parent @ node_matrix(n)
         for j, c in enumerate(n.children):
             _display(ev, c, m, mat, c.name or f"{name}.{j}", parts)
@@ -487,19 +572,24 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
         t = n.template
         tmat = _resolve_material(t, mat)
         base, mats = ev.template_and_placements(n)
-        if base is not None and not _material_varies(tmat):
-            v, f = mesh_arrays(ev.check(base, n, "the instance template"))
-            parts.append(Part(n.name or name, v, f, tmat, m @ mats, n.span))
-            return
-        if base is not None:   # one colour per instance: one mesh with vertex colours
-            v, f = mesh_arrays(ev.check(base, n, "the instance template"))
-            parts.append(_baked(n.name or name, v, f, tmat, m @ mats, n.span))
+        if base is not None:
+            sphere = None
+            if isinstance(t, ir.Sphere):
+                sphere = np.eye(4)
+                if not _batched_fields(t):
+                    sphere[:3, 3] = np.asarray(t.center, dtype=float)
+            v, f, nrm = display_arrays(ev.check(base, n, "the instance template"), sphere)
+            colors = None
+            if _material_varies(tmat):   # one colour per instance, on the placements
+                colors, tmat = _instance_colors(tmat, n.count)
+            parts.append(Part(n.name or name, v, f, tmat, m @ mats, n.span, nrm, colors))
             return
         for k in range(n.count):
             s = ev.solid(t, k)
             if s is not None:
-                v, f = mesh_arrays(s)
-                parts.append(Part(f"{name}.{k}", v, f, _material_at(tmat, k), m[None], n.span))
+                v, f, nrm = display_arrays(s, _sphere_frame(t, k))
+                parts.append(Part(f"{name}[{k}]", v, f, _material_at(tmat, k), m[None],
+                                  n.span, nrm))
         return
     if isinstance(n, ir.Plane):
         ev.warn("an infinite plane has no finite mesh; it is left out", n.span)
@@ -507,23 +597,41 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
     s = ev.solid(n)
     if s is None:
         return
-    v, f = mesh_arrays(s)
+    v, f, nrm = display_arrays(s, _sphere_frame(n))
     if len(f):
-        parts.append(Part(n.name or name, v, f, mat, parent[None] if not np.allclose(parent, np.eye(4)) else None, n.span))
+        place = parent[None] if not np.allclose(parent, np.eye(4)) else None
+        parts.append(Part(n.name or name, v, f, mat, place, n.span, nrm))
 
 
-def _baked(name, v, f, material: ir.Material, mats: np.ndarray, span) -> Part:
-    """All instances of a template in one mesh, each instance's colour on its vertices."""
+def _sphere_frame(n: ir.Node, k: int | None = None):
+    """A sphere node's local-to-parent matrix with its centre at 0 (else None)."""
+    if not isinstance(n, ir.Sphere):
+        return None
+    c = np.asarray(n.center, dtype=float)
+    m = np.eye(4)
+    m[:3, 3] = c[k] if c.ndim > 1 else c
+    return node_matrix(n, k) @ m
+
+
+def _has_material(n: ir.Node) -> bool:
+    """Whether a node or anything in it has a material of its own."""
+    if n.material is not None:
+        return True
+    if isinstance(n, ir.CSG):
+        return any(_has_material(c) for c in n.children)
+    if isinstance(n, ir.InstanceSet):
+        return _has_material(n.template)
+    if isinstance(n, ir.Use):
+        return _has_material(n.definition.body)
+    return False
+
+
+def _instance_colors(material: ir.Material, count: int):
+    """((count, 3) rgb of each instance, the material with a white pigment)."""
     from dataclasses import replace
-    count, nv = len(mats), len(v)
-    verts = np.einsum("nij,vj->nvi", mats[:, :3, :3], v) + mats[:, None, :3, 3]
-    flip = np.linalg.det(mats[:, :3, :3]) < 0
-    tris = np.where(flip[:, None, None], f[None, :, ::-1], f[None]) + \
-        (np.arange(count) * nv)[:, None, None]
     rgb = np.broadcast_to(np.asarray(material.pigment.color.rgb, dtype=float), (count, 3))
-    colors = np.repeat(np.clip(rgb, 0, 1), nv, axis=0)
     white = replace(material, pigment=replace(material.pigment, color=ir.Color(np.ones(3))))
-    return Part(name, verts.reshape(-1, 3), tris.reshape(-1, 3), white, None, span, colors)
+    return np.clip(rgb, 0, 1), white
 
 
 def _material_varies(m: ir.Material | None) -> bool:
