@@ -17,7 +17,7 @@ import numpy as np
 
 from gencompile import ir
 from gencompile.mesh import matrix_to_frame, node_matrix, to_frame
-from gencompile.pbr import pbr
+from gencompile.pbr import diffuse_weight, pbr
 
 from . import _meshio
 
@@ -235,6 +235,9 @@ class _Writer:
                 entry["emissiveFactor"] = [round(x, 6) for x in q.emissive]
             if q.base_color[3] < 1:
                 entry["alphaMode"] = "BLEND"
+            if q.specular == 0:   # POV-Ray draws no highlight: no dielectric reflection
+                entry["extensions"] = {"KHR_materials_specular": {"specularFactor": 0}}
+                self.extensions.add("KHR_materials_specular")
             if double_sided:
                 entry["doubleSided"] = True
             self._materials[key] = len(self.doc["materials"])
@@ -379,33 +382,36 @@ def _camera(scene, doc, roots, scale, warnings):
     doc["nodes"].append(node)
 
 
-def light_intensity(light: ir.Light, bounds, scale: float = 1.0) -> float:
+def light_intensity(light: ir.Light, bounds, scale: float = 1.0,
+                    diffuse: float = 0.6) -> float:
     """A POV-Ray light's KHR_lights_punctual intensity in candela (see the README).
 
     POV-Ray's lights do not fade with distance: a surface facing a light of colour c
-    receives c whatever the distance. A punctual light's illuminance falls off as
-    I/d^2, and viewers shade a Lambertian surface with irradiance/pi, so the light
-    gets I = c * pi * d^2, with d the distance from the light to the centre of the box
-    around the scene's meshes (in output units): the objects there are lit as brightly
-    as in POV-Ray, nearer ones more, farther ones less.
+    reflects pigment * c * diffuse whatever the distance. A punctual light's
+    illuminance falls off as I/d^2, and viewers shade a Lambertian surface of albedo
+    `pigment` with illuminance/pi, so the light gets I = c * diffuse * pi * d^2, with d
+    the distance from the light to the centre of the box around the scene's meshes (in
+    output units) and `diffuse` the scene's default finish's: the objects there are
+    lit as brightly as in POV-Ray, nearer ones more, farther ones less.
     """
     peak = float(np.max(np.clip(np.broadcast_to(light.color.rgb, (3,)), 0, None)))
     if bounds is None:
         return peak
     centre = (bounds[0] + bounds[1]) / 2
     d = float(np.linalg.norm(np.asarray(light.location, dtype=float) - centre)) * scale
-    return peak * math.pi * max(d, 1e-3 * scale) ** 2
+    return peak * diffuse * math.pi * max(d, 1e-3 * scale) ** 2
 
 
 def _lights(scene, doc, roots, scale, extensions, bounds):
     lights = []
     s = np.diag([1.0, 1.0, -1.0])
+    diffuse = diffuse_weight(scene.default_finish)
     for k, li in enumerate(scene.lights):
         rgb = np.clip(np.broadcast_to(li.color.rgb, (3,)), 0, None)
         peak = float(rgb.max())
         entry = {"name": f"light{k}", "type": "point",
                  "color": [float(x) for x in (rgb / peak if peak > 0 else rgb)],
-                 "intensity": round(light_intensity(li, bounds, scale), 6)}
+                 "intensity": round(light_intensity(li, bounds, scale, diffuse), 6)}
         node = {"name": f"light{k}", "extensions": {"KHR_lights_punctual": {"light": k}}}
         loc = s @ li.location * scale
         if li.spotlight is not None:

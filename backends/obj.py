@@ -57,7 +57,7 @@ def emit(scene, options: dict | None = None) -> dict:
     for name, m in materials.values():
         q = pbr(m, scene.default_finish)
         r, g, b, a = q.base_color
-        ks = 0.04 + 0.96 * q.metallic
+        ks = (0.04 + 0.96 * q.metallic) * (q.specular > 0)
         ns = 2.0 / max(q.roughness ** 4, 1e-4) - 2.0
         mtl.append(f"\nnewmtl {name}\nKa 0 0 0\nKd {r:.6g} {g:.6g} {b:.6g}\n"
                    f"Ks {ks:.6g} {ks:.6g} {ks:.6g}\nNs {min(ns, 1000):.6g}\n"

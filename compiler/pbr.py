@@ -7,7 +7,7 @@ The table (also in the README):
 | pigment colour (a pattern: its mean)    | base colour; alpha = 1 - transmit              |
 | finish `metallic`, or a metal library   | metallic 1                                     |
 | otherwise finish `reflection` r         | metallic r (a mirror-like dielectric reads as metal) |
-| finish `specular` 0 and `phong` 0       | roughness 1 (matte)                            |
+| finish `specular` 0 and `phong` 0       | roughness 1 and specular 0 (matte, no highlight: KHR_materials_specular) |
 | otherwise finish `roughness` p          | roughness sqrt(p), clamped to [0.05, 1]        |
 | self-lit (ambient 1, diffuse 0)         | emissive = base colour, base colour black      |
 | no material                             | white, matte (POV-Ray has no default pigment colour; white reads best) |
@@ -34,6 +34,7 @@ class PBR:
     metallic: float
     roughness: float
     emissive: tuple        # r, g, b
+    specular: float = 1.0  # the dielectric highlight's weight: 0 where POV-Ray has none
 
 
 def _get(f: ir.Finish | None, default: ir.Finish, name):
@@ -58,8 +59,9 @@ def pbr(m: ir.Material | None, default_finish: ir.Finish | None = None) -> PBR:
     else:
         metallic = float(np.clip(reflection, 0, 1))
     specular = float(_get(fin, POV_DEFAULT, "specular")) + float(_get(fin, POV_DEFAULT, "phong"))
+    highlight = 1.0
     if specular <= 0 and metallic < 0.5:
-        roughness = 1.0
+        roughness, highlight = 1.0, 0.0
     else:
         roughness = float(np.clip(np.sqrt(float(_get(fin, POV_DEFAULT, "roughness"))), 0.05, 1.0))
     self_lit = (m is not None and m.self_lit) or (
@@ -68,4 +70,10 @@ def pbr(m: ir.Material | None, default_finish: ir.Finish | None = None) -> PBR:
     if self_lit:
         emissive = tuple(float(x) for x in rgb)
         rgb = np.zeros(3)
-    return PBR(tuple(float(x) for x in rgb) + (alpha,), metallic, roughness, emissive)
+    return PBR(tuple(float(x) for x in rgb) + (alpha,), metallic, roughness, emissive, highlight)
+
+
+def diffuse_weight(default_finish: ir.Finish | None = None) -> float:
+    """The `diffuse` of the scene's default finish (POV-Ray's 0.6 unless `default` sets
+    one): how much of a light's colour a surface of the scene typically reflects."""
+    return float(_get(default_finish, POV_DEFAULT, "diffuse"))
