@@ -1,0 +1,269 @@
+"""What makes glTF and OBJ look right in viewers (issue 13): vertex normals, doubleSided
+where the camera is inside, lights in physical units, per-instance colours kept
+instanced, shared meshes, one-material merges unioned, the user's names on nodes."""
+import math
+import os
+import struct
+
+import numpy as np
+import pytest
+import trimesh
+
+import gencompile
+from gencompile.backends import gltf
+
+from conftest import ROOT
+
+THESIS = os.path.join(ROOT, "examples", "thesis")
+
+
+def compile_text(text, target, options=None):
+    return gencompile.compile(gencompile.load_string(text, "t.yaml"), target, options=options)
+
+
+def glb_parts(data: bytes):
+    """(JSON document, binary chunk) of a glb."""
+    import json
+    n = struct.unpack("<I", data[12:16])[0]
+    doc = json.loads(data[20:20 + n])
+    return doc, data[20 + n + 8:]
+
+
+def accessor(doc, blob, index) -> np.ndarray:
+    a = doc["accessors"][index]
+    view = doc["bufferViews"][a["bufferView"]]
+    width = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[a["type"]]
+    dtype = np.float32 if a["componentType"] == 5126 else np.uint32
+    raw = np.frombuffer(blob, dtype=dtype, count=a["count"] * width,
+                        offset=view["byteOffset"] + a.get("byteOffset", 0))
+    return raw.reshape(a["count"], width) if width > 1 else raw
+
+
+def example_glb(name):
+    folder = THESIS if name.startswith("fig") else os.path.join(ROOT, "examples")
+    return gencompile.compile(os.path.join(folder, name + ".yaml"), "glb")
+
+
+# ---------------------------------------------------------------- normals
+
+
+def test_sphere_normals_are_exact_and_box_creases_stay_sharp():
+    doc, blob = glb_parts(compile_text(
+        "objects:\n  - sphere: {center: [1, 2, 3], radius: 2}\n"
+        "  - box: {corner1: [0, 0, 0], corner2: [1, 1, 1]}\n    translate: [5, 0, 0]\n", "glb"))
+    sphere, box = (m["primitives"][0]["attributes"] for m in doc["meshes"])
+    p, n = accessor(doc, blob, sphere["POSITION"]), accessor(doc, blob, sphere["NORMAL"])
+    centre = np.array([1, 2, -3])                 # glTF's z is POV-Ray's -z
+    exact = (p - centre) / np.linalg.norm(p - centre, axis=1, keepdims=True)
+    assert np.abs(n - exact).max() < 1e-6
+    p, n = accessor(doc, blob, box["POSITION"]), accessor(doc, blob, box["NORMAL"])
+    assert len(p) == 24                            # each corner once per face
+    assert np.allclose(np.sort(np.abs(n), axis=1), [0, 0, 1])
+
+
+def test_csg_edges_are_sharp_and_curved_parts_smooth():
+    doc, blob = glb_parts(compile_text(
+        "objects:\n  - difference:\n      - cylinder: {base: [0, 0, 0], cap: [0, 2, 0], radius: 1}\n"
+        "      - box: {corner1: [0, 1, -2], corner2: [2, 3, 2]}\n", "glb"))
+    attrs = doc["meshes"][0]["primitives"][0]["attributes"]
+    p, n = accessor(doc, blob, attrs["POSITION"]), accessor(doc, blob, attrs["NORMAL"])
+    rim = (np.abs(p[:, 1]) < 1e-6) & (np.abs(np.linalg.norm(p[:, [0, 2]], axis=1) - 1) < 1e-6)
+    radial = p * [1, 0, 1]
+    wall = rim & (np.abs(n[:, 1]) < 1e-6)
+    cap = rim & np.isclose(n[:, 1], -1, atol=1e-6)
+    # each rim position twice: once with the bottom's normal, once smooth along the wall
+    assert wall.sum() == cap.sum() > 8
+    assert np.abs(n[wall] - radial[wall]).max() < 1e-3
+    # where the box cut the cylinder (y = 1, x > 0) the cut face's normal is kept apart
+    cut = (np.abs(p[:, 1] - 1) < 1e-6) & (p[:, 0] > 1e-6)
+    assert np.any(np.isclose(n[cut, 1], 1, atol=1e-6)) and np.any(np.abs(n[cut, 1]) < 1e-6)
+
+
+def test_obj_has_vertex_normals_on_every_face():
+    out = compile_text("objects:\n  - sphere: {radius: 1}\n", "obj", {"stem": "s"})
+    text = out["s.obj"].decode()
+    v = text.count("\nv "), text.count("\nvn ")
+    assert v[0] == v[1] > 0
+    faces = [ln for ln in text.splitlines() if ln.startswith("f ")]
+    assert faces and all("//" in ln for ln in faces)
+    mesh = trimesh.load(trimesh.util.wrap_as_stream(out["s.obj"]), file_type="obj",
+                        process=False)
+    assert np.abs(np.linalg.norm(mesh.vertex_normals, axis=1) - 1).max() < 1e-5
+
+
+def test_normals_are_at_most_two_fifths_of_a_glb():
+    for name in ("fig03", "fig19", "features"):
+        doc, _ = glb_parts(example_glb(name))
+        views = doc["bufferViews"]
+        size = sum(v["byteLength"] for v in views)
+        normals = sum(views[doc["accessors"][m["primitives"][0]["attributes"]["NORMAL"]]
+                            ["bufferView"]]["byteLength"] for m in doc["meshes"])
+        assert normals <= 0.4 * size, name
+
+
+# ---------------------------------------------------------------- double-sided
+
+
+def test_double_sided_where_the_camera_is_inside():
+    doc, _ = glb_parts(example_glb("radiosity"))
+    sided = {m["name"]: m.get("doubleSided", False) for m in doc["materials"]}
+    room = doc["nodes"][doc["scenes"][0]["nodes"][0]]
+    assert room["name"] == "object0"
+    material = doc["meshes"][room["mesh"]]["primitives"][0]["material"]
+    assert doc["materials"][material].get("doubleSided") is True
+    assert sum(sided.values()) == 1                 # the spheres and wall slabs are not
+    doc, _ = glb_parts(example_glb("fig18"))        # the star sphere around the camera
+    (stars,) = [n for n in doc["nodes"] if n["name"] == "stars"]
+    assert doc["materials"][doc["meshes"][stars["mesh"]]["primitives"][0]["material"]][
+        "doubleSided"] is True
+    doc, _ = glb_parts(example_glb("fig03"))
+    assert "doubleSided" not in doc["materials"][0]
+
+
+# ---------------------------------------------------------------- lights
+
+
+def test_light_intensity_gives_povrays_illuminance_at_the_objects():
+    doc, _ = glb_parts(example_glb("fig03"))        # light at (0, 400, -5), sphere at 0
+    (light,) = doc["extensions"]["KHR_lights_punctual"]["lights"]
+    d2 = 400 ** 2 + 5 ** 2
+    # illuminance I/d^2 shaded as albedo/pi: pi * 0.6 (POV-Ray's default diffuse) * d^2
+    assert light["intensity"] == pytest.approx(math.pi * 0.6 * d2, rel=1e-6)
+    doc, _ = glb_parts(compile_text(
+        "default: {finish: {diffuse: 0.9}}\nlights:\n  - {location: [0, 10, 0], "
+        "color: White*0.5}\nobjects:\n  - sphere: {radius: 1}\n", "glb"))
+    (light,) = doc["extensions"]["KHR_lights_punctual"]["lights"]
+    assert light["intensity"] == pytest.approx(math.pi * 0.9 * 0.5 * 100, rel=1e-6)
+    assert light["color"] == [1, 1, 1]
+
+
+def test_background_and_ambient_light_are_kept_as_scene_extras():
+    doc, _ = glb_parts(example_glb("fig14"))
+    assert doc["scenes"][0]["extras"]["background"] == [1, 1, 1]
+    doc, _ = glb_parts(example_glb("radiosity"))
+    assert doc["scenes"][0]["extras"]["ambient_light"] == [0, 0, 0]
+
+
+def test_matte_materials_have_no_highlight():
+    doc, _ = glb_parts(example_glb("fig03"))
+    assert doc["materials"][0]["extensions"]["KHR_materials_specular"]["specularFactor"] == 0
+    doc, _ = glb_parts(example_glb("fig04"))       # chrome: a metal, untouched
+    assert "extensions" not in doc["materials"][0]
+
+
+# ---------------------------------------------------------------- instancing
+
+
+def test_many_colours_stay_instanced_with_colour_per_instance():
+    data = example_glb("modulated_wave")
+    assert len(data) < 3_000_000
+    doc, blob = glb_parts(data)
+    assert doc["extensionsRequired"] == ["EXT_mesh_gpu_instancing"]
+    counts = []
+    for n in doc["nodes"]:
+        ext = n.get("extensions", {}).get("EXT_mesh_gpu_instancing")
+        if ext:
+            colours = accessor(doc, blob, ext["attributes"]["_COLOR_0"])
+            counts.append(len(colours))
+    assert counts == [4001, 10001]
+    assert len(doc["meshes"]) == 2
+
+
+def test_few_colours_become_one_mesh_per_colour_without_extensions():
+    doc, blob = glb_parts(compile_text(
+        "objects:\n  - repeat: {i: {from: 0, to: 5}}\n    sphere: {center: [i, 0, 0], "
+        "radius: 0.3}\n    material: {pigment: \"if(i % 2, [1, 0, 0], [0, 0, 1])\"}\n", "glb"))
+    assert "extensionsRequired" not in doc
+    assert len(doc["meshes"]) == 2 and len(doc["materials"]) == 2
+    geometry = {m["primitives"][0]["attributes"]["POSITION"] for m in doc["meshes"]}
+    assert len(geometry) == 1                         # one geometry, two materials
+    nodes = [n for n in doc["nodes"] if n["name"].startswith("object0[")]
+    assert [n["name"] for n in nodes] == [f"object0[{k}]" for k in range(6)]
+    colour = [doc["materials"][doc["meshes"][n["mesh"]]["primitives"][0]["material"]]
+              ["pbrMetallicRoughness"]["baseColorFactor"][:3] for n in nodes]
+    assert colour[0] == [0, 0, 1] and colour[1] == [1, 0, 0]
+
+
+def test_fig14_cones_share_one_unit_cone():
+    doc, blob = glb_parts(example_glb("fig14"))
+    assert len(doc["meshes"]) == 2                    # spheres and cones
+    (group,) = [n for n in doc["nodes"] if n["name"] == "object3"]
+    spheres, cones = (doc["nodes"][k] for k in group["children"])
+    assert cones["name"] == "object3.1" and len(cones["children"]) == 201
+    assert {doc["nodes"][k]["mesh"] for k in cones["children"]} == {1}
+    # instance 100: c = 1, base (sin(pi)sin(2pi), sin(4pi), sin(2pi)) ~ 0, cap (0, 0.1, 0)
+    node = doc["nodes"][cones["children"][100]]
+    attrs = doc["meshes"][1]["primitives"][0]["attributes"]
+    p = accessor(doc, blob, attrs["POSITION"]).astype(float)
+    m = trimesh.transformations.compose_matrix(
+        scale=node.get("scale", [1, 1, 1]),
+        angles=trimesh.transformations.euler_from_quaternion(
+            np.roll(node.get("rotation", [0, 0, 0, 1]), 1)),
+        translate=node.get("translation", [0, 0, 0]))
+    placed = p @ m[:3, :3].T + m[:3, 3]
+    assert placed[:, 1].max() == pytest.approx(0.1, abs=1e-6)
+    assert np.abs(placed[:, [0, 2]]).max() == pytest.approx(0.01, abs=1e-4)
+
+
+def test_cones_of_varying_axis_and_radius_are_placed_like_the_real_ones():
+    text = ("objects:\n  - repeat: {i: {from: 1, to: 4}}\n    cone: {base: [i, 0, 0], "
+            "base_radius: 0.1*i, cap: [i, i, 1], cap_radius: 0.05*i}\n")
+    doc, _ = glb_parts(compile_text(text, "glb"))
+    assert len(doc["meshes"]) == 1
+    placed = trimesh.load(trimesh.util.wrap_as_stream(compile_text(text, "glb")),
+                          file_type="glb", force="mesh")
+    single = [compile_text(f"objects:\n  - cone: {{base: [{i}, 0, 0], base_radius: {0.1 * i},"
+                           f" cap: [{i}, {i}, 1], cap_radius: {0.05 * i}}}\n", "glb")
+              for i in range(1, 5)]
+    volume = sum(trimesh.load(trimesh.util.wrap_as_stream(d), file_type="glb",
+                              force="mesh").volume for d in single)
+    assert placed.volume == pytest.approx(volume, rel=1e-6)   # float32 positions
+
+
+# ---------------------------------------------------------------- merge and names
+
+
+def test_merge_of_one_material_is_one_unioned_mesh_in_glb_and_obj():
+    doc, blob = glb_parts(example_glb("features"))
+    merged = [n for n in doc["nodes"] if n["name"] == "object1"]
+    assert len(merged) == 1 and "mesh" in merged[0] and "children" not in merged[0]
+    mesh = trimesh.load(trimesh.util.wrap_as_stream(example_glb("features")), file_type="glb")
+    geom = mesh.geometry[doc["meshes"][merged[0]["mesh"]]["name"]]
+    geom = trimesh.Trimesh(geom.vertices, geom.faces)   # one vertex per position
+    geom.merge_vertices(merge_norm=True)
+    sphere, cylinder = 4 / 3 * math.pi * 0.8 ** 3, math.pi * 0.3 ** 2 * 2.4
+    assert geom.is_watertight and geom.volume < 0.95 * (sphere + cylinder)
+    out = gencompile.compile(os.path.join(ROOT, "examples", "features.yaml"), "obj",
+                             options={"stem": "f"})
+    text = out["f.obj"].decode()
+    assert text.count("\no object1\n") == 1 and "object1.0" not in text
+    assert out["f.mtl"].decode().count("newmtl ") == 3
+
+
+def test_merge_of_members_with_their_own_materials_keeps_them():
+    doc, _ = glb_parts(compile_text(
+        "objects:\n  - merge:\n      - sphere: {radius: 1}\n        material: Red\n"
+        "      - sphere: {center: [1, 0, 0], radius: 1}\n        material: Blue\n", "glb"))
+    assert sorted(m["name"] for m in doc["materials"]) == ["Blue", "Red"]
+    (group,) = [n for n in doc["nodes"] if n["name"] == "object0"]   # both, in one group
+    assert [doc["nodes"][k]["name"] for k in group["children"]] == ["object0.0", "object0.1"]
+
+
+def test_the_users_name_is_on_the_node_a_user_selects():
+    doc, _ = glb_parts(example_glb("fig18"))
+    roots = [doc["nodes"][k]["name"] for k in doc["scenes"][0]["nodes"]]
+    assert roots[:2] == ["stars", "pyramid"]
+    (pyramid,) = [n for n in doc["nodes"] if n["name"] == "pyramid"]
+    names = [doc["nodes"][k]["name"] for k in pyramid["children"]]
+    assert names[:2] == ["pyramid[0]", "pyramid[1]"] and len(names) == 15625
+    doc, _ = glb_parts(compile_text(
+        "objects:\n  - union:\n      - sphere: {radius: 1}\n      - sphere: {radius: 1}\n"
+        "        name: right\n        translate: [2, 0, 0]\n    name: pair\n", "glb"))
+    (pair,) = [n for n in doc["nodes"] if n["name"] == "pair"]
+    assert [doc["nodes"][k]["name"] for k in pair["children"]] == ["pair.0", "right"]
+
+
+def test_intensity_rule_without_meshes_falls_back_to_the_colour():
+    from gencompile import ir
+    li = ir.Light(location=np.array([0.0, 1, 0]), color=ir.Color(np.array([0.5, 0.5, 0.5])))
+    assert gltf.light_intensity(li, None) == 0.5
