@@ -3,15 +3,17 @@
 #   make test   run the whole test suite
 # Each installs what it needs, idempotently: Python packages into .venv, POV-Ray from
 # Debian's packages; `make test` also the Khronos glTF-Validator (npm) and the real
-# consumers the tests use: PrusaSlicer, OpenSCAD and Chromium (Debian).
+# consumers the tests use: PrusaSlicer, OpenSCAD and Chromium (Debian), three.js and
+# playwright-core (npm), Blender as a Python module (bpy, in .venv-blender).
 
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+BLENDER_VENV := .venv-blender
 OUT    := out
 
-.PHONY: demo test bench setup povray test-tools clean
+.PHONY: demo test bench setup povray test-tools blender clean
 
 # Used only when a tool is missing, so the package lists are always refreshed first.
 APT_INSTALL = SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
@@ -20,7 +22,7 @@ APT_INSTALL = SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
 
 setup: $(STAMP) povray
 
-test-tools: node_modules/.installed
+test-tools: node_modules/.installed blender
 	@command -v prusa-slicer >/dev/null 2>&1 && command -v openscad >/dev/null 2>&1 && \
 	  command -v chromium >/dev/null 2>&1 || { \
 	  echo "installing PrusaSlicer, OpenSCAD and Chromium (Debian packages)"; \
@@ -29,6 +31,14 @@ test-tools: node_modules/.installed
 node_modules/.installed: package.json
 	@command -v npm >/dev/null 2>&1 || { echo "installing Node.js and npm"; $(APT_INSTALL) nodejs npm >/dev/null; }
 	npm install --no-audit --no-fund --silent
+	touch $@
+
+# bpy (the `blender` extra's pin) in a venv of its own; see pyproject.toml.
+blender: $(BLENDER_VENV)/.installed
+
+$(BLENDER_VENV)/.installed: pyproject.toml
+	test -x $(BLENDER_VENV)/bin/python || $(PYTHON) -m venv $(BLENDER_VENV)
+	$(BLENDER_VENV)/bin/pip install --quiet "$$(sed -n 's/^blender = \["\(bpy==[^"]*\)"\]/\1/p' pyproject.toml)"
 	touch $@
 
 $(STAMP): pyproject.toml

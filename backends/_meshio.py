@@ -114,29 +114,40 @@ def placed_bounds(parts) -> tuple | None:
             lows.append(lo)
             highs.append(hi)
             continue
-        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-                            for z in (lo[2], hi[2])])
-        placed = np.einsum("nij,cj->nci", p.placements[:, :3, :3], corners) + \
-            p.placements[:, None, :3, 3]
-        lows.append(placed.min(axis=(0, 1)))
-        highs.append(placed.max(axis=(0, 1)))
+        low, high = _placed_boxes(p)
+        lows.append(low.min(axis=0))
+        highs.append(high.max(axis=0))
     if not lows:
         return None
     return np.min(lows, axis=0), np.max(highs, axis=0)
+
+
+def _placed_boxes(p):
+    """(low, high) (N, 3) corners of the box around each placement of part p."""
+    lo, hi = p.vertices.min(axis=0), p.vertices.max(axis=0)
+    c, h = (lo + hi) / 2, (hi - lo) / 2
+    m = p.placements
+    centre = m[:, :3, 3].copy()
+    half = np.zeros_like(centre)
+    for j in range(3):             # column by column: cheaper than a batched matmul
+        centre += m[:, :3, j] * c[j]
+        half += np.abs(m[:, :3, j]) * h[j]
+    return centre - half, centre + half
 
 
 def contains_point(part, point: np.ndarray) -> bool:
     """Whether `point` (scene frame) is inside the closed mesh of `part`, or of any of
     its placements: the winding number of the triangles around it is 1."""
     v, f = part.vertices, part.triangles
-    lo, hi = v.min(axis=0), v.max(axis=0)
     if part.placements is None:
         local = point[None]
     else:
-        inv = np.linalg.inv(part.placements)
+        lo, hi = _placed_boxes(part)
+        near = np.nonzero(np.all((point >= lo) & (point <= hi), axis=1))[0]
+        inv = np.linalg.inv(part.placements[near])
         local = np.einsum("nij,j->ni", inv[:, :3, :3], point) + inv[:, :3, 3]
-    near = local[np.all((local >= lo) & (local <= hi), axis=1)]
-    for q in near:
+    lo, hi = v.min(axis=0), v.max(axis=0)
+    for q in local[np.all((local >= lo) & (local <= hi), axis=1)]:
         a, b, c = (v[f[:, k]] - q for k in range(3))
         la, lb, lc = (np.linalg.norm(x, axis=1) for x in (a, b, c))
         det = np.einsum("ij,ij->i", a, np.cross(b, c))

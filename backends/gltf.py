@@ -115,7 +115,7 @@ def _trs_batch(mats: np.ndarray):
     flip = np.linalg.det(r) < 0
     s[flip, 0] *= -1
     r[flip, :, 0] *= -1
-    ok &= np.all(np.abs(np.einsum("nji,njk->nik", r, r) - np.eye(3)) < 1e-6, axis=(1, 2))
+    ok &= np.all(np.abs(np.matmul(r.transpose(0, 2, 1), r) - np.eye(3)) < 1e-6, axis=(1, 2))
     w = np.sqrt(np.maximum(0, 1 + r[:, 0, 0] + r[:, 1, 1] + r[:, 2, 2])) / 2
     x = np.copysign(np.sqrt(np.maximum(0, 1 + r[:, 0, 0] - r[:, 1, 1] - r[:, 2, 2])) / 2,
                     r[:, 2, 1] - r[:, 1, 2])

@@ -677,6 +677,10 @@ def to_frame(vertices: np.ndarray, triangles: np.ndarray, frame: str, scale: flo
 
 def matrix_to_frame(m: np.ndarray, frame: str) -> np.ndarray:
     """A 4x4 (or (N, 4, 4)) transform of POV-Ray's frame, expressed in `frame`."""
+    f = FRAMES[frame]
+    if np.count_nonzero(f - np.diag(np.diag(f))) == 0:   # a diagonal map: flip signs
+        d = np.append(np.diag(f), 1.0)
+        return m * (d[:, None] * d[None, :])
     s = np.eye(4)
-    s[:3, :3] = FRAMES[frame]
+    s[:3, :3] = f
     return s @ m @ s
