@@ -6,7 +6,8 @@ import sys
 import numpy as np
 
 from gencompile.diagnostics import Warning_
-from gencompile.mesh import Quality, display_parts, print_solids, to_frame
+from gencompile.display import display_parts
+from gencompile.mesh import Quality, print_solids, to_frame
 
 UNITS = {"mm": "millimeter", "cm": "centimeter", "m": "meter", "in": "inch",
          "ft": "foot", "um": "micron"}

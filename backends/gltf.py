@@ -16,7 +16,7 @@ from dataclasses import replace
 import numpy as np
 
 from gencompile import ir
-from gencompile.mesh import matrix_to_frame, node_matrix, to_frame
+from gencompile.mesh import matrix_to_frame, to_frame
 from gencompile.pbr import diffuse_weight, pbr
 
 from . import _meshio

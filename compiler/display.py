@@ -1,0 +1,165 @@
+"""The viewers' view of a scene (glTF, OBJ): meshes with normals, instances kept.
+
+Unions stay their members, each with its own material, except a `merge` whose members
+have no materials of their own: that is one surface, as POV-Ray draws it. An instance
+set stays one template mesh with N placements (and N colours when its colour varies);
+intersection and difference are evaluated as booleans. Vertex normals are smooth on
+curved surfaces and split along sharp edges.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from . import ir
+from .mesh import (Evaluation, Evaluator, Quality, _batched_fields, _each_object,
+                   _object_name, _resolve_material, node_matrix)
+
+# Edges whose faces meet at more than this angle (degrees) keep one normal per side:
+# a box's 90 degrees and the Sierpinski pyramid's 60 degrees stay sharp, while the
+# 45 degrees between the facets of the coarsest curved primitive (8 segments) are smoothed.
+SHARP_ANGLE = 50.0
+
+
+@dataclass
+class Part:
+    """One mesh to draw: vertices (scene frame), triangles, material, placements."""
+
+    name: str
+    vertices: np.ndarray            # (V, 3) float64
+    triangles: np.ndarray           # (T, 3) int
+    material: ir.Material | None
+    placements: np.ndarray | None   # (N, 4, 4) for an instance set, else None (identity)
+    span: object = None
+    normals: np.ndarray | None = None          # (V, 3) unit vertex normals, as vertices
+    instance_colors: np.ndarray | None = None  # (N, 3) rgb per placement, when it varies
+    group: str | None = None   # the top-level object's name, when it yields several parts
+
+
+
+def display_arrays(man, sphere: np.ndarray | None = None) -> tuple:
+    """(vertices, triangles, unit vertex normals) of a Manifold for viewers.
+
+    Normals are smooth across edges flatter than SHARP_ANGLE and split along sharper
+    ones (manifold3d's calculate_normals), so boxes and CSG edges stay crisp. With
+    `sphere` = (4, 4) local-to-parent matrix of a sphere of centre 0 in its own frame,
+    the normals are the sphere's exact ones instead.
+    """
+    mesh = man.calculate_normals(0, SHARP_ANGLE).to_mesh64()
+    props = np.asarray(mesh.vert_properties, dtype=np.float64)
+    v, n = props[:, :3], props[:, 3:6]
+    f = np.asarray(mesh.tri_verts, dtype=np.int64)
+    if sphere is not None:
+        inv = np.linalg.inv(sphere)
+        n = (v @ inv[:3, :3].T + inv[:3, 3]) @ inv[:3, :3]   # inverse transpose
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    return v, f, n / np.where(length > 0, length, 1)
+
+
+def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
+                  progress=None, only=None) -> Evaluation:
+    """Meshes for viewers: unions kept as members, instance sets kept as placements.
+
+    A top-level object that yields one part gives it its name; one that yields several
+    puts its name on their `group`.
+    """
+    def one(ev, out, k, obj):
+        name = _object_name(obj, k)
+        parts: list = []
+        _display(ev, obj, np.eye(4), None, name, parts)
+        if len(parts) == 1:
+            parts[0].name = name
+        else:
+            for p in parts:
+                p.group = name
+        out.parts.extend(parts)
+    return _each_object(scene, quality, strict, progress, only, one)
+
+
+def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, parts):
+    mat = _resolve_material(n, inherited)
+    one_surface = n.op == "merge" and not any(_has_material(c) for c in n.children) \
+        if isinstance(n, ir.CSG) else False
+    if isinstance(n, ir.CSG) and n.op in ("union", "merge") and not one_surface:
+        m = parent @ node_matrix(n)
+        for j, c in enumerate(n.children):
+            _display(ev, c, m, mat, c.name or f"{name}.{j}", parts)
+        return
+    if isinstance(n, ir.InstanceSet):
+        m = parent @ node_matrix(n)
+        t = n.template
+        tmat = _resolve_material(t, mat)
+        base, mats = ev.template_and_placements(n)
+        if base is not None:
+            sphere = None
+            if isinstance(t, ir.Sphere):
+                sphere = np.eye(4)
+                if not _batched_fields(t):
+                    sphere[:3, 3] = np.asarray(t.center, dtype=float)
+            v, f, nrm = display_arrays(ev.check(base, n, "the instance template"), sphere)
+            colors = None
+            if _material_varies(tmat):   # one colour per instance, on the placements
+                colors, tmat = _instance_colors(tmat, n.count)
+            parts.append(Part(n.name or name, v, f, tmat, m @ mats, n.span, nrm, colors))
+            return
+        for k in range(n.count):
+            s = ev.solid(t, k)
+            if s is not None:
+                v, f, nrm = display_arrays(s, _sphere_frame(t, k))
+                parts.append(Part(f"{name}[{k}]", v, f, _material_at(tmat, k), m[None],
+                                  n.span, nrm))
+        return
+    if isinstance(n, ir.Plane):
+        ev.warn("an infinite plane has no finite mesh; it is left out", n.span)
+        return
+    s = ev.solid(n)
+    if s is None:
+        return
+    v, f, nrm = display_arrays(s, _sphere_frame(n))
+    if len(f):
+        place = parent[None] if not np.allclose(parent, np.eye(4)) else None
+        parts.append(Part(n.name or name, v, f, mat, place, n.span, nrm))
+
+
+def _sphere_frame(n: ir.Node, k: int | None = None):
+    """A sphere node's local-to-parent matrix with its centre at 0 (else None)."""
+    if not isinstance(n, ir.Sphere):
+        return None
+    c = np.asarray(n.center, dtype=float)
+    m = np.eye(4)
+    m[:3, 3] = c[k] if c.ndim > 1 else c
+    return node_matrix(n, k) @ m
+
+
+def _has_material(n: ir.Node) -> bool:
+    """Whether a node or anything in it has a material of its own."""
+    if n.material is not None:
+        return True
+    if isinstance(n, ir.CSG):
+        return any(_has_material(c) for c in n.children)
+    if isinstance(n, ir.InstanceSet):
+        return _has_material(n.template)
+    if isinstance(n, ir.Use):
+        return _has_material(n.definition.body)
+    return False
+
+
+def _instance_colors(material: ir.Material, count: int):
+    """((count, 3) rgb of each instance, the material with a white pigment)."""
+    rgb = np.broadcast_to(np.asarray(material.pigment.color.rgb, dtype=float), (count, 3))
+    white = replace(material, pigment=replace(material.pigment, color=ir.Color(np.ones(3))))
+    return np.clip(rgb, 0, 1), white
+
+
+def _material_varies(m: ir.Material | None) -> bool:
+    if m is None or m.pigment is None or m.pigment.color is None:
+        return False
+    return np.ndim(m.pigment.color.rgb) > 1
+
+
+def _material_at(m: ir.Material | None, k: int):
+    if not _material_varies(m):
+        return m
+    c = m.pigment.color
+    return replace(m, pigment=replace(m.pigment, color=replace(c, rgb=c.rgb[k])))
