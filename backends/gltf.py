@@ -341,12 +341,14 @@ class _Writer:
 def _colour_groups(colors: np.ndarray):
     """[(rgb, instance indices)] per distinct colour, or None when there are more than
     COLOUR_MESHES_MAX of them (then the colours go on the instances, see the module)."""
-    key = np.round(colors, 6)
-    uniq, inverse = np.unique(key, axis=0, return_inverse=True)
+    q = np.round(np.clip(colors, 0, 1) * 1e6).astype(np.int64)   # 6 decimals, as written
+    key = (q[:, 0] * 1_000_001 + q[:, 1]) * 1_000_001 + q[:, 2]
+    if len(np.unique(key[:4096])) > COLOUR_MESHES_MAX:           # most sets end here
+        return None
+    uniq, first, inverse = np.unique(key, return_index=True, return_inverse=True)
     if len(uniq) > COLOUR_MESHES_MAX:
         return None
-    inverse = inverse.ravel()
-    return [(uniq[j], np.nonzero(inverse == j)[0]) for j in range(len(uniq))]
+    return [(q[first[j]] / 1e6, np.nonzero(inverse == j)[0]) for j in range(len(uniq))]
 
 
 def _camera(scene, doc, roots, scale, warnings):
