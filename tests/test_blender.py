@@ -1,6 +1,6 @@
 """glTF and OBJ as Blender reads them: Blender 5 as a Python module (`bpy` from PyPI, in
 its own venv `.venv-blender`, which `make test` makes: its wheel pins a numpy that the
-project's does not match) imports every example's glb and obj with no warning and the
+project's does not match) imports every example's glb and obj (but the OBJ_TOO_BIG ones) with no warning and the
 objects, meshes, materials, cameras and lights the file holds; a Cycles render of fig03
 is as bright as POV-Ray's.
 """
@@ -22,6 +22,19 @@ BLENDER_PY = os.path.join(ROOT, ".venv-blender", "bin", "python")
 SCRIPT = os.path.join(ROOT, "tests", "blender", "inspect_imports.py")
 EXAMPLES = sorted(glob.glob("examples/thesis/*.yaml", root_dir=ROOT)) + \
     sorted(glob.glob("examples/*.yaml", root_dir=ROOT))
+
+# OBJ has no instancing: these scenes' instance sets are written out one by one (2 000 to
+# 20 001 objects, 17 to 900 MB), which Blender takes minutes to import; their glb (the
+# same meshes, instanced) is imported instead, and the OBJ writer is checked on the rest.
+OBJ_TOO_BIG = {
+    "fig10": "2 001 spheres written out: 84 MB",
+    "fig11_1": "20 001 spheres written out: 900 MB",
+    "fig14": "20 202 meshes written out: 900 MB",
+    "fig18": "15 625 pyramids written out as 15 625 objects",
+    "lissajous": "20 001 spheres written out: 900 MB",
+    "mirrored_box": "4 001 spheres written out: 190 MB",
+    "modulated_wave": "14 002 spheres written out: 700 MB",
+}
 
 pytestmark = requires(not os.path.exists(BLENDER_PY), "bpy is installed by `make test`")
 
@@ -71,7 +84,7 @@ def imports(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("blender")
     files = []
     for ex in EXAMPLES:
-        for target in ("glb", "obj"):
+        for target in ("glb",) if _stem(ex) in OBJ_TOO_BIG else ("glb", "obj"):
             out = str(tmp / f"{_stem(ex)}.{target}")
             gencompile.compile_to_file(os.path.join(ROOT, ex), out, target)
             files.append(out)
@@ -86,9 +99,9 @@ def _quiet(messages):
 @pytest.mark.parametrize("name", [_stem(e) for e in EXAMPLES])
 def test_blender_imports_glb_and_obj_as_written(imports, name):
     results, files = imports
-    for f in files:
-        if _stem(f) != name:
-            continue
+    mine = [f for f in files if _stem(f) == name]
+    assert len(mine) == (1 if name in OBJ_TOO_BIG else 2)
+    for f in mine:
         r = results[f]
         assert r["result"] == ["FINISHED"] and _quiet(r["messages"]) == [], (f, r["messages"])
         want = expected_from_glb(f) if f.endswith(".glb") else expected_from_obj(f)

@@ -6,6 +6,7 @@ import json
 import os
 import sys
 import tempfile
+import time
 
 import bpy
 
@@ -40,10 +41,12 @@ def load(path, lighting="SPEC"):
 
 
 def summary(path):
+    start = time.time()
     result, text = load(path)
+    seconds = round(time.time() - start, 2)
     objs = bpy.context.scene.objects
     meshes = [o for o in objs if o.type == "MESH"]
-    return {"file": path, "result": sorted(result),
+    return {"file": path, "result": sorted(result), "seconds": seconds,
             "messages": [ln for ln in text.splitlines() if ln.strip()],
             "mesh_objects": len(meshes),
             "meshes": len({o.data.name for o in meshes}),
