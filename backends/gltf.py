@@ -1,9 +1,12 @@
 """glTF 2.0, as .gltf (JSON with an embedded buffer) or .glb (binary).
 
 Right-handed and y up: POV-Ray's z is negated and triangle winding reversed, so faces
-stay outward. An instance set is one mesh shared by one node per instance. Materials
-map to PBR by the table in gencompile.pbr; the camera becomes a perspective camera with
-the same vertical field of view; lights use KHR_lights_punctual.
+stay outward; every mesh has vertex normals. An instance set is one mesh shared by one
+node per instance (or one EXT_mesh_gpu_instancing node), its colours per instance kept
+(COLOUR_MESHES_MAX). Materials map to PBR by the table in gencompile.pbr, double-sided
+where the camera is inside the mesh; the camera becomes a perspective camera with the
+same vertical field of view; lights use KHR_lights_punctual, in candela by
+light_intensity's rule; background and ambient light go into the scene's extras.
 """
 from __future__ import annotations
 
@@ -128,16 +131,16 @@ def _trs_batch(mats: np.ndarray):
     return t, q, s, ok
 
 
-def _instance_nodes(name, meshes: np.ndarray, t, q, s, ok) -> list:
-    """One glTF node per instance, `name[k]`, with mesh `meshes[k]` and only the TRS
-    parts that differ from identity."""
+def _instance_nodes(name, indices, meshes: np.ndarray, t, q, s, ok) -> list:
+    """One glTF node per instance, `name[indices[k]]`, with mesh `meshes[k]` and only
+    the TRS parts that differ from identity."""
     has_t = ~np.all(np.abs(t) < 1e-12, axis=1)
     has_q = ~np.all(np.abs(q - [0, 0, 0, 1]) < 1e-9, axis=1)
     has_s = ~np.all(np.abs(s - 1) < 1e-9, axis=1)
-    tl, ql, sl, ml = t.tolist(), q.tolist(), s.tolist(), meshes.tolist()
+    tl, ql, sl, ml, il = t.tolist(), q.tolist(), s.tolist(), meshes.tolist(), indices.tolist()
     nodes = []
     for k in range(len(t)):
-        node = {"name": f"{name}[{k}]"}
+        node = {"name": f"{name}[{il[k]}]"}
         if ok[k]:
             node["mesh"] = ml[k]
             if has_t[k]:
@@ -295,18 +298,16 @@ class _Writer:
             return self.node(entry)
         parent = {"name": p.name, "children": []}
         root = self.node(parent)
-        for (rgb, idx), mi in zip(groups, group_meshes):
+        for j, ((rgb, idx), mi) in enumerate(zip(groups, group_meshes)):
             if len(idx) >= self.gpu_min and ok[idx].all():
-                name = p.name if len(groups) == 1 else f"{p.name}:{mi}"
+                name = p.name if len(groups) == 1 else f"{p.name}:{j}"
                 parent["children"].append(self._gpu_node(name, None, None, t[idx], q[idx],
                                                          sc[idx], None, mesh=mi))
                 meshes[idx] = -1
         rest = np.nonzero(meshes >= 0)[0]
         first = len(self.doc["nodes"])
-        nodes = _instance_nodes(p.name, meshes[rest], t[rest], q[rest], sc[rest], ok[rest])
-        for node, k in zip(nodes, rest.tolist()):
-            node["name"] = f"{p.name}[{k}]"
-        self.doc["nodes"].extend(nodes)
+        self.doc["nodes"].extend(_instance_nodes(p.name, rest, meshes[rest], t[rest], q[rest],
+                                                 sc[rest], ok[rest]))
         parent["children"] += list(range(first, len(self.doc["nodes"])))
         for j in np.nonzero(~ok[rest])[0]:   # a shear: bake it into this instance's vertices
             m = mats[rest[j]]

@@ -267,3 +267,19 @@ def test_intensity_rule_without_meshes_falls_back_to_the_colour():
     from gencompile import ir
     li = ir.Light(location=np.array([0.0, 1, 0]), color=ir.Color(np.array([0.5, 0.5, 0.5])))
     assert gltf.light_intensity(li, None) == 0.5
+
+
+def test_many_instances_of_few_colours_are_one_instanced_node_per_colour():
+    doc, blob = glb_parts(compile_text(
+        "objects:\n  - repeat: {i: {from: 0, to: 9}}\n    sphere: {center: [i, 0, 0], "
+        "radius: 0.3}\n    material: {pigment: \"if(i % 2, [1, 0, 0], [0, 0, 1])\"}\n", "glb",
+        {"gpu_instancing_min": 3}))
+    (parent,) = [n for n in doc["nodes"] if n["name"] == "object0"]
+    blue, red = (doc["nodes"][k] for k in parent["children"])
+    assert (blue["name"], red["name"]) == ("object0:0", "object0:1")
+    for node, rgb, x in ((blue, [0, 0, 1], [0, 2, 4, 6, 8]), (red, [1, 0, 0], [1, 3, 5, 7, 9])):
+        material = doc["materials"][doc["meshes"][node["mesh"]]["primitives"][0]["material"]]
+        assert material["pbrMetallicRoughness"]["baseColorFactor"][:3] == rgb
+        t = accessor(doc, blob, node["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]
+                     ["TRANSLATION"])
+        assert t[:, 0].tolist() == x
