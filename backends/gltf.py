@@ -21,6 +21,7 @@ import numpy as np
 from gencompile import ir
 from gencompile.mesh import matrix_to_frame, to_frame
 from gencompile.pbr import diffuse_weight, pbr
+from gencompile.text import source_name
 
 from . import _meshio
 
@@ -217,7 +218,7 @@ class _Writer:
         self.gpu_min = options.get("gpu_instancing_min", GPU_INSTANCING_MIN)
         self.buf = _Buffer()
         self.doc = {"asset": {"version": "2.0", "generator": "gencompile"},
-                    "scene": 0, "scenes": [{"name": scene.source_file, "nodes": []}],
+                    "scene": 0, "scenes": [{"name": source_name(scene.source_file), "nodes": []}],
                     "nodes": [], "meshes": [], "materials": []}
         self.extensions: set = set()
         self.required: set = set()
