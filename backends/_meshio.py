@@ -6,7 +6,8 @@ import sys
 import numpy as np
 
 from gencompile.diagnostics import Warning_
-from gencompile.mesh import Quality, display_parts, print_solids, to_frame
+from gencompile.display import display_parts
+from gencompile.mesh import Quality, print_solids, to_frame
 
 UNITS = {"mm": "millimeter", "cm": "centimeter", "m": "meter", "in": "inch",
          "ft": "foot", "um": "micron"}
@@ -115,3 +116,57 @@ def material_name(m, index: int) -> str:
     if c is not None and c.name and m.finish is None and m.normal is None:
         return c.name
     return f"material{index}"
+
+
+def placed_bounds(parts) -> tuple | None:
+    """(low, high) corners of the box around every part as placed, or None."""
+    lows, highs = [], []
+    for p in parts:
+        lo, hi = p.vertices.min(axis=0), p.vertices.max(axis=0)
+        if p.placements is None:
+            lows.append(lo)
+            highs.append(hi)
+            continue
+        low, high = _placed_boxes(p)
+        lows.append(low.min(axis=0))
+        highs.append(high.max(axis=0))
+    if not lows:
+        return None
+    return np.min(lows, axis=0), np.max(highs, axis=0)
+
+
+def _placed_boxes(p):
+    """(low, high) (N, 3) corners of the box around each placement of part p."""
+    lo, hi = p.vertices.min(axis=0), p.vertices.max(axis=0)
+    c, h = (lo + hi) / 2, (hi - lo) / 2
+    m = p.placements
+    centre = m[:, :3, 3].copy()
+    half = np.zeros_like(centre)
+    for j in range(3):             # column by column: cheaper than a batched matmul
+        centre += m[:, :3, j] * c[j]
+        half += np.abs(m[:, :3, j]) * h[j]
+    return centre - half, centre + half
+
+
+def contains_point(part, point: np.ndarray) -> bool:
+    """Whether `point` (scene frame) is inside the closed mesh of `part`, or of any of
+    its placements: the winding number of the triangles around it is 1."""
+    v, f = part.vertices, part.triangles
+    if part.placements is None:
+        local = point[None]
+    else:
+        lo, hi = _placed_boxes(part)
+        near = np.nonzero(np.all((point >= lo) & (point <= hi), axis=1))[0]
+        inv = np.linalg.inv(part.placements[near])
+        local = np.einsum("nij,j->ni", inv[:, :3, :3], point) + inv[:, :3, 3]
+    lo, hi = v.min(axis=0), v.max(axis=0)
+    for q in local[np.all((local >= lo) & (local <= hi), axis=1)]:
+        a, b, c = (v[f[:, k]] - q for k in range(3))
+        la, lb, lc = (np.linalg.norm(x, axis=1) for x in (a, b, c))
+        det = np.einsum("ij,ij->i", a, np.cross(b, c))
+        div = la * lb * lc + np.einsum("ij,ij->i", a, b) * lc + \
+            np.einsum("ij,ij->i", a, c) * lb + np.einsum("ij,ij->i", b, c) * la
+        winding = np.sum(2 * np.arctan2(det, div)) / (4 * np.pi)
+        if abs(winding) > 0.5:
+            return True
+    return False

@@ -2,9 +2,9 @@
 
 Two views of one scene:
 
-* `display_parts(scene)`: what a viewer shows (glTF, OBJ). Unions stay their members,
-  each with its own material; an instance set stays one template mesh with N
-  placements; intersection and difference are evaluated as booleans.
+* `display_parts(scene)`: what a viewer shows (glTF, OBJ), in gencompile.display.
+  Unions stay their members, each with its own material; an instance set stays one
+  template mesh with N placements; intersection and difference are evaluated as booleans.
 * `print_solids(scene)`: what a printer gets (STL, 3MF). Each top-level object is one
   closed, manifold solid: every union, instance set and boolean evaluated.
 
@@ -70,19 +70,6 @@ class Quality:
             n = min(n, 2 * math.pi * radius / self.fs)
         n = max(n, self.min_segments)
         return int(math.ceil(n / 4) * 4)
-
-
-@dataclass
-class Part:
-    """One mesh to draw: vertices (scene frame), triangles, material, placements."""
-
-    name: str
-    vertices: np.ndarray            # (V, 3) float64
-    triangles: np.ndarray           # (T, 3) int
-    material: ir.Material | None
-    placements: np.ndarray | None   # (N, 4, 4) for an instance set, else None (identity)
-    span: object = None
-    colors: np.ndarray | None = None  # (V, 3) per-vertex rgb, when colour varies per instance
 
 
 @dataclass
@@ -171,6 +158,19 @@ def _frame_to(direction: np.ndarray) -> np.ndarray:
     k = axis / s
     K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
     return np.eye(3) + s * K + (1 - c) * (K @ K)
+
+
+def _frames_to(d: np.ndarray) -> np.ndarray:
+    """(N, 3, 3) rotations taking +z to each unit vector of `d` (N, 3), as _frame_to."""
+    c = d[:, 2]
+    k = np.zeros((len(d), 3, 3))           # cross(z, d) as a matrix, unnormalised
+    k[:, 0, 2], k[:, 1, 2] = d[:, 0], d[:, 1]
+    k[:, 2, 0], k[:, 2, 1] = -d[:, 0], -d[:, 1]
+    near = c < -1 + 1e-12
+    w = 1 / np.where(near, 1.0, 1 + c)
+    r = np.eye(3) + k + (k @ k) * w[:, None, None]
+    r[near] = np.diag([1.0, -1.0, -1.0])
+    return r
 
 
 # ---------------------------------------------------------------- evaluation
@@ -367,7 +367,39 @@ class Evaluator:
             place[:, 0, 0], place[:, 1, 1], place[:, 2, 2] = size[:, 0], size[:, 1], size[:, 2]
             place[:, :3, 3] = lo
             return m3d.Manifold.cube((1, 1, 1)), mats @ place
+        if isinstance(t, (ir.Cylinder, ir.Cone)) and set(fields) <= {
+                "base", "cap", "radius", "base_radius", "cap_radius"}:
+            return self._unit_cone(t, n.count, mats)
         return None, None
+
+    def _unit_cone(self, t, count: int, mats: np.ndarray):
+        """A cylinder or cone whose instances differ by their axis and by one common
+        factor on both radii, as one unit template (height 1 along z) and placements."""
+        def each(a, shape):
+            return np.broadcast_to(np.asarray(a, dtype=float), (count,) + shape)
+        base, cap = each(t.base, (3,)), each(t.cap, (3,))
+        if isinstance(t, ir.Cylinder):
+            r0 = r1 = each(t.radius, ())
+        else:
+            r0, r1 = each(t.base_radius, ()), each(t.cap_radius, ())
+        size = np.maximum(r0, r1)
+        axis = cap - base
+        length = np.linalg.norm(axis, axis=1)
+        if np.any(size <= 0) or np.any(length <= 0):
+            return None, None
+        u0, u1 = r0 / size, r1 / size
+        if np.ptp(u0) > 1e-12 or np.ptp(u1) > 1e-12:
+            return None, None
+        if t.open:
+            self.warn("an open cylinder or cone is meshed closed (a mesh must be a solid)",
+                      t.span)
+        unit = m3d.Manifold.cylinder(1.0, float(u0[0]), float(u1[0]),
+                                     self.quality.circle(float(size.max())))
+        place = np.broadcast_to(np.eye(4), (count, 4, 4)).copy()
+        place[:, :3, :3] = _frames_to(axis / length[:, None]) * \
+            np.stack([size, size, length], axis=1)[:, None, :]
+        place[:, :3, 3] = base
+        return unit, mats @ place
 
     def instances(self, n: ir.InstanceSet):
         """All instances unioned into one Manifold (for printing and for CSG)."""
@@ -492,14 +524,6 @@ def selected(scene: ir.Scene, only=None) -> list:
     return [(k, o) for k, o in objs if o.name in only]
 
 
-def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
-                  progress=None, only=None, max_triangles=None) -> Evaluation:
-    """Meshes for viewers: unions kept as members, instance sets kept as placements."""
-    def one(ev, out, k, obj):
-        _display(ev, obj, np.eye(4), None, _object_name(obj, k), out.parts)
-    return _each_object(scene, quality, strict, progress, only, one, max_triangles)
-
-
 def _each_object(scene, quality, strict, progress, only, visit, max_triangles) -> Evaluation:
     """Run visit(evaluator, evaluation, index, object) over the selected top-level objects."""
     ev = Evaluator(scene, quality, strict, progress)
@@ -536,80 +560,10 @@ def _check_coordinates(parts, solids, obj: ir.Node) -> None:
                        "are not finite (a mesh file holds float32 numbers)", obj.span)
 
 
-def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, parts):
-    mat = _resolve_material(n, inherited)
-    if isinstance(n, ir.CSG) and n.op in ("union", "merge"):
-        m = parent @ node_matrix(n)
-        for j, c in enumerate(n.children):
-            _display(ev, c, m, mat, c.name or f"{name}.{j}", parts)
-        return
-    if isinstance(n, ir.InstanceSet):
-        m = parent @ node_matrix(n)
-        t = n.template
-        tmat = _resolve_material(t, mat)
-        base, mats = ev.template_and_placements(n)
-        if base is not None and not _material_varies(tmat) and not _finish_varies(tmat):
-            v, f = mesh_arrays(ev.check(base, n, "the instance template"))
-            parts.append(Part(n.name or name, v, f, tmat, m @ mats, n.span))
-            return
-        if base is not None and not _finish_varies(tmat):   # one colour per instance: one
-            # mesh with vertex colours
-            v, f = mesh_arrays(ev.check(base, n, "the instance template"))
-            parts.append(_baked(n.name or name, v, f, tmat, m @ mats, n.span))
-            return
-        for k in range(n.count):
-            s = ev.solid(t, k)
-            if s is not None:
-                v, f = mesh_arrays(s)
-                parts.append(Part(f"{name}.{k}", v, f, _material_at(tmat, k), m[None], n.span))
-        return
-    if isinstance(n, ir.Plane):
-        ev.warn("an infinite plane has no finite mesh; it is left out", n.span)
-        return
-    s = ev.solid(n)
-    if s is None:
-        return
-    v, f = mesh_arrays(s)
-    if len(f):
-        parts.append(Part(n.name or name, v, f, mat, parent[None] if not np.allclose(parent, np.eye(4)) else None, n.span))
-
-
-def _baked(name, v, f, material: ir.Material, mats: np.ndarray, span) -> Part:
-    """All instances of a template in one mesh, each instance's colour on its vertices."""
-    from dataclasses import replace
-    count, nv = len(mats), len(v)
-    verts = np.einsum("nij,vj->nvi", mats[:, :3, :3], v) + mats[:, None, :3, 3]
-    flip = np.linalg.det(mats[:, :3, :3]) < 0
-    tris = np.where(flip[:, None, None], f[None, :, ::-1], f[None]) + \
-        (np.arange(count) * nv)[:, None, None]
-    rgb = np.broadcast_to(np.asarray(material.pigment.color.rgb, dtype=float), (count, 3))
-    colors = np.repeat(np.clip(rgb, 0, 1), nv, axis=0)
-    white = replace(material, pigment=replace(material.pigment, color=ir.Color(np.ones(3))))
-    return Part(name, verts.reshape(-1, 3), tris.reshape(-1, 3), white, None, span, colors)
-
-
-def _material_varies(m: ir.Material | None) -> bool:
-    if m is None or m.pigment is None or m.pigment.color is None:
-        return False
-    return np.ndim(m.pigment.color.rgb) > 1
-
-
-def _finish_varies(m: ir.Material | None) -> bool:
-    return m is not None and m.finish is not None and \
-        any(np.ndim(getattr(m.finish, k)) for k in ir.Finish.FIELDS)
-
-
-def _material_at(m: ir.Material | None, k: int):
-    from dataclasses import replace
-    if _finish_varies(m):
-        f = m.finish
-        m = replace(m, finish=replace(f, **{name: float(getattr(f, name)[k])
-                                             for name in ir.Finish.FIELDS
-                                             if np.ndim(getattr(f, name))}))
-    if not _material_varies(m):
-        return m
-    c = m.pigment.color
-    return replace(m, pigment=replace(m.pigment, color=replace(c, rgb=c.rgb[k])))
+def display_parts(*args, **kwargs) -> Evaluation:
+    """Meshes for viewers: see gencompile.display.display_parts."""
+    from .display import display_parts as view
+    return view(*args, **kwargs)
 
 
 def print_solids(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
@@ -684,6 +638,10 @@ def to_frame(vertices: np.ndarray, triangles: np.ndarray, frame: str, scale: flo
 
 def matrix_to_frame(m: np.ndarray, frame: str) -> np.ndarray:
     """A 4x4 (or (N, 4, 4)) transform of POV-Ray's frame, expressed in `frame`."""
+    f = FRAMES[frame]
+    if np.count_nonzero(f - np.diag(np.diag(f))) == 0:   # a diagonal map: flip signs
+        d = np.append(np.diag(f), 1.0)
+        return m * (d[:, None] * d[None, :])
     s = np.eye(4)
-    s[:3, :3] = FRAMES[frame]
+    s[:3, :3] = f
     return s @ m @ s
