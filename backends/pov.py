@@ -24,6 +24,9 @@ DESCRIPTION = "POV-Ray 3.7 scene description language"
 _HOLE = "\x01"          # a per-instance value inside a template, replaced by %.8g
 _CHUNK = 65536          # instances formatted per pass
 
+# Pattern names of the language that are not single POV-Ray keywords.
+_POV_PATTERN = {"gradient_x": "gradient x", "gradient_y": "gradient y", "gradient_z": "gradient z"}
+
 
 def _clean(a):
     a = np.asarray(a, dtype=float)
@@ -171,6 +174,12 @@ class PovGenerator:
             v = getattr(c, k)
             if v is not None:
                 self.line(f"{k} {self.vec(v)}", 1)
+        if c.right is None:
+            # POV-Ray's default right (1.33, for 4:3 images) scaled to the image's aspect
+            # ratio: the same picture as the default at 4:3, the same proportions at others.
+            up = 1.0 if c.up is None else float(np.linalg.norm(c.up))
+            scale = "" if up == 1.0 else f"*{num(up)}"
+            self.line(f"right 1.33*x*(image_width/image_height)/(4/3){scale}", 1)
         if c.angle is not None:
             self.line(f"angle {num(c.angle)}", 1)
         self.line(f"look_at {self.vec(c.look_at)}", 1)
@@ -221,7 +230,7 @@ class PovGenerator:
     def pigment(self, p: ir.Pigment) -> str:
         if p.pattern is None:
             return f"pigment {{ {self.color(p.color)} }}"
-        items = [p.pattern]
+        items = [_POV_PATTERN.get(p.pattern, p.pattern)]
         if p.turbulence is not None:
             items.append(f"turbulence {num(p.turbulence)}")
         if p.pattern == "checker":  # takes its two colours directly, not a color_map
@@ -247,14 +256,12 @@ class PovGenerator:
             # written out, so that an explicit finish means exactly what it says
             if v is None and needs_full and k in lib.POV_DEFAULT_FINISH:
                 v = lib.POV_DEFAULT_FINISH[k]
-            if v is None or (k in base and base[k] == v):
+            if v is None or (np.ndim(v) == 0 and k in base and base[k] == v):
                 continue
             if k == "metallic":
                 items.append("metallic" if v else "metallic 0")
-            elif k == "emission":
-                items.append(f"emission {num(v)}")
-            else:
-                items.append(f"{k} {num(v)}")
+            else:   # one value, or a column of per-instance values inside instances()
+                items.append(f"{k} {self.scalar(v)}")
         return f"finish {{ {' '.join(items)} }}"
 
     def normal(self, n: ir.Normal) -> str:
@@ -422,6 +429,8 @@ SUPPORTS = {"kinds": tuple(k.name for k in kinds.KINDS.values()
 
 
 def _material_batched(m: ir.Material) -> bool:
+    if m.finish is not None and any(np.ndim(getattr(m.finish, k)) for k in ir.Finish.FIELDS):
+        return True
     p = m.pigment
     if p is not None:
         if p.color is not None and np.ndim(p.color.rgb) > 1:

@@ -22,6 +22,7 @@ def emit(scene, options: dict | None = None, result=None) -> bytes:
     for s in _meshio.solids(scene, options, result):
         v, f = _meshio.printable_arrays(s, options, result)
         meshes.append(trimesh.Trimesh(v, f, process=False))
+    _meshio.finish_report(result)
     if not meshes:
         from gencompile.diagnostics import BackendError
         raise BackendError("the scene has no finite solid to print")

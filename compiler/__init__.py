@@ -69,6 +69,7 @@ def compile_result(source, target: str = "pov", params: dict | None = None,
     scene = build(doc, params, limits)
     options = dict(options or {})
     options.setdefault("max_output_bytes", limits.max_output_bytes)
+    options.setdefault("max_triangles", limits.max_triangles)
     result = Result(strict=bool(options.get("strict")))
     out = backends.emit(target, scene, options, result)
     size = sum(map(len, out.values())) if isinstance(out, dict) else len(out)

@@ -89,6 +89,14 @@ def _parser() -> argparse.ArgumentParser:
                        help="bytes of output")
         g.add_argument("--max-file-bytes", type=_positive_int, default=d.max_file_bytes,
                        help="bytes of the scene file")
+        g.add_argument("--max-values", type=_positive_int, default=d.max_values,
+                       help="values written in the scene file")
+        g.add_argument("--max-alias-values", type=_positive_int, default=d.max_alias_values,
+                       help="values repeated by YAML aliases")
+        g.add_argument("--max-loop-objects", type=_positive_int, default=d.max_loop_objects,
+                       help="objects from generators that expand one instance at a time")
+        g.add_argument("--max-triangles", type=_positive_int, default=d.max_triangles,
+                       help="triangles in a mesh output")
 
     def image(p, width, height):
         p.add_argument("--width", type=_number(int, 1, MAX_IMAGE_SIDE), default=width,
@@ -110,6 +118,11 @@ def _parser() -> argparse.ArgumentParser:
                    help="largest angle per segment, degrees")
     m.add_argument("--fs", type=_positive, default=None,
                    help="largest segment length, scene units (default: off)")
+    m.add_argument("--fuse-contacts", type=_number(float, 0, 0.1), default=0.0,
+                   metavar="FRACTION",
+                   help="grow every member of a union by this fraction of its size (e.g. "
+                        "0.01), so parts touching only at an edge or a vertex overlap and "
+                        "fuse into one solid a slicer takes without repair")
     m.add_argument("--units", default="mm", choices=["mm", "cm", "m", "in", "ft", "um"],
                    help="what one scene unit is in the 3MF file")
     m.add_argument("--scale", type=_positive, default=1.0, help="scale the mesh output by this")
@@ -179,7 +192,9 @@ def _params(pairs) -> dict:
 def _limits(a) -> Limits:
     return Limits(max_instances=a.max_instances, max_calls=a.max_calls, max_depth=a.max_depth,
                   max_expr_chars=a.max_expr_chars,
-                  max_output_bytes=a.max_output_bytes, max_file_bytes=a.max_file_bytes)
+                  max_output_bytes=a.max_output_bytes, max_file_bytes=a.max_file_bytes,
+                  max_values=a.max_values, max_alias_values=a.max_alias_values,
+                  max_triangles=a.max_triangles, max_loop_objects=a.max_loop_objects)
 
 
 def _default_output(scene: str, ext: str) -> str:
@@ -192,7 +207,7 @@ def _target_options(a, dest: str) -> dict:
     quality = None
     if a.target in MESH_TARGETS:   # imports manifold3d; `--target pov` stays light
         from .mesh_options import quality_from
-        quality = quality_from(a.segments, a.fa, a.fs or 0.0)
+        quality = quality_from(a.segments, a.fa, a.fs or 0.0, a.fuse_contacts)
     return {"quality": quality, "units": a.units,
             "scale": a.scale, "strict": a.strict, "progress": sys.stderr.isatty(),
             "stem": os.path.splitext(os.path.basename(dest))[0] if dest != "-" else "scene",

@@ -369,6 +369,8 @@ class Evaluator:
 
     def _eval(self, n) -> Value:
         if isinstance(n, Num):
+            if not math.isfinite(n.value):
+                raise self.err("this number is too large (numbers are at most about 1.8e308)", n)
             return num(n.value)
         if isinstance(n, Name):
             v = self.names.get(n.id)
@@ -407,22 +409,25 @@ class Evaluator:
             if a.vec != b.vec:
                 raise self.err(f"cannot {'add' if op == '+' else 'subtract'} a number and a "
                                "vector (write the number as a vector, e.g. 2*x)", n)
-            r = a.a + b.a if op == "+" else a.a - b.a
-            return Value(a.vec, r)
+            with np.errstate(all="ignore"):
+                r = a.a + b.a if op == "+" else a.a - b.a
+            return self._finite(Value(a.vec, r), n)
         if op == "*":
-            if a.vec and b.vec:
-                return vec(a.a * b.a)  # componentwise, as POV-Ray does
-            return Value(a.vec or b.vec, _mul(a, b))
+            with np.errstate(all="ignore"):
+                # vector * vector is componentwise, as POV-Ray does
+                r = a.a * b.a if a.vec and b.vec else _mul(a, b)
+            return self._finite(Value(a.vec or b.vec, r), n)
         if op in ("/", "%"):
             if b.vec and not a.vec:
                 raise self.err("cannot divide a number by a vector", n)
             if np.any(b.a == 0):
                 raise self.err("division by zero" if op == "/" else "modulo by zero", n)
-            if a.vec and not b.vec:
-                bb = b.a[..., None] if b.a.ndim else b.a
-                r = a.a / bb if op == "/" else np.fmod(a.a, bb)
-            else:
-                r = a.a / b.a if op == "/" else np.fmod(a.a, b.a)
+            with np.errstate(all="ignore"):
+                if a.vec and not b.vec:
+                    bb = b.a[..., None] if b.a.ndim else b.a
+                    r = a.a / bb if op == "/" else np.fmod(a.a, bb)
+                else:
+                    r = a.a / b.a if op == "/" else np.fmod(a.a, b.a)
             return self._finite(Value(a.vec, r), n)
         if op == "^":
             if a.vec or b.vec:
@@ -440,7 +445,7 @@ class Evaluator:
             return num(f(a.a, b.a).astype(float))
         raise AssertionError(op)
 
-    def _finite(self, v: Value, node, what="the result is not a finite number"):
+    def _finite(self, v: Value, node, what="the result is not a finite number (it overflows)"):
         if not np.all(np.isfinite(v.a)):
             raise self.err(what, node)
         return v
@@ -470,7 +475,11 @@ class Evaluator:
                 raise self.err(f"{n.fn}() needs a number, not {kind_name(a)}", node)
             if f.args == "any" and a.kind not in ("number", "vector3"):
                 raise self.err(f"{n.fn}() needs numbers or vectors, not {kind_name(a)}", node)
-        return f.impl(self, n, args)
+        with np.errstate(all="ignore"):
+            r = f.impl(self, n, args)
+        if KINDS[r.kind] is None:
+            return r
+        return self._finite(r, n, f"{n.fn}() has no finite value here")
 
 
 def _mul(a: Value, b: Value):
@@ -486,6 +495,7 @@ def evaluate(text: str, names: dict, span: Span | None = None, extra: dict | Non
     """Parse (cached) and evaluate `text` with `names` bound; raises ExpressionError.
 
     `functions` is the table of callable functions (BUILTINS by default; user functions
-    join it: dict(BUILTINS, **mine)).
+    join it: dict(BUILTINS, **mine)). Every result is finite: an overflow or an
+    undefined value is an error at the operation that made it.
     """
     return Evaluator(names, span, extra, functions).eval(parse(text, span, max_chars))

@@ -2,9 +2,9 @@
 
 Two views of one scene:
 
-* `display_parts(scene)`: what a viewer shows (glTF, OBJ). Unions stay their members,
-  each with its own material; an instance set stays one template mesh with N
-  placements; intersection and difference are evaluated as booleans.
+* `display_parts(scene)`: what a viewer shows (glTF, OBJ), in gencompile.display.
+  Unions stay their members, each with its own material; an instance set stays one
+  template mesh with N placements; intersection and difference are evaluated as booleans.
 * `print_solids(scene)`: what a printer gets (STL, 3MF). Each top-level object is one
   closed, manifold solid: every union, instance set and boolean evaluated.
 
@@ -32,6 +32,10 @@ except ImportError as e:  # only the mesh targets need it
     _IMPORT_ERROR = e
 
 
+MAX_FUSE = 0.1          # --fuse-contacts: at most 10% of a part's size
+MAX_SEGMENTS = 1024     # per full circle: a sphere of 1024 segments is ~1M triangles
+
+
 @dataclass(frozen=True)
 class Quality:
     """Tessellation: `segments` per full circle, or OpenSCAD-style angle and edge size.
@@ -44,6 +48,21 @@ class Quality:
     fa: float = 12.0          # degrees per segment at most
     fs: float = 0.0           # segment length at most, in scene units (0: off)
     min_segments: int = 8
+    fuse_contacts: float = 0.0  # each union member grows by this fraction of its size
+
+    def __post_init__(self):
+        from .diagnostics import GenCompileError
+        if self.segments is not None and not 3 <= self.segments <= MAX_SEGMENTS:
+            raise GenCompileError(f"--segments must be between 3 and {MAX_SEGMENTS}, not "
+                                  f"{self.segments}")
+        if not (math.isfinite(self.fa) and 360 / MAX_SEGMENTS <= self.fa <= 360):
+            raise GenCompileError(f"--fa must be between {360 / MAX_SEGMENTS:g} and 360 "
+                                  f"degrees (at most {MAX_SEGMENTS} segments), not {self.fa:g}")
+        if not (math.isfinite(self.fuse_contacts) and 0 <= self.fuse_contacts <= MAX_FUSE):
+            raise GenCompileError(f"--fuse-contacts must be between 0 and {MAX_FUSE:g} (a "
+                                  f"fraction of each part's size), not {self.fuse_contacts:g}")
+        if not (math.isfinite(self.fs) and self.fs >= 0):
+            raise GenCompileError(f"--fs must be 0 (off) or a positive length, not {self.fs:g}")
 
     def circle(self, radius: float) -> int:
         if self.segments:
@@ -53,19 +72,6 @@ class Quality:
             n = min(n, 2 * math.pi * radius / self.fs)
         n = max(n, self.min_segments)
         return int(math.ceil(n / 4) * 4)
-
-
-@dataclass
-class Part:
-    """One mesh to draw: vertices (scene frame), triangles, material, placements."""
-
-    name: str
-    vertices: np.ndarray            # (V, 3) float64
-    triangles: np.ndarray           # (T, 3) int
-    material: ir.Material | None
-    placements: np.ndarray | None   # (N, 4, 4) for an instance set, else None (identity)
-    span: object = None
-    colors: np.ndarray | None = None  # (V, 3) per-vertex rgb, when colour varies per instance
 
 
 @dataclass
@@ -133,6 +139,19 @@ def node_matrices(node: ir.Node, count: int) -> np.ndarray:
             mats = np.stack([ir.transform_matrix(ir.Transform("rotate", r)) for r in v])
         out = mats @ out
     return out
+
+
+def _frames_to(d: np.ndarray) -> np.ndarray:
+    """(N, 3, 3) rotations taking +z to each unit vector of `d` (N, 3), as _frame_to."""
+    c = d[:, 2]
+    k = np.zeros((len(d), 3, 3))           # cross(z, d) as a matrix, unnormalised
+    k[:, 0, 2], k[:, 1, 2] = d[:, 0], d[:, 1]
+    k[:, 2, 0], k[:, 2, 1] = -d[:, 0], -d[:, 1]
+    near = c < -1 + 1e-12
+    w = 1 / np.where(near, 1.0, 1 + c)
+    r = np.eye(3) + k + (k @ k) * w[:, None, None]
+    r[near] = np.diag([1.0, -1.0, -1.0])
+    return r
 
 
 # ---------------------------------------------------------------- evaluation
@@ -274,7 +293,39 @@ class Evaluator:
             place[:, 0, 0], place[:, 1, 1], place[:, 2, 2] = size[:, 0], size[:, 1], size[:, 2]
             place[:, :3, 3] = lo
             return m3d.Manifold.cube((1, 1, 1)), mats @ place
+        if isinstance(t, (ir.Cylinder, ir.Cone)) and set(fields) <= {
+                "base", "cap", "radius", "base_radius", "cap_radius"}:
+            return self._unit_cone(t, n.count, mats)
         return None, None
+
+    def _unit_cone(self, t, count: int, mats: np.ndarray):
+        """A cylinder or cone whose instances differ by their axis and by one common
+        factor on both radii, as one unit template (height 1 along z) and placements."""
+        def each(a, shape):
+            return np.broadcast_to(np.asarray(a, dtype=float), (count,) + shape)
+        base, cap = each(t.base, (3,)), each(t.cap, (3,))
+        if isinstance(t, ir.Cylinder):
+            r0 = r1 = each(t.radius, ())
+        else:
+            r0, r1 = each(t.base_radius, ()), each(t.cap_radius, ())
+        size = np.maximum(r0, r1)
+        axis = cap - base
+        length = np.linalg.norm(axis, axis=1)
+        if np.any(size <= 0) or np.any(length <= 0):
+            return None, None
+        u0, u1 = r0 / size, r1 / size
+        if np.ptp(u0) > 1e-12 or np.ptp(u1) > 1e-12:
+            return None, None
+        if t.open:
+            self.warn("an open cylinder or cone is meshed closed (a mesh must be a solid)",
+                      t.span)
+        unit = m3d.Manifold.cylinder(1.0, float(u0[0]), float(u1[0]),
+                                     self.quality.circle(float(size.max())))
+        place = np.broadcast_to(np.eye(4), (count, 4, 4)).copy()
+        place[:, :3, :3] = _frames_to(axis / length[:, None]) * \
+            np.stack([size, size, length], axis=1)[:, None, :]
+        place[:, :3, 3] = base
+        return unit, mats @ place
 
     def instances(self, n: ir.InstanceSet):
         """All instances unioned into one Manifold (for printing and for CSG)."""
@@ -292,6 +343,8 @@ class Evaluator:
             pieces = [base.transform(affine(m)) for m in mats]
         else:
             pieces = [s for k in range(n.count) if (s := self.solid(n.template, k)) is not None]
+        if not _is_union(n.template):
+            pieces = [self.fused(p) for p in pieces]
         if not pieces:
             return []
         if unions.is_dense_chain(pieces):
@@ -310,13 +363,30 @@ class Evaluator:
                 m = affine(node_matrix(c)) if c.transforms else None
                 parts += [p if m is None else p.transform(m) for p in self.instance_parts(c)]
             elif (s := self.solid(c, i)) is not None:
-                parts.append(s)
+                parts.append(s if _is_union(c) else self.fused(s))
         return parts
+
+    def fused(self, man):
+        """`man` grown about its bounding box's centre by the fraction `fuse_contacts`
+        of its size, so union members that touch only at an edge or a vertex overlap."""
+        f = self.quality.fuse_contacts
+        if not f:
+            return man
+        box = np.asarray(man.bounding_box(), dtype=float)
+        centre = tuple((box[:3] + box[3:]) / 2)
+        return man.translate(tuple(-c for c in centre)).scale((1 + f,) * 3).translate(centre)
 
     def _ticker(self, label: str):
         if self.progress is None:
             return None
         return lambda done, total: self.progress(done, total, label)
+
+
+def _is_union(n: ir.Node) -> bool:
+    """Is `n` a union whose own members are fused (so it is not grown again)?"""
+    if isinstance(n, ir.Use):
+        return _is_union(n.definition.body)
+    return isinstance(n, ir.InstanceSet) or (isinstance(n, ir.CSG) and n.op in ("union", "merge"))
 
 
 def _batched_fields(t: ir.Node) -> list:
@@ -373,101 +443,102 @@ def selected(scene: ir.Scene, only=None) -> list:
     return [(k, o) for k, o in objs if o.name in only]
 
 
-def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
-                  progress=None, only=None) -> Evaluation:
-    """Meshes for viewers: unions kept as members, instance sets kept as placements."""
-    def one(ev, out, k, obj):
-        _display(ev, obj, np.eye(4), None, _object_name(obj, k), out.parts)
-    return _each_object(scene, quality, strict, progress, only, one)
-
-
-def _each_object(scene, quality, strict, progress, only, visit) -> Evaluation:
+def _each_object(scene, quality, strict, progress, only, visit, max_triangles) -> Evaluation:
     """Run visit(evaluator, evaluation, index, object) over the selected top-level objects."""
     ev = Evaluator(scene, quality, strict, progress)
     out = Evaluation()
     objs = selected(scene, only)
     finite = lowering.Finite(ev.warn)     # what has no finite mesh is left out here
+    objs = [(k, lowered) for k, obj in objs if (lowered := finite.object(obj)) is not None]
+    if max_triangles is not None:
+        check_triangle_budget([o for _, o in objs], quality, max_triangles)
     for done, (k, obj) in enumerate(objs, 1):
-        obj = finite.object(obj)
-        if obj is not None:
-            visit(ev, out, k, obj)
+        n_parts, n_solids = len(out.parts), len(out.solids)
+        visit(ev, out, k, obj)
+        _check_coordinates(out.parts[n_parts:], out.solids[n_solids:], obj)
         if progress:
             progress(done, len(objs), "objects")
     out.warnings = ev.warnings
     return out
 
 
-def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, parts):
-    mat = _resolve_material(n, inherited)
-    if isinstance(n, ir.CSG) and n.op in ("union", "merge"):
-        m = parent @ node_matrix(n)
-        for j, c in enumerate(n.children):
-            _display(ev, c, m, mat, c.name or f"{name}.{j}", parts)
-        return
-    if isinstance(n, ir.InstanceSet):
-        m = parent @ node_matrix(n)
-        t = n.template
-        tmat = _resolve_material(t, mat)
-        base, mats = ev.template_and_placements(n)
-        if base is not None and not _material_varies(tmat):
-            v, f = mesh_arrays(ev.check(base, n, "the instance template"))
-            parts.append(Part(n.name or name, v, f, tmat, m @ mats, n.span))
+# Mesh files store float32 coordinates: anything beyond its range is not a number there.
+_LARGEST_COORDINATE = float(np.finfo(np.float32).max) / 16
+
+
+def _check_coordinates(parts, solids, obj: ir.Node) -> None:
+    """Refuse an object whose mesh coordinates overflow (e.g. a radius of 1e300)."""
+    def bad(a):
+        a = np.asarray(a)
+        return a.size and not (np.all(np.isfinite(a)) and np.abs(a).max() <= _LARGEST_COORDINATE)
+    for p in parts:
+        if bad(p.vertices) or (p.placements is not None and bad(p.placements)):
+            break
+    else:
+        if not any(bad(np.asarray(s.manifold.bounding_box())) for s in solids):
             return
-        if base is not None:   # one colour per instance: one mesh with vertex colours
-            v, f = mesh_arrays(ev.check(base, n, "the instance template"))
-            parts.append(_baked(n.name or name, v, f, tmat, m @ mats, n.span))
-            return
-        for k in range(n.count):
-            s = ev.solid(t, k)
-            if s is not None:
-                v, f = mesh_arrays(s)
-                parts.append(Part(f"{name}.{k}", v, f, _material_at(tmat, k), m[None], n.span))
-        return
-    s = ev.solid(n)
-    if s is None:
-        return
-    v, f = mesh_arrays(s)
-    if len(f):
-        parts.append(Part(n.name or name, v, f, mat, parent[None] if not np.allclose(parent, np.eye(4)) else None, n.span))
+    raise BackendError(f"this object's mesh coordinates exceed {_LARGEST_COORDINATE:.0e} or "
+                       "are not finite (a mesh file holds float32 numbers)", obj.span)
 
 
-def _baked(name, v, f, material: ir.Material, mats: np.ndarray, span) -> Part:
-    """All instances of a template in one mesh, each instance's colour on its vertices."""
-    from dataclasses import replace
-    count, nv = len(mats), len(v)
-    verts = np.einsum("nij,vj->nvi", mats[:, :3, :3], v) + mats[:, None, :3, 3]
-    flip = np.linalg.det(mats[:, :3, :3]) < 0
-    tris = np.where(flip[:, None, None], f[None, :, ::-1], f[None]) + \
-        (np.arange(count) * nv)[:, None, None]
-    rgb = np.broadcast_to(np.asarray(material.pigment.color.rgb, dtype=float), (count, 3))
-    colors = np.repeat(np.clip(rgb, 0, 1), nv, axis=0)
-    white = replace(material, pigment=replace(material.pigment, color=ir.Color(np.ones(3))))
-    return Part(name, verts.reshape(-1, 3), tris.reshape(-1, 3), white, None, span, colors)
-
-
-def _material_varies(m: ir.Material | None) -> bool:
-    if m is None or m.pigment is None or m.pigment.color is None:
-        return False
-    return np.ndim(m.pigment.color.rgb) > 1
-
-
-def _material_at(m: ir.Material | None, k: int):
-    if not _material_varies(m):
-        return m
-    from dataclasses import replace
-    c = m.pigment.color
-    return replace(m, pigment=replace(m.pigment, color=replace(c, rgb=c.rgb[k])))
+def display_parts(*args, **kwargs) -> Evaluation:
+    """Meshes for viewers: see gencompile.display.display_parts."""
+    from .display import display_parts as view
+    return view(*args, **kwargs)
 
 
 def print_solids(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
-                 progress=None, only=None) -> Evaluation:
+                 progress=None, only=None, max_triangles=None) -> Evaluation:
     """One closed manifold solid per top-level object (those with a finite mesh)."""
     def one(ev, out, k, obj):
         s = ev.solid(obj)
         if s is not None and s.num_tri() > 0:
             out.solids.append(Solid(_object_name(obj, k), ev.check(s, obj, "the object"),
                                     obj.material, obj.span))
-    return _each_object(scene, quality, strict, progress, only, one)
+    return _each_object(scene, quality, strict, progress, only, one, max_triangles)
+
+
+# ---------------------------------------------------------------- budget
+
+
+def check_triangle_budget(objects, quality: Quality, max_triangles: int) -> None:
+    """Refuse, before any mesh is built, objects whose tessellation would make more than
+    `max_triangles` triangles (an upper estimate: every primitive meshed in full)."""
+    from .diagnostics import LimitError
+    defs: dict = {}
+    total = 0
+    for obj in objects:
+        total += estimated_triangles(obj, quality, defs)
+        if total > max_triangles:
+            raise LimitError(f"the mesh output would have about {total:.3g} triangles, more "
+                             f"than the limit of {max_triangles} (lower --segments or --fa, "
+                             "or raise it with --max-triangles)", obj.span)
+
+
+def estimated_triangles(n: ir.Node, q: Quality, defs: dict) -> float:
+    """An upper estimate of the triangles meshing node `n` makes."""
+    def circle(r):
+        return q.circle(float(np.max(np.abs(np.asarray(r, dtype=float)))))
+    if isinstance(n, ir.CSG):
+        return sum(estimated_triangles(c, q, defs) for c in n.children)
+    if isinstance(n, ir.InstanceSet):
+        return n.count * estimated_triangles(n.template, q, defs)
+    if isinstance(n, ir.Use):
+        name = n.definition.name
+        if name not in defs:
+            defs[name] = estimated_triangles(n.definition.body, q, defs)
+        return defs[name]
+    if isinstance(n, ir.Sphere):
+        k = circle(n.radius)
+        return k * k / 2.0
+    if isinstance(n, ir.Cylinder):
+        return 4.0 * circle(n.radius)
+    if isinstance(n, ir.Cone):
+        return 4.0 * circle(np.maximum(np.max(n.base_radius), np.max(n.cap_radius)))
+    if isinstance(n, ir.Torus):
+        major = np.asarray(n.major, dtype=float) + np.asarray(n.minor, dtype=float)
+        return 2.0 * circle(major) * circle(n.minor)
+    return 12.0     # a box; a plane trims and adds a face
 
 
 # ---------------------------------------------------------------- frames
@@ -488,6 +559,10 @@ def to_frame(vertices: np.ndarray, triangles: np.ndarray, frame: str, scale: flo
 
 def matrix_to_frame(m: np.ndarray, frame: str) -> np.ndarray:
     """A 4x4 (or (N, 4, 4)) transform of POV-Ray's frame, expressed in `frame`."""
+    f = FRAMES[frame]
+    if np.count_nonzero(f - np.diag(np.diag(f))) == 0:   # a diagonal map: flip signs
+        d = np.append(np.diag(f), 1.0)
+        return m * (d[:, None] * d[None, :])
     s = np.eye(4)
-    s[:3, :3] = FRAMES[frame]
+    s[:3, :3] = f
     return s @ m @ s

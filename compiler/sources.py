@@ -60,7 +60,9 @@ class Sources:
     def _document(self, path: str, shown: str, span) -> Document:
         real = os.path.realpath(path)
         if real not in self._documents:
-            self._documents[real] = load_bytes(self._read(real, shown, span, None), shown)
+            self._documents[real] = load_bytes(
+                self._read(real, shown, span, None), shown, max_values=self.limits.max_values,
+                max_alias_values=self.limits.max_alias_values)
             self._documents[real].sources = self
         return self._documents[real]
 

@@ -36,9 +36,11 @@ class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators):
         self.vectorise = vectorise
         self.instances = 0
         self.calls = 0
+        self.csg_depth = 0      # CSG nodes open around the one being expanded
         self.defs_src = self.data.get("define", {}) or {}
         self.mats_src = self.data.get("materials", {}) or {}
         self.definitions: dict = {}     # name -> ir.Definition, in first-use order
+        self._def_sizes: dict = {}      # name -> (objects it stands for, CSG nesting)
         self._mat_cache: dict = {}
         self._mat_stack: list = []
         self._seen: dict = {}

@@ -9,13 +9,15 @@ from .. import ir
 from .. import materials as lib
 from ..diagnostics import ExpandError, did_you_mean
 from ..expr import CONSTANTS
-from .values import Env
+from .values import Env, Scope
 
 
 class Appearance:
     """Material expansion (mixed into the Expander)."""
 
     def material(self, v, path, env) -> ir.Material:
+        if isinstance(v, list):   # a colour: [r, g, b] (with filter and transmit)
+            return ir.Material(pigment=ir.Pigment(color=self.color(v, path, env)))
         if isinstance(v, str):
             if v in self.mats_src:
                 return self._scene_material(v, path, env)
@@ -47,7 +49,7 @@ class Appearance:
         if "finish" in v:
             m.finish = self._finish(v["finish"], path + ("finish",), env)
             over.append("finish")
-            m.self_lit = bool(m.finish.ambient == 1 and m.finish.diffuse == 0)
+            m.self_lit = bool(np.all(m.finish.ambient == 1) and np.all(m.finish.diffuse == 0))
         if "normal" in v:
             m.normal = self._normal(v["normal"], path + ("normal",), env)
             over.append("normal")
@@ -60,7 +62,7 @@ class Appearance:
         if name in self._mat_stack:
             raise ExpandError(f"material '{name}' is defined in terms of itself", self.span(path))
         self._mat_stack.append(name)
-        m = self.material(self.mats_src[name], ("materials", name), Env(dict(CONSTANTS)))
+        m = self.material(self.mats_src[name], ("materials", name), Env(Scope(dict(CONSTANTS))))
         self._mat_stack.pop()
         self._mat_cache[name] = m
         return m
@@ -123,7 +125,8 @@ class Appearance:
             f = ir.Finish(library=name, **lib.METAL_FINISHES[name])
         for k in ir.Finish.FIELDS:
             if k in v:
-                setattr(f, k, bool(v[k]) if k == "metallic" else self.scalar(v[k], path + (k,), env))
+                setattr(f, k, bool(v[k]) if k == "metallic" else
+                        self.per_instance(v[k], path + (k,), env))
         return f
 
     def _normal(self, v, path, env) -> ir.Normal:

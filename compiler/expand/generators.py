@@ -18,7 +18,12 @@ import numpy as np
 from .. import ir
 from ..diagnostics import ExpandError, LimitError
 from ..expr import CONSTANTS, Value
-from .values import Env, NeedsLoop
+from .values import Env, NeedsLoop, Scope
+
+# Every backend walks the CSG tree recursively: deeper trees would exhaust the stack.
+MAX_CSG_NESTING = 100
+# What one object costs when a generator expands member by member (measured).
+LOOP_BYTES, LOOP_SECONDS = 2000, 100e-6
 
 
 class Part:
@@ -42,11 +47,16 @@ def gather(a, idx, base_ndim):
 
 
 def gather_env(env: Env, idx) -> Env:
-    names = {k: (Value(v.vec, v.a[idx]) if v.batched else v) for k, v in env.names.items()}
-    return Env(names, len(idx), env.depth)
+    local = {k: (Value(v.vec, v.a[idx]) if v.batched else v) for k, v in env.names.local.items()}
+    return Env(Scope(env.names.base, local), len(idx), env.depth)
 
 
 def gather_material(m: ir.Material, idx) -> ir.Material:
+    if idx is not None and m.finish is not None:
+        f = m.finish
+        fields = {k: getattr(f, k)[idx] for k in ir.Finish.FIELDS if np.ndim(getattr(f, k)) == 1}
+        if fields:
+            m = replace(m, finish=replace(f, **fields))
     p = m.pigment
     if idx is None or p is None:
         return m
@@ -99,7 +109,7 @@ class Generators:
             if var in CONSTANTS:
                 raise ExpandError(f"'{var}' is a built-in name; pick another loop variable",
                                   self.span(vpath, key=True))
-            sub = gather_env(env, origin) if env.n else Env(dict(env.names), m, env.depth)
+            sub = gather_env(env, origin) if env.n else Env(env.names.copy(), m, env.depth)
             sub.names.update({k: Value(False, v) for k, v in cols.items()})
             if isinstance(spec, list):
                 vals = np.array([self.scalar(v, vpath + (i,), sub) for i, v in enumerate(spec)])
@@ -118,7 +128,8 @@ class Generators:
                         raise ExpandError("a range's count is a whole number >= 1",
                                           self.span(vpath + ("count",)))
                     self._check_total(cnt, vpath)
-                    step = np.where(cnt > 1, (stop - start) / np.maximum(cnt - 1, 1), 0.0)
+                    with np.errstate(all="ignore"):
+                        step = np.where(cnt > 1, (stop - start) / np.maximum(cnt - 1, 1), 0.0)
                     counts = cnt.astype(np.int64)
                 else:
                     step = np.broadcast_to(self.number(spec.get("step", 1), vpath + ("step",), sub), (m,))
@@ -130,7 +141,11 @@ class Generators:
                 idx = np.repeat(np.arange(m), counts)
                 offsets = np.cumsum(counts) - counts
                 local = np.arange(int(counts.sum())) - np.repeat(offsets, counts)
-                new = start[idx] + local * step[idx]
+                with np.errstate(all="ignore"):
+                    new = start[idx] + local * step[idx]
+            if not np.all(np.isfinite(new)):
+                raise ExpandError("this range's values are not finite numbers (they overflow)",
+                                  self.span(vpath))
             cols = {k: v[idx] for k, v in cols.items()}
             cols[var] = new
             origin = origin[idx]
@@ -142,7 +157,7 @@ class Generators:
         if m == 0:
             return []
         body = {k: v for k, v in d.items() if k != "repeat"}
-        sub = gather_env(env, origin) if env.n else Env(dict(env.names), m, env.depth)
+        sub = gather_env(env, origin) if env.n else Env(env.names.copy(), m, env.depth)
         sub.names.update({k: Value(False, v) for k, v in cols.items()})
         return reindexed(self.parts(body, path, sub), origin)
 
@@ -158,7 +173,46 @@ class Generators:
         body = {k: v for k, v in d.items() if k != "repeat"}
         out = []
         for i in range(m):
-            scope = dict(env.names)
+            scope = env.names.copy()
             scope.update({k: Value(False, np.asarray(v[i])) for k, v in cols.items()})
-            out.extend(self.node(body, path, env.child(scope)))
+            nodes = self.node(body, path, env.child(scope))
+            if i == 0:
+                each = max(1, sum(leaves(n, self._def_sizes) for n in nodes))
+                self._check_loop_budget(m, each, path)
+            out.extend(nodes)
         return out
+
+    def _check_loop_budget(self, members, each, path):
+        """Refuse a generator expanded member by member whose estimated cost (about
+        LOOP_BYTES and LOOP_SECONDS per object) passes --max-loop-objects."""
+        total = members * each
+        if total > self.limits.max_loop_objects:
+            raise LimitError(
+                f"this generator cannot be evaluated over arrays (a value that must be one "
+                f"number differs per instance, or CSG other than a union holds a generator) "
+                f"and expands one instance at a time: {total} objects, about "
+                f"{total * LOOP_BYTES / 1e9:.1f} GB and {total * LOOP_SECONDS:.0f} s, more "
+                f"than the limit of {self.limits.max_loop_objects} (raise it with "
+                "--max-loop-objects)", self.span(path + ("repeat",)))
+
+
+def leaves(n: ir.Node, def_sizes: dict) -> int:
+    """How many primitives an IR node stands for, uses of definitions expanded."""
+    if isinstance(n, ir.CSG):
+        return sum(leaves(c, def_sizes) for c in n.children)
+    if isinstance(n, ir.InstanceSet):
+        return n.count * leaves(n.template, def_sizes)
+    if isinstance(n, ir.Use):
+        return def_sizes[n.definition.name][0]
+    return 1
+
+
+def csg_depth(n: ir.Node, def_sizes: dict) -> int:
+    """How deeply CSG nodes nest in an IR node, through uses of definitions."""
+    if isinstance(n, ir.CSG):
+        return 1 + max((csg_depth(c, def_sizes) for c in n.children), default=0)
+    if isinstance(n, ir.InstanceSet):
+        return csg_depth(n.template, def_sizes)
+    if isinstance(n, ir.Use):
+        return def_sizes[n.definition.name][1]
+    return 0

@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import ir, kinds
 from ..diagnostics import ExpandError, LimitError, did_you_mean
-from .generators import Part, gather, gather_env, gather_material, reindexed
+from .generators import MAX_CSG_NESTING, Part, gather, gather_env, gather_material, reindexed
 from .values import NeedsLoop
 
 CONTROL = ("if", "then", "else")
@@ -66,7 +66,11 @@ class Objects:
         if not k.list_form:
             node = self._primitive(k, d[kind], path + (kind,), env)
             return self.modify([Part(node, env.n, None)], d, path, env)
-        parts = self.children(d[kind], kind, path + (kind,), env)
+        self._enter_csg(path)
+        try:
+            parts = self.children(d[kind], kind, path + (kind,), env)
+        finally:
+            self.csg_depth -= 1
         if all(p.origin is None for p in parts):
             node = k.node(span=self.span(path), op=kind, children=[p.node for p in parts])
             return self.modify([Part(node, env.n, None)], d, path, env)
@@ -118,6 +122,12 @@ class Objects:
             wrap = ir.CSG(span=self.span(path), op="union", children=[p.node for p in parts])
             return self.modify([Part(wrap, None, None)], d, path, env)
         return self.modify(parts, d, path, env)
+
+    def _enter_csg(self, path):
+        self.csg_depth += 1
+        if self.csg_depth > MAX_CSG_NESTING:
+            raise LimitError(f"CSG nests deeper than {MAX_CSG_NESTING} levels (through "
+                             "templates or definitions)", self.span(path))
 
     def _count(self, n, path):
         self.instances += n

@@ -7,7 +7,7 @@ from .. import ir
 from .. import materials as lib
 from ..diagnostics import ExpandError, did_you_mean
 from ..expr import CONSTANTS, evaluate
-from .values import Env
+from .values import Env, Scope
 
 
 class SceneParts:
@@ -18,7 +18,7 @@ class SceneParts:
         names = dict(CONSTANTS)
         params = self._params(names)
         self.global_names = names   # what definitions and templates see: constants, params
-        env = Env(names)
+        env = Env(Scope(names))
         d = self.data
         camera = self._camera(d.get("camera", {}), ("camera",), env)
         lights = [self._light(li, ("lights", i), env) for i, li in enumerate(d.get("lights", []))]
@@ -58,9 +58,9 @@ class SceneParts:
                 if "min" in v and "max" in v and v["min"] >= v["max"]:
                     raise ExpandError(f"param '{name}': min must be less than max",
                                       self.span(("params", name, "max")))
-                val = self.value(v["value"], ("params", name, "value"), Env(names))
+                val = self.value(v["value"], ("params", name, "value"), Env(Scope(names)))
             else:
-                val = self.value(v, ("params", name), Env(names))
+                val = self.value(v, ("params", name), Env(Scope(names)))
             names[name] = val
             out[name] = val.a.tolist()
         return out
@@ -72,6 +72,8 @@ class SceneParts:
             cam.location = self.vector(c["location"], path + ("location",), env)
         if "look_at" in c:
             cam.look_at = self.vector(c["look_at"], path + ("look_at",), env)
+        else:   # POV-Ray's camera looks along +z (direction <0, 0, 1>) without a look_at
+            cam.look_at = cam.location + np.array([0.0, 0.0, 1.0])
         if np.allclose(cam.location, cam.look_at):
             raise ExpandError("the camera's location and look_at are the same point",
                               self.span(path + ("look_at",) if "look_at" in c else path))

@@ -9,8 +9,8 @@ from ..kinds import REQUIRED
 from ..diagnostics import ExpandError, LimitError, did_you_mean
 from ..expr import Value
 from ..schema import validate_node
-from .generators import Part
-from .values import Env, NeedsLoop
+from .generators import MAX_CSG_NESTING, Part, csg_depth, leaves
+from .values import Env, NeedsLoop, Scope
 
 
 class Templates:
@@ -59,7 +59,7 @@ class Templates:
             raise LimitError(f"template calls nest deeper than {self.limits.max_depth} levels "
                              "(a recursion without a base case? raise with --max-depth)",
                              call_span)
-        names = dict(self.global_names)
+        names = Scope(self.global_names)
         for pn, default in params.items():
             if pn in args:
                 names[pn] = self.value(args[pn], path + (name, pn), env)
@@ -79,6 +79,7 @@ class Templates:
                 raise ExpandError(f"definition '{name}' takes no arguments",
                                   self.span(path + (name, k), key=True))
             definition = self._definition(name, body, bpath, path)
+            self._count_use(definition, path, env)
             node = ir.Use(span=self.span(path), definition=definition)
             return self.modify([Part(node, env.n, None)], d, path, env)
         names = self._bind(name, params, args, path, env, env.n or 1)
@@ -103,12 +104,34 @@ class Templates:
                               "needs params and a condition", self.span(use_path))
         self._seen[("expanding", name)] = True
         self._validated_body(name, body, bpath)
-        nodes = self.node(body, bpath, Env(dict(self.global_names)))
+        # The body is built once but counted at every use (_count_use), so neither its
+        # objects nor the CSG around the first use count here.
+        saved = self.instances, self.csg_depth
+        self.csg_depth = 0
+        try:
+            nodes = self.node(body, bpath, Env(Scope(self.global_names)))
+        finally:
+            self.instances, self.csg_depth = saved
         node = nodes[0] if len(nodes) == 1 else ir.CSG(span=self.span(bpath), op="union",
                                                       children=nodes)
         d = ir.Definition(name=name, body=node, span=self.span(bpath))
+        self._def_sizes[name] = (leaves(node, self._def_sizes), csg_depth(node, self._def_sizes))
         self.definitions[name] = d
         return d
+
+    def _count_use(self, d: ir.Definition, path, env):
+        """Count a use of a definition as all the objects it stands for, and its nesting."""
+        count, depth = self._def_sizes[d.name]
+        uses = env.n or 1
+        self.instances += count * uses
+        if self.instances > self.limits.max_instances:
+            these = f"these {uses} uses bring" if uses > 1 else "this use brings"
+            raise LimitError(f"'{d.name}' stands for {count} objects: {these} the scene to "
+                             f"more than the limit of {self.limits.max_instances} objects "
+                             "(raise it with --max-instances)", self.span(path))
+        if self.csg_depth + depth > MAX_CSG_NESTING:
+            raise LimitError(f"CSG nests deeper than {MAX_CSG_NESTING} levels here (through "
+                             f"the definition '{d.name}')", self.span(path))
 
     def call_groups(self, items) -> dict:
         """{first index: indices} of union members that are bare calls of one template."""
@@ -127,7 +150,7 @@ class Templates:
         name = next(iter(items[group[0]]))
         params, body, bpath = self._def_parts(name)
         bound = [self._bind(name, params, items[j][name], path + (j,), env, n) for j in group]
-        names = dict(self.global_names)
+        names = Scope(self.global_names)
         for pn in params:
             vals = [b[pn] for b in bound]
             if any(v.vec != vals[0].vec for v in vals):

@@ -1,6 +1,8 @@
 """Numbers, vectors, colours and transforms: YAML values and expressions -> arrays."""
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
 
 from .. import ir
@@ -9,6 +11,46 @@ from ..diagnostics import ExpandError, ExpressionError, Span
 from ..expr import Value, evaluate
 
 COLOR_NAMES = {name: Value(True, np.array(rgb, dtype=float)) for name, rgb in lib.COLORS.items()}
+_YAML_SPECIAL = {"nan": ".nan", "inf": ".inf", "-inf": "-.inf"}
+
+
+class Scope(Mapping):
+    """Names in scope: the scene's shared names (constants and params, never batched)
+    under a small local layer (template arguments, loop variables). Entering a template
+    or a generator copies only the local layer, however many params the scene has."""
+
+    __slots__ = ("base", "local")
+
+    def __init__(self, base: dict, local: dict | None = None):
+        self.base = base
+        self.local = {} if local is None else local
+
+    def __getitem__(self, k):
+        v = self.local.get(k)
+        return self.base[k] if v is None else v
+
+    def get(self, k, default=None):
+        v = self.local.get(k)
+        return self.base.get(k, default) if v is None else v
+
+    def __contains__(self, k):
+        return k in self.local or k in self.base
+
+    def __iter__(self):
+        yield from self.local
+        yield from (k for k in self.base if k not in self.local)
+
+    def __len__(self):
+        return len(self.base) + sum(1 for k in self.local if k not in self.base)
+
+    def copy(self) -> "Scope":
+        return Scope(self.base, dict(self.local))
+
+    def __setitem__(self, k, v):
+        self.local[k] = v
+
+    def update(self, names: dict) -> None:
+        self.local.update(names)
 
 
 class Env:
@@ -52,7 +94,17 @@ class Values:
         if isinstance(v, bool):
             raise ExpandError("expected a number, found a boolean", self.span(path))
         if isinstance(v, (int, float)):
-            return Value(False, np.asarray(float(v)))
+            try:
+                f = float(v)
+            except OverflowError:
+                f = float("inf")
+            if isinstance(v, int) and not np.isfinite(f):
+                raise ExpandError(f"this {len(str(v))}-digit integer is too large (numbers "
+                                  "are at most about 1.8e308)", self.span(path))
+            if not np.isfinite(f):
+                raise ExpandError(f"'{_YAML_SPECIAL.get(str(f), f)}' is not a finite number "
+                                  "(every number must be finite)", self.span(path))
+            return Value(False, np.asarray(f))
         if isinstance(v, str):
             try:
                 return evaluate(v, env.names, None, COLOR_NAMES if colors else None,
@@ -62,6 +114,8 @@ class Values:
                     e.span = self._expr_span(path, v).at_column(e.offset)
                 raise
         if isinstance(v, list):
+            if len(v) != 3:
+                raise ExpandError(f"a vector has 3 components, not {len(v)}", self.span(path))
             parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
             return Value(True, np.stack(np.broadcast_arrays(*parts), axis=-1))
         raise ExpandError(f"expected a number or an expression, found {type(v).__name__}",
@@ -102,10 +156,10 @@ class Values:
 
     def color(self, v, path, env) -> ir.Color:
         if isinstance(v, list):
-            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
-            rgb = np.stack(np.broadcast_arrays(*parts[:3]), axis=-1)
-            f = float(parts[3]) if len(parts) > 3 else 0.0
-            t = float(parts[4]) if len(parts) > 4 else 0.0
+            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v[:3])]
+            rgb = np.stack(np.broadcast_arrays(*parts), axis=-1)
+            f = self.scalar(v[3], path + (3,), env) if len(v) > 3 else 0.0
+            t = self.scalar(v[4], path + (4,), env) if len(v) > 4 else 0.0
             return ir.Color(rgb, None, f, t)
         if isinstance(v, str) and v in lib.COLORS and v not in env.names:
             return ir.Color(np.array(lib.COLORS[v], dtype=float), v)
@@ -121,6 +175,14 @@ class Values:
         if a.ndim or a != np.round(a):
             raise ExpandError("expected a whole number", self.span(path))
         return int(a)
+
+    def per_instance(self, v, path, env):
+        """A number that may differ per instance of a generator (a column, as colours)."""
+        a = self.number(v, path, env)
+        if a.ndim and env.n is None:
+            raise ExpandError("this value cannot differ per instance of a generator",
+                              self.span(path))
+        return a if a.ndim else float(a)
 
     def scalar(self, v, path, env) -> float:
         a = self.number(v, path, env)
@@ -138,7 +200,11 @@ class Values:
             if k == "matrix":
                 parts = [self.number(c, path + (k, i), env) for i, c in enumerate(v)]
                 a = np.stack(np.broadcast_arrays(*parts), axis=-1)
-                out.append(ir.Transform("matrix", a.reshape(a.shape[:-1] + (4, 3))))
+                m = a.reshape(a.shape[:-1] + (4, 3))
+                if np.any(np.linalg.det(m[..., :3, :]) == 0):
+                    raise ExpandError("this matrix is singular (it flattens space, like a "
+                                      "scale by zero)", self.span(path + (k,)))
+                out.append(ir.Transform("matrix", m))
             elif k in ("translate", "rotate", "scale"):
                 vv = self.vector(v, path + (k,), env)
                 if k == "scale" and np.any(vv == 0):

@@ -7,6 +7,7 @@
 background { rgb <0.12, 0.14, 0.18> }
 camera {
   location <0, 3, -6>
+  right 1.33*x*(image_width/image_height)/(4/3)
   angle 50
   look_at <0, 0.8, 0>
 }
