@@ -4,9 +4,16 @@ The document is built from PyYAML's event stream with an explicit stack rather t
 PyYAML's recursive composer, so that nesting depth, the size of alias expansions
 ("billion laughs") and the file size are bounded and reported at the user's line
 instead of exhausting the stack or memory.
+
+The events come from libyaml's C parser when PyYAML has it (the same events and marks
+as PyYAML's own parser, many times faster); when libyaml finds the text malformed, the
+pure-Python parser reads it again so the message is worded as it always was.
+Positions are kept compactly (two integer arrays, not a dict per value), so a file of
+a million objects costs tens of bytes per value.
 """
 from __future__ import annotations
 
+from array import array
 from dataclasses import dataclass, field
 
 import yaml
@@ -14,9 +21,15 @@ from yaml import events as ev
 
 from .diagnostics import LoadError, Span
 
+try:
+    from yaml._yaml import CParser as _CParser
+except ImportError:  # PyYAML built without libyaml: the pure-Python parser does it all
+    _CParser = None
+
 MAX_FILE_BYTES = 16 * 1024 * 1024
 MAX_DEPTH = 200
 MAX_NODES = 2_000_000  # values after alias expansion
+_PLAIN_CACHE = 65536  # distinct plain scalars remembered while loading
 
 _resolver = yaml.resolver.Resolver()
 _constructor = yaml.constructor.SafeConstructor()
@@ -24,13 +37,21 @@ _constructor = yaml.constructor.SafeConstructor()
 
 @dataclass
 class Document:
-    """A loaded scene file: its data, its text and the source position of each value."""
+    """A loaded scene file: its data, its text and the source position of each value.
+
+    Positions live in two parallel arrays: `pos` holds a packed (line, column) per entry
+    and `sub` where a container's own entries start (0: a scalar, -1: an alias, whose
+    insides are placed at the alias). A list's entries are its items; a mapping's are
+    key, value, key, value, ... in the order written.
+    """
 
     file: str
     text: str
     data: object
-    spans: dict = field(default_factory=dict)      # path -> (line, col) of the value
-    key_spans: dict = field(default_factory=dict)  # path -> (line, col) of the mapping key
+    pos: array = field(default_factory=lambda: array("q", [0]))
+    sub: array = field(default_factory=lambda: array("q", [0]))
+    root_pos: int = 0
+    root_block: int = 0
 
     @property
     def lines(self) -> list:
@@ -42,23 +63,86 @@ class Document:
     def span(self, path, key: bool = False) -> Span:
         """Where `path` stands in the file; falls back to the nearest enclosing value."""
         path = tuple(path)
-        table = self.key_spans if key else self.spans
-        if path in table:
-            line, col = table[path]
-            return Span(self.file, line, col, path)
-        p = path
-        while p:
-            if p in self.spans:
-                line, col = self.spans[p]
-                return Span(self.file, line, col, path)
-            p = p[:-1]
-        line, col = self.spans.get((), (1, 1))
-        return Span(self.file, line, col, path)
+        node, packed, block = self.data, self.root_pos, self.root_block
+        last = len(path) - 1
+        for i, step in enumerate(path):
+            if block <= 0:
+                break
+            if type(node) is list:
+                if not isinstance(step, int) or not 0 <= step < len(node):
+                    break
+                j = block + step
+                node = node[step]
+            elif type(node) is dict:
+                if not isinstance(step, str) or step not in node:
+                    break
+                j = block + 2 * self._key_index(node, step) + 1
+                if key and i == last:
+                    packed = self.pos[j - 1]
+                    break
+                node = node[step]
+            else:
+                break
+            packed, block = self.pos[j], self.sub[j]
+        return Span(self.file, (packed >> 32) + 1, (packed & 0xFFFFFFFF) + 1, path)
+
+    def _key_index(self, mapping: dict, key: str) -> int:
+        if len(mapping) < 16:
+            for i, k in enumerate(mapping):
+                if k == key:
+                    return i
+        cache = self.__dict__.setdefault("_key_indexes", {})
+        index = cache.get(id(mapping))
+        if index is None:
+            index = cache[id(mapping)] = {k: i for i, k in enumerate(mapping)}
+        return index[key]
+
+    @property
+    def spans(self) -> dict:
+        """Every value's path -> (line, column): the whole table, built on request."""
+        return self._table(False)
+
+    @property
+    def key_spans(self) -> dict:
+        """Every mapping key's path -> (line, column), built on request."""
+        return self._table(True)
+
+    def _table(self, keys: bool) -> dict:
+        out = {}
+        todo = [((), self.data, self.root_pos, self.root_block)]
+        if not keys:
+            out[()] = _unpack(self.root_pos)
+        while todo:
+            path, node, packed, block = todo.pop()
+            if block <= 0:
+                continue
+            if type(node) is list:
+                items = [(i, block + i) for i in range(len(node))]
+            else:
+                if keys:
+                    for k, name in enumerate(node):
+                        out[path + (name,)] = _unpack(self.pos[block + 2 * k])
+                items = [(name, block + 2 * k + 1) for k, name in enumerate(node)]
+            for step, j in items:
+                p = path + (step,)
+                if not keys:
+                    out[p] = _unpack(self.pos[j])
+                todo.append((p, node[step], self.pos[j], self.sub[j]))
+        return out
+
+
+def _unpack(packed: int) -> tuple:
+    return ((packed >> 32) + 1, (packed & 0xFFFFFFFF) + 1)
 
 
 _SCALAR_TAGS = ("tag:yaml.org,2002:str", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
                 "tag:yaml.org,2002:bool", "tag:yaml.org,2002:null")
 _COLLECTION_TAGS = (None, "!", "tag:yaml.org,2002:map", "tag:yaml.org,2002:seq")
+_STR, _INT, _FLOAT, _BOOL, _NULL = _SCALAR_TAGS
+# The resolver's own table, consulted directly (PyYAML's `resolve` does exactly this
+# for a plain scalar when no path resolvers are registered, as in the safe loader).
+_IMPLICIT = dict(_resolver.yaml_implicit_resolvers)
+_FAST_RESOLVE = not _resolver.yaml_path_resolvers and None not in _IMPLICIT
 
 
 def _scalar(event: ev.ScalarEvent, file: str):
@@ -74,6 +158,34 @@ def _scalar(event: ev.ScalarEvent, file: str):
         raise LoadError(f"YAML error: {e.problem}", _mark_span(event.start_mark, file)) from None
 
 
+def _fast_scalar(event: ev.ScalarEvent, file: str):
+    """`_scalar` for the common untagged scalars, without building a node; else `_scalar`."""
+    value = event.value
+    if event.tag is not None or not _FAST_RESOLVE:
+        return _scalar(event, file)
+    if not event.implicit[0]:
+        return value
+    tag = _STR
+    for t, regexp in _IMPLICIT.get(value[:1], ()):
+        if regexp.match(value):
+            tag = t
+            break
+    if tag is _STR:
+        return value
+    digits = value[1:] if value[:1] in "+-" else value
+    if tag == _INT:
+        if digits.isdigit() and len(digits) < 19 and (digits[0] != "0" or digits == "0"):
+            return int(value)
+    elif tag == _FLOAT:
+        if "_" not in value and ":" not in value and digits[:1] != ".":
+            return float(value)
+    elif tag == _NULL:
+        return None
+    elif tag == _BOOL:
+        return _constructor.bool_values[value.lower()]
+    return _scalar(event, file)
+
+
 def _bad_tag(event, file: str) -> LoadError:
     return LoadError(f"YAML tag '{event.tag}' is not allowed in a scene (only plain values)",
                      _mark_span(event.start_mark, file))
@@ -85,95 +197,176 @@ def _mark_span(mark, file: str) -> Span:
 
 def load_text(text: str, file: str = "<string>") -> Document:
     """Parse YAML `text` into a Document; raises LoadError at the offending line."""
-    doc = Document(file=file, text=text, data=None)
-
-    def at(mark, path=()):
-        return Span(file, mark.line + 1, mark.column + 1, tuple(path))
-
-    # Each stack frame: [container, path, pending_key, size, key_mark]
-    stack: list = []
-    anchors: dict = {}   # anchor -> (value, expanded size)
-    total = 0
-    root = None
-    root_set = False
-    documents = 0
-
-    def add(value, size, mark, anchor):
-        nonlocal root, root_set, total
-        total += size
-        if total > MAX_NODES:
-            raise LoadError(f"the document expands to more than {MAX_NODES} values "
-                            "(an alias bomb?)", at(mark))
-        if not stack:
-            root, root_set = value, True
-            doc.spans[()] = (mark.line + 1, mark.column + 1)
-        else:
-            frame = stack[-1]
-            container, path = frame[0], frame[1]
-            if isinstance(container, list):
-                p = path + (len(container),)
-                container.append(value)
-                if p not in doc.spans:
-                    doc.spans[p] = (mark.line + 1, mark.column + 1)
-            else:
-                if frame[2] is _NO_KEY:
-                    if not isinstance(value, (str, int, float, bool)) or value is None:
-                        raise LoadError("a mapping key must be a plain name", at(mark, path))
-                    key = str(value)
-                    if key in container:
-                        raise LoadError(f"duplicate key '{key}'", at(mark, path + (key,)))
-                    frame[2] = key
-                    doc.key_spans[path + (key,)] = (mark.line + 1, mark.column + 1)
-                    return
-                key = frame[2]
-                p = path + (key,)
-                container[key] = value
-                doc.spans[p] = (mark.line + 1, mark.column + 1)
-                frame[2] = _NO_KEY
-            frame[3] += size
-        if anchor is not None:
-            anchors[anchor] = (value, size)
-
+    if _CParser is not None:
+        try:
+            return _build(_CParser(text), text, file, libyaml=True)
+        except (yaml.YAMLError, _AskPyYAML):
+            pass   # libyaml words its messages differently: PyYAML's parser says it below
     try:
-        for event in yaml.parse(text, Loader=yaml.SafeLoader):
-            if isinstance(event, ev.DocumentStartEvent):
-                documents += 1
-                if documents > 1:
-                    raise LoadError("a scene file holds one YAML document", at(event.start_mark))
-            elif isinstance(event, ev.ScalarEvent):
-                add(_scalar(event, file), 1, event.start_mark, event.anchor)
-            elif isinstance(event, ev.AliasEvent):
-                if event.anchor not in anchors:
-                    raise LoadError(f"unknown alias '*{event.anchor}'", at(event.start_mark))
-                value, size = anchors[event.anchor]
-                add(value, size, event.start_mark, None)
-            elif isinstance(event, (ev.MappingStartEvent, ev.SequenceStartEvent)):
-                if event.tag not in _COLLECTION_TAGS:
-                    raise _bad_tag(event, file)
-                if len(stack) >= MAX_DEPTH:
-                    raise LoadError(f"nesting deeper than {MAX_DEPTH} levels", at(event.start_mark))
-                container = {} if isinstance(event, ev.MappingStartEvent) else []
-                path = _child_path(stack)
-                if stack and isinstance(stack[-1][0], dict) and stack[-1][2] is _NO_KEY:
-                    raise LoadError("a mapping key must be a plain name", at(event.start_mark, path))
-                stack.append([container, path, _NO_KEY, 1, event.start_mark, event.anchor])
-            elif isinstance(event, (ev.MappingEndEvent, ev.SequenceEndEvent)):
-                container, path, _, size, mark, anchor = stack.pop()
-                add(container, size, mark, anchor)
+        return _build(yaml.SafeLoader(text), text, file)
     except yaml.MarkedYAMLError as e:
         mark = e.problem_mark or e.context_mark
         msg = (e.problem or e.context or "invalid YAML").strip()
         if e.context and e.problem:
             msg = f"{e.context.strip()}: {e.problem.strip()}" if "while" not in e.context else msg
         raise LoadError(f"YAML syntax error: {msg}",
-                        at(mark) if mark else Span(file, 1, 1)) from None
+                        _at(file, mark) if mark else Span(file, 1, 1)) from None
     except yaml.YAMLError as e:
         raise LoadError(f"YAML error: {e}", Span(file, 1, 1)) from None
+
+
+def _at(file, mark, path=()) -> Span:
+    return Span(file, mark.line + 1, mark.column + 1, tuple(path))
+
+
+class _AskPyYAML(Exception):
+    """libyaml and PyYAML place this value differently: PyYAML's parser must read it."""
+
+
+def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
+    """Run a parser's events (libyaml's or PyYAML's) into a Document."""
+    doc = Document(file=file, text=text, data=None)
+    pos, sub = doc.pos, doc.sub
+
+    # Each stack frame: [container, is_mapping, pending_key, size, start_mark, anchor,
+    #                    entry positions, (entry, block) of entries that are containers,
+    #                    flow style]
+    stack: list = []
+    top = None           # stack[-1]
+    anchors: dict = {}   # anchor -> (value, expanded size)
+    total = 0
+    root = None
+    root_set = False
+    documents = 0
+    plain: dict = {}     # plain scalar text -> its value (scalars repeat: keys, 0, 1, ...)
+
+    def add(value, size, mark, anchor, block):
+        """Put a container or an alias's value into the open container (or the root)."""
+        nonlocal root, root_set, total
+        total += size
+        if total > MAX_NODES:
+            raise LoadError(f"the document expands to more than {MAX_NODES} values "
+                            "(an alias bomb?)", _at(file, mark))
+        packed = (mark.line << 32) | mark.column
+        if top is None:
+            root, root_set = value, True
+            doc.root_pos, doc.root_block = packed, block
+        else:
+            container = top[0]
+            if top[1]:
+                if top[2] is _NO_KEY:
+                    raise LoadError("a mapping key must be a plain name",
+                                    _at(file, mark, _path_of(stack, False)))
+                container[top[2]] = value
+                top[2] = _NO_KEY
+            else:
+                container.append(value)
+            top[7].append((len(top[6]), block))
+            top[6].append(packed)
+            top[3] += size
+        if anchor is not None:
+            anchors[anchor] = (value, size)
+
+    get_event = parser.get_event
+    ScalarEvent, AliasEvent = ev.ScalarEvent, ev.AliasEvent
+    MappingStart, SequenceStart = ev.MappingStartEvent, ev.SequenceStartEvent
+    MappingEnd, SequenceEnd = ev.MappingEndEvent, ev.SequenceEndEvent
+    while True:
+        event = get_event()
+        kind = type(event)
+        if kind is ScalarEvent:
+            text_value = event.value
+            if event.tag is None and event.implicit[0]:
+                value = plain.get(text_value, _NO_KEY)
+                if value is _NO_KEY:
+                    value = _fast_scalar(event, file)
+                    if len(plain) < _PLAIN_CACHE:
+                        plain[text_value] = value
+                if libyaml and not text_value and top is not None and top[8]:
+                    # An empty value in a flow collection ({a: }): libyaml puts it at the
+                    # next token, PyYAML right after the ':' before it.
+                    raise _AskPyYAML
+            else:
+                value = _fast_scalar(event, file)
+            mark = event.start_mark
+            total += 1
+            if total > MAX_NODES:
+                raise LoadError(f"the document expands to more than {MAX_NODES} values "
+                                "(an alias bomb?)", _at(file, mark))
+            if top is None:
+                root, root_set = value, True
+                doc.root_pos = (mark.line << 32) | mark.column
+                continue
+            if top[1]:
+                if top[2] is _NO_KEY:
+                    top[2] = _plain_key(value, mark, file, stack, top[0])
+                    top[6].append((mark.line << 32) | mark.column)
+                    continue
+                top[0][top[2]] = value
+                top[2] = _NO_KEY
+            else:
+                top[0].append(value)
+            top[6].append((mark.line << 32) | mark.column)
+            top[3] += 1
+            if event.anchor is not None:
+                anchors[event.anchor] = (value, 1)
+        elif kind is MappingEnd or kind is SequenceEnd:
+            container, _, _, size, mark, anchor, entries, blocks, _ = stack.pop()
+            top = stack[-1] if stack else None
+            block = len(pos)
+            pos.extend(entries)
+            sub.frombytes(bytes(8 * len(entries)))
+            for entry, b in blocks:
+                sub[block + entry] = b
+            add(container, size, mark, anchor, block)
+        elif kind is MappingStart or kind is SequenceStart:
+            if event.tag not in _COLLECTION_TAGS:
+                raise _bad_tag(event, file)
+            if len(stack) >= MAX_DEPTH:
+                raise LoadError(f"nesting deeper than {MAX_DEPTH} levels",
+                                _at(file, event.start_mark))
+            if top is not None and top[1] and top[2] is _NO_KEY:
+                raise LoadError("a mapping key must be a plain name",
+                                _at(file, event.start_mark, _path_of(stack, True)))
+            is_mapping = kind is MappingStart
+            top = [{} if is_mapping else [], is_mapping, _NO_KEY, 1, event.start_mark,
+                   event.anchor, [], [], event.flow_style]
+            stack.append(top)
+        elif kind is AliasEvent:
+            if event.anchor not in anchors:
+                raise LoadError(f"unknown alias '*{event.anchor}'", _at(file, event.start_mark))
+            value, size = anchors[event.anchor]
+            if top is not None and top[1] and top[2] is _NO_KEY:   # an alias as a key
+                total += size
+                if total > MAX_NODES:
+                    raise LoadError(f"the document expands to more than {MAX_NODES} values "
+                                    "(an alias bomb?)", _at(file, event.start_mark))
+                top[2] = _plain_key(value, event.start_mark, file, stack, top[0])
+                top[6].append((event.start_mark.line << 32) | event.start_mark.column)
+                continue
+            add(value, size, event.start_mark, None, -1)
+        elif kind is ev.DocumentStartEvent:
+            documents += 1
+            if documents > 1:
+                raise LoadError("a scene file holds one YAML document",
+                                _at(file, event.start_mark))
+        elif kind is ev.StreamEndEvent or event is None:
+            break
     if not root_set or root is None:
         raise LoadError("the file is empty: a scene is a YAML mapping with 'objects'",
                         Span(file, 1, 1))
     doc.data = root
     return doc
+
+
+def _plain_key(value, mark, file, stack, mapping) -> str:
+    """The key a scalar value makes in `mapping`, refusing non-plain and duplicate keys."""
+    if not isinstance(value, (str, int, float, bool)) or value is None:
+        raise LoadError("a mapping key must be a plain name", _at(file, mark, _path_of(stack, False)))
+    key = value if type(value) is str else str(value)
+    if key in mapping:
+        raise LoadError(f"duplicate key '{key}'", _at(file, mark, _path_of(stack, False) + (key,)))
+    return key
 
 
 class _NoKey:
@@ -184,13 +377,13 @@ class _NoKey:
 _NO_KEY = _NoKey()
 
 
-def _child_path(stack) -> tuple:
-    if not stack:
-        return ()
-    container, path, key = stack[-1][0], stack[-1][1], stack[-1][2]
-    if isinstance(container, list):
-        return path + (len(container),)
-    return path + (key,)
+def _path_of(stack, child: bool) -> tuple:
+    """The YAML path of the innermost open container (or of its next child)."""
+    path = []
+    frames = stack if child else stack[:-1]
+    for container, is_mapping, key, *_ in frames:
+        path.append(key if is_mapping else len(container))
+    return tuple(path)
 
 
 def load_file(path: str, max_bytes: int = MAX_FILE_BYTES) -> Document:

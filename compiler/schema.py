@@ -1,11 +1,19 @@
-"""JSON Schema validation (schemas/scene.schema.json) -> diagnostics at the user's line."""
+"""JSON Schema validation (schemas/scene.schema.json) -> diagnostics at the user's line.
+
+A valid document is checked by jsonschema-rs, a compiled validator, in one call. Only
+when it finds a problem does the reference validator (python-jsonschema) look for the
+diagnostic, and it too skips what jsonschema-rs finds valid: the items of a long list
+that are valid, and, outside anyOf/oneOf, every item after the first bad one (they
+stand later in the file, and the diagnostic is the problem that stands first).
+Whatever jsonschema-rs cannot check (NaN, huge integers, odd strings) or rejects, the
+reference validator decides, so the diagnostics are the same as without it.
+"""
 from __future__ import annotations
 
 import json
 from functools import lru_cache
 from importlib import resources
 
-import jsonschema
 from jsonschema.exceptions import best_match
 
 from .diagnostics import SchemaError, did_you_mean, format_path
@@ -24,15 +32,25 @@ def schema_text() -> str:
     return json.dumps(scene_schema(), indent=2) + "\n"
 
 
+def _schema_for(ref: str | None) -> dict:
+    schema = scene_schema()
+    if ref is None:
+        return schema
+    return {"$schema": schema["$schema"], "$defs": schema["$defs"], "$ref": ref}
+
+
 @lru_cache(maxsize=4)
 def _validator(ref: str | None = None):
-    schema = scene_schema()
-    cls = jsonschema.Draft202012Validator
-    if ref is None:
-        return cls(schema)
-    sub = dict(schema)
-    sub = {"$schema": schema["$schema"], "$defs": schema["$defs"], "$ref": ref}
-    return cls(sub)
+    from .schema_fast import reference_validator
+
+    return reference_validator(_schema_for(ref), scene_schema())
+
+
+@lru_cache(maxsize=4)
+def _fast(ref: str | None = None):
+    from .schema_fast import compiled_check
+
+    return compiled_check(_schema_for(ref))
 
 
 def validate(doc: Document) -> None:
@@ -50,6 +68,8 @@ def _check(doc: Document, data, base: tuple, ref):
         raise SchemaError(f"expected a mapping here, found {_describe(data)}"
                           + (" (a scene file is a mapping with 'objects', 'camera', ...)"
                              if not base else ""), doc.span(base))
+    if _fast(ref)(data):
+        return
     errors = list(_validator(ref).iter_errors(data))
     if not errors:
         return
