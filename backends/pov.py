@@ -32,7 +32,13 @@ def _clean(a):
 
 def num(x) -> str:
     """A number as SDL: up to 8 significant digits, no '-0'."""
-    return "%.8g" % float(_clean(x))
+    if type(x) is not float and not isinstance(x, np.generic) \
+            and not (isinstance(x, np.ndarray) and x.ndim == 0):
+        return "%.8g" % float(_clean(x))
+    f = float(x)   # one number: _clean's arithmetic without building arrays
+    if abs(f) < 1e-12:
+        f = 0.0
+    return "%.8g" % (f + 0.0)
 
 
 def emit(scene: ir.Scene, options: dict | None = None) -> str:

@@ -38,6 +38,18 @@ def _range_count(start, stop, step):
     return np.where(q < -1e-9, 0, np.floor(q + 1e-9 * np.maximum(1.0, np.abs(q))) + 1)
 
 
+def _literal_numbers(v: list):
+    """A list of plain finite numbers as a float array (what the element-wise path gives
+    for it, without the Value per element), or None for anything else."""
+    if not v or not all(type(c) is float or type(c) is int for c in v):
+        return None
+    try:
+        a = np.array(v, dtype=float)
+    except OverflowError:
+        return None
+    return a if np.isfinite(a).all() else None
+
+
 class _Env:
     """Names in scope and the batch size (None outside a vectorised generator)."""
 
@@ -102,6 +114,9 @@ class Expander:
                     e.span = self._expr_span(path, v).at_column(e.offset)
                 raise
         if isinstance(v, list):
+            a = _literal_numbers(v)
+            if a is not None:
+                return Value(True, a)
             parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
             return Value(True, np.stack(np.broadcast_arrays(*parts), axis=-1))
         raise ExpandError(f"expected a number or an expression, found {type(v).__name__}",
@@ -122,6 +137,10 @@ class Expander:
 
     def color(self, v, path, env) -> ir.Color:
         if isinstance(v, list):
+            a = _literal_numbers(v) if len(v) >= 3 else None
+            if a is not None:
+                return ir.Color(a[:3], None, float(a[3]) if len(v) > 3 else 0.0,
+                                float(a[4]) if len(v) > 4 else 0.0)
             parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
             rgb = np.stack(np.broadcast_arrays(*parts[:3]), axis=-1)
             f = float(parts[3]) if len(parts) > 3 else 0.0

@@ -197,7 +197,7 @@ def _mark_span(mark, file: str) -> Span:
 
 def load_text(text: str, file: str = "<string>") -> Document:
     """Parse YAML `text` into a Document; raises LoadError at the offending line."""
-    if _CParser is not None:
+    if _CParser is not None and "\ufeff" not in text:   # libyaml skips a BOM anywhere
         try:
             return _build(_CParser(text), text, file, libyaml=True)
         except (yaml.YAMLError, _AskPyYAML):
@@ -229,8 +229,7 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
     pos, sub = doc.pos, doc.sub
 
     # Each stack frame: [container, is_mapping, pending_key, size, start_mark, anchor,
-    #                    entry positions, (entry, block) of entries that are containers,
-    #                    flow style]
+    #                    entry positions, (entry, block) of entries that are containers]
     stack: list = []
     top = None           # stack[-1]
     anchors: dict = {}   # anchor -> (value, expanded size)
@@ -282,10 +281,12 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
                     value = _fast_scalar(event, file)
                     if len(plain) < _PLAIN_CACHE:
                         plain[text_value] = value
-                if libyaml and not text_value and top is not None and top[8]:
-                    # An empty value in a flow collection ({a: }): libyaml puts it at the
-                    # next token, PyYAML right after the ':' before it.
-                    raise _AskPyYAML
+                if libyaml and not text_value and event.anchor is None:
+                    # An empty value: libyaml places some at the next token ({a: }), PyYAML
+                    # right after the indicator before it. They agree when it follows one.
+                    i = event.start_mark.index
+                    if i == 0 or text[i - 1] not in ":-?":
+                        raise _AskPyYAML
             else:
                 value = _fast_scalar(event, file)
             mark = event.start_mark
@@ -311,7 +312,7 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
             if event.anchor is not None:
                 anchors[event.anchor] = (value, 1)
         elif kind is MappingEnd or kind is SequenceEnd:
-            container, _, _, size, mark, anchor, entries, blocks, _ = stack.pop()
+            container, _, _, size, mark, anchor, entries, blocks = stack.pop()
             top = stack[-1] if stack else None
             block = len(pos)
             pos.extend(entries)
@@ -330,7 +331,7 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
                                 _at(file, event.start_mark, _path_of(stack, True)))
             is_mapping = kind is MappingStart
             top = [{} if is_mapping else [], is_mapping, _NO_KEY, 1, event.start_mark,
-                   event.anchor, [], [], event.flow_style]
+                   event.anchor, [], []]
             stack.append(top)
         elif kind is AliasEvent:
             if event.anchor not in anchors:

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import os
-import tempfile
 
 
 def write_atomic(path: str, data) -> None:
@@ -31,6 +30,8 @@ def write_atomic(path: str, data) -> None:
             if named:
                 _replace(tmp, path)
                 return
+    import tempfile   # only without O_TMPFILE: importing it costs start-up time
+
     fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp",
                                dir=folder)
     done = False

@@ -14,8 +14,6 @@ import json
 from functools import lru_cache
 from importlib import resources
 
-from jsonschema.exceptions import best_match
-
 from .diagnostics import SchemaError, did_you_mean, format_path
 from .loader import Document
 
@@ -81,6 +79,8 @@ def _check(doc: Document, data, base: tuple, ref):
     here = [e for e in errors if position(e) == first]
     # An unknown key explains a missing one better than the reverse ('objcts' vs 'objects').
     unknown = [e for e in here if e.validator == "additionalProperties"]
+    from jsonschema.exceptions import best_match   # the error path only: jsonschema is slow to import
+
     err = best_match(unknown or here)
     raise _to_diagnostic(doc, base, err)
 

@@ -14,9 +14,6 @@ python-jsonschema, so a disagreement can cost time but never change a diagnostic
 """
 from __future__ import annotations
 
-import jsonschema
-from jsonschema import _keywords
-
 # Lists shorter than this are validated as they are (building a compiled check for
 # every small array schema would cost more than it saves).
 MIN_LIST = 16
@@ -44,6 +41,9 @@ def compiled_check(schema: dict):
 
 def reference_validator(schema: dict, root: dict):
     """python-jsonschema's validator for `schema`, skipping items jsonschema-rs finds valid."""
+    import jsonschema   # imported only when a document has a problem: it is slow to import
+    from jsonschema import _keywords
+
     base = jsonschema.Draft202012Validator
     if _uses(root, _UNSUPPORTED) or _nested_ids(root):
         return base(schema)
