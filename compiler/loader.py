@@ -284,10 +284,12 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
                 if libyaml and not text_value and event.anchor is None:
                     # An empty value: libyaml places some at the next token ({a: }), PyYAML
                     # right after the indicator before it. They agree when it follows one.
-                    i = event.start_mark.index
-                    if i == 0 or text[i - 1] not in ":-?":
+                    mark = event.start_mark
+                    if mark.column == 0 or text[mark.index - 1] not in ":-?":
                         raise _AskPyYAML
             else:
+                if libyaml and event.tag is not None:   # tags are rare: PyYAML reads them
+                    raise _AskPyYAML
                 value = _fast_scalar(event, file)
             mark = event.start_mark
             total += 1
@@ -321,6 +323,8 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
                 sub[block + entry] = b
             add(container, size, mark, anchor, block)
         elif kind is MappingStart or kind is SequenceStart:
+            if libyaml and event.tag is not None:
+                raise _AskPyYAML
             if event.tag not in _COLLECTION_TAGS:
                 raise _bad_tag(event, file)
             if len(stack) >= MAX_DEPTH:
