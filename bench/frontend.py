@@ -15,6 +15,10 @@ The loader's value limit (2,000,000 values after alias expansion) counts nested 
 once per level of nesting, so it refuses these plain files; issue 9 fixes that count.
 Until then the compiles here run the CLI with the limit lifted (LIFTED below), which
 changes nothing else.
+
+Each figure is given twice: wall-clock seconds (best of --repeat), and CPU seconds
+(ours: user + system of the process; POV-Ray's: the "CPU-seconds" of its parse
+statistic), which move less when other work shares the machine's two cores.
 """
 from __future__ import annotations
 
@@ -25,7 +29,7 @@ import sys
 import tempfile
 import time
 
-from run import GENCOMPILE, ROOT, povray_parse
+from run import GENCOMPILE, ROOT
 
 LIFTED = ("import sys, gencompile.loader as L; L.MAX_NODES = 10**12; "
           "from gencompile.cli import main; sys.argv[0] = 'gencompile'; main()")
@@ -57,23 +61,48 @@ def write_cloud(path: str, n: int) -> None:
             f.write(f"  - sphere: {{radius: 0.05, center: [{x:.3f}, {y:.3f}, {z:.3f}]}}\n")
 
 
-def measured(cmd, expect=0):
-    """(wall seconds, peak RSS MiB, stderr) of one child process, checking its exit code."""
+def measured(cmd, expect=0, cwd=ROOT, merge=False):
+    """(wall s, peak RSS MiB, stderr, CPU s) of one child process, checking its exit code.
+
+    With `merge`, the text returned is stdout and stderr together.
+    """
     t0 = time.perf_counter()
-    p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    err = p.stderr.read()
+    if merge:
+        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        err = p.stdout.read()
+    else:
+        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        err = p.stderr.read()
     _, status, usage = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
     code = os.waitstatus_to_exitcode(status)
     if code != expect:
         sys.exit(f"exit {code} (expected {expect}): {' '.join(cmd)}\n"
                  f"{err.decode(errors='replace')[-2000:]}")
-    return wall, usage.ru_maxrss / 1024, err.decode(errors="replace")
+    return wall, usage.ru_maxrss / 1024, err.decode(errors="replace"), \
+        usage.ru_utime + usage.ru_stime
 
 
 def best(cmd, repeat, expect=0):
+    """(best wall s, peak RSS MiB, stderr, best CPU s) over `repeat` runs."""
     runs = [measured(cmd, expect) for _ in range(repeat)]
-    return min(r[0] for r in runs), max(r[1] for r in runs), runs[0][2]
+    return (min(r[0] for r in runs), max(r[1] for r in runs), runs[0][2],
+            min(r[3] for r in runs))
+
+
+def povray_parse(scene, repeat):
+    """POV-Ray's best parse time of `scene`: (wall seconds, CPU seconds), its own statistic."""
+    walls, cpus = [], []
+    for _ in range(repeat):
+        _, _, log, _ = measured(["povray", f"+I{os.path.basename(scene)}", "-F", "-D", "+W8",
+                                 "+H6", "-A", "+V"], cwd=os.path.dirname(scene), merge=True)
+        m = re.search(r"Parse Time:.*\(\s*([\d.]+) seconds\)\s*\n\s*using \d+ thread\(s\) "
+                      r"with\s*([\d.]+) CPU-seconds", log)
+        if not m:
+            sys.exit(f"no parse time in POV-Ray's output for {scene}")
+        walls.append(float(m.group(1)))
+        cpus.append(float(m.group(2)))
+    return min(walls), min(cpus)
 
 
 def compile_cmd(scene, out, *extra):
@@ -84,39 +113,39 @@ def compile_cmd(scene, out, *extra):
 def main(repeat: int = 3, big: int = 1_000_000) -> None:
     tmp = tempfile.mkdtemp(prefix="gencompile-bench-frontend-")
     print("5. literal scenes (written out object by object) vs POV-Ray's parse of the SDL "
-          "gencompile writes")
+          "gencompile writes; wall s [CPU s]")
+
+    def row(label, scene, reps, goal):
+        out = os.path.splitext(scene)[0] + ".pov"
+        wall, rss, _, cpu = best(compile_cmd(scene, out), reps)
+        pwall, pcpu = povray_parse(out, reps)
+        print(f"   {label}: compile {wall:6.2f} s [{cpu:6.2f}], {rss:5.0f} MiB | POV-Ray parse "
+              f"{pwall:5.2f} s [{pcpu:5.2f}] | ratio {wall / pwall:5.2f} [{cpu / pcpu:5.2f}] "
+              f"({goal})")
 
     coloured = os.path.join(tmp, "coloured_50k.yaml")
     write_coloured(coloured, 50_000)
-    out = os.path.join(tmp, "coloured_50k.pov")
-    wall, rss, _ = best(compile_cmd(coloured, out), repeat)
-    parse, _ = povray_parse(out, repeat)
-    print(f"   50,000 spheres with own colours: compile {wall:6.2f} s, {rss:4.0f} MiB | POV-Ray "
-          f"parse {parse:5.2f} s | ratio {wall / parse:5.2f} (goal <= 1.5, < 300 MiB)")
+    row("50,000 spheres with own colours", coloured, repeat, "goal <= 1.5, < 300 MiB")
 
     cloud = os.path.join(tmp, "cloud_1m.yaml")
     write_cloud(cloud, big)
     size = os.path.getsize(cloud) / 2 ** 20
-    out = os.path.join(tmp, "cloud_1m.pov")
-    wall, rss, _ = best(compile_cmd(cloud, out), 1)
-    parse, _ = povray_parse(out, 1)
-    print(f"   {big:,} spheres ({size:.0f} MiB of YAML): compile {wall:6.2f} s, {rss:4.0f} MiB | "
-          f"POV-Ray parse {parse:5.2f} s | ratio {wall / parse:5.2f} "
-          "(goal < 10 s, < 2048 MiB, ratio <= 2)")
+    row(f"{big:,} spheres ({size:.0f} MiB of YAML)", cloud, 1,
+        "goal < 10 s, < 2048 MiB, ratio <= 2")
 
     bad = os.path.join(tmp, "bad_last_50k.yaml")
     write_coloured(bad, 50_000, bad_last=True)
-    wall, rss, err = best(compile_cmd(bad, os.path.join(tmp, "bad.pov")), repeat, expect=2)
+    wall, rss, err, cpu = best(compile_cmd(bad, os.path.join(tmp, "bad.pov")), repeat, expect=2)
     first = err.splitlines()[0] if err else "(nothing printed)"
     first = re.sub(r"^.*?bad_last_50k", "bad_last_50k", first)
-    print(f"   50,000 objects, an unknown key in the last: first diagnostic after {wall:5.2f} s, "
-          f"{rss:4.0f} MiB (goal < 2 s)\n     {first}")
+    print(f"   50,000 objects, an unknown key in the last: first diagnostic after {wall:5.2f} s "
+          f"[{cpu:5.2f}], {rss:4.0f} MiB (goal < 2 s)\n     {first}")
 
     fig03 = os.path.join(ROOT, "examples", "thesis", "fig03.yaml")
-    out = os.path.join(tmp, "fig03.pov")
-    wall, rss, _ = best([GENCOMPILE, fig03, "-o", out], max(repeat, 5))
-    print(f"   fig03 start-up, process start to SDL written: {wall:5.3f} s, {rss:4.0f} MiB "
-          "(goal <= 0.15 s)")
+    wall, rss, _, cpu = best([GENCOMPILE, fig03, "-o", os.path.join(tmp, "fig03.pov")],
+                             max(repeat, 5))
+    print(f"   fig03 start-up, process start to SDL written: {wall:5.3f} s [{cpu:5.3f}], "
+          f"{rss:4.0f} MiB (goal <= 0.15 s)")
 
 
 if __name__ == "__main__":
