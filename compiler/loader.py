@@ -200,7 +200,7 @@ def load_text(text: str, file: str = "<string>") -> Document:
     if _CParser is not None and "\ufeff" not in text:   # libyaml skips a BOM anywhere
         try:
             return _build(_CParser(text), text, file, libyaml=True)
-        except (yaml.YAMLError, _AskPyYAML):
+        except (yaml.YAMLError, UnicodeError, _AskPyYAML):
             pass   # libyaml words its messages differently: PyYAML's parser says it below
     try:
         return _build(yaml.SafeLoader(text), text, file)
@@ -227,11 +227,16 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
     """Run a parser's events (libyaml's or PyYAML's) into a Document."""
     doc = Document(file=file, text=text, data=None)
     pos, sub = doc.pos, doc.sub
-
-    # Each stack frame: [container, is_mapping, pending_key, size, start_mark, anchor,
-    #                    entry positions, (entry, block) of entries that are containers]
+    # The open container's state lives in local variables (the hot loop reads them for
+    # every value); `stack` keeps its parents' states, the outermost being "no container".
+    cont = None          # the open list or dict
+    is_map = False
+    key = _NO_KEY        # a mapping's key waiting for its value
+    size = 0             # values in the container so far, aliases expanded
+    ents: list = []      # packed positions of its entries (a mapping's: key, value, ...)
+    blks: list = []      # (entry, block) of its entries that are containers or aliases
+    c_mark = c_anchor = None
     stack: list = []
-    top = None           # stack[-1]
     anchors: dict = {}   # anchor -> (value, expanded size)
     total = 0
     root = None
@@ -239,32 +244,9 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
     documents = 0
     plain: dict = {}     # plain scalar text -> its value (scalars repeat: keys, 0, 1, ...)
 
-    def add(value, size, mark, anchor, block):
-        """Put a container or an alias's value into the open container (or the root)."""
-        nonlocal root, root_set, total
-        total += size
-        if total > MAX_NODES:
-            raise LoadError(f"the document expands to more than {MAX_NODES} values "
-                            "(an alias bomb?)", _at(file, mark))
-        packed = (mark.line << 32) | mark.column
-        if top is None:
-            root, root_set = value, True
-            doc.root_pos, doc.root_block = packed, block
-        else:
-            container = top[0]
-            if top[1]:
-                if top[2] is _NO_KEY:
-                    raise LoadError("a mapping key must be a plain name",
-                                    _at(file, mark, _path_of(stack, False)))
-                container[top[2]] = value
-                top[2] = _NO_KEY
-            else:
-                container.append(value)
-            top[7].append((len(top[6]), block))
-            top[6].append(packed)
-            top[3] += size
-        if anchor is not None:
-            anchors[anchor] = (value, size)
+    def too_many(mark):
+        return LoadError(f"the document expands to more than {MAX_NODES} values "
+                         "(an alias bomb?)", _at(file, mark))
 
     get_event = parser.get_event
     ScalarEvent, AliasEvent = ev.ScalarEvent, ev.AliasEvent
@@ -294,34 +276,54 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
             mark = event.start_mark
             total += 1
             if total > MAX_NODES:
-                raise LoadError(f"the document expands to more than {MAX_NODES} values "
-                                "(an alias bomb?)", _at(file, mark))
-            if top is None:
+                raise too_many(mark)
+            if cont is None:
                 root, root_set = value, True
                 doc.root_pos = (mark.line << 32) | mark.column
                 continue
-            if top[1]:
-                if top[2] is _NO_KEY:
-                    top[2] = _plain_key(value, mark, file, stack, top[0])
-                    top[6].append((mark.line << 32) | mark.column)
+            if is_map:
+                if key is _NO_KEY:
+                    if type(value) is str and value not in cont:
+                        key = value
+                    else:
+                        key = _plain_key(value, mark, file, cont,
+                                         _path_of(stack, cont, is_map, key, False))
+                    ents.append((mark.line << 32) | mark.column)
                     continue
-                top[0][top[2]] = value
-                top[2] = _NO_KEY
+                cont[key] = value
+                key = _NO_KEY
             else:
-                top[0].append(value)
-            top[6].append((mark.line << 32) | mark.column)
-            top[3] += 1
+                cont.append(value)
+            ents.append((mark.line << 32) | mark.column)
+            size += 1
             if event.anchor is not None:
                 anchors[event.anchor] = (value, 1)
         elif kind is MappingEnd or kind is SequenceEnd:
-            container, _, _, size, mark, anchor, entries, blocks = stack.pop()
-            top = stack[-1] if stack else None
+            value, vsize, mark, anchor = cont, size, c_mark, c_anchor
             block = len(pos)
-            pos.extend(entries)
-            sub.frombytes(bytes(8 * len(entries)))
-            for entry, b in blocks:
+            pos.extend(ents)
+            sub.frombytes(bytes(8 * len(ents)))
+            for entry, b in blks:
                 sub[block + entry] = b
-            add(container, size, mark, anchor, block)
+            cont, is_map, key, size, ents, blks, c_mark, c_anchor = stack.pop()
+            total += vsize
+            if total > MAX_NODES:
+                raise too_many(mark)
+            packed = (mark.line << 32) | mark.column
+            if cont is None:
+                root, root_set = value, True
+                doc.root_pos, doc.root_block = packed, block
+            else:
+                if is_map:
+                    cont[key] = value
+                    key = _NO_KEY
+                else:
+                    cont.append(value)
+                blks.append((len(ents), block))
+                ents.append(packed)
+                size += vsize
+            if anchor is not None:
+                anchors[anchor] = (value, vsize)
         elif kind is MappingStart or kind is SequenceStart:
             if libyaml and event.tag is not None:
                 raise _AskPyYAML
@@ -330,26 +332,40 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
             if len(stack) >= MAX_DEPTH:
                 raise LoadError(f"nesting deeper than {MAX_DEPTH} levels",
                                 _at(file, event.start_mark))
-            if top is not None and top[1] and top[2] is _NO_KEY:
+            if cont is not None and is_map and key is _NO_KEY:
                 raise LoadError("a mapping key must be a plain name",
-                                _at(file, event.start_mark, _path_of(stack, True)))
-            is_mapping = kind is MappingStart
-            top = [{} if is_mapping else [], is_mapping, _NO_KEY, 1, event.start_mark,
-                   event.anchor, [], []]
-            stack.append(top)
+                                _at(file, event.start_mark,
+                                    _path_of(stack, cont, is_map, key, True)))
+            stack.append((cont, is_map, key, size, ents, blks, c_mark, c_anchor))
+            is_map = kind is MappingStart
+            cont = {} if is_map else []
+            key, size, ents, blks = _NO_KEY, 1, [], []
+            c_mark, c_anchor = event.start_mark, event.anchor
         elif kind is AliasEvent:
+            mark = event.start_mark
             if event.anchor not in anchors:
-                raise LoadError(f"unknown alias '*{event.anchor}'", _at(file, event.start_mark))
-            value, size = anchors[event.anchor]
-            if top is not None and top[1] and top[2] is _NO_KEY:   # an alias as a key
-                total += size
-                if total > MAX_NODES:
-                    raise LoadError(f"the document expands to more than {MAX_NODES} values "
-                                    "(an alias bomb?)", _at(file, event.start_mark))
-                top[2] = _plain_key(value, event.start_mark, file, stack, top[0])
-                top[6].append((event.start_mark.line << 32) | event.start_mark.column)
-                continue
-            add(value, size, event.start_mark, None, -1)
+                raise LoadError(f"unknown alias '*{event.anchor}'", _at(file, mark))
+            value, vsize = anchors[event.anchor]
+            total += vsize
+            if total > MAX_NODES:
+                raise too_many(mark)
+            packed = (mark.line << 32) | mark.column
+            if cont is None:
+                root, root_set = value, True
+                doc.root_pos, doc.root_block = packed, -1
+            elif is_map and key is _NO_KEY:   # an alias as a key
+                key = _plain_key(value, mark, file, cont,
+                                 _path_of(stack, cont, is_map, key, False))
+                ents.append(packed)
+            else:
+                if is_map:
+                    cont[key] = value
+                    key = _NO_KEY
+                else:
+                    cont.append(value)
+                blks.append((len(ents), -1))
+                ents.append(packed)
+                size += vsize
         elif kind is ev.DocumentStartEvent:
             documents += 1
             if documents > 1:
@@ -364,13 +380,14 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
     return doc
 
 
-def _plain_key(value, mark, file, stack, mapping) -> str:
-    """The key a scalar value makes in `mapping`, refusing non-plain and duplicate keys."""
+def _plain_key(value, mark, file, mapping, path) -> str:
+    """The key a scalar value makes in `mapping` (at `path`), refusing non-plain and
+    duplicate keys."""
     if not isinstance(value, (str, int, float, bool)) or value is None:
-        raise LoadError("a mapping key must be a plain name", _at(file, mark, _path_of(stack, False)))
+        raise LoadError("a mapping key must be a plain name", _at(file, mark, path))
     key = value if type(value) is str else str(value)
     if key in mapping:
-        raise LoadError(f"duplicate key '{key}'", _at(file, mark, _path_of(stack, False) + (key,)))
+        raise LoadError(f"duplicate key '{key}'", _at(file, mark, path + (key,)))
     return key
 
 
@@ -382,13 +399,12 @@ class _NoKey:
 _NO_KEY = _NoKey()
 
 
-def _path_of(stack, child: bool) -> tuple:
-    """The YAML path of the innermost open container (or of its next child)."""
-    path = []
-    frames = stack if child else stack[:-1]
-    for container, is_mapping, key, *_ in frames:
-        path.append(key if is_mapping else len(container))
-    return tuple(path)
+def _path_of(stack, cont, is_map, key, child: bool) -> tuple:
+    """The YAML path of the open container (`child`: of the value it waits for)."""
+    frames = [(c, m, k) for c, m, k, *_ in stack if c is not None]
+    if child:
+        frames.append((cont, is_map, key))
+    return tuple(k if m else len(c) for c, m, k in frames)
 
 
 def load_file(path: str, max_bytes: int = MAX_FILE_BYTES) -> Document:

@@ -110,6 +110,12 @@ def test_positions_are_pyyaml_marks(path):
         assert (s.line, s.column) == (line, col)
 
 
+@pytest.mark.parametrize("text", ["a: \ud800\n", "a: [1, 2]\nb: \ufeff\n", "{a: }", "? x",
+                                  "a: !!str 5\n", "a: !foo 5\n", "'a': {b: , c: }"])
+def test_texts_libyaml_cannot_take_are_read_by_pyyaml(text):
+    assert with_libyaml(text) == with_pyyaml(text)
+
+
 def test_span_falls_back_to_the_enclosing_value():
     doc = loader.load_text("a: &x {b: [1, 2]}\nc: *x\nd: 'text'\n")
     assert (doc.span(("a", "b", 1)).line, doc.span(("a", "b", 1)).column) == (1, 15)
