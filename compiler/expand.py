@@ -41,13 +41,18 @@ def _range_count(start, stop, step):
 def _literal_numbers(v: list):
     """A list of plain finite numbers as a float array (what the element-wise path gives
     for it, without the Value per element), or None for anything else."""
-    if not v or not all(type(c) is float or type(c) is int for c in v):
+    if not v:
         return None
+    for c in v:
+        if type(c) is float:
+            if c - c != 0.0:   # inf or nan
+                return None
+        elif type(c) is not int:
+            return None
     try:
-        a = np.array(v, dtype=float)
-    except OverflowError:
+        return np.array(v, dtype=float)
+    except OverflowError:   # an integer beyond float range
         return None
-    return a if np.isfinite(a).all() else None
 
 
 class _Env:
