@@ -31,6 +31,7 @@ class RenderResult:
     seconds: float
     povray_version: str
     log: str
+    data: bytes | None = None     # the PNG, when rendered with output None
 
 
 def find_povray() -> str:
@@ -51,22 +52,26 @@ def povray_version() -> str:
     return "POV-Ray (unknown version)"
 
 
-def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
+def render_sdl(sdl: str, output: str | None, width: int = 320, height: int = 240,
                quality: str = "normal", extra_args=(), timeout: float = 3600,
                keep_sdl: str | None = None, cancel=None) -> RenderResult:
     """Render SDL text to the PNG `output`.
 
     POV-Ray only writes inside its working folder and the system's temporary folder by
     default, so it runs in a fresh temporary folder and the PNG is moved into place
-    atomically afterwards. `cancel` (a threading.Event) set while POV-Ray runs kills its
-    process group and raises RenderCancelled; nothing is written then.
+    atomically afterwards (with `output` None it is returned in RenderResult.data).
+    `cancel` (a threading.Event) set while POV-Ray runs kills its process group and
+    raises RenderCancelled; nothing is written then. POV-Ray is killed if this process
+    dies; a folder left by a killed render is removed by the next render.
     """
     import time
 
     exe = find_povray()
     if quality not in QUALITY:
         raise RenderError(f"unknown quality '{quality}' (one of {', '.join(QUALITY)})")
-    work = tempfile.mkdtemp(prefix="gencompile-render-")
+    remove_abandoned_work_folders()
+    _load_prctl()
+    work, lock_fd = _work_folder()
     try:
         scene = os.path.join(work, "scene.pov")
         with open(scene, "w", encoding="utf-8") as f:
@@ -80,11 +85,81 @@ def render_sdl(sdl: str, output: str, width: int = 320, height: int = 240,
         if returncode != 0 or not os.path.exists(image):
             raise RenderError(_povray_failure(log, returncode, keep_sdl, sdl))
         with open(image, "rb") as f:
-            write_atomic(output, f.read())
+            data = f.read()
+        if output is not None:
+            write_atomic(output, data)
         version = next((ln.strip() for ln in log.splitlines() if ln.startswith("POV-Ray")), "")
-        return RenderResult(output=output, seconds=seconds, povray_version=version, log=log)
+        return RenderResult(output=output, seconds=seconds, povray_version=version, log=log,
+                            data=None if output is not None else data)
     finally:
         shutil.rmtree(work, ignore_errors=True)
+        os.close(lock_fd)
+
+
+WORK_PREFIX = "gencompile-render-"
+
+
+_prctl = None
+
+
+def _load_prctl():
+    """libc's prctl, looked up in the parent: a child between fork and exec must not
+    import anything (another thread may hold the import lock)."""
+    global _prctl
+    if _prctl is None:
+        import ctypes
+        try:
+            _prctl = ctypes.CDLL(None, use_errno=True).prctl
+        except (OSError, AttributeError):
+            _prctl = False
+    return _prctl
+
+
+def die_with_parent() -> None:
+    """In a child process: be killed (SIGKILL) when the process that started it dies,
+    so a killed gencompile leaves no POV-Ray (or batch worker) running (Linux)."""
+    prctl = _prctl if _prctl is not None else _load_prctl()
+    if prctl:
+        prctl(1, 9)         # PR_SET_PDEATHSIG, SIGKILL
+
+
+def _work_folder() -> tuple:
+    """A fresh temporary folder, and a descriptor holding an flock on its `.lock` file
+    for as long as this render runs (so a sweeper can tell an abandoned folder)."""
+    import fcntl
+
+    work = tempfile.mkdtemp(prefix=WORK_PREFIX)
+    fd = os.open(os.path.join(work, ".lock"), os.O_RDWR | os.O_CREAT, 0o600)
+    fcntl.flock(fd, fcntl.LOCK_EX)
+    return work, fd
+
+
+def remove_abandoned_work_folders() -> None:
+    """Remove the work folders of renders whose process was killed (SIGKILL cannot be
+    cleaned up after): a folder whose lock nobody holds any more."""
+    import fcntl
+    import time
+
+    base = tempfile.gettempdir()
+    try:
+        names = [n for n in os.listdir(base) if n.startswith(WORK_PREFIX)]
+    except OSError:
+        return
+    for n in names:
+        folder = os.path.join(base, n)
+        try:
+            fd = os.open(os.path.join(folder, ".lock"), os.O_RDWR)
+        except OSError:
+            continue            # being created right now, or not ours
+        try:
+            if time.time() - os.fstat(fd).st_mtime < 2:
+                raise BlockingIOError   # just made: its render may not hold the lock yet
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            os.close(fd)        # a render is running in it
+            continue
+        shutil.rmtree(folder, ignore_errors=True)
+        os.close(fd)
 
 
 def _run(cmd, work: str, timeout: float, cancel) -> tuple[int, str]:
@@ -93,7 +168,8 @@ def _run(cmd, work: str, timeout: float, cancel) -> tuple[int, str]:
     import time
 
     p = subprocess.Popen(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         stdin=subprocess.DEVNULL, text=True, start_new_session=True)
+                         stdin=subprocess.DEVNULL, text=True, start_new_session=True,
+                         preexec_fn=die_with_parent)
     deadline = time.monotonic() + timeout
     try:
         while True:

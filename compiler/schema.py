@@ -30,8 +30,52 @@ def schema_text() -> str:
     return json.dumps(scene_schema(), indent=2) + "\n"
 
 
-def _schema_for(ref: str | None) -> dict:
-    schema = scene_schema()
+def _python_regex(pattern: str) -> str:
+    """A JSON Schema (ECMA-262) regex for Python's `re.search`: ECMA's final `$` is the
+    end of the text, Python's also matches before a trailing newline (`'ball\\n'`)."""
+    if pattern.endswith("$") and not pattern.endswith("\\$"):
+        return pattern[:-1] + r"\Z"
+    return pattern
+
+
+def _for_python(node):
+    """The schema with every `pattern` and `patternProperties` key made exact for Python."""
+    if isinstance(node, list):
+        return [_for_python(x) for x in node]
+    if not isinstance(node, dict):
+        return node
+    out = {}
+    for k, v in node.items():
+        if k == "pattern" and isinstance(v, str):
+            out[k] = _python_regex(v)
+        elif k == "patternProperties" and isinstance(v, dict):
+            out[k] = {_python_regex(p): _for_python(s) for p, s in v.items()}
+        else:
+            out[k] = _for_python(v)
+    return out
+
+
+def _pair_up(python, original, twins: dict) -> dict:
+    """Map id() of each mapping of the Python-regex schema to the same mapping of the
+    original (`_for_python` keeps the shape and the key order)."""
+    if isinstance(python, dict):
+        twins[id(python)] = original
+        for p, o in zip(python.values(), original.values()):
+            _pair_up(p, o, twins)
+    elif isinstance(python, list):
+        for p, o in zip(python, original):
+            _pair_up(p, o, twins)
+    return twins
+
+
+@lru_cache(maxsize=1)
+def _python_schema() -> tuple[dict, dict]:
+    """The schema for python-jsonschema, and its mappings' twins for jsonschema-rs."""
+    python = _for_python(scene_schema())
+    return python, _pair_up(python, scene_schema(), {})
+
+
+def _schema_for(schema: dict, ref: str | None) -> dict:
     if ref is None:
         return schema
     return {"$schema": schema["$schema"], "$defs": schema["$defs"], "$ref": ref}
@@ -41,14 +85,17 @@ def _schema_for(ref: str | None) -> dict:
 def _validator(ref: str | None = None):
     from .schema_fast import reference_validator
 
-    return reference_validator(_schema_for(ref), scene_schema())
+    python, twins = _python_schema()
+    # jsonschema-rs reads ECMA-262 regexes: its item checks are built from the original.
+    return reference_validator(_schema_for(python, ref), python,
+                               compiled_root=scene_schema(), twins=twins)
 
 
 @lru_cache(maxsize=4)
 def _fast(ref: str | None = None):
     from .schema_fast import compiled_check
 
-    return compiled_check(_schema_for(ref))
+    return compiled_check(_schema_for(scene_schema(), ref))
 
 
 def validate(doc: Document) -> None:
@@ -125,7 +172,7 @@ def _to_diagnostic(doc: Document, base: tuple, e) -> SchemaError:
         if schema.get("patternProperties"):
             import re
             pats = list(schema["patternProperties"])
-            extra = [k for k in extra if not any(re.search(p, k) for p in pats)]
+            extra = [k for k in extra if not any(re.search(_python_regex(p), k) for p in pats)]
         key = extra[0] if extra else "?"
         return SchemaError(f"unknown key '{key}'{_where(path)}{did_you_mean(key, allowed)}",
                            doc.span(path + (key,), key=True))
@@ -136,6 +183,16 @@ def _to_diagnostic(doc: Document, base: tuple, e) -> SchemaError:
         bad = e.instance
         return SchemaError(f"'{bad}' is not a valid name (letters, digits and '_', "
                            "not starting with a digit)", doc.span(path + (bad,), key=True))
+    if v == "pattern" and "propertyNames" in e.schema_path:
+        return SchemaError(f"'{e.instance}' is not a valid name (letters, digits and '_', "
+                           "not starting with a digit)", doc.span(path + (e.instance,), key=True))
+    if v == "maxLength" and "propertyNames" in e.schema_path:
+        return SchemaError(f"the name '{e.instance[:20]}...' is longer than {e.validator_value} "
+                           "characters", doc.span(path + (e.instance,), key=True))
+    if v == "pattern" and path and path[-1] == "name":
+        return SchemaError("a name is one line of text without control characters", span)
+    if v == "maxLength" and path and path[-1] == "name":
+        return SchemaError(f"a name has at most {e.validator_value} characters", span)
     if v in ("type", "anyOf", "oneOf"):
         title = schema.get("title")
         if not title and v == "type":

@@ -39,24 +39,32 @@ def compiled_check(schema: dict):
     return check
 
 
-def reference_validator(schema: dict, root: dict):
-    """python-jsonschema's validator for `schema`, skipping items jsonschema-rs finds valid."""
+def reference_validator(schema: dict, root: dict, compiled_root: dict | None = None,
+                        twins: dict | None = None):
+    """python-jsonschema's validator for `schema`, skipping items jsonschema-rs finds valid.
+
+    When `schema` was adapted for Python (its regexes), `compiled_root` is the original
+    root and `twins` maps id() of each of `schema`'s mappings to the original one: the
+    item checks are compiled from those.
+    """
     import jsonschema   # imported only when a document has a problem: it is slow to import
     from jsonschema import _keywords
 
     base = jsonschema.Draft202012Validator
     if _uses(root, _UNSUPPORTED) or _nested_ids(root):
         return base(schema)
+    ecma = root if compiled_root is None else compiled_root
     state = {"alternatives": 0}
     item_checks: dict = {}
 
     def item_check(items):
         key = id(items)
         if key not in item_checks:
-            sub = dict(items) if isinstance(items, dict) else {}
-            sub.update({"$schema": root.get("$schema"), "$defs": root.get("$defs", {})})
-            if "$id" in root:
-                sub["$id"] = root["$id"]
+            source = (twins or {}).get(key, items)
+            sub = dict(source) if isinstance(source, dict) else {}
+            sub.update({"$schema": ecma.get("$schema"), "$defs": ecma.get("$defs", {})})
+            if "$id" in ecma:
+                sub["$id"] = ecma["$id"]
             item_checks[key] = (items, compiled_check(sub))
         return item_checks[key][1]
 

@@ -8,6 +8,7 @@
 - the literal-number shortcuts in expansion and SDL formatting give the same values.
 """
 import glob
+import json
 import os
 
 import jsonschema
@@ -142,7 +143,9 @@ def test_big_mapping_keys_are_found():
 def plain_diagnostic(doc):
     """The diagnostic python-jsonschema gives on its own (the code before the fast path)."""
     real = schema._validator, schema._fast
-    schema._validator = lambda ref=None: jsonschema.Draft202012Validator(schema._schema_for(ref))
+    python = schema._python_schema()[0]
+    schema._validator = lambda ref=None: jsonschema.Draft202012Validator(
+        schema._schema_for(python, ref))
     schema._fast = lambda ref=None: (lambda data: False)
     try:
         return diagnostic(doc)
@@ -172,7 +175,7 @@ def test_compiled_check_agrees_with_python_jsonschema(path):
         if not isinstance(doc.data, dict):
             continue
         fast = compiled_check(schema.scene_schema())(doc.data)
-        plain = jsonschema.Draft202012Validator(schema.scene_schema()).is_valid(doc.data)
+        plain = jsonschema.Draft202012Validator(schema._python_schema()[0]).is_valid(doc.data)
         assert not fast or plain
         assert diagnostic(doc) == plain_diagnostic(doc)
 
@@ -185,18 +188,49 @@ def many_objects(n, bad):
               "  - sphere: {radius: [1, 2], center: [0, 0]}",
               "  - box: {corner1: [0, 0, 0], corner2: 5}",
               "  - union: [{sphere: {radius: 1}}, {sphere: {radius: true}}]\n    material: {pigment: 3}",
-              "  - sphere: {radius: 1}\n    transform: [{translate: [1, 0, 0], rotate: [0, 0, 1]}]"]
+              "  - sphere: {radius: 1}\n    transform: [{translate: [1, 0, 0], rotate: [0, 0, 1]}]",
+              "  - sphere: {radius: 1}\n    name: \"ball\\n\""]
     for i in range(n):
         lines.append(faults[bad.index(i) % len(faults)] if i in bad
                      else f"  - sphere: {{radius: 1, center: [{i}, 0, 0]}}\n    material: Red")
     return loader.load_text("\n".join(lines) + "\n", "many.yaml")
 
 
-@pytest.mark.parametrize("bad", [[0], [39], [5, 20], [17, 3, 30, 31], [10, 11, 12, 13, 14, 15]])
+@pytest.mark.parametrize("bad", [[0], [39], [5, 20], [17, 3, 30, 31], [10, 11, 12, 13, 14, 15],
+                                 [1, 2, 3, 4, 5, 33, 34]])
 def test_same_diagnostic_as_python_jsonschema_in_long_lists(bad):
     doc = many_objects(40, sorted(bad))
     assert diagnostic(doc) is not None
     assert diagnostic(doc) == plain_diagnostic(doc)
+
+
+def test_item_checks_are_compiled_from_the_ecma_schema():
+    # python-jsonschema reads the schema with Python's regexes ('$' -> '\\Z', which
+    # jsonschema-rs cannot compile); each of its mappings has the original as its twin.
+    python, twins = schema._python_schema()
+    items = [n for n in _mappings(python) if isinstance(n.get("items"), dict)]
+    assert items
+    for node in items:
+        twin = twins[id(node["items"])]
+        assert schema._for_python(twin) == node["items"]
+        assert "\\Z" not in json.dumps(twin)
+    name = "^[a-z]+$"   # Python's '$' would also match before the final newline
+    root = {"$schema": "https://json-schema.org/draft/2020-12/schema",
+            "type": "array", "items": {"type": "string", "pattern": name}}
+    data = ["ok"] * 20 + ["bad\n"]
+    py = schema._for_python(root)
+    fast = reference_validator(py, py, compiled_root=root, twins=schema._pair_up(py, root, {}))
+    assert [e.path[0] for e in fast.iter_errors(data)] == [20]
+
+
+def _mappings(node):
+    if isinstance(node, dict):
+        yield node
+        for v in node.values():
+            yield from _mappings(v)
+    elif isinstance(node, list):
+        for v in node:
+            yield from _mappings(v)
 
 
 def test_long_lists_inside_alternatives_keep_every_error():
