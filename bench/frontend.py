@@ -11,10 +11,9 @@ gencompile writes for them, in the same run.
    (goal: < 2 s).
 4. Start-up: fig03 (one sphere), process start to SDL written (goal: <= 0.15 s).
 
-The loader's value limit (2,000,000 values after alias expansion) counts nested values
-once per level of nesting, so it refuses these plain files; issue 9 fixes that count.
-Until then the compiles here run the CLI with the limit lifted (LIFTED below), which
-changes nothing else.
+The compiles run the real command line. The 1,000,000-sphere file holds about ten
+million values (keys, lists and numbers), more than the loader's default limit of
+values written in a file (4,000,000), so its compile raises it with `--max-values`.
 
 Each figure is given twice: wall-clock seconds (best of --repeat), and CPU seconds
 (ours: user + system of the process; POV-Ray's: the "CPU-seconds" of its parse
@@ -30,9 +29,6 @@ import tempfile
 import time
 
 from run import GENCOMPILE, ROOT
-
-LIFTED = ("import sys, gencompile.loader as L; L.MAX_NODES = 10**12; "
-          "from gencompile.cli import main; sys.argv[0] = 'gencompile'; main()")
 
 HEADER = """camera: {location: [50, 50, -150], look_at: [50, 50, 0]}
 lights:
@@ -106,8 +102,7 @@ def povray_parse(scene, repeat):
 
 
 def compile_cmd(scene, out, *extra):
-    return [sys.executable, "-c", LIFTED, scene, "-o", out, "--max-file-bytes", str(2 ** 30),
-            *extra]
+    return [GENCOMPILE, scene, "-o", out, "--max-file-bytes", str(2 ** 30), *extra]
 
 
 def main(repeat: int = 3, big: int = 1_000_000) -> None:
@@ -115,9 +110,9 @@ def main(repeat: int = 3, big: int = 1_000_000) -> None:
     print("5. literal scenes (written out object by object) vs POV-Ray's parse of the SDL "
           "gencompile writes; wall s [CPU s]")
 
-    def row(label, scene, reps, goal):
+    def row(label, scene, reps, goal, *extra):
         out = os.path.splitext(scene)[0] + ".pov"
-        wall, rss, _, cpu = best(compile_cmd(scene, out), reps)
+        wall, rss, _, cpu = best(compile_cmd(scene, out, *extra), reps)
         pwall, pcpu = povray_parse(out, reps)
         print(f"   {label}: compile {wall:6.2f} s [{cpu:6.2f}], {rss:5.0f} MiB | POV-Ray parse "
               f"{pwall:5.2f} s [{pcpu:5.2f}] | ratio {wall / pwall:5.2f} [{cpu / pcpu:5.2f}] "
@@ -131,7 +126,7 @@ def main(repeat: int = 3, big: int = 1_000_000) -> None:
     write_cloud(cloud, big)
     size = os.path.getsize(cloud) / 2 ** 20
     row(f"{big:,} spheres ({size:.0f} MiB of YAML)", cloud, 1,
-        "goal < 10 s, < 2048 MiB, ratio <= 2")
+        "goal < 10 s, < 2048 MiB, ratio <= 2", "--max-values", str(12 * big + 100))
 
     bad = os.path.join(tmp, "bad_last_50k.yaml")
     write_coloured(bad, 50_000, bad_last=True)

@@ -22,7 +22,8 @@ def load(path: str, limits: Limits = Limits()):
     """Read a scene file into a Document (data plus source positions)."""
     from .loader import load_file
 
-    return load_file(path, max_bytes=limits.max_file_bytes)
+    return load_file(path, max_bytes=limits.max_file_bytes, max_values=limits.max_values,
+                     max_alias_values=limits.max_alias_values)
 
 
 def load_string(text: str, file: str = "<string>"):
@@ -60,6 +61,7 @@ def compile(source, target: str = "pov", params: dict | None = None,
     scene = build(source, params, limits)
     options = {} if options is None else options
     options.setdefault("max_output_bytes", limits.max_output_bytes)
+    options.setdefault("max_triangles", limits.max_triangles)
     out = backends.get(target).emit(scene, options)
     size = sum(map(len, out.values())) if isinstance(out, dict) else len(out)
     if size > limits.max_output_bytes:

@@ -8,6 +8,7 @@ paths give the same scene.
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import replace
 
 import numpy as np
@@ -25,6 +26,10 @@ CSG_KINDS = ("union", "merge", "intersection", "difference")
 KINDS = PRIMITIVE_KINDS + CSG_KINDS + ("if",)
 MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
              "no_shadow", "name", "repeat")
+# Every backend walks the CSG tree recursively: deeper trees would exhaust the stack.
+MAX_CSG_NESTING = 100
+# What one object costs when a generator expands member by member (measured).
+LOOP_BYTES, LOOP_SECONDS = 2000, 100e-6
 TRANSFORM_KEYS = ("translate", "rotate", "scale", "matrix", "transform")
 
 COLOR_NAMES = {name: Value(True, np.array(rgb, dtype=float)) for name, rgb in lib.COLORS.items()}
@@ -55,6 +60,45 @@ def _literal_numbers(v: list):
         return None
 
 
+class Scope(Mapping):
+    """Names in scope: the scene's shared names (constants and params, never batched)
+    under a small local layer (template arguments, loop variables). Entering a template
+    or a generator copies only the local layer, however many params the scene has."""
+
+    __slots__ = ("base", "local")
+
+    def __init__(self, base: dict, local: dict | None = None):
+        self.base = base
+        self.local = {} if local is None else local
+
+    def __getitem__(self, k):
+        v = self.local.get(k)
+        return self.base[k] if v is None else v
+
+    def get(self, k, default=None):
+        v = self.local.get(k)
+        return self.base.get(k, default) if v is None else v
+
+    def __contains__(self, k):
+        return k in self.local or k in self.base
+
+    def __iter__(self):
+        yield from self.local
+        yield from (k for k in self.base if k not in self.local)
+
+    def __len__(self):
+        return len(self.base) + sum(1 for k in self.local if k not in self.base)
+
+    def copy(self) -> "Scope":
+        return Scope(self.base, dict(self.local))
+
+    def __setitem__(self, k, v):
+        self.local[k] = v
+
+    def update(self, names: dict) -> None:
+        self.local.update(names)
+
+
 class _Env:
     """Names in scope and the batch size (None outside a vectorised generator)."""
 
@@ -79,9 +123,11 @@ class Expander:
         self.limits = limits
         self.instances = 0
         self.calls = 0
+        self.csg_depth = 0      # CSG nodes open around the one being expanded
         self.defs_src = self.data.get("define", {}) or {}
         self.mats_src = self.data.get("materials", {}) or {}
         self.definitions: dict = {}     # name -> ir.Definition, in first-use order
+        self._def_sizes: dict = {}      # name -> (objects it stands for, CSG nesting)
         self._mat_cache: dict = {}
         self._mat_stack: list = []
         self._seen: dict = {}
@@ -109,7 +155,17 @@ class Expander:
         if isinstance(v, bool):
             raise ExpandError("expected a number, found a boolean", self.span(path))
         if isinstance(v, (int, float)):
-            return Value(False, np.asarray(float(v)))
+            try:
+                f = float(v)
+            except OverflowError:
+                f = float("inf")
+            if isinstance(v, int) and not np.isfinite(f):
+                raise ExpandError(f"this {len(str(v))}-digit integer is too large (numbers "
+                                  "are at most about 1.8e308)", self.span(path))
+            if not np.isfinite(f):
+                raise ExpandError(f"'{_YAML_SPECIAL.get(str(f), f)}' is not a finite number "
+                                  "(every number must be finite)", self.span(path))
+            return Value(False, np.asarray(f))
         if isinstance(v, str):
             try:
                 return evaluate(v, env.names, None, COLOR_NAMES if colors else None,
@@ -119,6 +175,8 @@ class Expander:
                     e.span = self._expr_span(path, v).at_column(e.offset)
                 raise
         if isinstance(v, list):
+            if len(v) != 3:
+                raise ExpandError(f"a vector has 3 components, not {len(v)}", self.span(path))
             a = _literal_numbers(v)
             if a is not None:
                 return Value(True, a)
@@ -146,10 +204,10 @@ class Expander:
             if a is not None:
                 return ir.Color(a[:3], None, float(a[3]) if len(v) > 3 else 0.0,
                                 float(a[4]) if len(v) > 4 else 0.0)
-            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
-            rgb = np.stack(np.broadcast_arrays(*parts[:3]), axis=-1)
-            f = float(parts[3]) if len(parts) > 3 else 0.0
-            t = float(parts[4]) if len(parts) > 4 else 0.0
+            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v[:3])]
+            rgb = np.stack(np.broadcast_arrays(*parts), axis=-1)
+            f = self.scalar(v[3], path + (3,), env) if len(v) > 3 else 0.0
+            t = self.scalar(v[4], path + (4,), env) if len(v) > 4 else 0.0
             return ir.Color(rgb, None, f, t)
         if isinstance(v, str) and v in lib.COLORS and v not in env.names:
             return ir.Color(np.array(lib.COLORS[v], dtype=float), v)
@@ -182,7 +240,7 @@ class Expander:
         names = dict(CONSTANTS)
         params = self._params(names)
         self.global_names = names   # what definitions and templates see: constants, params
-        env = _Env(names)
+        env = _Env(Scope(names))
         d = self.data
         camera = self._camera(d.get("camera", {}), ("camera",), env)
         lights = [self._light(li, ("lights", i), env) for i, li in enumerate(d.get("lights", []))]
@@ -224,7 +282,7 @@ class Expander:
                                       self.span(("params", name, "max")))
                 val = self.value(v["value"], ("params", name, "value"), _Env(names))
             else:
-                val = self.value(v, ("params", name), _Env(names))
+                val = self.value(v, ("params", name), _Env(Scope(names)))
             names[name] = val
             out[name] = val.a.tolist()
         return out
@@ -236,6 +294,8 @@ class Expander:
             cam.location = self.vector(c["location"], path + ("location",), env)
         if "look_at" in c:
             cam.look_at = self.vector(c["look_at"], path + ("look_at",), env)
+        else:   # POV-Ray's camera looks along +z (direction <0, 0, 1>) without a look_at
+            cam.look_at = cam.location + np.array([0.0, 0.0, 1.0])
         if np.allclose(cam.location, cam.look_at):
             raise ExpandError("the camera's location and look_at are the same point",
                               self.span(path + ("look_at",) if "look_at" in c else path))
@@ -317,7 +377,11 @@ class Expander:
         out = []
         for k, v in d.items():
             if k == "matrix":
-                out.append(ir.Transform("matrix", self._matrix(v, path + (k,), env)))
+                m = self._matrix(v, path + (k,), env)
+                if np.any(np.linalg.det(m[..., :3, :]) == 0):
+                    raise ExpandError("this matrix is singular (it flattens space, like a "
+                                      "scale by zero)", self.span(path + (k,)))
+                out.append(ir.Transform("matrix", m))
             elif k in ("translate", "rotate", "scale"):
                 vv = self.vector(v, path + (k,), env)
                 if k == "scale" and np.any(vv == 0):
@@ -336,6 +400,8 @@ class Expander:
     # ------------------------------------------------------------ materials
 
     def material(self, v, path, env) -> ir.Material:
+        if isinstance(v, list):   # a colour: [r, g, b] (with filter and transmit)
+            return ir.Material(pigment=ir.Pigment(color=self.color(v, path, env)))
         if isinstance(v, str):
             if v in self.mats_src:
                 return self._scene_material(v, path, env)
@@ -368,7 +434,7 @@ class Expander:
         if "finish" in v:
             m.finish = self._finish(v["finish"], path + ("finish",), env)
             over.append("finish")
-            m.self_lit = bool(m.finish.ambient == 1 and m.finish.diffuse == 0)
+            m.self_lit = bool(np.all(m.finish.ambient == 1) and np.all(m.finish.diffuse == 0))
         if "normal" in v:
             m.normal = self._normal(v["normal"], path + ("normal",), env)
             over.append("normal")
@@ -444,8 +510,16 @@ class Expander:
             f = ir.Finish(library=name, **lib.METAL_FINISHES[name])
         for k in ir.Finish.FIELDS:
             if k in v:
-                setattr(f, k, bool(v[k]) if k == "metallic" else self.scalar(v[k], path + (k,), env))
+                setattr(f, k, bool(v[k]) if k == "metallic" else self._per_instance(v[k], path + (k,), env))
         return f
+
+    def _per_instance(self, v, path, env):
+        """A number that may differ per instance of a generator (a column, as colours)."""
+        a = self.number(v, path, env)
+        if a.ndim and env.n is None:
+            raise ExpandError("this value cannot differ per instance of a generator",
+                              self.span(path))
+        return a if a.ndim else float(a)
 
     def _normal(self, v, path, env) -> ir.Normal:
         pats = [k for k in v if k in lib.NORMAL_PATTERNS]
@@ -491,8 +565,12 @@ class Expander:
         if kind in PRIMITIVE_KINDS:
             node = self._primitive(kind, d[kind], path + (kind,), env)
         elif kind in CSG_KINDS:
-            node = ir.CSG(span=self.span(path), op=kind,
-                          children=self._children(d[kind], kind, path + (kind,), env))
+            self._enter_csg(path)
+            try:
+                node = ir.CSG(span=self.span(path), op=kind,
+                              children=self._children(d[kind], kind, path + (kind,), env))
+            finally:
+                self.csg_depth -= 1
         else:
             node = self._call(kind, d[kind], path, env)
             if node is None:
@@ -538,6 +616,12 @@ class Expander:
         node.no_shadow = node.no_shadow or bool(d.get("no_shadow"))
         if "name" in d:
             node.name = d["name"]
+
+    def _enter_csg(self, path):
+        self.csg_depth += 1
+        if self.csg_depth > MAX_CSG_NESTING:
+            raise LimitError(f"CSG nests deeper than {MAX_CSG_NESTING} levels (through "
+                             "templates or definitions)", self.span(path))
 
     def _count(self, n, path):
         self.instances += n
@@ -654,7 +738,7 @@ class Expander:
             raise LimitError(f"template calls nest deeper than {self.limits.max_depth} levels "
                              "(a recursion without a base case? raise with --max-depth)",
                              call_span)
-        names = dict(self.global_names)
+        names = Scope(self.global_names)
         for pn, default in params.items():
             if pn in args:
                 names[pn] = self.value(args[pn], path + (name, pn), env)
@@ -672,6 +756,7 @@ class Expander:
                 raise ExpandError(f"definition '{name}' takes no arguments",
                                   self.span(path + (name, k), key=True))
             definition = self._definition(name, body, bpath, path)
+            self._count_use(definition, path, env)
             return ir.Use(span=self.span(path), definition=definition)
         names = self._bind(name, params, args, path, env, 1)
         self._validated_body(name, body, bpath)
@@ -697,12 +782,34 @@ class Expander:
                               "needs params and a condition", self.span(use_path))
         self._seen[("expanding", name)] = True
         self._validated_body(name, body, bpath)
-        nodes = self.node(body, bpath, _Env(dict(self.global_names)))
+        # The body is built once but counted at every use (_count_use), so neither its
+        # objects nor the CSG around the first use count here.
+        saved = self.instances, self.csg_depth
+        self.csg_depth = 0
+        try:
+            nodes = self.node(body, bpath, _Env(Scope(self.global_names)))
+        finally:
+            self.instances, self.csg_depth = saved
         node = nodes[0] if len(nodes) == 1 else ir.CSG(span=self.span(bpath), op="union",
                                                       children=nodes)
         d = ir.Definition(name=name, body=node, span=self.span(bpath))
+        self._def_sizes[name] = (_leaves(node, self._def_sizes), _csg_depth(node, self._def_sizes))
         self.definitions[name] = d
         return d
+
+    def _count_use(self, d: ir.Definition, path, env):
+        """Count a use of a definition as all the objects it stands for, and its nesting."""
+        leaves, depth = self._def_sizes[d.name]
+        uses = env.n or 1
+        self.instances += leaves * uses
+        if self.instances > self.limits.max_instances:
+            these = f"these {uses} uses bring" if uses > 1 else "this use brings"
+            raise LimitError(f"'{d.name}' stands for {leaves} objects: {these} the scene to "
+                             f"more than the limit of {self.limits.max_instances} objects "
+                             "(raise it with --max-instances)", self.span(path))
+        if self.csg_depth + depth > MAX_CSG_NESTING:
+            raise LimitError(f"CSG nests deeper than {MAX_CSG_NESTING} levels here (through "
+                             f"the definition '{d.name}')", self.span(path))
 
     # ------------------------------------------------------------ batches
     #
@@ -734,7 +841,11 @@ class Expander:
             self._modify(node, d, path, env)
             return [_Part(node, env.n, None)]
         if kind in CSG_KINDS:
-            parts = self._bchildren(d[kind], kind, path + (kind,), env)
+            self._enter_csg(path)
+            try:
+                parts = self._bchildren(d[kind], kind, path + (kind,), env)
+            finally:
+                self.csg_depth -= 1
             if all(p.origin is None for p in parts):
                 node = ir.CSG(span=self.span(path), op=kind, children=[p.node for p in parts])
                 self._modify(node, d, path, env)
@@ -773,7 +884,7 @@ class Expander:
         name = next(iter(items[group[0]]))
         params, body, bpath = self._def_parts(name)
         bound = [self._bind(name, params, items[j][name], path + (j,), env, n) for j in group]
-        names = dict(self.global_names)
+        names = Scope(self.global_names)
         for pn in params:
             vals = [b[pn] for b in bound]
             if any(v.vec != vals[0].vec for v in vals):
@@ -836,7 +947,7 @@ class Expander:
             if var in CONSTANTS:
                 raise ExpandError(f"'{var}' is a built-in name; pick another loop variable",
                                   self.span(vpath, key=True))
-            sub = _gather_env(env, origin) if env.n else _Env(dict(env.names), m, env.depth)
+            sub = _gather_env(env, origin) if env.n else _Env(env.names.copy(), m, env.depth)
             sub.names.update({k: Value(False, v) for k, v in cols.items()})
             if isinstance(spec, list):
                 vals = np.array([self.scalar(v, vpath + (i,), sub) for i, v in enumerate(spec)])
@@ -855,7 +966,8 @@ class Expander:
                         raise ExpandError("a range's count is a whole number >= 1",
                                           self.span(vpath + ("count",)))
                     self._check_total(cnt, vpath)
-                    step = np.where(cnt > 1, (stop - start) / np.maximum(cnt - 1, 1), 0.0)
+                    with np.errstate(all="ignore"):
+                        step = np.where(cnt > 1, (stop - start) / np.maximum(cnt - 1, 1), 0.0)
                     counts = cnt.astype(np.int64)
                 else:
                     step = np.broadcast_to(self.number(spec.get("step", 1), vpath + ("step",), sub), (m,))
@@ -867,7 +979,11 @@ class Expander:
                 idx = np.repeat(np.arange(m), counts)
                 offsets = np.cumsum(counts) - counts
                 local = np.arange(int(counts.sum())) - np.repeat(offsets, counts)
-                new = start[idx] + local * step[idx]
+                with np.errstate(all="ignore"):
+                    new = start[idx] + local * step[idx]
+            if not np.all(np.isfinite(new)):
+                raise ExpandError("this range's values are not finite numbers (they overflow)",
+                                  self.span(vpath))
             cols = {k: v[idx] for k, v in cols.items()}
             cols[var] = new
             origin = origin[idx]
@@ -879,7 +995,7 @@ class Expander:
         if m == 0:
             return []
         body = {k: v for k, v in d.items() if k != "repeat"}
-        sub = _gather_env(env, origin) if env.n else _Env(dict(env.names), m, env.depth)
+        sub = _gather_env(env, origin) if env.n else _Env(env.names.copy(), m, env.depth)
         sub.names.update({k: Value(False, v) for k, v in cols.items()})
         parts = self._bnode(body, path, sub)
         return [_Part(p.node, p.count, origin if p.origin is None else origin[p.origin])
@@ -897,10 +1013,52 @@ class Expander:
         body = {k: v for k, v in d.items() if k != "repeat"}
         out = []
         for i in range(m):
-            scope = dict(env.names)
+            scope = env.names.copy()
             scope.update({k: Value(False, np.asarray(v[i])) for k, v in cols.items()})
-            out.extend(self.node(body, path, env.child(scope)))
+            nodes = self.node(body, path, env.child(scope))
+            if i == 0:
+                each = max(1, sum(_leaves(n, self._def_sizes) for n in nodes))
+                self._check_loop_budget(m, each, path)
+            out.extend(nodes)
         return out
+
+    def _check_loop_budget(self, members, each, path):
+        """Refuse a generator expanded member by member whose estimated cost (about
+        LOOP_BYTES and LOOP_SECONDS per object) passes --max-loop-objects."""
+        total = members * each
+        if total > self.limits.max_loop_objects:
+            raise LimitError(
+                f"this generator cannot be evaluated over arrays (a value that must be one "
+                f"number differs per instance, or CSG other than a union holds a generator) "
+                f"and expands one instance at a time: {total} objects, about "
+                f"{total * LOOP_BYTES / 1e9:.1f} GB and {total * LOOP_SECONDS:.0f} s, more "
+                f"than the limit of {self.limits.max_loop_objects} (raise it with "
+                "--max-loop-objects)", self.span(path + ("repeat",)))
+
+
+def _leaves(n: ir.Node, def_sizes: dict) -> int:
+    """How many primitives an IR node stands for, uses of definitions expanded."""
+    if isinstance(n, ir.CSG):
+        return sum(_leaves(c, def_sizes) for c in n.children)
+    if isinstance(n, ir.InstanceSet):
+        return n.count * _leaves(n.template, def_sizes)
+    if isinstance(n, ir.Use):
+        return def_sizes[n.definition.name][0]
+    return 1
+
+
+def _csg_depth(n: ir.Node, def_sizes: dict) -> int:
+    """How deeply CSG nodes nest in an IR node, through uses of definitions."""
+    if isinstance(n, ir.CSG):
+        return 1 + max((_csg_depth(c, def_sizes) for c in n.children), default=0)
+    if isinstance(n, ir.InstanceSet):
+        return _csg_depth(n.template, def_sizes)
+    if isinstance(n, ir.Use):
+        return def_sizes[n.definition.name][1]
+    return 0
+
+
+_YAML_SPECIAL = {"nan": ".nan", "inf": ".inf", "-inf": "-.inf"}
 
 
 class _Part:
@@ -920,11 +1078,16 @@ def _gather(a, idx, base_ndim):
 
 
 def _gather_env(env: _Env, idx) -> _Env:
-    names = {k: (Value(v.vec, v.a[idx]) if v.batched else v) for k, v in env.names.items()}
-    return _Env(names, len(idx), env.depth)
+    local = {k: (Value(v.vec, v.a[idx]) if v.batched else v) for k, v in env.names.local.items()}
+    return _Env(Scope(env.names.base, local), len(idx), env.depth)
 
 
 def _gather_material(m: ir.Material, idx) -> ir.Material:
+    if idx is not None and m.finish is not None:
+        f = m.finish
+        fields = {k: getattr(f, k)[idx] for k in ir.Finish.FIELDS if np.ndim(getattr(f, k)) == 1}
+        if fields:
+            m = replace(m, finish=replace(f, **fields))
     p = m.pigment
     if idx is None or p is None:
         return m

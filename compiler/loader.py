@@ -28,7 +28,8 @@ except ImportError:  # PyYAML built without libyaml: the pure-Python parser does
 
 MAX_FILE_BYTES = 16 * 1024 * 1024
 MAX_DEPTH = 200
-MAX_NODES = 2_000_000  # values after alias expansion
+MAX_VALUES = 4_000_000        # values written in the file (raised with --max-values)
+MAX_ALIAS_VALUES = 1_000_000  # values that aliases repeat (raised with --max-alias-values)
 _PLAIN_CACHE = 65536  # distinct plain scalars remembered while loading
 
 _resolver = yaml.resolver.Resolver()
@@ -157,6 +158,9 @@ def _scalar(event: ev.ScalarEvent, file: str):
         return _constructor.construct_object(node, deep=True)
     except yaml.constructor.ConstructorError as e:
         raise LoadError(f"YAML error: {e.problem}", _mark_span(event.start_mark, file)) from None
+    except ValueError:  # Python refuses integers of more than 4300 digits
+        raise LoadError("this integer is too large (numbers are at most about 1.8e308)",
+                        _mark_span(event.start_mark, file)) from None
 
 
 def _fast_scalar(event: ev.ScalarEvent, file: str):
@@ -196,15 +200,21 @@ def _mark_span(mark, file: str) -> Span:
     return Span(file, mark.line + 1, mark.column + 1)
 
 
-def load_text(text: str, file: str = "<string>") -> Document:
-    """Parse YAML `text` into a Document; raises LoadError at the offending line."""
+def load_text(text: str, file: str = "<string>", max_values: int = MAX_VALUES,
+              max_alias_values: int = MAX_ALIAS_VALUES) -> Document:
+    """Parse YAML `text` into a Document; raises LoadError at the offending line.
+
+    Values written in the file and values that aliases repeat are counted apart, so a
+    big plain file and an alias bomb each meet their own limit.
+    """
+    limits = (max_values, max_alias_values)
     if _CParser is not None and "\ufeff" not in text:   # libyaml skips a BOM anywhere
         try:
-            return _build(_CParser(text), text, file, libyaml=True)
+            return _build(_CParser(text), text, file, limits, libyaml=True)
         except (yaml.YAMLError, UnicodeError, _AskPyYAML):
             pass   # libyaml words its messages differently: PyYAML's parser says it below
     try:
-        return _build(yaml.SafeLoader(text), text, file)
+        return _build(yaml.SafeLoader(text), text, file, limits)
     except yaml.MarkedYAMLError as e:
         mark = e.problem_mark or e.context_mark
         msg = (e.problem or e.context or "invalid YAML").strip()
@@ -227,8 +237,11 @@ class _AskPyYAML(Exception):
     """libyaml and PyYAML place this value differently: PyYAML's parser must read it."""
 
 
-def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
-    """Run a parser's events (libyaml's or PyYAML's) into a Document."""
+def _build(parser, text: str, file: str, limits: tuple = (MAX_VALUES, MAX_ALIAS_VALUES),
+           libyaml: bool = False) -> Document:
+    """Run a parser's events (libyaml's or PyYAML's) into a Document; `limits`: the
+    values the file may hold, and the values its aliases may repeat."""
+    max_values, max_alias_values = limits
     doc = Document(file=file, text=text, data=None)
     pos, sub = doc.pos, doc.sub
     # The open container's state lives in local variables (the hot loop reads them for
@@ -242,15 +255,16 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
     c_mark = c_anchor = None
     stack: list = []
     anchors: dict = {}   # anchor -> (value, expanded size)
-    total = 0
+    written = 0          # values in the file's own text (keys too)
+    repeated = 0         # values that aliases repeat
     root = None
     root_set = False
     documents = 0
     plain: dict = {}     # plain scalar text -> its value (scalars repeat: keys, 0, 1, ...)
 
     def too_many(mark):
-        return LoadError(f"the document expands to more than {MAX_NODES} values "
-                         "(an alias bomb?)", _at(file, mark))
+        return LoadError(f"the file holds more than {max_values} values (raise the limit "
+                         "with --max-values)", _at(file, mark))
 
     get_event = parser.get_event
     ScalarEvent, AliasEvent = ev.ScalarEvent, ev.AliasEvent
@@ -261,26 +275,26 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
         kind = type(event)
         if kind is ScalarEvent:
             text_value = event.value
+            mark = event.start_mark
+            if libyaml and (event.tag is not None or not text_value):
+                if event.tag is not None:   # tags are rare: PyYAML reads them
+                    raise _AskPyYAML
+                # An empty value: libyaml places some at the next token ({a: }), PyYAML
+                # right after the indicator before it. They agree when it follows one.
+                if event.implicit[0] and event.anchor is None and \
+                        (mark.column == 0 or text[mark.index - 1] not in ":-?"):
+                    raise _AskPyYAML
+            written += 1
+            if written > max_values:
+                raise too_many(mark)
             if event.tag is None and event.implicit[0]:
                 value = plain.get(text_value, _NO_KEY)
                 if value is _NO_KEY:
                     value = _fast_scalar(event, file)
                     if len(plain) < _PLAIN_CACHE:
                         plain[text_value] = value
-                if libyaml and not text_value and event.anchor is None:
-                    # An empty value: libyaml places some at the next token ({a: }), PyYAML
-                    # right after the indicator before it. They agree when it follows one.
-                    mark = event.start_mark
-                    if mark.column == 0 or text[mark.index - 1] not in ":-?":
-                        raise _AskPyYAML
             else:
-                if libyaml and event.tag is not None:   # tags are rare: PyYAML reads them
-                    raise _AskPyYAML
                 value = _fast_scalar(event, file)
-            mark = event.start_mark
-            total += 1
-            if total > MAX_NODES:
-                raise too_many(mark)
             if cont is None:
                 root, root_set = value, True
                 doc.root_pos = (mark.line << 32) | mark.column
@@ -310,9 +324,6 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
             for entry, b in blks:
                 sub[block + entry] = b
             cont, is_map, key, size, ents, blks, c_mark, c_anchor = stack.pop()
-            total += vsize
-            if total > MAX_NODES:
-                raise too_many(mark)
             packed = (mark.line << 32) | mark.column
             if cont is None:
                 root, root_set = value, True
@@ -336,6 +347,9 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
             if len(stack) >= MAX_DEPTH:
                 raise LoadError(f"nesting deeper than {MAX_DEPTH} levels",
                                 _at(file, event.start_mark))
+            written += 1
+            if written > max_values:
+                raise too_many(event.start_mark)
             if cont is not None and is_map and key is _NO_KEY:
                 raise LoadError("a mapping key must be a plain name",
                                 _at(file, event.start_mark,
@@ -350,9 +364,11 @@ def _build(parser, text: str, file: str, libyaml: bool = False) -> Document:
             if event.anchor not in anchors:
                 raise LoadError(f"unknown alias '*{event.anchor}'", _at(file, mark))
             value, vsize = anchors[event.anchor]
-            total += vsize
-            if total > MAX_NODES:
-                raise too_many(mark)
+            repeated += vsize
+            if repeated > max_alias_values:
+                raise LoadError(f"aliases repeat more than {max_alias_values} values (an "
+                                "alias bomb? raise the limit with --max-alias-values)",
+                                _at(file, mark))
             packed = (mark.line << 32) | mark.column
             if cont is None:
                 root, root_set = value, True
@@ -461,9 +477,10 @@ def _too_big(path, size, max_bytes, prefix="") -> LoadError:
                      "(raise it with --max-file-bytes)", Span(path, 1, 1))
 
 
-def load_file(path: str, max_bytes: int = MAX_FILE_BYTES) -> Document:
-    """Read and parse a scene file, checking its kind, size and encoding first."""
-    return load_bytes(read_scene_bytes(path, max_bytes), path)
+def load_file(path: str, max_bytes: int = MAX_FILE_BYTES, **counts) -> Document:
+    """Read and parse a scene file, checking its kind, size and encoding first;
+    `counts`: `max_values`, `max_alias_values` (see `load_text`)."""
+    return load_bytes(read_scene_bytes(path, max_bytes), path, **counts)
 
 
 def _byte_span(raw: bytes, offset: int, file: str) -> Span:
@@ -474,7 +491,7 @@ def _byte_span(raw: bytes, offset: int, file: str) -> Span:
     return Span(file, before.count(b"\n") + 1, column)
 
 
-def load_bytes(raw: bytes, file: str) -> Document:
+def load_bytes(raw: bytes, file: str, **counts) -> Document:
     """Decode UTF-8 bytes (reporting the first bad byte's line) and parse them."""
     if b"\x00" in raw:
         raise LoadError("the file is binary (it holds a NUL byte), not a YAML scene",
@@ -486,4 +503,4 @@ def load_bytes(raw: bytes, file: str) -> Document:
                         _byte_span(raw, e.start, file)) from None
     if text.startswith("\ufeff"):
         text = text[1:]
-    return load_text(text, file)
+    return load_text(text, file, **counts)

@@ -78,6 +78,52 @@ def test_same_document_as_pyyaml_fuzzed(text):
     assert with_libyaml(text) == with_pyyaml(text)
 
 
+LIMIT_CASES = [
+    ("a: [1, 2, 3]\n", 6, 0),
+    ("a: [1, 2, 3]\n", 5, 0),
+    ("a: &x [1, [2, 3]]\nb: *x\nc: *x\n", 9, 10),
+    ("a: &x [1, [2, 3]]\nb: *x\nc: *x\n", 9, 9),
+    ("a: &x [1, [2, 3]]\nb: *x\nc: *x\n", 8, 10),
+    ("a: &x [1, {k: }]\nb: [*x, *x, {c: *x}]\n", 100, 11),
+    ("a: &x [1, {k: }]\nb: [*x, *x, {c: *x}]\n", 100, 12),
+    ("- &a [1, 2]\n- &b [*a, *a]\n- [*b, *b]\n", 100, 13),
+    ("- &a [1, 2]\n- &b [*a, *a]\n- [*b, *b]\n", 100, 14),
+]
+
+
+@pytest.mark.parametrize("text,max_values,max_alias", LIMIT_CASES)
+def test_value_limits_are_the_same_with_libyaml_and_pyyaml(text, max_values, max_alias):
+    limits = (max_values, max_alias)
+    fast = outcome(lambda: loader.load_text(text, "f.yaml", *limits))
+    slow = outcome(lambda: loader._build(yaml.SafeLoader(text), text, "f.yaml", limits))
+    assert fast == slow
+
+
+def test_values_written_and_values_repeated_are_counted_apart():
+    text = "a: [1, 2, 3]\n"   # the mapping, its key, the list and three numbers: 6 values
+    loader.load_text(text, max_values=6, max_alias_values=0)
+    with pytest.raises(LoadError) as e:
+        loader.load_text(text, max_values=5)
+    assert e.value.message == ("the file holds more than 5 values (raise the limit with "
+                               "--max-values)")
+    assert (e.value.span.line, e.value.span.column) == (1, 11)
+    # 9 values written; the anchored list stands for 5, which each alias repeats.
+    bomb = "a: &x [1, [2, 3]]\nb: *x\nc: *x\n"
+    doc = loader.load_text(bomb, max_values=9, max_alias_values=10)
+    assert doc.data["c"] == [1, [2, 3]]
+    with pytest.raises(LoadError) as e:
+        loader.load_text(bomb, max_values=9, max_alias_values=9)
+    assert e.value.message == ("aliases repeat more than 9 values (an alias bomb? raise the "
+                               "limit with --max-alias-values)")
+    assert (e.value.span.line, e.value.span.column) == (3, 4)
+    # Nested aliases: *b repeats the 7 values [*a, *a] stands for.
+    nested = "- &a [1, 2]\n- &b [*a, *a]\n- [*b, *b]\n"
+    loader.load_text(nested, max_alias_values=20)
+    with pytest.raises(LoadError) as e:
+        loader.load_text(nested, max_alias_values=19)
+    assert (e.value.span.line, e.value.span.column) == (3, 8)
+
+
 def composer_marks(text):
     """{path: (line, col)} of values and of keys, from PyYAML's composer (no aliases)."""
     values, keys = {}, {}
