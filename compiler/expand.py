@@ -43,6 +43,23 @@ def _range_count(start, stop, step):
     return np.where(q < -1e-9, 0, np.floor(q + 1e-9 * np.maximum(1.0, np.abs(q))) + 1)
 
 
+def _literal_numbers(v: list):
+    """A list of plain finite numbers as a float array (what the element-wise path gives
+    for it, without the Value per element), or None for anything else."""
+    if not v:
+        return None
+    for c in v:
+        if type(c) is float:
+            if c - c != 0.0:   # inf or nan
+                return None
+        elif type(c) is not int:
+            return None
+    try:
+        return np.array(v, dtype=float)
+    except OverflowError:   # an integer beyond float range
+        return None
+
+
 class Scope(Mapping):
     """Names in scope: the scene's shared names (constants and params, never batched)
     under a small local layer (template arguments, loop variables). Entering a template
@@ -160,6 +177,9 @@ class Expander:
         if isinstance(v, list):
             if len(v) != 3:
                 raise ExpandError(f"a vector has 3 components, not {len(v)}", self.span(path))
+            a = _literal_numbers(v)
+            if a is not None:
+                return Value(True, a)
             parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
             return Value(True, np.stack(np.broadcast_arrays(*parts), axis=-1))
         raise ExpandError(f"expected a number or an expression, found {type(v).__name__}",
@@ -180,6 +200,10 @@ class Expander:
 
     def color(self, v, path, env) -> ir.Color:
         if isinstance(v, list):
+            a = _literal_numbers(v) if len(v) >= 3 else None
+            if a is not None:
+                return ir.Color(a[:3], None, float(a[3]) if len(v) > 3 else 0.0,
+                                float(a[4]) if len(v) > 4 else 0.0)
             parts = [self.number(c, path + (i,), env) for i, c in enumerate(v[:3])]
             rgb = np.stack(np.broadcast_arrays(*parts), axis=-1)
             f = self.scalar(v[3], path + (3,), env) if len(v) > 3 else 0.0

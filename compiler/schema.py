@@ -1,12 +1,18 @@
-"""JSON Schema validation (schemas/scene.schema.json) -> diagnostics at the user's line."""
+"""JSON Schema validation (schemas/scene.schema.json) -> diagnostics at the user's line.
+
+A valid document is checked by jsonschema-rs, a compiled validator, in one call. Only
+when it finds a problem does the reference validator (python-jsonschema) look for the
+diagnostic, and it too skips what jsonschema-rs finds valid: the items of a long list
+that are valid, and, outside anyOf/oneOf, every item after the first bad one (they
+stand later in the file, and the diagnostic is the problem that stands first).
+Whatever jsonschema-rs cannot check (NaN, huge integers, odd strings) or rejects, the
+reference validator decides, so the diagnostics are the same as without it.
+"""
 from __future__ import annotations
 
 import json
 from functools import lru_cache
 from importlib import resources
-
-import jsonschema
-from jsonschema.exceptions import best_match
 
 from .diagnostics import SchemaError, did_you_mean, format_path
 from .loader import Document
@@ -49,14 +55,47 @@ def _for_python(node):
     return out
 
 
+def _pair_up(python, original, twins: dict) -> dict:
+    """Map id() of each mapping of the Python-regex schema to the same mapping of the
+    original (`_for_python` keeps the shape and the key order)."""
+    if isinstance(python, dict):
+        twins[id(python)] = original
+        for p, o in zip(python.values(), original.values()):
+            _pair_up(p, o, twins)
+    elif isinstance(python, list):
+        for p, o in zip(python, original):
+            _pair_up(p, o, twins)
+    return twins
+
+
+@lru_cache(maxsize=1)
+def _python_schema() -> tuple[dict, dict]:
+    """The schema for python-jsonschema, and its mappings' twins for jsonschema-rs."""
+    python = _for_python(scene_schema())
+    return python, _pair_up(python, scene_schema(), {})
+
+
+def _schema_for(schema: dict, ref: str | None) -> dict:
+    if ref is None:
+        return schema
+    return {"$schema": schema["$schema"], "$defs": schema["$defs"], "$ref": ref}
+
+
 @lru_cache(maxsize=4)
 def _validator(ref: str | None = None):
-    schema = _for_python(scene_schema())
-    cls = jsonschema.Draft202012Validator
-    if ref is None:
-        return cls(schema)
-    sub = {"$schema": schema["$schema"], "$defs": schema["$defs"], "$ref": ref}
-    return cls(sub)
+    from .schema_fast import reference_validator
+
+    python, twins = _python_schema()
+    # jsonschema-rs reads ECMA-262 regexes: its item checks are built from the original.
+    return reference_validator(_schema_for(python, ref), python,
+                               compiled_root=scene_schema(), twins=twins)
+
+
+@lru_cache(maxsize=4)
+def _fast(ref: str | None = None):
+    from .schema_fast import compiled_check
+
+    return compiled_check(_schema_for(scene_schema(), ref))
 
 
 def validate(doc: Document) -> None:
@@ -74,6 +113,8 @@ def _check(doc: Document, data, base: tuple, ref):
         raise SchemaError(f"expected a mapping here, found {_describe(data)}"
                           + (" (a scene file is a mapping with 'objects', 'camera', ...)"
                              if not base else ""), doc.span(base))
+    if _fast(ref)(data):
+        return
     errors = list(_validator(ref).iter_errors(data))
     if not errors:
         return
@@ -85,6 +126,8 @@ def _check(doc: Document, data, base: tuple, ref):
     here = [e for e in errors if position(e) == first]
     # An unknown key explains a missing one better than the reverse ('objcts' vs 'objects').
     unknown = [e for e in here if e.validator == "additionalProperties"]
+    from jsonschema.exceptions import best_match   # the error path only: jsonschema is slow to import
+
     err = best_match(unknown or here)
     raise _to_diagnostic(doc, base, err)
 

@@ -1,0 +1,147 @@
+"""Front-end benchmarks (run by bench/run.py --only frontend): scenes written out object
+by object, as other programs export them, against POV-Ray's parse of the SDL
+gencompile writes for them, in the same run.
+
+1. 50,000 literal spheres, each with its own colour (`material: {pigment: [r, g, b]}`):
+   compile, process start to SDL written (goal: <= 1.5x POV-Ray's parse of that SDL,
+   peak memory < 300 MiB).
+2. 1,000,000 literal spheres (a ~57 MB YAML file): compile (goal: < 10 s, < 2 GiB and
+   <= 2x POV-Ray's parse of the SDL).
+3. The first diagnostic of a 50,000-object file whose last object has an unknown key
+   (goal: < 2 s).
+4. Start-up: fig03 (one sphere), process start to SDL written (goal: <= 0.15 s).
+
+The compiles run the real command line. The 1,000,000-sphere file holds about ten
+million values (keys, lists and numbers), more than the loader's default limit of
+values written in a file (4,000,000), so its compile raises it with `--max-values`.
+
+Each figure is given twice: wall-clock seconds (best of --repeat), and CPU seconds
+(ours: user + system of the process; POV-Ray's: the "CPU-seconds" of its parse
+statistic), which move less when other work shares the machine's two cores.
+"""
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+from run import GENCOMPILE, ROOT
+
+HEADER = """camera: {location: [50, 50, -150], look_at: [50, 50, 0]}
+lights:
+  - {location: [0, 400, -500], color: White}
+objects:
+"""
+
+
+def write_coloured(path: str, n: int, bad_last: bool = False) -> None:
+    """n spheres on a 100x100 grid of layers, each with its own colour."""
+    with open(path, "w") as f:
+        f.write(HEADER)
+        for i in range(n):
+            key = "centre" if bad_last and i == n - 1 else "center"
+            f.write(f"  - sphere: {{radius: 0.4, {key}: [{i % 100}, {i // 100 % 100}, "
+                    f"{i // 10000}]}}\n    material: {{pigment: [{i % 7 / 7:.3f}, "
+                    f"{i % 11 / 11:.3f}, {i % 13 / 13:.3f}]}}\n")
+
+
+def write_cloud(path: str, n: int) -> None:
+    """n small spheres of a point cloud, three decimals per coordinate."""
+    with open(path, "w") as f:
+        f.write(HEADER)
+        for i in range(n):
+            x, y, z = (i * 7919 % 100003) / 1000, (i * 104729 % 100019) / 1000, i / (n / 100)
+            f.write(f"  - sphere: {{radius: 0.05, center: [{x:.3f}, {y:.3f}, {z:.3f}]}}\n")
+
+
+def measured(cmd, expect=0, cwd=ROOT, merge=False):
+    """(wall s, peak RSS MiB, stderr, CPU s) of one child process, checking its exit code.
+
+    With `merge`, the text returned is stdout and stderr together.
+    """
+    t0 = time.perf_counter()
+    if merge:
+        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        err = p.stdout.read()
+    else:
+        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        err = p.stderr.read()
+    _, status, usage = os.wait4(p.pid, 0)
+    wall = time.perf_counter() - t0
+    code = os.waitstatus_to_exitcode(status)
+    if code != expect:
+        sys.exit(f"exit {code} (expected {expect}): {' '.join(cmd)}\n"
+                 f"{err.decode(errors='replace')[-2000:]}")
+    return wall, usage.ru_maxrss / 1024, err.decode(errors="replace"), \
+        usage.ru_utime + usage.ru_stime
+
+
+def best(cmd, repeat, expect=0):
+    """(best wall s, peak RSS MiB, stderr, best CPU s) over `repeat` runs."""
+    runs = [measured(cmd, expect) for _ in range(repeat)]
+    return (min(r[0] for r in runs), max(r[1] for r in runs), runs[0][2],
+            min(r[3] for r in runs))
+
+
+def povray_parse(scene, repeat):
+    """POV-Ray's best parse time of `scene`: (wall seconds, CPU seconds), its own statistic."""
+    walls, cpus = [], []
+    for _ in range(repeat):
+        _, _, log, _ = measured(["povray", f"+I{os.path.basename(scene)}", "-F", "-D", "+W8",
+                                 "+H6", "-A", "+V"], cwd=os.path.dirname(scene), merge=True)
+        m = re.search(r"Parse Time:.*\(\s*([\d.]+) seconds\)\s*\n\s*using \d+ thread\(s\) "
+                      r"with\s*([\d.]+) CPU-seconds", log)
+        if not m:
+            sys.exit(f"no parse time in POV-Ray's output for {scene}")
+        walls.append(float(m.group(1)))
+        cpus.append(float(m.group(2)))
+    return min(walls), min(cpus)
+
+
+def compile_cmd(scene, out, *extra):
+    return [GENCOMPILE, scene, "-o", out, "--max-file-bytes", str(2 ** 30), *extra]
+
+
+def main(repeat: int = 3, big: int = 1_000_000) -> None:
+    tmp = tempfile.mkdtemp(prefix="gencompile-bench-frontend-")
+    print("5. literal scenes (written out object by object) vs POV-Ray's parse of the SDL "
+          "gencompile writes; wall s [CPU s]")
+
+    def row(label, scene, reps, goal, *extra):
+        out = os.path.splitext(scene)[0] + ".pov"
+        wall, rss, _, cpu = best(compile_cmd(scene, out, *extra), reps)
+        pwall, pcpu = povray_parse(out, reps)
+        print(f"   {label}: compile {wall:6.2f} s [{cpu:6.2f}], {rss:5.0f} MiB | POV-Ray parse "
+              f"{pwall:5.2f} s [{pcpu:5.2f}] | ratio {wall / pwall:5.2f} [{cpu / pcpu:5.2f}] "
+              f"({goal})")
+
+    coloured = os.path.join(tmp, "coloured_50k.yaml")
+    write_coloured(coloured, 50_000)
+    row("50,000 spheres with own colours", coloured, repeat, "goal <= 1.5, < 300 MiB")
+
+    cloud = os.path.join(tmp, "cloud_1m.yaml")
+    write_cloud(cloud, big)
+    size = os.path.getsize(cloud) / 2 ** 20
+    row(f"{big:,} spheres ({size:.0f} MiB of YAML)", cloud, 1,
+        "goal < 10 s, < 2048 MiB, ratio <= 2", "--max-values", str(12 * big + 100))
+
+    bad = os.path.join(tmp, "bad_last_50k.yaml")
+    write_coloured(bad, 50_000, bad_last=True)
+    wall, rss, err, cpu = best(compile_cmd(bad, os.path.join(tmp, "bad.pov")), repeat, expect=2)
+    first = err.splitlines()[0] if err else "(nothing printed)"
+    first = re.sub(r"^.*?bad_last_50k", "bad_last_50k", first)
+    print(f"   50,000 objects, an unknown key in the last: first diagnostic after {wall:5.2f} s "
+          f"[{cpu:5.2f}], {rss:4.0f} MiB (goal < 2 s)\n     {first}")
+
+    fig03 = os.path.join(ROOT, "examples", "thesis", "fig03.yaml")
+    wall, rss, _, cpu = best([GENCOMPILE, fig03, "-o", os.path.join(tmp, "fig03.pov")],
+                             max(repeat, 5))
+    print(f"   fig03 start-up, process start to SDL written: {wall:5.3f} s [{cpu:5.3f}], "
+          f"{rss:4.0f} MiB (goal <= 0.15 s)")
+
+
+if __name__ == "__main__":
+    main()
