@@ -99,6 +99,8 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
                 if not _batched_fields(t):
                     sphere[:3, 3] = np.asarray(t.center, dtype=float)
             v, f, nrm = display_arrays(ev.check(base, n, "the instance template"), sphere)
+            if not len(f):   # the template is empty (e.g. all cut away): nothing to show
+                return
             colors = None
             if _material_varies(tmat):   # one colour per instance, on the placements
                 colors, tmat = _instance_colors(tmat, n.count)
@@ -108,8 +110,9 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
             s = ev.solid(t, k)
             if s is not None:
                 v, f, nrm = display_arrays(s, _sphere_frame(t, k))
-                parts.append(Part(f"{name}[{k}]", v, f, _material_at(tmat, k), m[None],
-                                  n.span, nrm))
+                if len(f):
+                    parts.append(Part(f"{name}[{k}]", v, f, _material_at(tmat, k), m[None],
+                                      n.span, nrm))
         return
     if isinstance(n, ir.Plane):
         ev.warn("an infinite plane has no finite mesh; it is left out", n.span)

@@ -327,8 +327,8 @@ class Evaluator:
             man = solids[0] if len(solids) == 1 else \
                 self.check(m3d.Manifold.batch_boolean(solids, m3d.OpType.Intersect), n, n.op)
             for nrm, d in planes:          # inside a POV plane: n.p <= d
-                man = man.trim_by_plane(tuple(-nrm), -d)
-            return self.check(man, n, n.op)
+                man = _trimmed(man, -nrm, -d)
+            return _nonempty(self.check(man, n, n.op))
         # difference: the first member minus the rest
         first = n.children[0] if n.children else None
         if first is None or isinstance(first, ir.Plane) or not solids:
@@ -339,8 +339,8 @@ class Evaluator:
         man = head if not rest else \
             self.check(m3d.Manifold.batch_boolean([head] + rest, m3d.OpType.Subtract), n, n.op)
         for nrm, d in planes:              # outside a POV plane: n.p >= d
-            man = man.trim_by_plane(tuple(nrm), d)
-        return self.check(man, n, n.op)
+            man = _trimmed(man, nrm, d)
+        return _nonempty(self.check(man, n, n.op))
 
     def template_and_placements(self, n: ir.InstanceSet):
         """(template Manifold in its own frame, (count, 4, 4) placements) when the
@@ -539,6 +539,24 @@ def _each_object(scene, quality, strict, progress, only, visit, max_triangles) -
             progress(done, len(objs), "objects")
     out.warnings = ev.warnings
     return out
+
+
+def _trimmed(man, normal, offset):
+    """man cut by a half-space; an empty solid stays empty (trimming it gives NaNs)."""
+    return man if man.is_empty() else man.trim_by_plane(tuple(normal), offset)
+
+
+def _nonempty(man):
+    """man, or an empty Manifold when what is left has no volume (a box cut at its own
+    face leaves a flat sliver whose triangles enclose nothing)."""
+    if man.is_empty():
+        return man
+    lo = np.asarray(man.bounding_box()[:3])
+    hi = np.asarray(man.bounding_box()[3:])
+    size = float(np.max(hi - lo))
+    if size <= 0 or abs(man.volume()) <= 1e-9 * size ** 3:
+        return m3d.Manifold()
+    return man
 
 
 # Mesh files store float32 coordinates: anything beyond its range is not a number there.

@@ -128,3 +128,46 @@ def test_progress_counts_the_selected_objects():
     print_solids(gencompile.build(os.path.join(ROOT, "examples/thesis/fig04.yaml")),
                  only=["egb_part"], progress=lambda i, n, label: seen.append((i, n, label)))
     assert seen[-1] == (1, 1, "objects")      # not (4, 1): the part is the 4th object
+
+
+# Found by the random scenes: half-spaces that leave nothing, or a flat sliver.
+_EMPTY_CUTS = {
+    "disjoint_instances_cut": """
+  - intersection:
+      - repeat: {t: {from: 0, to: 1, count: 2}}
+        sphere: {center: "[t*2, sin(t*pi), 0]", radius: 1.0}
+      - plane: {normal: y, distance: 0}
+""",
+    "box_cut_at_its_face": """
+  - intersection:
+      - box: {corner1: [0, 0, 0], corner2: [1, 0.5, 1]}
+      - plane: {normal: y, distance: 0}
+""",
+    "instances_of_an_empty_template": """
+  - sphere: {radius: 1}
+  - repeat: {i: [0, 1, 2]}
+    union:
+      - difference:
+          - sphere: {center: [0, -1, 0], radius: 1}
+          - plane: {normal: y, distance: 0}
+    translate: "[i, 0, 0]"
+""",
+}
+
+
+@pytest.mark.parametrize("case", sorted(_EMPTY_CUTS))
+def test_cuts_that_leave_nothing_give_no_mesh_and_no_internal_error(case):
+    import gencompile
+    from gencompile.diagnostics import BackendError
+    text = ("camera: {location: [0, 2, -8], look_at: [0, 0, 0]}\n"
+            "lights: [{location: [10, 10, -10]}]\nobjects:" + _EMPTY_CUTS[case])
+    doc = gencompile.load_string(text, "cut.yaml")
+    glb = gencompile.compile(doc, "glb", options={})
+    assert glb[:4] == b"glTF"
+    if case == "instances_of_an_empty_template":   # only the plain sphere is left
+        stl = trimesh.load(trimesh.util.wrap_as_stream(gencompile.compile(doc, "stl", options={})),
+                           file_type="stl")
+        assert stl.is_watertight and abs(stl.volume - 4 / 3 * np.pi) < 0.1
+    else:
+        with pytest.raises(BackendError, match="no finite solid"):
+            gencompile.compile(doc, "stl", options={})
