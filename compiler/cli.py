@@ -14,6 +14,20 @@ from . import __version__
 from .diagnostics import GenCompileError, source_of
 from .limits import Limits
 
+# Every field of Limits, with the help text of its --max-* option.
+LIMIT_HELP = {
+    "max_instances": "objects after expansion",
+    "max_calls": "template calls while expanding",
+    "max_depth": "nesting of template calls",
+    "max_expr_chars": "characters in one expression",
+    "max_output_bytes": "bytes of output",
+    "max_file_bytes": "bytes of the scene file",
+    "max_values": "values written in the scene file",
+    "max_alias_values": "values repeated by YAML aliases",
+    "max_loop_objects": "objects from generators that expand one instance at a time",
+    "max_triangles": "triangles in a mesh output",
+}
+
 COMMANDS = ("compile", "render", "batch", "preview", "schema", "targets")
 MAX_IMAGE_SIDE = 32768     # pixels; POV-Ray keeps a whole row set in memory
 QUALITIES = ["draft", "normal", "high"]
@@ -77,26 +91,9 @@ def _parser() -> argparse.ArgumentParser:
             p.add_argument("--strict", action="store_true", help="treat warnings as errors")
         d = Limits()
         g = p.add_argument_group("limits (a scene hitting one is refused at its line)")
-        g.add_argument("--max-instances", type=_positive_int, default=d.max_instances,
-                       help="objects after expansion")
-        g.add_argument("--max-calls", type=_positive_int, default=d.max_calls,
-                       help="template calls while expanding")
-        g.add_argument("--max-depth", type=_positive_int, default=d.max_depth,
-                       help="nesting of template calls")
-        g.add_argument("--max-expr-chars", type=_positive_int, default=d.max_expr_chars,
-                       help="characters in one expression")
-        g.add_argument("--max-output-bytes", type=_positive_int, default=d.max_output_bytes,
-                       help="bytes of output")
-        g.add_argument("--max-file-bytes", type=_positive_int, default=d.max_file_bytes,
-                       help="bytes of the scene file")
-        g.add_argument("--max-values", type=_positive_int, default=d.max_values,
-                       help="values written in the scene file")
-        g.add_argument("--max-alias-values", type=_positive_int, default=d.max_alias_values,
-                       help="values repeated by YAML aliases")
-        g.add_argument("--max-loop-objects", type=_positive_int, default=d.max_loop_objects,
-                       help="objects from generators that expand one instance at a time")
-        g.add_argument("--max-triangles", type=_positive_int, default=d.max_triangles,
-                       help="triangles in a mesh output")
+        for field, text in LIMIT_HELP.items():
+            g.add_argument("--" + field.replace("_", "-"), type=_positive_int,
+                           default=getattr(d, field), help=text)
 
     def image(p, width, height):
         p.add_argument("--width", type=_number(int, 1, MAX_IMAGE_SIDE), default=width,
@@ -190,11 +187,7 @@ def _params(pairs) -> dict:
 
 
 def _limits(a) -> Limits:
-    return Limits(max_instances=a.max_instances, max_calls=a.max_calls, max_depth=a.max_depth,
-                  max_expr_chars=a.max_expr_chars,
-                  max_output_bytes=a.max_output_bytes, max_file_bytes=a.max_file_bytes,
-                  max_values=a.max_values, max_alias_values=a.max_alias_values,
-                  max_triangles=a.max_triangles, max_loop_objects=a.max_loop_objects)
+    return Limits(**{field: getattr(a, field) for field in LIMIT_HELP})
 
 
 def _default_output(scene: str, ext: str) -> str:

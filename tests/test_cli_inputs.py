@@ -145,3 +145,13 @@ def test_a_temporary_left_by_a_killed_write_is_removed_by_the_next(tmp_path):
     left.write_text("partial")
     assert run_cli(SCENE, "-o", str(out)).returncode == 0
     assert sorted(os.listdir(tmp_path)) == ["out.pov"]
+
+
+def test_every_limit_has_its_option():
+    from dataclasses import fields
+
+    from gencompile.cli import LIMIT_HELP, _parser
+    from gencompile.limits import Limits
+    assert set(LIMIT_HELP) == {f.name for f in fields(Limits)}
+    a = _parser().parse_args(["compile", "x.yaml", "--max-triangles", "7"])
+    assert a.max_triangles == 7 and a.max_values == Limits().max_values
