@@ -1,6 +1,7 @@
 """Shared fixtures: paths, the thesis reference folder, running the CLI."""
 from __future__ import annotations
 
+import glob
 import os
 import subprocess
 import sys
@@ -10,6 +11,9 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHARED = os.environ.get("GENCOMPILE_SHARED", os.path.join(os.path.dirname(ROOT), "shared"))
 THESIS = os.path.join(SHARED, "thesis")
+# Every example scene, thesis figures first (paths relative to ROOT).
+EXAMPLES = sorted(glob.glob("examples/thesis/*.yaml", root_dir=ROOT)) + \
+    sorted(glob.glob("examples/*.yaml", root_dir=ROOT))
 THESIS_FIGURES = ("fig03", "fig04", "fig10", "fig11_1", "fig14", "fig18", "fig19", "fig22")
 
 

@@ -4,7 +4,6 @@ project's does not match) imports every example's glb and obj (but the OBJ_TOO_B
 objects, meshes, materials, cameras and lights the file holds; a Cycles render of fig03
 is as bright as POV-Ray's.
 """
-import glob
 import json
 import os
 import re
@@ -16,12 +15,10 @@ from PIL import Image
 
 import gencompile
 
-from conftest import ROOT, requires
+from conftest import EXAMPLES, ROOT, requires
 
 BLENDER_PY = os.path.join(ROOT, ".venv-blender", "bin", "python")
 SCRIPT = os.path.join(ROOT, "tests", "blender", "inspect_imports.py")
-EXAMPLES = sorted(glob.glob("examples/thesis/*.yaml", root_dir=ROOT)) + \
-    sorted(glob.glob("examples/*.yaml", root_dir=ROOT))
 
 # OBJ has no instancing: these scenes' instance sets are written out one by one (2 000 to
 # 20 001 objects, 17 to 900 MB), which Blender takes minutes to import; their glb (the

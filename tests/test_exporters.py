@@ -1,6 +1,5 @@
 """The mesh exporters: glTF (Khronos validator, frame, materials, camera, instancing),
 OBJ (golden files), STL and 3MF (reloaded, deterministic, sliced by PrusaSlicer)."""
-import glob
 import json
 import math
 import os
@@ -16,10 +15,8 @@ import trimesh
 import gencompile
 from gencompile.mesh import print_solids
 
-from conftest import ROOT, requires
+from conftest import EXAMPLES, ROOT, requires
 
-EXAMPLES = sorted(glob.glob("examples/thesis/*.yaml", root_dir=ROOT)) + \
-    sorted(glob.glob("examples/*.yaml", root_dir=ROOT))
 VALIDATOR = os.path.join(ROOT, "tools", "validate-gltf.mjs")
 
 

@@ -1,15 +1,12 @@
 """The POV-Ray backend: golden SDL for every example, determinism, what it writes."""
-import glob
 import os
 
 import pytest
 
 import gencompile
 
-from conftest import ROOT
+from conftest import EXAMPLES, ROOT
 
-EXAMPLES = sorted(glob.glob("examples/thesis/*.yaml", root_dir=ROOT)) + \
-    sorted(glob.glob("examples/*.yaml", root_dir=ROOT))
 
 
 def golden_path(example):

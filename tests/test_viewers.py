@@ -17,7 +17,6 @@ How the comparison is made, at 160x120:
   for black objects, where a factor means nothing.
 """
 import dataclasses
-import glob
 import json
 import os
 import shutil
@@ -31,11 +30,9 @@ import gencompile
 from gencompile import backends, ir
 from gencompile.povray import render_sdl
 
-from conftest import ROOT, requires
+from conftest import EXAMPLES, ROOT, requires
 
 WIDTH, HEIGHT = 160, 120
-EXAMPLES = sorted(glob.glob("examples/thesis/*.yaml", root_dir=ROOT)) + \
-    sorted(glob.glob("examples/*.yaml", root_dir=ROOT))
 
 # Scenes whose POV-Ray picture a glTF cannot reproduce, with the reason. They are still
 # loaded and rendered (no errors), but not compared.
