@@ -5,7 +5,8 @@
 
 (Section 3, the mesh targets, is bench/mesh.py; section 4, batch rendering, bench/batch.py;
 section 5, the preview's save-to-view time in headless Chromium, bench/preview.py;
-section 6, glTF sizes and coloured instances, bench/gltf.py.)
+section 6, glTF sizes and coloured instances, bench/gltf.py; section 7, literal scenes
+written out object by object, bench/frontend.py.)
 
 1. A 3D Lissajous curve of N spheres from one generator (bench/lissajous_1m.yaml):
    - gencompile's whole compile, process start to SDL written, against POV-Ray 3.7's
@@ -86,7 +87,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=1_000_000)
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--only", choices=["pov", "mesh", "batch", "preview", "gltf"],
+    ap.add_argument("--only", choices=["pov", "mesh", "batch", "preview", "gltf", "frontend"],
                     help="run one part")
     ap.add_argument("--quick", action="store_true", help="skip the slow fig14 reference run")
     a = ap.parse_args()
@@ -105,6 +106,10 @@ def main() -> int:
     if a.only == "gltf":
         import gltf
         gltf.main(a.repeat)
+        return 0
+    if a.only == "frontend":
+        import frontend
+        frontend.main(a.repeat)
         return 0
     tmp = tempfile.mkdtemp(prefix="gencompile-bench-")
     version = subprocess.run(["povray", "--version"], capture_output=True, text=True)
@@ -151,6 +156,9 @@ def main() -> int:
         print()
         import gltf
         gltf.main(a.repeat)
+        print()
+        import frontend
+        frontend.main(a.repeat)
     return 0
 
 

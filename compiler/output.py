@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import os
-import tempfile
 
 
 def write_atomic(path: str, data) -> None:
@@ -47,6 +46,8 @@ def _write_atomic(path: str, data: bytes) -> None:
             if named:
                 _replace(tmp, path)
                 return
+    import tempfile   # only without O_TMPFILE: importing it costs start-up time
+
     fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.{os.getpid()}.",
                                suffix=".tmp", dir=folder)
     done = False
