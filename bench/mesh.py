@@ -25,7 +25,7 @@ from run import GENCOMPILE, ROOT, run_measured
 REFERENCE_FIG14 = r"""
 import sys, time, manifold3d as m3d, gencompile
 from gencompile.mesh import Evaluator, Quality
-from gencompile.mesh_builders import affine as _affine
+from gencompile.mesh.builders import affine as _affine
 s = gencompile.build("examples/thesis/fig14.yaml")
 spheres, cones = s.objects[3].children
 ev = Evaluator(s, Quality(segments=8))

@@ -7,7 +7,8 @@ import pytest
 import yaml
 
 import gencompile
-from gencompile import kinds, mesh_builders, schema_build
+from gencompile import kinds, schema_build
+from gencompile.mesh import builders as mesh_builders
 from gencompile.backends.pov import PovGenerator
 from gencompile.expand import Expander
 from gencompile.expand.values import Env
@@ -47,10 +48,10 @@ def test_checked_in_schema_is_the_generated_one():
 def test_kind_is_complete(kind):
     assert kind.name in EXAMPLE_KEYS, f"no example in examples/ uses '{kind.name}'"
     handler = "node_" + kind.node.__name__.lower()
-    assert hasattr(PovGenerator, handler) or kind.name in mesh_builders.BUILDERS, \
+    assert hasattr(PovGenerator, handler) or kind.name in mesh_builders.all_builders(), \
         f"PovGenerator has no {handler}, and no mesh builder lowers '{kind.name}' to mesh2"
     if not kind.family:
-        assert (kind.name in mesh_builders.BUILDERS) != (kind.no_mesh is not None), \
+        assert (kind.name in mesh_builders.all_builders()) != (kind.no_mesh is not None), \
             f"'{kind.name}' needs a mesh builder or a declared no_mesh policy, not both"
     assert kind.doc
     assert kind.node.__module__ == "gencompile.ir" and getattr(gencompile.ir, kind.node.__name__) \

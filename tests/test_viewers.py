@@ -40,6 +40,8 @@ NOT_COMPARABLE = {
     "fig22": "fisheye camera: glTF has only perspective cameras (written as a 150-degree one)",
     "fisheye": "fisheye camera: glTF has only perspective cameras (written as a 150-degree one)",
     "ground_fog": "ground fog: glTF has no participating media; the fog hides the scene's far half",
+    "disc": "a disc is infinitely thin: it has no solid mesh, so mesh targets leave it out "
+            "with a warning (POV-Ray draws it)",
 }
 
 # Scenes whose silhouettes are compared but not their brightness, with the reason.

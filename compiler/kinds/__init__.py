@@ -6,7 +6,7 @@ an instance set adds one in front), the kind's JSON Schema fragment (`kind.schem
 assembled into schemas/scene.schema.json by gencompile.schema_build) and the conversion
 and checks expansion applies (gencompile.expand.objects). Backends keep one handler per
 kind: `PovGenerator.node_<kind>` (or a lowering to mesh2) and a builder in
-`gencompile.mesh_builders` (or a declared `no_mesh` policy).
+`gencompile.mesh.builders` (or a declared `no_mesh` policy).
 
 To add a kind: declare it in a module here (fields, defaults, bounds, checks), add it to
 `MODULES`, write its SDL handler and its mesh builder (or `no_mesh`), an example and its
@@ -84,7 +84,7 @@ class Kind:
     `check(values, fail)` runs after conversion (values: field name -> converted value;
     fail(message, field=None) raises at the field, or at the kind's mapping). `no_mesh`
     is the reason a kind has no finite mesh (mesh backends leave it out with a warning),
-    or None when `gencompile.mesh_builders` has a builder for it; `half_space`: as a
+    or None when `gencompile.mesh.builders` has a builder for it; `half_space`: as a
     direct member of an intersection or difference it trims the others. `family` names an IR
     class shared by several kinds (the CSG operations share `CSG`, told apart by `op`).
     """

@@ -1,60 +1,9 @@
-"""One mesh builder per kind: a kind's values (one instance) -> a manifold3d Manifold in
-the kind's own frame (before the node's transforms).
-
-A kind without a builder declares why it has no finite mesh (`Kind.no_mesh`); the
-lowering pass (gencompile.lowering) leaves such nodes out before meshing.
-"""
+"""Builders of the primitive solids: sphere, box, cylinder, cone, torus."""
 from __future__ import annotations
 
 import numpy as np
 
-from .diagnostics import BackendError
-
-try:
-    import manifold3d as m3d
-except ImportError:  # only the mesh targets need it; gencompile.mesh reports it
-    m3d = None
-
-BUILDERS: dict = {}
-
-
-def builder(kind: str):
-    """Register the decorated function as the mesh builder of `kind`."""
-    def register(fn):
-        BUILDERS[kind] = fn
-        return fn
-    return register
-
-
-class Context:
-    """What a builder may use: the tessellation, warnings and the node (for its span)."""
-
-    def __init__(self, quality, warn, node):
-        self.quality, self.warn, self.node = quality, warn, node
-
-    def fail(self, message: str):
-        raise BackendError(message, self.node.span)
-
-
-def affine(m: np.ndarray):
-    """A 4x4 matrix as manifold3d's 3x4."""
-    return np.ascontiguousarray(m[:3, :4], dtype=np.float64)
-
-
-def frame_to(direction: np.ndarray) -> np.ndarray:
-    """A rotation taking +z to the unit vector `direction`."""
-    d = direction / np.linalg.norm(direction)
-    z = np.array([0.0, 0.0, 1.0])
-    c = float(np.dot(z, d))
-    if c > 1 - 1e-12:
-        return np.eye(3)
-    if c < -1 + 1e-12:
-        return np.diag([1.0, -1.0, -1.0])
-    axis = np.cross(z, d)
-    s = np.linalg.norm(axis)
-    k = axis / s
-    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + s * K + (1 - c) * (K @ K)
+from .builders import Context, affine, builder, frame_to, m3d
 
 
 @builder("sphere")

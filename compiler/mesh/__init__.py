@@ -11,7 +11,7 @@ Two views of one scene:
 What has no finite mesh is decided by gencompile.lowering.finite (an infinite plane
 outside intersection/difference is left out with a warning; inside, it is a
 half-space that trims the other members); each kind's mesh comes from its builder in
-gencompile.mesh_builders. An `open` cylinder or cone is meshed closed, with a warning.
+gencompile.mesh.builders, one module per family of kinds (`primitives`, ...). An `open` cylinder or cone is meshed closed, with a warning.
 """
 from __future__ import annotations
 
@@ -20,10 +20,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import ir, kinds, lowering, mesh_builders, unions
-from .diagnostics import BackendError
-from .mesh_builders import affine
-from .result import Result
+from .. import ir, kinds, lowering, unions
+from ..diagnostics import BackendError
+from ..result import Result
+from . import builders
+from .builders import affine
 
 try:
     import manifold3d as m3d
@@ -51,7 +52,7 @@ class Quality:
     fuse_contacts: float = 0.0  # each union member grows by this fraction of its size
 
     def __post_init__(self):
-        from .diagnostics import GenCompileError
+        from ..diagnostics import GenCompileError
         if self.segments is not None and not 3 <= self.segments <= MAX_SEGMENTS:
             raise GenCompileError(f"--segments must be between 3 and {MAX_SEGMENTS}, not "
                                   f"{self.segments}")
@@ -181,8 +182,8 @@ class Evaluator:
     def primitive(self, n: ir.Node, i: int | None = None):
         """A kind's node (instance i if batched) in its own frame, by its kind's builder."""
         kind = kinds.of(n)
-        ctx = mesh_builders.Context(self.quality, self.warn, n)
-        return mesh_builders.BUILDERS[kind.name](kind.instance(n, i), ctx)
+        ctx = builders.Context(self.quality, self.warn, n)
+        return builders.all_builders()[kind.name](kind.instance(n, i), ctx)
 
     def solid(self, n: ir.Node, i: int | None = None):
         """The node as a Manifold in its parent's frame, or None (nothing finite)."""
@@ -436,7 +437,7 @@ def selected(scene: ir.Scene, only=None) -> list:
     names = {o.name for _, o in objs if o.name}
     for want in only:
         if want not in names:
-            from .diagnostics import GenCompileError, did_you_mean
+            from ..diagnostics import GenCompileError, did_you_mean
             raise GenCompileError(f"--objects: no top-level object is named '{want}'"
                                   f"{did_you_mean(want, names)} (names: "
                                   f"{', '.join(sorted(names)) or 'none; add name: to objects'})")
@@ -501,7 +502,7 @@ def _check_coordinates(parts, solids, obj: ir.Node) -> None:
 
 def display_parts(*args, **kwargs) -> Evaluation:
     """Meshes for viewers: see gencompile.display.display_parts."""
-    from .display import display_parts as view
+    from ..display import display_parts as view
     return view(*args, **kwargs)
 
 
@@ -522,7 +523,7 @@ def print_solids(scene: ir.Scene, quality: Quality = Quality(), strict: bool = F
 def check_triangle_budget(objects, quality: Quality, max_triangles: int) -> None:
     """Refuse, before any mesh is built, objects whose tessellation would make more than
     `max_triangles` triangles (an upper estimate: every primitive meshed in full)."""
-    from .diagnostics import LimitError
+    from ..diagnostics import LimitError
     defs: dict = {}
     total = 0
     for obj in objects:
