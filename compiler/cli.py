@@ -17,7 +17,7 @@ from .limits import Limits
 # Every field of Limits, with the help text of its --max-* option.
 LIMIT_HELP = {
     "max_instances": "objects after expansion",
-    "max_calls": "template calls while expanding",
+    "max_calls": "template and function calls while expanding",
     "max_depth": "nesting of template calls",
     "max_expr_chars": "characters in one expression",
     "max_output_bytes": "bytes of output",
@@ -26,6 +26,7 @@ LIMIT_HELP = {
     "max_alias_values": "values repeated by YAML aliases",
     "max_loop_objects": "objects from generators that expand one instance at a time",
     "max_triangles": "triangles in a mesh output",
+    "max_function_depth": "nesting of user function calls",
 }
 
 COMMANDS = ("compile", "render", "batch", "preview", "schema", "targets")
@@ -89,6 +90,8 @@ def _parser() -> argparse.ArgumentParser:
                        help="override a param of the scene (repeatable)")
         if output:
             p.add_argument("--strict", action="store_true", help="treat warnings as errors")
+        p.add_argument("--include-path", action="append", default=[], metavar="DIR",
+                       help="a folder imports may also be read from (repeatable)")
         d = Limits()
         g = p.add_argument_group("limits (a scene hitting one is refused at its line)")
         for field, text in LIMIT_HELP.items():
@@ -187,7 +190,8 @@ def _params(pairs) -> dict:
 
 
 def _limits(a) -> Limits:
-    return Limits(**{field: getattr(a, field) for field in LIMIT_HELP})
+    return Limits(**{field: getattr(a, field) for field in LIMIT_HELP},
+                  include_paths=tuple(getattr(a, "include_path", None) or ()))
 
 
 def _default_output(scene: str, ext: str) -> str:

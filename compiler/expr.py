@@ -10,11 +10,14 @@ Grammar (lowest precedence first)::
     sum     := prod (('+' | '-') prod)*
     prod    := unary (('*' | '/' | '%') unary)*
     unary   := ('-' | '+') unary | power
-    power   := atom ('^' unary)?
-    atom    := NUMBER | NAME | NAME '(' args ')' | '(' expr ')' | '[' expr ',' expr ',' expr ']'
+    power   := postfix ('^' unary)?
+    postfix := atom ('[' expr ']' | '[' expr? ':' expr? ']' | '.' NAME)*
+    atom    := NUMBER | NAME | NAME '(' args ')' | '(' expr ')' | '[' (expr (',' expr)*)? ']'
 
-Values are numbers or 3-vectors. A loop variable holds a whole generator range, so one
-evaluation computes every instance at once. Nothing here ever calls Python's eval:
+Values are numbers, 3-vectors, lists and mappings (`[a, b, c]` of three numbers is a
+vector, any other bracket a list; `a[i]` an item or a vector's component, `a[i:j]` a
+slice, `m.name` a mapping's field). A loop variable holds a whole generator range, so
+one evaluation computes every instance at once. Nothing here ever calls Python's eval:
 text outside the grammar is an ExpressionError at its column.
 """
 from __future__ import annotations
@@ -27,7 +30,8 @@ import numpy as np
 
 from .diagnostics import ExpressionError, Span, did_you_mean
 from .functions import BUILTINS, FUNCTION_NAMES, Function  # noqa: F401  (the table)
-from .values import KINDS, Value, kind_name, num, vec  # noqa: F401  (the tagged type)
+from . import lists
+from .values import KINDS, Value, kind_name, lst, num, vec  # noqa: F401  (the tagged type)
 
 MAX_EXPR_CHARS = 4000
 MAX_EXPR_DEPTH = 64
@@ -73,6 +77,28 @@ class Binary:
 
 
 @dataclass(frozen=True)
+class Index:
+    base: object
+    index: object
+    pos: int
+
+
+@dataclass(frozen=True)
+class Slice:
+    base: object
+    lo: object
+    hi: object
+    pos: int
+
+
+@dataclass(frozen=True)
+class Field:
+    base: object
+    name: str
+    pos: int
+
+
+@dataclass(frozen=True)
 class Call:
     fn: str
     args: tuple
@@ -85,7 +111,7 @@ _TOKEN = re.compile(r"""
     (?P<ws>\s+)
   | (?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
   | (?P<name>[A-Za-z_][A-Za-z_0-9]*)
-  | (?P<op><=|>=|==|!=|&&|\|\||[-+*/%^<>!(),\[\]])
+  | (?P<op><=|>=|==|!=|&&|\|\||[-+*/%^<>!(),\[\]:]|\.(?=[A-Za-z_]))
 """, re.X)
 
 _WORD_OPS = {"and": "&&", "or": "||", "not": "!"}
@@ -107,7 +133,6 @@ def _tokenize(text: str, span: Span | None):
                 '"': "strings are not part of the expression language",
                 "{": "braces are not part of the expression language",
                 "}": "braces are not part of the expression language",
-                ":": "':' is not part of the expression language",
                 "=": "assignment is not part of the expression language (use '==' to compare)",
                 "&": "use '&&' or 'and'",
                 "|": "use '||' or 'or'",
@@ -186,8 +211,6 @@ class _Parser:
         tree = self.expr()
         t = self.peek()
         if t[0] != "end":
-            if t[1] == "[":
-                raise self.error("subscripts are not part of the expression language", t[2])
             if t[1] == "(":
                 raise self.error("only named functions can be called", t[2])
             raise self.error(f"unexpected '{t[1]}'", t[2])
@@ -258,7 +281,7 @@ class _Parser:
         return self.power()
 
     def power(self):
-        base = self.atom()
+        base = self.postfix(self.atom())
         t = self.peek()
         if t[0] == "op" and t[1] == "^":
             self.take()
@@ -266,6 +289,32 @@ class _Parser:
             exp = self.unary()
             self.depth -= 1
             return Binary("^", base, exp, t[2])
+        return base
+
+    def postfix(self, base):
+        """Subscripts, slices and field names after an atom: a[i], a[i:j], m.name."""
+        while self.peek()[0] == "op" and self.peek()[1] in ("[", "."):
+            kind, val, pos = self.take()
+            if val == ".":
+                t = self.take()
+                if t[0] != "name":
+                    raise self.error("expected a field name after '.'", t[2])
+                base = Field(base, t[1], pos)
+                continue
+            self.enter(pos)
+            lo = hi = None
+            if not (self.peek()[0] == "op" and self.peek()[1] == ":"):
+                lo = self.expr()
+            if self.peek()[0] == "op" and self.peek()[1] == ":":
+                self.take()
+                if not (self.peek()[0] == "op" and self.peek()[1] == "]"):
+                    hi = self.expr()
+                self.expect("]")
+                base = Slice(base, lo, hi, pos)
+            else:
+                self.expect("]")
+                base = Index(base, lo, pos)
+            self.depth -= 1
         return base
 
     def atom(self):
@@ -295,14 +344,14 @@ class _Parser:
             return inner
         if kind == "op" and val == "[":
             self.enter(pos)
-            items = [self.expr()]
-            while self.peek()[1] == ",":
-                self.take()
+            items = []
+            if not (self.peek()[0] == "op" and self.peek()[1] == "]"):
                 items.append(self.expr())
+                while self.peek()[1] == ",":
+                    self.take()
+                    items.append(self.expr())
             self.expect("]")
             self.depth -= 1
-            if len(items) != 3:
-                raise self.error(f"a vector has 3 components, not {len(items)}", pos)
             return VecLit(tuple(items), pos)
         if kind == "end":
             raise self.error("the expression ends too early", pos)
@@ -345,6 +394,12 @@ def _check_depth(tree, span):
             stack.append((n.arg, d + 1))
         elif isinstance(n, (Call, VecLit)):
             stack.extend((c, d + 1) for c in (n.args if isinstance(n, Call) else n.items))
+        elif isinstance(n, (Index, Field)):
+            stack.append((n.base, d + 1))
+            if isinstance(n, Index):
+                stack.append((n.index, d + 1))
+        elif isinstance(n, Slice):
+            stack.extend((c, d + 1) for c in (n.base, n.lo, n.hi) if c is not None)
 
 
 # ---------------------------------------------------------------- evaluation
@@ -383,7 +438,12 @@ class Evaluator:
                 raise self.err(f"unknown name '{n.id}'{did_you_mean(n.id, known)}", n)
             return v
         if isinstance(n, VecLit):
-            return self.vector_of([self._eval(i) for i in n.items], n.items)
+            items = [self._eval(i) for i in n.items]
+            if len(items) == 3 and all(i.kind == "number" for i in items):
+                return self.vector_of(items, n.items)
+            return lst(items)
+        if isinstance(n, (Index, Slice, Field)):
+            return lists.postfix(self, n)
         if isinstance(n, Unary):
             a = self._eval(n.arg)
             if a.kind not in ("number", "vector3"):
@@ -398,6 +458,11 @@ class Evaluator:
         if isinstance(n, Call):
             return self._call(n)
         raise AssertionError(type(n))
+
+    def sub(self, names) -> "Evaluator":
+        """An evaluator of the same functions over other names (a user function's body,
+        a branch of `if` on some members of the batch)."""
+        return Evaluator(names, self.span, self.extra, self.functions)
 
     def _binary(self, n: Binary) -> Value:
         a, b = self._eval(n.left), self._eval(n.right)
@@ -467,8 +532,12 @@ class Evaluator:
             want = str(lo) if lo == hi else f"{lo} to {hi}"
             raise self.err(f"{n.fn}() takes {want} argument{'s' if hi > 1 else ''}, "
                            f"not {len(n.args)}", n)
+        if f.args == "lazy":      # if(): only the branch each member takes is evaluated
+            return f.impl(self, n, None)
         args = [self._eval(a) for a in n.args]
         for a, node in zip(args, n.args):
+            if f.args == "values":
+                break
             if f.args == "vector" and not a.vec:
                 raise self.err(f"{n.fn}() needs a vector argument", node)
             if f.args == "number" and a.kind != "number":

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 @dataclass(frozen=True)
 class Limits:
     max_instances: int = 10_000_000     # primitives after expansion (instance sets counted whole)
-    max_calls: int = 250_000            # template calls while expanding
+    max_calls: int = 250_000            # template and user function calls while expanding
     max_depth: int = 64                 # nesting of template calls (recursion depth)
     max_expr_chars: int = 4000          # characters in one expression
     max_output_bytes: int = 2 * 1024 ** 3
@@ -16,3 +16,6 @@ class Limits:
     max_triangles: int = 20_000_000     # in one mesh output (estimated before meshing)
     max_values: int = 4_000_000         # values written in the scene file
     max_alias_values: int = 1_000_000   # values repeated by YAML aliases
+    max_function_depth: int = 100       # nesting of user function calls (recursion depth)
+    # Folders besides the scene's own tree that its files (imports) may be read from.
+    include_paths: tuple = ()

@@ -103,6 +103,11 @@ def validate(doc: Document) -> None:
     _check(doc, doc.data, (), None)
 
 
+def validate_library(doc: Document) -> None:
+    """Validate an imported file (define, materials, functions, params, import)."""
+    _check(doc, doc.data, (), "#/$defs/library")
+
+
 def validate_node(doc: Document, data, path: tuple) -> None:
     """Validate one object node (a definition body) found at `path`."""
     _check(doc, data, path, "#/$defs/node")

@@ -21,7 +21,7 @@ DOCUMENT = {'$schema': 'https://json-schema.org/draft/2020-12/schema',
  'properties': {'params': {'type': 'object',
                            'additionalProperties': {'if': {'type': 'object'},
                                                     'then': {'$ref': '#/$defs/param_control'},
-                                                    'else': {'$ref': '#/$defs/value'}},
+                                                    'else': {'$ref': '#/$defs/data'}},
                            'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$',
                                              'maxLength': 200},
                            'description': 'Named numbers or vectors; override with --set '
@@ -227,8 +227,9 @@ DEFS_BEFORE_NODE = {'expression': {'title': 'expression',
                       'required': ['from', 'to'],
                       'additionalProperties': False},
                      {'type': 'array',
-                      'items': {'$ref': '#/$defs/number'},
-                      'minItems': 1}]},
+                      'items': {'$ref': '#/$defs/data'},
+                      'minItems': 1},
+                     {'$ref': '#/$defs/expression'}]},
  'node_list': {'type': 'array', 'items': {'$ref': '#/$defs/node'}, 'minItems': 1}}
 
 DEFS_AFTER_NODE = {'definition': {'title': 'definition (an object, or a template with params)',
@@ -301,10 +302,43 @@ VECTOR2 = {"title": "2D vector ([x, y])", "type": "array", "items": {"$ref": "#/
 NAME_PATTERN = "[A-Za-z_][A-Za-z0-9_]*"
 
 
+# The language's own sections beside the scene's: imports, user functions (issue 12).
+LIBRARY_PROPERTIES = {
+    'import': {'type': 'array', 'items': {'type': 'string', 'minLength': 1, 'maxLength': 4096},
+               'description': 'YAML files whose define, materials, functions and params '
+                              'join this file\'s (paths relative to this file).'},
+    'functions': {'type': 'object',
+                  'additionalProperties': {'$ref': '#/$defs/function'},
+                  'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$', 'maxLength': 200},
+                  'description': 'User functions, callable in any expression: '
+                                 '{f: {params: [x, y], let: {...}, value: expression}}.'}}
+
+DATA_DEFS = {
+    'data': {'title': 'number, expression, list or mapping of them',
+             'anyOf': [{'type': 'number'}, {'$ref': '#/$defs/expression'},
+                       {'type': 'array', 'items': {'$ref': '#/$defs/data'}},
+                       {'type': 'object', 'additionalProperties': {'$ref': '#/$defs/data'},
+                        'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$',
+                                          'maxLength': 200}}]},
+    'let': {'type': 'object', 'additionalProperties': {'$ref': '#/$defs/data'},
+            'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$', 'maxLength': 200},
+            'description': 'Local names, each may use the ones before it.'},
+    'function': {'title': 'user function',
+                 'type': 'object',
+                 'properties': {'params': {'type': 'array', 'items': {
+                                    'type': 'string', 'pattern': '^[A-Za-z_][A-Za-z0-9_]*$',
+                                    'maxLength': 200}},
+                                'let': {'$ref': '#/$defs/let'},
+                                'value': {'$ref': '#/$defs/number'}},
+                 'required': ['value'],
+                 'additionalProperties': False}}
+
+
 def node_schema() -> dict:
     """The object node: one property per kind, then control keys and modifiers."""
     props = {name: k.schema() for name, k in kinds.KINDS.items()}
     props.update(CONTROL)
+    props["let"] = {"$ref": "#/$defs/let"}
     props.update(MODIFIERS)
     reserved = "|".join(props)
     out = dict(NODE)
@@ -319,9 +353,17 @@ def scene_schema() -> dict:
     defs = dict(DEFS_BEFORE_NODE)
     if any(f.type in ("vector2", "points2") for k in kinds.KINDS.values() for f in k.fields):
         defs["vector2"] = VECTOR2
+    defs.update(DATA_DEFS)
     defs["node"] = node_schema()
     defs.update(DEFS_AFTER_NODE)
     doc = dict(DOCUMENT)
+    doc["properties"] = dict(DOCUMENT["properties"], **LIBRARY_PROPERTIES)
+    library = {k: v for k, v in doc["properties"].items()
+               if k in ("import", "params", "define", "materials", "functions")}
+    defs["library"] = {"title": "imported file", "type": "object", "properties": library,
+                       "additionalProperties": False,
+                       "description": "A file another imports: its define, materials, "
+                                      "functions, params and its own imports."}
     doc["$defs"] = defs
     return doc
 

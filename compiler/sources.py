@@ -38,9 +38,18 @@ class Sources:
         scene's), refused with an error at `span` when it leaves the scene's folder tree."""
         base = os.path.dirname(os.path.abspath(relative_to or self.scene_path))
         real = os.path.realpath(os.path.join(base, name))
-        if os.path.commonpath([real, self.root]) != self.root:
-            raise LoadError(f"'{name}' is outside the scene's folder ({self.root}); a scene "
-                            "reads only files in its own folder tree", span)
+        roots = [self.root] + [os.path.realpath(p) for p in self.limits.include_paths]
+        if not os.path.exists(real) and not os.path.isabs(name):
+            for folder in roots[1:]:       # --include-path folders, in order
+                there = os.path.realpath(os.path.join(folder, name))
+                if os.path.exists(there):
+                    real = there
+                    break
+        if not any(os.path.commonpath([real, r]) == r for r in roots):
+            where = f"the scene's folder ({self.root})" + \
+                (" or an --include-path folder" if roots[1:] else "")
+            raise LoadError(f"'{name}' is outside {where}; a scene reads only files in its "
+                            "own folder tree and the --include-path folders", span)
         return real
 
     def read(self, name: str, relative_to: str | None = None, span: Span | None = None,
@@ -49,9 +58,16 @@ class Sources:
         return self._read(self.resolve(name, relative_to, span), name, span, max_bytes)
 
     def document(self, name: str, relative_to: str | None = None,
-                 span: Span | None = None) -> Document:
-        """The YAML file `name` as a Document (read once per file)."""
-        return self._document(self.resolve(name, relative_to, span), name, span)
+                 span: Span | None = None, importer: str | None = None) -> Document:
+        """The YAML file `name` as a Document (read once per file); its diagnostics name
+        it as seen from the scene (`importer`: the shown name of the file naming it)."""
+        real = self.resolve(name, relative_to, span)
+        shown = name
+        if importer is not None and not os.path.isabs(name):
+            shown = os.path.normpath(os.path.join(os.path.dirname(importer), name))
+            if not os.path.exists(shown) or os.path.realpath(shown) != real:
+                shown = real            # found on an --include-path
+        return self._document(real, shown, span)
 
     def dependencies(self) -> list:
         """[(path, sha256)] of every file read so far, the scene file first."""
@@ -64,6 +80,7 @@ class Sources:
                 self._read(real, shown, span, None), shown, max_values=self.limits.max_values,
                 max_alias_values=self.limits.max_alias_values)
             self._documents[real].sources = self
+            self._documents[real].real_path = real
         return self._documents[real]
 
     def _read(self, real: str, shown: str, span, max_bytes) -> bytes:

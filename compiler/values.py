@@ -4,13 +4,15 @@ from __future__ import annotations
 import numpy as np
 
 # The kinds of value, with the axes one value has (an instance batch adds one in front).
-KINDS = {"number": 0, "vector2": 1, "vector3": 1, "list": None, "string": None,
-         "function": None}
+KINDS = {"number": 0, "vector2": 1, "vector3": 1, "list": None, "mapping": None,
+         "string": None, "function": None}
 
 
 class Value:
     """A tagged value: a number, a 2D or 3D vector (numpy arrays, single or one per
-    instance with a leading axis N), a list of Values, a string or a Function.
+    instance with a leading axis N), a list of Values (a tuple), a mapping of names to
+    Values (a dict), a string or a Function. A list or mapping is batched when any of
+    its items is: its items then carry the batch axis, not the list.
 
     `Value(True, a)` / `Value(False, a)` are a 3-vector / a number (the common case).
     """
@@ -33,7 +35,13 @@ class Value:
     @property
     def batched(self) -> bool:
         rank = KINDS[self.kind]
-        return rank is not None and self.a.ndim == rank + 1
+        if rank is not None:
+            return self.a.ndim == rank + 1
+        if self.kind == "list":
+            return any(v.batched for v in self.a)
+        if self.kind == "mapping":
+            return any(v.batched for v in self.a.values())
+        return False
 
     def __repr__(self):
         return f"Value({self.kind}, {self.a!r})"
@@ -47,6 +55,25 @@ def vec(x) -> Value:
     return Value(True, np.asarray(x, dtype=float))
 
 
+def lst(items) -> Value:
+    return Value("list", tuple(items))
+
+
+def mapping(fields: dict) -> Value:
+    return Value("mapping", dict(fields))
+
+
+def take(v: Value, idx) -> Value:
+    """The batch members `idx` (an index array, or one index) of a Value; unbatched parts
+    are shared as they are."""
+    if v.kind == "list":
+        return lst(take(i, idx) for i in v.a) if v.batched else v
+    if v.kind == "mapping":
+        return mapping({k: take(i, idx) for k, i in v.a.items()}) if v.batched else v
+    return Value(v.kind, v.a[idx]) if v.batched else v
+
+
 def kind_name(v: Value) -> str:
     return {"number": "a number", "vector2": "a 2D vector", "vector3": "a vector",
-            "list": "a list", "string": "a string", "function": "a function"}[v.kind]
+            "list": "a list", "mapping": "a mapping", "string": "a string",
+            "function": "a function"}[v.kind]

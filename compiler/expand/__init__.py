@@ -9,7 +9,8 @@ instead; both paths give the same scene (tests/test_expansion_paths.py).
 
 Modules by job: values (numbers, vectors, colours, transforms), scene (params, camera,
 lights, settings, environment), appearance (materials), objects (kinds, CSG, `if`,
-modifiers), templates (definitions and calls), generators (`repeat` and batches).
+modifiers), templates (definitions and calls), generators (`repeat` and batches),
+library (imports, user functions, `let`, the animation clock).
 """
 from __future__ import annotations
 
@@ -18,13 +19,14 @@ from ..limits import Limits
 from ..loader import Document
 from .appearance import Appearance
 from .generators import Generators
+from .library import Library
 from .objects import Objects
 from .scene import SceneParts
 from .templates import Templates
 from .values import Values
 
 
-class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators):
+class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators, Library):
     """Turns a validated Document into an ir.Scene."""
 
     def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits(),
@@ -37,14 +39,13 @@ class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators):
         self.instances = 0
         self.calls = 0
         self.csg_depth = 0      # CSG nodes open around the one being expanded
-        self.defs_src = self.data.get("define", {}) or {}
-        self.mats_src = self.data.get("materials", {}) or {}
+        self.global_names: dict = dict(CONSTANTS)
+        self.load_library()     # defs_src, mats_src, param_src, functions: imports merged
         self.definitions: dict = {}     # name -> ir.Definition, in first-use order
         self._def_sizes: dict = {}      # name -> (objects it stands for, CSG nesting)
         self._mat_cache: dict = {}
         self._mat_stack: list = []
         self._seen: dict = {}
-        self.global_names: dict = dict(CONSTANTS)
 
 
 def expand(doc: Document, overrides: dict | None = None, limits: Limits = Limits(),

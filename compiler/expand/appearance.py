@@ -62,7 +62,8 @@ class Appearance:
         if name in self._mat_stack:
             raise ExpandError(f"material '{name}' is defined in terms of itself", self.span(path))
         self._mat_stack.append(name)
-        m = self.material(self.mats_src[name], ("materials", name), Env(Scope(dict(CONSTANTS))))
+        m = self.material(self.mats_src[name], self.mat_origin.get(name, ()) + ("materials", name),
+                          Env(Scope(dict(CONSTANTS))))
         self._mat_stack.pop()
         self._mat_cache[name] = m
         return m

@@ -18,6 +18,8 @@ import numpy as np
 from .. import ir
 from ..diagnostics import ExpandError, LimitError
 from ..expr import CONSTANTS, Value
+from ..lists import pick
+from ..values import kind_name, take
 from .values import Env, NeedsLoop, Scope
 
 # Every backend walks the CSG tree recursively: deeper trees would exhaust the stack.
@@ -47,7 +49,7 @@ def gather(a, idx, base_ndim):
 
 
 def gather_env(env: Env, idx) -> Env:
-    local = {k: (Value(v.vec, v.a[idx]) if v.batched else v) for k, v in env.names.local.items()}
+    local = {k: take(v, idx) for k, v in env.names.local.items()}
     return Env(Scope(env.names.base, local), len(idx), env.depth)
 
 
@@ -110,13 +112,13 @@ class Generators:
                 raise ExpandError(f"'{var}' is a built-in name; pick another loop variable",
                                   self.span(vpath, key=True))
             sub = gather_env(env, origin) if env.n else Env(env.names.copy(), m, env.depth)
-            sub.names.update({k: Value(False, v) for k, v in cols.items()})
-            if isinstance(spec, list):
-                vals = np.array([self.scalar(v, vpath + (i,), sub) for i, v in enumerate(spec)])
-                counts = np.full(m, len(vals))
+            sub.names.update(cols)
+            if isinstance(spec, (list, str)):
+                items = self._items(spec, vpath, sub)
+                counts = np.full(m, len(items))
                 self._check_total(counts, vpath)
                 idx = np.repeat(np.arange(m), counts)
-                new = np.tile(vals, m)
+                new = self._pick(items, idx, np.tile(np.arange(len(items)), m), vpath)
             else:
                 start = np.broadcast_to(self.number(spec["from"], vpath + ("from",), sub), (m,))
                 stop = np.broadcast_to(self.number(spec["to"], vpath + ("to",), sub), (m,))
@@ -143,13 +145,14 @@ class Generators:
                 local = np.arange(int(counts.sum())) - np.repeat(offsets, counts)
                 with np.errstate(all="ignore"):
                     new = start[idx] + local * step[idx]
-            if not np.all(np.isfinite(new)):
-                raise ExpandError("this range's values are not finite numbers (they overflow)",
-                                  self.span(vpath))
-            cols = {k: v[idx] for k, v in cols.items()}
+                if not np.all(np.isfinite(new)):
+                    raise ExpandError("this range's values are not finite numbers (they "
+                                      "overflow)", self.span(vpath))
+                new = Value(False, new)
+            cols = {k: take(v, idx) for k, v in cols.items()}
             cols[var] = new
             origin = origin[idx]
-            m = len(new)
+            m = len(idx)
         return m, origin, cols
 
     def _repeat(self, d, path, env) -> list:
@@ -158,8 +161,33 @@ class Generators:
             return []
         body = {k: v for k, v in d.items() if k != "repeat"}
         sub = gather_env(env, origin) if env.n else Env(env.names.copy(), m, env.depth)
-        sub.names.update({k: Value(False, v) for k, v in cols.items()})
+        sub.names.update(cols)
         return reindexed(self.parts(body, path, sub), origin)
+
+    def _items(self, spec, vpath, env) -> list:
+        """The values a loop variable takes from a list: a YAML list (numbers, vectors,
+        mappings) or an expression giving a list or a vector."""
+        if isinstance(spec, list):
+            return [self.value(v, vpath + (i,), env, lists=True) for i, v in enumerate(spec)]
+        r = self.value(spec, vpath, env, lists=True)
+        if r.kind == "list":
+            return list(r.a)
+        if r.vec:
+            return [Value(False, r.a[..., j]) for j in range(3)]
+        raise ExpandError(f"a loop runs over a range or a list, and this expression gives "
+                          f"{kind_name(r)}", self.span(vpath))
+
+    def _pick(self, items, member, item, vpath) -> Value:
+        """Item item[j] of batch member member[j], for every new member j, in one gather."""
+        span = self.span(vpath)
+
+        class At:       # lists.pick reports through an evaluator's err()
+            @staticmethod
+            def err(message, node):
+                return ExpandError(message + " (in the items of this loop)", span)
+        if not items:
+            return Value(False, np.zeros(0))
+        return pick(At, [take(v, member) for v in items], item, None)
 
     def _check_total(self, counts, vpath):
         total = float(np.sum(counts))
@@ -174,7 +202,7 @@ class Generators:
         out = []
         for i in range(m):
             scope = env.names.copy()
-            scope.update({k: Value(False, np.asarray(v[i])) for k, v in cols.items()})
+            scope.update({k: take(v, i) for k, v in cols.items()})
             nodes = self.node(body, path, env.child(scope))
             if i == 0:
                 each = max(1, sum(leaves(n, self._def_sizes) for n in nodes))

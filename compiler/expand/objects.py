@@ -14,7 +14,7 @@ from .values import NeedsLoop
 
 CONTROL = ("if", "then", "else")
 MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
-             "no_shadow", "name", "repeat")
+             "no_shadow", "name", "repeat", "let")
 
 
 def kind_names() -> tuple:
@@ -58,6 +58,8 @@ class Objects:
         kind = self._kind(d, path)
         if "repeat" in d:
             return self.generator(d, path, env)
+        if "let" in d:
+            d, env = self.with_let(d, path, env)
         if kind == "if":
             return self._if(d, path, env)
         if kind in self.defs_src and kind not in kinds.KINDS:

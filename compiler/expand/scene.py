@@ -7,7 +7,17 @@ from .. import ir
 from .. import materials as lib
 from ..diagnostics import ExpandError, did_you_mean
 from ..expr import CONSTANTS, evaluate
+from ..values import Value
 from .values import Env, Scope
+
+
+def plain(v: Value):
+    """A param's value as plain data (numbers, lists, mappings) for the IR."""
+    if v.kind == "list":
+        return [plain(i) for i in v.a]
+    if v.kind == "mapping":
+        return {k: plain(i) for k, i in v.a.items()}
+    return v.a.tolist()
 
 
 class SceneParts:
@@ -16,8 +26,9 @@ class SceneParts:
     def scene(self) -> ir.Scene:
         """Expand the whole document."""
         names = dict(CONSTANTS)
+        names.update({k: Value(False, np.asarray(v)) for k, v in self.clock_names().items()})
+        self.global_names = names   # what definitions, templates, functions see
         params = self._params(names)
-        self.global_names = names   # what definitions and templates see: constants, params
         env = Env(Scope(names))
         d = self.data
         camera = self._camera(d.get("camera", {}), ("camera",), env)
@@ -40,29 +51,30 @@ class SceneParts:
                         params=params)
 
     def _params(self, names: dict) -> dict:
-        src = self.data.get("params", {}) or {}
+        src = self.param_src
         for name in self.overrides:
             if name not in src:
                 raise ExpandError(f"--set {name}: the scene has no param '{name}'"
                                   f"{did_you_mean(name, src)}",
                                   self.span(("params",)) if "params" in self.data else None)
         out = {}
-        for name, v in src.items():
+        for name, (prefix, v) in src.items():
+            path = prefix + ("params", name)
             if name in self.overrides:
                 text = self.overrides[name]
                 try:
-                    val = evaluate(text, names, None)
+                    val = evaluate(text, names, None, functions=self.functions)
                 except Exception as e:  # an ExpressionError without a file position
                     raise ExpandError(f"--set {name}={text}: {getattr(e, 'message', e)}") from None
             elif isinstance(v, dict):   # {value, min, max, step}: the range is the preview's
                 if "min" in v and "max" in v and v["min"] >= v["max"]:
                     raise ExpandError(f"param '{name}': min must be less than max",
-                                      self.span(("params", name, "max")))
-                val = self.value(v["value"], ("params", name, "value"), Env(Scope(names)))
+                                      self.span(path + ("max",)))
+                val = self.value(v["value"], path + ("value",), Env(Scope(names)))
             else:
-                val = self.value(v, ("params", name), Env(Scope(names)))
+                val = self.value(v, path, Env(Scope(names)), lists=True)
             names[name] = val
-            out[name] = val.a.tolist()
+            out[name] = plain(val)
         return out
 
     def _camera(self, c, path, env) -> ir.Camera:

@@ -16,10 +16,14 @@ from .values import Env, NeedsLoop, Scope
 class Templates:
     """Definition uses and template calls (mixed into the Expander)."""
 
+    def def_path(self, name) -> tuple:
+        """The document path of definition `name` (in an imported file: led by its Document)."""
+        return self.def_origin.get(name, ()) + ("define", name)
+
     def _def_parts(self, name):
         """(params dict name->default or REQUIRED, body mapping, body path) of a definition."""
         src = self.defs_src[name]
-        path = ("define", name)
+        path = self.def_path(name)
         if not isinstance(src, dict):
             raise ExpandError(f"definition '{name}' must be a mapping", self.span(path))
         if "params" not in src:
@@ -62,11 +66,12 @@ class Templates:
         names = Scope(self.global_names)
         for pn, default in params.items():
             if pn in args:
-                names[pn] = self.value(args[pn], path + (name, pn), env)
+                names[pn] = self.value(args[pn], path + (name, pn), env, lists=True)
             elif default is REQUIRED:
                 raise ExpandError(f"missing argument '{pn}' in the call of '{name}'", call_span)
             else:
-                names[pn] = self.value(default, ("define", name, "params", pn), env)
+                names[pn] = self.value(default, self.def_path(name) + ("params", pn), env,
+                                       lists=True)
         return names
 
     def call(self, name, d, path, env) -> list:
@@ -93,7 +98,8 @@ class Templates:
     def _validated_body(self, name, body, bpath):
         key = ("validated", name)
         if key not in self._seen:
-            validate_node(self.doc, body, bpath)
+            doc = self.doc_of(bpath)
+            validate_node(doc, body, bpath[1:] if doc is not self.doc else bpath)
             self._seen[key] = True
 
     def _definition(self, name, body, bpath, use_path) -> ir.Definition:
@@ -153,7 +159,7 @@ class Templates:
         names = Scope(self.global_names)
         for pn in params:
             vals = [b[pn] for b in bound]
-            if any(v.vec != vals[0].vec for v in vals):
+            if any(v.kind not in ("number", "vector3") or v.vec != vals[0].vec for v in vals):
                 raise NeedsLoop  # a number here, a vector there: let each call report
             shape = (n, 3) if vals[0].vec else (n,)
             names[pn] = Value(vals[0].vec,

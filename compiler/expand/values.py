@@ -9,6 +9,8 @@ from .. import ir
 from .. import materials as lib
 from ..diagnostics import ExpandError, ExpressionError, Span
 from ..expr import Value, evaluate
+from ..loader import Document
+from ..values import kind_name, lst, mapping
 
 COLOR_NAMES = {name: Value(True, np.array(rgb, dtype=float)) for name, rgb in lib.COLORS.items()}
 _YAML_SPECIAL = {"nan": ".nan", "inf": ".inf", "-inf": "-.inf"}
@@ -92,11 +94,18 @@ class Values:
     """Conversion of values at a document path (mixed into the Expander)."""
 
     def span(self, path, key=False) -> Span:
+        """Where document path `path` stands; a path that starts with a Document (an
+        imported file's) is in that file."""
+        if path and isinstance(path[0], Document):
+            return path[0].span(path[1:], key=key)
         return self.doc.span(path, key=key)
+
+    def doc_of(self, path) -> Document:
+        return path[0] if path and isinstance(path[0], Document) else self.doc
 
     def _expr_span(self, path, text) -> Span:
         span = self.span(path)
-        lines = self.doc.lines
+        lines = self.doc_of(path).lines
         if 1 <= span.line <= len(lines):
             line = lines[span.line - 1]
             i = line.find(text, max(span.column - 1, 0))
@@ -106,8 +115,9 @@ class Values:
                 return span.at_column(1)
         return span
 
-    def value(self, v, path, env: Env, colors=False) -> Value:
-        """Any number, vector literal or expression -> Value."""
+    def value(self, v, path, env: Env, colors=False, lists=False) -> Value:
+        """Any number, vector literal or expression -> Value; with `lists`, also a YAML
+        list (three numbers: a vector) or mapping (params, arguments, let, repeat)."""
         if isinstance(v, bool):
             raise ExpandError("expected a number, found a boolean", self.span(path))
         if isinstance(v, (int, float)):
@@ -125,11 +135,21 @@ class Values:
         if isinstance(v, str):
             try:
                 return evaluate(v, env.names, None, COLOR_NAMES if colors else None,
-                                self.limits.max_expr_chars)
+                                self.limits.max_expr_chars, self.functions)
             except ExpressionError as e:
                 if e.span is None:
                     e.span = self._expr_span(path, v).at_column(e.offset)
                 raise
+        if lists and isinstance(v, dict):
+            return mapping({k: self.value(c, path + (k,), env, lists=True) for k, c in v.items()})
+        if lists and isinstance(v, list):
+            a = _literal_numbers(v)
+            if a is not None and len(v) == 3:
+                return Value(True, a)
+            items = [self.value(c, path + (i,), env, lists=True) for i, c in enumerate(v)]
+            if len(items) == 3 and all(i.kind == "number" for i in items):
+                return Value(True, np.stack(np.broadcast_arrays(*[i.a for i in items]), axis=-1))
+            return lst(items)
         if isinstance(v, list):
             if len(v) != 3:
                 raise ExpandError(f"a vector has 3 components, not {len(v)}", self.span(path))
@@ -143,13 +163,16 @@ class Values:
 
     def number(self, v, path, env) -> np.ndarray:
         r = self.value(v, path, env)
-        if r.vec:
-            raise ExpandError("expected a number here, but the expression gives a vector",
-                              self.span(path))
+        if r.kind != "number":
+            raise ExpandError("expected a number here, but the expression gives "
+                              + ("a vector" if r.vec else kind_name(r)), self.span(path))
         return r.a
 
     def vector(self, v, path, env) -> np.ndarray:
         r = self.value(v, path, env)
+        if r.kind not in ("number", "vector3"):
+            raise ExpandError(f"expected a vector here, but the expression gives {kind_name(r)}",
+                              self.span(path))
         if not r.vec:  # POV-Ray promotes a number to a vector: scale 2 = scale <2,2,2>
             return np.repeat(r.a[..., None], 3, axis=-1)
         return r.a
@@ -163,14 +186,35 @@ class Values:
             parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
             return np.stack(np.broadcast_arrays(*parts), axis=-1)
         r = self.value(v, path, env)
+        if r.kind == "list" and len(r.a) == 2 and all(c.kind == "number" for c in r.a):
+            return np.stack(np.broadcast_arrays(*[c.a for c in r.a]), axis=-1)
         if r.vec:
             raise ExpandError("expected a 2D vector [x, y] here, but the expression gives "
                               "a 3D vector", self.span(path))
+        if r.kind != "number":
+            raise ExpandError(f"expected a 2D vector [x, y] here, but the expression gives "
+                              f"{kind_name(r)}", self.span(path))
         return np.repeat(r.a[..., None], 2, axis=-1)
 
     def points(self, v, path, env, dim: int) -> np.ndarray:
         """A list of 2D or 3D points -> (..., k, dim)."""
         one = self.vector2 if dim == 2 else self.vector
+        if isinstance(v, str):      # an expression giving a list of points
+            r = self.value(v, path, env)
+            if r.kind != "list" or not r.a:
+                raise ExpandError(f"expected a list of {dim}D points here, but the expression "
+                                  f"gives {kind_name(r)}", self.span(path))
+            pts = []
+            for p in r.a:
+                if dim == 3 and p.kind == "vector3":
+                    pts.append(p.a)
+                elif dim == 2 and p.kind == "list" and len(p.a) == 2 and \
+                        all(c.kind == "number" for c in p.a):
+                    pts.append(np.stack(np.broadcast_arrays(*[c.a for c in p.a]), axis=-1))
+                else:
+                    raise ExpandError(f"expected a list of {dim}D points here, but an item "
+                                      f"is {kind_name(p)}", self.span(path))
+            return np.stack(np.broadcast_arrays(*pts), axis=-2)
         pts = [one(p, path + (i,), env) for i, p in enumerate(v)]
         return np.stack(np.broadcast_arrays(*pts), axis=-2)
 
@@ -188,6 +232,9 @@ class Values:
         if isinstance(v, str) and v in lib.COLORS and v not in env.names:
             return ir.Color(np.array(lib.COLORS[v], dtype=float), v)
         r = self.value(v, path, env, colors=True)
+        if r.kind not in ("number", "vector3"):
+            raise ExpandError(f"expected a colour here, but the expression gives {kind_name(r)}",
+                              self.span(path))
         if not r.vec:
             r = Value(True, np.repeat(r.a[..., None], 3, axis=-1))
         return ir.Color(r.a)
