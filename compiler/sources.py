@@ -46,10 +46,10 @@ class Sources:
                     real = there
                     break
         if not any(os.path.commonpath([real, r]) == r for r in roots):
-            where = f"the scene's folder ({self.root})" + \
-                (" or an --include-path folder" if roots[1:] else "")
-            raise LoadError(f"'{name}' is outside {where}; a scene reads only files in its "
-                            "own folder tree and the --include-path folders", span)
+            where = "the scene's folder tree" + \
+                (" and the --include-path folders" if roots[1:] else "")
+            raise LoadError(f"'{name}' is outside the scene's folder: a scene reads only files "
+                            f"in {where}", span)
         return real
 
     def read(self, name: str, relative_to: str | None = None, span: Span | None = None,
@@ -65,7 +65,8 @@ class Sources:
         shown = name
         if importer is not None and not os.path.isabs(name):
             shown = os.path.normpath(os.path.join(os.path.dirname(importer), name))
-            if not os.path.exists(shown) or os.path.realpath(shown) != real:
+            if os.path.exists(real) and (not os.path.exists(shown)
+                                         or os.path.realpath(shown) != real):
                 shown = real            # found on an --include-path
         return self._document(real, shown, span)
 

@@ -204,7 +204,7 @@ def test_a_yaml_list_is_a_vector_in_params_materials_and_template_args():
     assert a.material.pigment.color.rgb.tolist() == [1, 0, 0]
     assert b.center.tolist() == [1.5, 2.25, 4]
     assert b.material.pigment.color_map[1][1].rgb.tolist() == [0.5, 0.25, 1]
-    with pytest.raises(gencompile.GenCompileError, match="a vector has 3 components, not 2"):
+    with pytest.raises(gencompile.GenCompileError, match="gives a list of 2 items"):
         build("define:\n  dot: {params: [p], sphere: {center: p, radius: 1}}\n"
               "objects:\n  - dot: {p: [1, 2]}\n")
 

@@ -66,8 +66,8 @@ def test_rand_is_deterministic_and_in_range():
 
 @pytest.mark.parametrize("text, message, column", [
     ("__import__('os')", "'__import__' is not allowed", 0),
-    ("os.system", "attribute access", 2),
-    ("x[0]", "subscripts are not part", 1),
+    ("os.system", "unknown name 'os'", 0),
+    ("x[3]", "index 3 is out of range", 1),
     ("lambda: 1", "'lambda' is not allowed", 0),
     ("[i for i in x]", "'for' is not allowed", 3),
     ("f'{x}'", "strings are not part", 1),

@@ -46,9 +46,9 @@ def test_a_user_function_with_an_expression_body_works_per_instance():
     ("s + 1", "'+' works on numbers and vectors, not a string"),
     ("-s", "'-' works on numbers and vectors, not a string"),
     ("sin(s)", "sin() needs a number, not a string"),
-    ("[s, 1, 2]", "a vector component must be a number, not a string"),
+    ("[s, 1, 2] + 1", "'+' works on numbers and vectors, not a list"),
     ("vlength(s)", "vlength() needs a vector argument"),
-    ("if(1, s, 2)", "if() needs numbers or vectors, not a string"),
+    ("if(s, 1, 2)", "if() needs a number as its condition"),
 ])
 def test_values_the_grammar_cannot_compute_with_are_clear_errors(text, message):
     names = dict(CONSTANTS, s=Value("string", "hello"))

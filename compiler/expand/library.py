@@ -73,18 +73,21 @@ class Library:
                                       "import files", span)
                 real = sources.resolve(name, getattr(doc, "real_path", None), span)
                 if real in chain:
-                    files = [d.file for d in chain.values()] + [os.path.basename(name)]
+                    files = list(chain.values()) + [name]
                     raise ExpandError("import cycle: " + " -> ".join(files), span)
+                if not os.path.isfile(real):
+                    raise ExpandError(f"cannot import '{name}': there is no such file", span)
                 sub = sources.document(name, getattr(doc, "real_path", None), span, importer=doc.file)
                 if real in done:
                     continue
                 validate_library(sub)
-                visit(sub, {**chain, real: sub})
+                visit(sub, {**chain, real: name})
                 done.add(real)
                 order.append(sub)
 
         if self.doc.data.get("import"):
-            visit(self.doc, {getattr(self.doc, "real_path", None): self.doc})
+            visit(self.doc, {getattr(self.doc, "real_path", None):
+                             os.path.basename(self.doc.file)})
         return order
 
     # ------------------------------------------------------------------ functions

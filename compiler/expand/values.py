@@ -33,6 +33,17 @@ def _literal_numbers(v: list):
         return None
 
 
+def described(v: Value) -> str:
+    """What a value is, for an error where something else was expected."""
+    if v.kind != "list":
+        return kind_name(v)
+    k = len(v.a)
+    text = f"a list of {k} item{'s' if k != 1 else ''}"
+    if k == 3:
+        return text + " (a vector's three components are numbers)"
+    return text + " (a vector has 3 components)"
+
+
 class Scope(Mapping):
     """Names in scope: the scene's shared names (constants and params, never batched)
     under a small local layer (template arguments, loop variables). Entering a template
@@ -165,13 +176,13 @@ class Values:
         r = self.value(v, path, env)
         if r.kind != "number":
             raise ExpandError("expected a number here, but the expression gives "
-                              + ("a vector" if r.vec else kind_name(r)), self.span(path))
+                              + ("a vector" if r.vec else described(r)), self.span(path))
         return r.a
 
     def vector(self, v, path, env) -> np.ndarray:
         r = self.value(v, path, env)
         if r.kind not in ("number", "vector3"):
-            raise ExpandError(f"expected a vector here, but the expression gives {kind_name(r)}",
+            raise ExpandError(f"expected a vector here, but the expression gives {described(r)}",
                               self.span(path))
         if not r.vec:  # POV-Ray promotes a number to a vector: scale 2 = scale <2,2,2>
             return np.repeat(r.a[..., None], 3, axis=-1)

@@ -2,4 +2,4 @@ camera: {location: [0, 0, -5], look_at: [0, 0, 0]}
 lights:
   - {location: [9, 9, -9]}
 objects:
-  - sphere: {radius: 'x[0]'}
+  - sphere: {radius: 'x[3]'}

@@ -63,7 +63,7 @@ CASES = {
     "type_material_number": obj("  - sphere: {radius: 1}\n    material: 5\n"),
     "type_color_map_entry": obj("  - sphere: {radius: 1}\n    material: {pigment: {pattern: bozo, color_map: [[0, Red, 3]]}}\n"),
     "type_repeat_missing_to": obj("  - repeat: {t: {from: 0}}\n    sphere: {radius: 1}\n"),
-    "type_params_list": "params: {p: [1, 2]}\nobjects: []\n",
+    "type_params_list": "params: {p: [1, 2]}\nobjects:\n  - sphere: {radius: p}\n",
     "type_max_trace_level": "settings: {max_trace_level: 1000}\nobjects: []\n",
     "type_fog_no_distance": "environment: {fog: {color: White}}\nobjects: []\n",
     "type_define_not_mapping": "define:\n  thing: 5\nobjects:\n  - thing:\n",
@@ -107,7 +107,7 @@ CASES = {
     "inject_fstring": obj("  - sphere: {radius: 'f\"{pi}\"'}\n"),
     "inject_string": obj("  - sphere: {radius: \"'1'\"}\n"),
     "inject_eval_call": obj("  - sphere: {radius: 'eval(1)'}\n"),
-    "inject_subscript": obj("  - sphere: {radius: 'x[0]'}\n"),
+    "inject_subscript": obj("  - sphere: {radius: 'x[3]'}\n"),
     "inject_long": obj("  - sphere: {radius: '" + "1+" * 3000 + "1'}\n"),
     "inject_long_chain": obj("  - sphere: {radius: '" + "+".join(["1"] * 1999) + "'}\n"),
     "inject_nested": obj("  - sphere: {radius: '" + "(" * 200 + "1" + ")" * 200 + "'}\n"),
@@ -184,6 +184,30 @@ CASES = {
     "non_utf8_after_accents": b"objects: []  # caf" + "\u00e9 cr\u00e8me".encode() + b" \xff\n",
     "control_char_line_six": obj("  - sphere: {radius: 1}\n    name: a\x07b\n"),
     "escape_byte_in_source": obj("  - sphere: {radius: 1, centre: 0}  # \x1b[2J\n"),
+    # user functions, let, lists, imports (issue 12)
+    "fn_unknown": "functions:\n  fac: {params: [n], value: n}\nobjects:\n"
+                  "  - sphere: {radius: 'fact(3)'}\n",
+    "fn_arity": "functions:\n  f: {params: [n], value: n}\nobjects:\n"
+                "  - sphere: {radius: '1 + f(1, 2)'}\n",
+    "fn_runaway": "functions:\n  f: {params: [n], value: 'f(n + 1)'}\nobjects:\n"
+                  "  - sphere: {radius: 'f(1)'}\n",
+    "fn_body_error": "functions:\n  f: {params: [n], value: 'n / (n - 1)'}\nobjects:\n"
+                     "  - sphere: {radius: 'f(1)'}\n",
+    "fn_builtin_name": "functions:\n  sin: {params: [n], value: n}\nobjects: []\n",
+    "fn_missing_value": "functions:\n  f: {params: [n]}\nobjects: []\n",
+    "list_index_range": "params: {r: [1, 2]}\nobjects:\n  - sphere: {radius: 'r[2]'}\n",
+    "list_index_fraction": "params: {r: [1, 2]}\nobjects:\n  - sphere: {radius: 'r[0.5]'}\n",
+    "list_field_unknown": "params: {parts: [{r: 1}]}\nobjects:\n  - repeat: {q: parts}\n"
+                          "    sphere: {radius: q.radius}\n",
+    "list_sum_mixed": "params: {a: [1, [1, 2, 3]]}\nobjects:\n  - sphere: {radius: 'sum(a)'}\n",
+    "repeat_over_number": "objects:\n  - repeat: {i: '2 + 1'}\n    sphere: {radius: i}\n",
+    "repeat_mixed_items": "params: {a: [1, [1, 2, 3]]}\nobjects:\n  - repeat: {i: a}\n"
+                          "    sphere: {radius: 1}\n",
+    "let_builtin_name": "objects:\n  - let: {pi: 3}\n    sphere: {radius: 1}\n",
+    "let_bad_value": "objects:\n  - let: {r: 1 +}\n    sphere: {radius: r}\n",
+    "import_missing": "import: [not_there.yaml]\nobjects: []\n",
+    "import_outside": "import: [../../../etc/passwd]\nobjects: []\n",
+    "import_cycle": "import: [import_cycle.yaml]\nobjects: []\n",
 }
 
 

@@ -1,2 +1,3 @@
 params: {p: [1, 2]}
-objects: []
+objects:
+  - sphere: {radius: p}

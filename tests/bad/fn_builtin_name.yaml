@@ -1,0 +1,3 @@
+functions:
+  sin: {params: [n], value: n}
+objects: []

@@ -1,0 +1,3 @@
+functions:
+  f: {params: [n]}
+objects: []

@@ -1,0 +1,4 @@
+functions:
+  fac: {params: [n], value: n}
+objects:
+  - sphere: {radius: 'fact(3)'}

@@ -1,0 +1,2 @@
+import: [../../../etc/passwd]
+objects: []

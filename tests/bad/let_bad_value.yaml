@@ -1,0 +1,3 @@
+objects:
+  - let: {r: 1 +}
+    sphere: {radius: r}

@@ -1,0 +1,3 @@
+objects:
+  - let: {pi: 3}
+    sphere: {radius: 1}

@@ -1,0 +1,4 @@
+params: {parts: [{r: 1}]}
+objects:
+  - repeat: {q: parts}
+    sphere: {radius: q.radius}

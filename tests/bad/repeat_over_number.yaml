@@ -1,0 +1,3 @@
+objects:
+  - repeat: {i: '2 + 1'}
+    sphere: {radius: i}
