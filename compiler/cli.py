@@ -141,6 +141,20 @@ def _parser() -> argparse.ArgumentParser:
                    help="render as N row bands in parallel and stitch them")
     r.add_argument("--scheduler", metavar="tcp://HOST:PORT",
                    help="render the bands on this Dask cluster (needs gencompile[cluster])")
+    an = r.add_argument_group("animation (POV-Ray's clock, frame_number, initial_clock, "
+                              "final_clock)")
+    an.add_argument("--frames", type=_number(int, 1, 100000),
+                    help="render N numbered frames (OUT01.png ...) in parallel, cached")
+    an.add_argument("--clock-from", type=_number(float, -1e300), default=0.0,
+                    help="the clock of the first frame")
+    an.add_argument("--clock-to", type=_number(float, -1e300), default=1.0,
+                    help="the clock of the last frame")
+    an.add_argument("--animation", metavar="FILE.gif|FILE.png",
+                    help="also assemble the frames into an animated GIF or PNG")
+    an.add_argument("--frame-delay", type=_number(int, 1, 60000), default=100, metavar="MS",
+                    help="milliseconds per frame in the --animation")
+    an.add_argument("--jobs", type=_number(int, 1, 1024),
+                    help="frames rendered at once (default: the cores)")
 
     b = sub.add_parser("batch", help="compile and render many scenes, in parallel, cached",
                        formatter_class=fmt)
@@ -332,6 +346,22 @@ def run(argv) -> int:
             require_dask()
         if a.bands > a.height:
             raise GenCompileError(f"--bands {a.bands} is more than the image's {a.height} rows")
+        if a.frames is None and a.animation:
+            raise GenCompileError("--animation needs --frames N")
+        if a.frames is not None:
+            from .animation import render_frames
+            if dest == "-" or a.animation == "-":
+                raise GenCompileError("--frames writes many files: give -o FILE.png, not '-'")
+            if a.bands > 1 or a.scheduler or a.keep_sdl:
+                raise GenCompileError("--frames renders whole frames: it does not take "
+                                      "--bands, --scheduler or --keep-sdl")
+            names = render_frames(a.scene, dest, a.frames, a.clock_from, a.clock_to, a.width,
+                                  a.height, a.quality, params, a.jobs, a.animation,
+                                  a.frame_delay, limits)
+            print(f"{visible(names[0])} ... {visible(names[-1])}: {len(names)} frames "
+                  f"{a.width}x{a.height}" + (f", {visible(a.animation)}" if a.animation else ""),
+                  file=sys.stderr)
+            return 0
         sdl = gencompile.compile(a.scene, "pov", params, limits)
         if a.keep_sdl:
             _write(a.keep_sdl, sdl)
