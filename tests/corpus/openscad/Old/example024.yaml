@@ -10,26 +10,25 @@ define:
   centred_cube:                         # cube(size, center = true)
     params: [size]
     box: {corner1: -size/2, corner2: size/2}
-  menger_negative:                      # l = side/3 is written out
-    params: [side, maxside, level]
+  menger_negative:
+    params: {side: 1, maxside: 1, level: 1}
+    let: {l: side/3}
     union:
-      - centred_cube: {size: "[maxside*1.1, side/3, side/3]"}
+      - centred_cube: {size: "[maxside*1.1, l, l]"}
       - if: level > 1
         then:
           union:
             - repeat: {i: {from: -1, to: 1}, j: {from: -1, to: 1}}
               if: "i != 0 || j != 0"
               then:
-                menger_negative: {side: side/3, maxside: maxside, level: level - 1}
-                translate: "[0, i*side/3, j*side/3]"
-  menger:                               # the loop over three rotations is three uses
+                menger_negative: {side: l, maxside: maxside, level: level - 1}
+                translate: "[0, i*l, j*l]"
+  menger:
     difference:
       - centred_cube: {size: "[D, D, D]"}
-      - menger_negative: {side: D, maxside: D, level: n}
-      - menger_negative: {side: D, maxside: D, level: n}
-        rotate: [0, 0, 90]
-      - menger_negative: {side: D, maxside: D, level: n}
-        rotate: [0, 90, 0]
+      - repeat: {v: "[[0, 0, 0], [0, 0, 90], [0, 90, 0]]"}
+        menger_negative: {side: D, maxside: D, level: n}
+        rotate: v
 objects:
   - difference:
       - menger:
