@@ -22,8 +22,11 @@ from .loader import Document, load_bytes, read_scene_bytes
 class Sources:
     """The files of one scene, confined to the folder tree of `scene_path`."""
 
-    def __init__(self, scene_path: str, limits: Limits = Limits()):
+    def __init__(self, scene_path: str, limits: Limits = Limits(), scene_bytes: bytes | None = None):
+        """`scene_bytes`: the scene file's bytes when the caller read them already (a
+        batch worker gets them with its task); other files are read from disk."""
         self.scene_path = scene_path
+        self.scene_bytes = scene_bytes
         self.root = os.path.realpath(os.path.dirname(os.path.abspath(scene_path)))
         self.limits = limits
         self._documents: dict = {}     # real path -> Document
@@ -46,10 +49,10 @@ class Sources:
                     real = there
                     break
         if not any(os.path.commonpath([real, r]) == r for r in roots):
-            where = "the scene's folder tree" + \
+            where = "its own folder tree" + \
                 (" and the --include-path folders" if roots[1:] else "")
-            raise LoadError(f"'{name}' is outside the scene's folder: a scene reads only files "
-                            f"in {where}", span)
+            raise LoadError(f"'{name}' is outside the scene's folder; a scene reads only "
+                            f"files in {where}", span)
         return real
 
     def read(self, name: str, relative_to: str | None = None, span: Span | None = None,
@@ -89,6 +92,9 @@ class Sources:
         the file as the user wrote it; at `span` for a file the scene refers to)."""
         limit = self.limits.max_file_bytes if max_bytes is None else max_bytes
         scene_file = shown == self.scene_path
+        if scene_file and self.scene_bytes is not None:
+            self._hashes[real] = hashlib.sha256(self.scene_bytes).hexdigest()
+            return self.scene_bytes
         try:
             raw = read_scene_bytes(shown if scene_file else real, limit)
         except LoadError as e:

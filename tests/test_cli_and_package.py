@@ -31,6 +31,9 @@ def test_examples_validate_against_the_schema_and_point_editors_at_it(example):
     path = os.path.join(ROOT, example)
     with open(path) as f:
         text = f.read()
+    if "/library/" in example:   # a file scenes import: its own part of the schema
+        schema = dict(schema, **{"$ref": "#/$defs/library"})
+        schema.pop("required")
     jsonschema.Draft202012Validator(schema).validate(yaml.safe_load(text))
     first = text.splitlines()[0]
     assert first.startswith("# yaml-language-server: $schema=")
