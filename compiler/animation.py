@@ -62,7 +62,7 @@ def render_frames(scene: str, output: str, frames: int, clock_from: float = 0.0,
     out_dir = os.path.dirname(os.path.abspath(output))
     tasks = [Task(scene, os.path.splitext(os.path.basename(n))[0], "png", out_dir, width,
                   height, quality, frame_params(params, k, c, clock_from, clock_to),
-                  source=source) for (k, c), n in zip(times, names)]
+                  source=source, limits=limits) for (k, c), n in zip(times, names)]
     pv = povray_version()
     with FolderLock(out_dir):
         cache = Cache(out_dir)

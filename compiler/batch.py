@@ -32,6 +32,7 @@ class Task:
     params: dict = field(default_factory=dict)
     key: str = ""            # the content hash deciding the output
     source: bytes = b""      # the scene's bytes: workers never open files of the client
+    limits: object = None    # gencompile.Limits for the compile (None: the defaults)
 
     @property
     def output(self) -> str:
@@ -91,15 +92,17 @@ def run_task(task: Task) -> Result:
     try:
         # the scene from its bytes; the files it refers to (meshes, fonts, images) are
         # read where the task runs, and listed with their hashes for the cache
-        doc = Sources(task.scene, scene_bytes=task.source).scene()
+        from gencompile.limits import Limits
+        limits = task.limits or Limits()
+        doc = Sources(task.scene, limits, scene_bytes=task.source).scene()
         if task.target == "png":
             from gencompile.povray import render_sdl
-            compiled = gencompile.compile_result(doc, "pov", task.params)
+            compiled = gencompile.compile_result(doc, "pov", task.params, limits)
             files = {task.output_name: render_sdl(compiled.output, None, task.width,
                                                   task.height, task.quality).data}
         else:
             stem = os.path.basename(task.name)
-            compiled = gencompile.compile_result(doc, task.target, task.params,
+            compiled = gencompile.compile_result(doc, task.target, task.params, limits,
                                                  options={"stem": stem})
             out = compiled.output
             if isinstance(out, dict):

@@ -152,6 +152,11 @@ def test_every_limit_has_its_option():
 
     from gencompile.cli import LIMIT_HELP, _parser
     from gencompile.limits import Limits
-    assert set(LIMIT_HELP) == {f.name for f in fields(Limits)}
-    a = _parser().parse_args(["compile", "x.yaml", "--max-triangles", "7"])
+    # every numeric limit is a --max-* option; include_paths (where files may be read
+    # from) is the repeatable --include-path
+    assert set(LIMIT_HELP) == {f.name for f in fields(Limits)} - {"include_paths"}
+    a = _parser().parse_args(["compile", "x.yaml", "--max-triangles", "7",
+                              "--include-path", "lib", "--include-path", "more"])
     assert a.max_triangles == 7 and a.max_values == Limits().max_values
+    from gencompile.cli import _limits
+    assert _limits(a).include_paths == ("lib", "more")
