@@ -23,6 +23,7 @@ DESCRIPTION = "POV-Ray 3.7 scene description language"
 
 _HOLE = "\x01"          # a per-instance value inside a template, replaced by %.8g
 _CHUNK = 65536          # instances formatted per pass
+_LINE = 90              # an object whose text is at most this wide is written on one line
 
 # Pattern names of the language that are not single POV-Ray keywords.
 _POV_PATTERN = {"gradient_x": "gradient x", "gradient_y": "gradient y", "gradient_z": "gradient z"}
@@ -57,6 +58,7 @@ class PovGenerator:
         self.lines: list = []
         self.cols: list | None = None      # per-instance columns while writing a template
         self.size = 0                      # bytes of instance text written so far
+        self.layout = None     # a literal run's template: its one-line and block forms
 
     # ------------------------------------------------------------ values
 
@@ -108,6 +110,9 @@ class PovGenerator:
             head = f"#declare {self.def_name(d)} ="
             self.node(d.body, 0, head=head)
         for node in s.objects:
+            if isinstance(node, ir.InstanceSet) and node.literal is not None:
+                self.literal_run(node)
+                continue
             self.line("")
             self.line(f"// {sdl_comment(format_path(node.span.path))} (line {node.span.line})")
             self.node(node, 0, parent="top")
@@ -311,15 +316,20 @@ class PovGenerator:
         self.modifiers(n, 0)
         self.lines = saved
         prefix = f"{head} " if head else ""
-        if len(prefix) + len(keyword) + len(args) + sum(len(ln) + 1 for ln in inner) <= 90:
+        width = len(prefix) + len(keyword) + len(args) + sum(len(ln) + 1 for ln in inner)
+        block = [(f"{prefix}{keyword} {{", depth), (args, depth + 1),
+                 *((ln, depth + 1) for ln in inner), ("}", depth)]
+        if self.layout is not None:      # both forms: instances() picks one per member
+            holes = args.count(_HOLE) + sum(ln.count(_HOLE) for ln in inner)
+            self.layout.append((width - holes * len(_HOLE), holes,
+                                ["  " * d + t for t, d in block]))
+            width = 0
+        if width <= _LINE:
             tail = "".join(" " + ln for ln in inner)
             self.line(f"{prefix}{keyword} {{ {args}{tail} }}", depth)
         else:
-            self.line(f"{prefix}{keyword} {{", depth)
-            self.line(args, depth + 1)
-            for ln in inner:
-                self.line(ln, depth + 1)
-            self.line("}", depth)
+            for text, d in block:
+                self.line(text, d)
 
     def node_sphere(self, n: ir.Sphere, depth, parent, head):
         self._simple("sphere", f"{self.vec(n.center)}, {self.scalar(n.radius)}", n, depth, head)
@@ -374,7 +384,28 @@ class PovGenerator:
         self.modifiers(n, depth + 1)
         self.line("}", depth)
 
+    def literal_run(self, n: ir.InstanceSet):
+        """Top-level objects written out one by one in the scene, each with its comment,
+        as `generate` writes any top-level object."""
+        run = n.literal
+        where = sdl_comment(format_path(run.path)).replace("%", "%%")
+        lead = "\n// " + where + "[%d] (line %d)\n"
+        index = np.arange(run.first, run.first + n.count, dtype=float)
+        self.literal_instances(n.template, n.count, 0, lead, [index, run.lines.astype(float)])
+
+    def literal_instances(self, t, count, depth, lead="", lead_cols=()):
+        """Siblings written out one by one: each member on one line or as a block, by its
+        own width, exactly as the member alone would be written."""
+        self.layout = []
+        try:
+            self.instances(t, count, depth, lead, lead_cols)
+        finally:
+            self.layout = None
+
     def node_instanceset(self, n: ir.InstanceSet, depth, parent, head):
+        if n.literal is not None:     # siblings written out one by one, as they were
+            self.literal_instances(n.template, n.count, depth)
+            return
         t = n.template
         shared = t.material is not None and not _material_batched(t.material)
         wrap = parent in ("top", "union") or head is not None or n.material is not None \
@@ -397,30 +428,49 @@ class PovGenerator:
             self.modifiers(n, depth + 1)
             self.line("}", depth)
 
-    def instances(self, t: ir.Node, count: int, depth: int):
-        """Write `count` copies of template `t`, filling per-instance values from columns."""
+    def instances(self, t: ir.Node, count: int, depth: int, lead: str = "", lead_cols=()):
+        """Write `count` copies of template `t`, filling per-instance values from columns;
+        each copy after `lead` (a format with holes for `lead_cols`)."""
         saved_lines, saved_cols = self.lines, self.cols
         self.lines, self.cols = [], []
         self.node(t, depth, parent="union")
+        layout, self.layout = self.layout, None
         text = "\n".join(self.lines) + "\n"
         cols = self.cols
         self.lines, self.cols = saved_lines, saved_cols
-        if not cols:
+        if not cols and not lead:
             self.lines.extend(text[:-1].split("\n") * count)
             return
-        fmt = text.replace("%", "%%").replace(_HOLE, "%.8g")
+        fmt = lead + text.replace("%", "%%").replace(_HOLE, "%.8g")
+        cols = list(lead_cols) + cols
         table = _clean(np.column_stack([np.broadcast_to(c, (count,)) for c in cols]))
+        formats = np.zeros(count, dtype=np.int8)      # 0: fmt; 1: the block form
+        if layout:
+            (fixed, holes, block), = layout
+            widths = fixed + np.char.str_len(np.char.mod("%.8g", table[:, len(cols) - holes:]))\
+                .sum(axis=1) if holes else np.full(count, fixed)
+            formats = (widths > _LINE).astype(np.int8)
+            block_fmt = lead + ("\n".join(block) + "\n").replace("%", "%%").replace(_HOLE, "%.8g")
         chunks = []
         limit = self.options.get("max_output_bytes")
-        for start in range(0, count, _CHUNK):
-            part = table[start:start + _CHUNK]
-            chunks.append((fmt * len(part)) % tuple(part.ravel().tolist()))
+        for start, stop, form in _segments(formats, _CHUNK):
+            part = table[start:stop]
+            chunks.append(((block_fmt if form else fmt) * len(part)) % tuple(part.ravel().tolist()))
             self.size += len(chunks[-1])
             if limit is not None and self.size > limit:   # stop before the memory is spent
                 from gencompile.diagnostics import LimitError
                 raise LimitError(f"the SDL grows past the output limit of {limit} bytes here "
                                  "(raise it with --max-output-bytes)", t.span)
         self.lines.append("".join(chunks)[:-1])
+
+
+def _segments(kinds: np.ndarray, longest: int):
+    """(start, stop, kind) of the runs of equal values in `kinds`, each at most `longest`."""
+    edges = np.flatnonzero(np.diff(kinds)) + 1
+    bounds = np.concatenate(([0], edges, [len(kinds)]))
+    for a, b in zip(bounds[:-1].tolist(), bounds[1:].tolist()):
+        for s in range(a, b, longest):
+            yield s, min(s + longest, b), int(kinds[a])
 
 
 def _rows(fmt: str, table) -> str:
@@ -430,7 +480,7 @@ def _rows(fmt: str, table) -> str:
 
 # What this backend writes natively (gencompile.lowering makes the rest mesh2): every
 # kind with a node_<kind> handler, every camera and environment.
-SUPPORTS = {"kinds": tuple(k.name for k in kinds.KINDS.values()
+SUPPORTS = {"literal_runs": True, "kinds": tuple(k.name for k in kinds.KINDS.values()
                            if hasattr(PovGenerator, "node_" + k.node.__name__.lower()))}
 
 

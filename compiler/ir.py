@@ -127,6 +127,7 @@ class InstanceSet(Node):
 
     count: int = 0
     template: Node = None
+    literal: object = None   # a LiteralRun (gencompile.expand.runs): siblings written out one by one
 
 
 @dataclass(eq=False)

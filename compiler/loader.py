@@ -89,6 +89,27 @@ class Document:
             packed, block = self.pos[j], self.sub[j]
         return Span(self.file, (packed >> 32) + 1, (packed & 0xFFFFFFFF) + 1, path)
 
+    def item_positions(self, path):
+        """(lines, columns), 1-based, of every item of the list at `path` (two arrays),
+        or None when `path` is not a list the file holds item by item."""
+        import numpy as np
+
+        node, block = self.data, self.root_block
+        for step in tuple(path):
+            if block <= 0:
+                return None
+            if type(node) is list and isinstance(step, int) and 0 <= step < len(node):
+                j = block + step
+            elif type(node) is dict and isinstance(step, str) and step in node:
+                j = block + 2 * self._key_index(node, step) + 1
+            else:
+                return None
+            node, block = node[step], self.sub[j]
+        if type(node) is not list or block <= 0:
+            return None
+        packed = np.frombuffer(self.pos, dtype=np.int64)[block:block + len(node)]
+        return (packed >> 32) + 1, (packed & 0xFFFFFFFF) + 1
+
     def _key_index(self, mapping: dict, key: str) -> int:
         if len(mapping) < 16:
             for i, k in enumerate(mapping):

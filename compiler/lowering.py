@@ -7,6 +7,9 @@ module): a backend gets a scene it can write entirely.
   of half-spaces only, or a difference that starts with one, is infinite and left out.
 - `camera`: a camera type the backend lacks becomes the nearest perspective camera,
   with a warning (glTF has no fisheye).
+- `literal_members`: a literal run (siblings written out one by one, expanded over
+  arrays: gencompile.expand.runs) becomes its members again, for a backend that does not
+  declare `literal_runs`, or whose run is of a kind it lowers to a mesh.
 - `meshes`: a kind the backend has no native object for (not in its `kinds`, or named
   in option `lower_to_mesh`) becomes a TriangleMesh made by the kind's mesh builder
   (POV-Ray: mesh2); manifold3d is imported only when a scene has such a node.
@@ -26,9 +29,12 @@ def lower(scene: ir.Scene, supports: dict, result, options: dict | None = None) 
     """The passes `supports` calls for, in order; warnings go to `result.warn`."""
     options = options or {}
     native = supports.get("kinds")
+    forced = set(options.get("lower_to_mesh") or ())
+    lacking = {k for k in kinds.KINDS if k not in native or k in forced} if native else set()
+    if _has_literal_runs(scene):
+        keep = supports.get("literal_runs", False)
+        scene = literal_members(scene, lambda t: keep and kinds.of(t).name not in lacking)
     if native is not None:           # a backend that writes kinds natively (SDL)
-        forced = set(options.get("lower_to_mesh") or ())
-        lacking = {k for k in kinds.KINDS if k not in native or k in forced}
         if lacking:
             scene = meshes(scene, lacking, options.get("quality"))
     if supports.get("finite_only"):
@@ -102,6 +108,61 @@ class Finite:
                           "it is left out", n.span)
             return None
         return replace(n, children=children)
+
+
+def _has_literal_runs(scene: ir.Scene) -> bool:
+    def walk(n):
+        if isinstance(n, ir.InstanceSet):
+            return n.literal is not None or walk(n.template)
+        return isinstance(n, ir.CSG) and any(map(walk, n.children))
+    return any(map(walk, scene.objects)) or any(walk(d.body) for d in scene.definitions)
+
+
+def literal_members(scene: ir.Scene, keep) -> ir.Scene:
+    """The scene with each literal run whose template `keep` refuses made its members,
+    each as the member alone would have been expanded (its own span, its values)."""
+    defs: dict = {}
+
+    def split(n) -> list:
+        if isinstance(n, ir.CSG):
+            return [replace(n, children=[c for k in n.children for c in split(k)])]
+        if isinstance(n, ir.Use):
+            d = n.definition
+            if d.name not in defs:
+                defs[d.name] = replace(d, body=split(d.body)[0])
+            return [replace(n, definition=defs[d.name])]
+        if isinstance(n, ir.InstanceSet):
+            if n.literal is not None and not keep(n.template):
+                return [member(n, i) for i in range(n.count)]
+            return [replace(n, template=split(n.template)[0])]
+        return [n]
+
+    objects = [c for o in scene.objects for c in split(o)]
+    for d in scene.definitions:       # definitions no object uses stay as they are
+        if d.name not in defs:
+            split(ir.Use(span=d.span, definition=d))
+    return replace(scene, objects=objects,
+                   definitions=[defs.get(d.name, d) for d in scene.definitions])
+
+
+def member(n: ir.InstanceSet, i: int):
+    """Member i of a literal run, as the node its object alone expands to."""
+    from .expand.generators import gather_material
+    t = n.template
+    kind = kinds.of(t)
+    values = {}
+    for name, rank in kind.batch_fields:
+        v = getattr(t, name)
+        if np.ndim(v) > rank:
+            values[name] = np.asarray(v[i])
+    material = t.material
+    if material is not None:
+        material = gather_material(material, i)
+        if material is t.material:
+            material = replace(material)     # each object has its own, as when expanded alone
+    return replace(t, span=n.literal.span(i), transforms=[_transform_at(x, i) for x in
+                                                            t.transforms],
+                   material=material, **values)
 
 
 def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:

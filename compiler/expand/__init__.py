@@ -19,12 +19,13 @@ from ..loader import Document
 from .appearance import Appearance
 from .generators import Generators
 from .objects import Objects
+from .runs import Runs
 from .scene import SceneParts
 from .templates import Templates
 from .values import Values
 
 
-class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators):
+class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators, Runs):
     """Turns a validated Document into an ir.Scene."""
 
     def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits(),

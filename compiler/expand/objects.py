@@ -80,8 +80,11 @@ class Objects:
 
     def children(self, items, op, path, env) -> list:
         """A CSG node's members; in a union, sibling calls of one template expand together."""
-        parts = []
         groups = self.call_groups(items) if op == "union" else {}
+        if op == "union" and not groups:
+            return self.items_parts(items, path, env,
+                                    lambda i: self.parts(items[i], path + (i,), env))
+        parts = []
         grouped = {j for g in groups.values() for j in g}
         for i, c in enumerate(items):
             if i in groups:

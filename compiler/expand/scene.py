@@ -30,9 +30,9 @@ class SceneParts:
         default_finish = None
         if "default" in d and "finish" in d["default"]:
             default_finish = self._finish(d["default"]["finish"], ("default", "finish"), env)
-        objects = []
-        for i, o in enumerate(d.get("objects", [])):
-            objects.extend(self.node(o, ("objects", i), env))
+        items = d.get("objects", [])
+        objects = [p.node for p in self.items_parts(
+            items, ("objects",), env, lambda i: self.parts(items[i], ("objects", i), env))]
         return ir.Scene(source_file=self.doc.file, camera=camera, lights=lights,
                         settings=settings, objects=objects, background=background, fog=fog,
                         default_finish=default_finish,

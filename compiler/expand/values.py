@@ -84,6 +84,15 @@ class Env:
         return Env(names, self.n if n is None else n, self.depth if depth is None else depth)
 
 
+class Column:
+    """The values one number of a literal run takes, one per member (see .runs)."""
+
+    __slots__ = ("a",)
+
+    def __init__(self, a: np.ndarray):
+        self.a = a
+
+
 class NeedsLoop(Exception):
     """This batch cannot be expanded over arrays; expand it member by member."""
 
@@ -108,6 +117,8 @@ class Values:
 
     def value(self, v, path, env: Env, colors=False) -> Value:
         """Any number, vector literal or expression -> Value."""
+        if type(v) is Column:
+            return Value(False, v.a)
         if isinstance(v, bool):
             raise ExpandError("expected a number, found a boolean", self.span(path))
         if isinstance(v, (int, float)):
