@@ -21,12 +21,13 @@ from .appearance import Appearance
 from .generators import Generators
 from .library import Library
 from .objects import Objects
+from .runs import Runs
 from .scene import SceneParts
 from .templates import Templates
 from .values import Values
 
 
-class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators, Library):
+class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators, Runs, Library):
     """Turns a validated Document into an ir.Scene."""
 
     def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits(),
