@@ -104,6 +104,8 @@ def param_controls(raw: dict, values: dict, overrides: dict) -> list[dict]:
 
 
 def _number_text(v) -> str:
+    if isinstance(v, dict):      # a mapping inside a list param
+        return "{" + ", ".join(f"{k}: {_number_text(x)}" for k, x in v.items()) + "}"
     if isinstance(v, list):
         return "[" + ", ".join(_number_text(x) for x in v) + "]"
     return repr(int(v)) if float(v).is_integer() else repr(float(v))

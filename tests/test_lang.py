@@ -249,3 +249,11 @@ def test_render_frames_writes_numbered_frames_and_a_deterministic_animation(tmp_
     assert r.returncode == 0 and (tmp_path / "b.gif").read_bytes() == first
     bad = subprocess.run(cmd[:-2] + ["-o", "-"], capture_output=True, text=True)
     assert bad.returncode == 2 and "--frames writes many files" in bad.stderr
+
+
+def test_a_literal_run_inside_an_imported_definition(tmp_path):
+    body = "".join(f"      - sphere: {{radius: 1, center: [{i}, 0, 0]}}\n" for i in range(20))
+    _write(tmp_path, {"lib.yaml": "define:\n  many:\n    union:\n" + body,
+                      "scene.yaml": "import: [lib.yaml]\nobjects:\n  - many:\n"})
+    sdl = gencompile.compile(str(tmp_path / "scene.yaml"))
+    assert sdl.count("sphere {") == 20 and "sphere { <19, 0, 0>, 1 }" in sdl

@@ -136,7 +136,9 @@ class Runs:
         return out
 
     def _run(self, items, path, start, stop, table, env, expand_one) -> list:
-        positions = self.doc.item_positions(path)
+        doc = self.doc_of(path)          # an imported file's path starts with its Document
+        rel = tuple(path[1:]) if doc is not self.doc else tuple(path)
+        positions = doc.item_positions(rel)
         saved = (self.instances, self.calls)
         if positions is not None:
             first = items[start]
@@ -150,7 +152,7 @@ class Runs:
                                                                   stop - start, env.depth))
                 if len(parts) == 1 and parts[0].origin is None:
                     lines, columns = positions
-                    run = LiteralRun(self.doc.file, tuple(path), start, lines[start:stop],
+                    run = LiteralRun(doc.file, rel, start, lines[start:stop],
                                      columns[start:stop])
                     node = ir.InstanceSet(span=parts[0].node.span, count=stop - start,
                                           template=parts[0].node, literal=run)
