@@ -230,12 +230,15 @@ def test_clock_names_default_to_povrays_and_are_set_per_frame():
 def test_render_frames_writes_numbered_frames_and_a_deterministic_animation(tmp_path):
     from PIL import Image
     scene = tmp_path / "anim.yaml"
-    scene.write_text("camera: {location: [0, 0, -6], look_at: [0, 0, 0]}\nlights:\n"
+    _write(tmp_path, {"lib/moves.yaml": "functions:\n  at: {params: [c], value: '[4*c - 2, 0, 0]'}\n"})
+    scene.write_text("import: [moves.yaml]\n"         # found on the --include-path, in workers too
+                     "camera: {location: [0, 0, -6], look_at: [0, 0, 0]}\nlights:\n"
                      "  - {location: [10, 10, -10]}\nobjects:\n"
-                     "  - sphere: {center: '[4*clock - 2, 0, 0]', radius: 0.8}\n"
+                     "  - sphere: {center: 'at(clock)', radius: 0.8}\n"
                      "    material: Red\n")
     cmd = [sys.executable, "-m", "gencompile.cli", "render", str(scene), "--frames", "3",
-           "--width", "40", "--height", "30", "--jobs", "2", "-o", str(tmp_path / "f.png")]
+           "--width", "40", "--height", "30", "--jobs", "2", "-o", str(tmp_path / "f.png"),
+           "--include-path", str(tmp_path / "lib")]
     r = subprocess.run(cmd + ["--animation", str(tmp_path / "a.gif")], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     frames = [np.asarray(Image.open(tmp_path / f"f{k}.png").convert("RGB")) for k in (1, 2, 3)]
