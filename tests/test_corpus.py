@@ -35,7 +35,10 @@ SEGMENTS = 64
 # 0.56% and 0.40% below the exact volume). example004, a cube minus a sphere, keeps 8% of
 # the cube, so the spheres' difference weighs 11 times more in its volume: it is compared
 # where both spheres are finer.
-SEGMENTS_FOR = {"Old/example004": 128}
+SEGMENTS_FOR = {"Old/example004": 128,
+                # 41 spheres: OpenSCAD 2021's CGAL union takes minutes at 64; at 24 the
+                # spheres' difference is 0.38% of the volume
+                "Functions/functions": 24}
 
 
 def pairs(package: str, ext: str) -> list:
