@@ -10,6 +10,9 @@ gencompile writes for them, in the same run.
 3. The first diagnostic of a 50,000-object file whose last object has an unknown key
    (goal: < 2 s).
 4. Start-up: fig03 (one sphere), process start to SDL written (goal: <= 0.15 s).
+5. Time to refusal of a file over `--max-values` (4,000,000 by default): a 22 MB file
+   of literal spheres just over it, and a 40 MB one far over it (goal: < 0.5 s each;
+   the loader's scan finds the value that crosses the limit without parsing).
 
 The compiles run the real command line. The 1,000,000-sphere file holds about ten
 million values (keys, lists and numbers), more than the loader's default limit of
@@ -141,6 +144,19 @@ def main(repeat: int = 3, big: int = 1_000_000) -> None:
                              max(repeat, 5))
     print(f"   fig03 start-up, process start to SDL written: {wall:5.3f} s [{cpu:5.3f}], "
           f"{rss:4.0f} MiB (goal <= 0.15 s)")
+
+
+    for n, label in ((236_000, "just over"), (430_000, "far over")):
+        over = os.path.join(tmp, f"over_{n}.yaml")
+        write_coloured(over, n)
+        size = os.path.getsize(over) / 1e6
+        wall, rss, err, cpu = best(compile_cmd(over, os.path.join(tmp, "over.pov")), repeat,
+                                   expect=2)
+        if "values (raise the limit with --max-values)" not in err:
+            sys.exit(f"not refused for its values: {err[-500:]}")
+        where = err.splitlines()[0].split(": error")[0].rsplit("/", 1)[-1]
+        print(f"   {size:.0f} MB file {label} the value limit: refused after {wall:5.2f} s "
+              f"[{cpu:5.2f}], {rss:4.0f} MiB, at {where} (goal < 0.5 s)")
 
 
 if __name__ == "__main__":

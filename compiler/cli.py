@@ -358,7 +358,8 @@ def main(argv=None) -> None:
     try:
         code = run(argv)
     except GenCompileError as e:
-        print(e.format(source_of(e.span)), file=sys.stderr)
+        source = e.source_text if e.source_text is not None else source_of(e.span)
+        print(e.format(source), file=sys.stderr)
         code = 2
     except KeyboardInterrupt:
         print("gencompile: interrupted", file=sys.stderr)

@@ -49,6 +49,7 @@ class GenCompileError(Exception):
 
     kind = "error"
     multiline = False    # True: the message's own line breaks are kept (a tool's log)
+    source_text = None   # the text the span points into, when the raiser already had it
 
     def __init__(self, message: str, span: Span | None = None, hint: str | None = None):
         super().__init__(message)
@@ -62,7 +63,7 @@ class GenCompileError(Exception):
         Text from the scene (names, its source line, its file name) is printed with
         control characters escaped, so no byte of a scene reaches the terminal raw.
         """
-        from .text import source_lines, visible
+        from .text import source_line, visible
 
         message = "\n".join(visible(m) for m in str(self.message).split("\n")) \
             if self.multiline else visible(self.message)
@@ -74,9 +75,8 @@ class GenCompileError(Exception):
         if s.path:
             lines.append(f"  in {visible(format_path(s.path))}")
         if source_text is not None:
-            src_lines = source_lines(source_text)
-            if 1 <= s.line <= len(src_lines):
-                raw = src_lines[s.line - 1]
+            raw = source_line(source_text, s.line)
+            if raw is not None:
                 before = visible(raw[:max(s.column - 1, 0)])
                 text = visible(raw)
                 if len(text) > 200:

@@ -20,6 +20,7 @@ import yaml
 from yaml import events as ev
 
 from .diagnostics import LoadError, Span
+from .value_scan import values_limit_crossed
 
 try:
     from yaml._yaml import CParser as _CParser
@@ -208,6 +209,11 @@ def load_text(text: str, file: str = "<string>", max_values: int = MAX_VALUES,
     big plain file and an alias bomb each meet their own limit.
     """
     limits = (max_values, max_alias_values)
+    crossed = values_limit_crossed(text, max_values)
+    if crossed is not None:       # a big file refused before it is parsed
+        err = _too_many_values(max_values, Span(file, *crossed))
+        err.source_text = text    # the diagnostic quotes its line without reading it again
+        raise err
     if _CParser is not None and "\ufeff" not in text:   # libyaml skips a BOM anywhere
         try:
             return _build(_CParser(text), text, file, limits, libyaml=True)
@@ -231,6 +237,11 @@ def load_text(text: str, file: str = "<string>", max_values: int = MAX_VALUES,
 
 def _at(file, mark, path=()) -> Span:
     return Span(file, mark.line + 1, mark.column + 1, tuple(path))
+
+
+def _too_many_values(max_values: int, span: Span) -> LoadError:
+    return LoadError(f"the file holds more than {max_values} values (raise the limit with "
+                     "--max-values)", span)
 
 
 class _AskPyYAML(Exception):
@@ -263,8 +274,7 @@ def _build(parser, text: str, file: str, limits: tuple = (MAX_VALUES, MAX_ALIAS_
     plain: dict = {}     # plain scalar text -> its value (scalars repeat: keys, 0, 1, ...)
 
     def too_many(mark):
-        return LoadError(f"the file holds more than {max_values} values (raise the limit "
-                         "with --max-values)", _at(file, mark))
+        return _too_many_values(max_values, _at(file, mark))
 
     get_event = parser.get_event
     ScalarEvent, AliasEvent = ev.ScalarEvent, ev.AliasEvent
@@ -457,8 +467,10 @@ def read_scene_bytes(path: str, max_bytes: int = MAX_FILE_BYTES) -> bytes:
         if st.st_size > max_bytes:
             raise _too_big(path, st.st_size, max_bytes)
         chunks, total = [], 0
+        ask = st.st_size + 1                # all of it in one read, as a rule
         while True:                         # the file may grow while it is read
-            chunk = os.read(fd, min(1 << 20, max_bytes + 1 - total))
+            chunk = os.read(fd, min(ask, max_bytes + 1 - total))
+            ask = 1 << 20
             if not chunk:
                 break
             chunks.append(chunk)

@@ -81,3 +81,15 @@ _YAML_LINE_BREAK = re.compile("\r\n|[\n\r\x85\u2028\u2029]")
 def source_lines(text: str) -> list:
     """A scene's lines as YAML (and so every line:col in a diagnostic) counts them."""
     return _YAML_LINE_BREAK.split(text)
+
+
+def source_line(text: str, number: int):
+    """Line `number` (1-based) of a scene as `source_lines` counts them, or None; without
+    splitting the lines after it (a diagnostic in a big file prints one line)."""
+    if number < 1:
+        return None
+    if "\r" in text or "\x85" in text or "\u2028" in text or "\u2029" in text:
+        lines = _YAML_LINE_BREAK.split(text, maxsplit=number)
+    else:
+        lines = text.split("\n", number)
+    return lines[number - 1] if number <= len(lines) else None
