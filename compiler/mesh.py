@@ -590,9 +590,39 @@ def print_solids(scene: ir.Scene, quality: Quality = Quality(), strict: bool = F
     def one(ev, out, k, obj):
         s = ev.solid(obj)
         if s is not None and s.num_tri() > 0:
-            out.solids.append(Solid(_object_name(obj, k), ev.check(s, obj, "the object"),
-                                    obj.material, obj.span))
+            solid = Solid(_object_name(obj, k), ev.check(s, obj, "the object"),
+                          obj.material, obj.span)
+            out.solids.append(_without_pinches(solid))
     return _each_object(scene, quality, strict, progress, only, one, max_triangles)
+
+
+def _without_pinches(solid: Solid) -> Solid:
+    """`solid` without the zero-area triangles a boolean of coincident faces can leave.
+
+    Where members overlap with coplanar faces and a corner of one lies on an edge of
+    another (grown contacts, --fuse-contacts), manifold3d resolves the coincidence
+    symbolically: two vertices at one position joined by zero-area triangles. Valid for
+    manifold3d, but a file (positions alone) reads it back as an edge of four
+    triangles. manifold3d's simplify at its own tolerance collapses those triangles
+    without moving the surface; it runs only where distinct vertices share a position.
+    """
+    v, f = solid.arrays()
+    if not _shared_positions(v, f):
+        return solid
+    simpler = solid.manifold.simplify(0.0)
+    if simpler.status() != m3d.Error.NoError or simpler.num_tri() == 0:
+        return solid
+    return Solid(solid.name, simpler, solid.material, solid.span)
+
+
+def _shared_positions(v: np.ndarray, f: np.ndarray) -> bool:
+    """Do two distinct vertices that triangles use sit at exactly one position?"""
+    used = np.unique(f)
+    if len(used) < 2:
+        return False
+    p = v[used]
+    p = p[np.lexsort(p.T[::-1])]
+    return bool(np.any(np.all(p[1:] == p[:-1], axis=1)))
 
 
 # ---------------------------------------------------------------- budget

@@ -1,6 +1,7 @@
 """--fuse-contacts: parts of a union that touch only at an edge or a vertex become one
 solid a slicer takes without repair; the report says so, and lists every warning."""
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -11,7 +12,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from conftest import requires, run_cli
+from conftest import ROOT, requires, run_cli
 
 HEAD = "camera: {location: [0, 0, -5], look_at: [0, 0, 0]}\nlights:\n  - {location: [9, 9, -9]}\n"
 # Two unit cubes sharing only the edge x = 1, y = 1, and a third meeting the first at a vertex.
@@ -69,6 +70,44 @@ def test_fused_contacts_read_back_watertight(scene_file, tmp_path, target):
     assert obj["bounding_box"]["size"] == pytest.approx([3.01, 2.01, 3.01], abs=1e-9)
     mesh = _read_back(out)
     assert mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0
+
+
+def _fig18_part():
+    """fig18's scene with its pyramid cut down to the level-4 sub-pyramid at (-2, 0.5, -2):
+    two of its leaves overlap with coplanar faces and a corner of one on an edge of the
+    other, which manifold3d's union left as a pinched vertex (4 edges in the file),
+    fused or not."""
+    text = open(os.path.join(ROOT, "examples", "thesis", "fig18.yaml")).read()
+    part = text.replace("  - sierpinski: {s: 4, c: [0, 0.5, 0], n: depth}",
+                        "  - sierpinski: {s: 2, c: [-2, 0.5, -2], n: 4}")
+    assert part != text
+    return part
+
+
+@pytest.mark.parametrize("fuse", ["0", "0.01"])
+@pytest.mark.parametrize("target", ["stl", "3mf"])
+def test_pyramid_has_no_pinched_vertex(scene_file, tmp_path, target, fuse):
+    out, report, stderr = _compile(scene_file(_fig18_part()), tmp_path, target,
+                                   "--objects", "pyramid", "--scale", "10",
+                                   "--fuse-contacts", fuse)
+    assert "watertight" not in stderr and "touch only" not in stderr, stderr
+    assert not any("watertight" in w or "touch only" in w for w in report["warnings"])
+    mesh = _read_back(out)
+    assert mesh.is_watertight and mesh.is_winding_consistent
+    assert report["objects"][0]["volume"] == pytest.approx(mesh.volume, rel=1e-6)
+
+
+@requires(shutil.which("prusa-slicer") is None, "PrusaSlicer is installed by `make test`")
+def test_prusaslicer_slices_the_fused_pyramid_without_repair(scene_file, tmp_path):
+    out, _, _ = _compile(scene_file(_fig18_part()), tmp_path, "stl", "--objects", "pyramid",
+                         "--scale", "10", "--fuse-contacts", "0.01")
+    gcode = tmp_path / "out.gcode"
+    r = subprocess.run(["prusa-slicer", "--export-gcode", str(out), "--output", str(gcode)],
+                       capture_output=True, text=True, timeout=600)
+    log = (r.stdout + r.stderr).lower()
+    assert r.returncode == 0, log[-2000:]
+    assert "error" not in log and "repair" not in log and "manifold" not in log, log[-2000:]
+    assert gcode.read_text(errors="replace").count("\nG1 ") > 1000
 
 
 def test_fuse_contacts_is_bounded(scene_file, tmp_path):
