@@ -18,6 +18,7 @@ from . import materials as lib
 from .diagnostics import ExpandError, ExpressionError, LimitError, Span, did_you_mean
 from .expr import CONSTANTS, Value, evaluate
 from .limits import Limits
+from .transform_bounds import check_scene_transforms
 from .loader import Document
 from .schema import validate_node
 
@@ -381,12 +382,12 @@ class Expander:
                 if np.any(np.linalg.det(m[..., :3, :]) == 0):
                     raise ExpandError("this matrix is singular (it flattens space, like a "
                                       "scale by zero)", self.span(path + (k,)))
-                out.append(ir.Transform("matrix", m))
+                out.append(ir.Transform("matrix", m, path + (k,)))
             elif k in ("translate", "rotate", "scale"):
                 vv = self.vector(v, path + (k,), env)
                 if k == "scale" and np.any(vv == 0):
                     raise ExpandError("scale by zero", self.span(path + (k,)))
-                out.append(ir.Transform(k, vv))
+                out.append(ir.Transform(k, vv, path + (k,)))
             elif k == "transform":
                 for i, step in enumerate(v):
                     out.extend(self._transforms(step, path + (k, i), env))
@@ -926,7 +927,8 @@ class Expander:
         for p in parts:
             node = p.node
             node.transforms = node.transforms + [
-                ir.Transform(t.op, _gather(t.value, p.origin, 2 if t.op == "matrix" else 1))
+                ir.Transform(t.op, _gather(t.value, p.origin, 2 if t.op == "matrix" else 1),
+                             t.path)
                 for t in own]
             if mat is not None and node.material is None:
                 node.material = _gather_material(mat, p.origin)
@@ -1110,6 +1112,8 @@ _REQUIRED = _Required()
 def expand(doc: Document, overrides: dict | None = None, limits: Limits = Limits()) -> ir.Scene:
     """Expand a validated Document into an ir.Scene (params overridden by `overrides`)."""
     ex = Expander(doc, overrides, limits)
-    return ex.scene()
+    scene = ex.scene()
+    check_scene_transforms(scene, ex.span)
+    return scene
 
 

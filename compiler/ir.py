@@ -35,6 +35,7 @@ class Transform:
 
     op: str
     value: np.ndarray  # (3,) for translate/rotate/scale, (4, 3) for matrix; may be batched
+    path: tuple | None = None  # where the scene wrote it (a path in the document)
 
 
 @dataclass

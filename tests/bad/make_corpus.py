@@ -160,6 +160,30 @@ CASES = {
                                    "    material: {pigment: {pattern: bozo, turbulence: t, "
                                    "color_map: [[0, Red], [1, Blue]]}}\n"),
     "generator_huge_count": obj("  - repeat: {t: {from: 0, to: 1, count: 1e12}}\n    sphere: {radius: 1}\n"),
+    # --- transforms that compose to nothing or to infinity
+    "transform_chain_underflow": "define:\n  t:\n    params: [n]\n    if: n > 0\n    then:\n"
+                                 "      t: {n: n - 1}\n      scale: 1e-30\n    else:\n"
+                                 "      sphere: {radius: 1}\nobjects:\n  - t: {n: 12}\n",
+    "transform_chain_underflow_csg": "define:\n  t:\n    params: [n]\n    if: n > 0\n    then:\n"
+                                     "      union:\n        - t: {n: n - 1}\n"
+                                     "        - sphere: {radius: 1}\n      scale: [1, 1e-40, 1]\n"
+                                     "    else:\n      sphere: {radius: 1}\nobjects:\n  - t: {n: 9}\n",
+    "transform_chain_overflow": "define:\n  t:\n    params: [n]\n    if: n > 0\n    then:\n"
+                                "      t: {n: n - 1}\n      scale: 1e40\n    else:\n"
+                                "      sphere: {radius: 1}\nobjects:\n  - t: {n: 9}\n",
+    "transform_chain_translate_overflow": obj("  - sphere: {radius: 1}\n    transform:\n"
+                                              + "      - translate: [1e308, 0, 0]\n" * 2),
+    "transform_definitions_underflow": "define:\n  d0: {sphere: {radius: 1}}\n" + "".join(
+        f"  d{k}:\n    d{k - 1}:\n    scale: 1e-40\n" for k in range(1, 9))
+        + "objects:\n  - d8:\n",
+    "transform_matrix_chain_underflow": obj("  - sphere: {radius: 1}\n    transform:\n"
+                                            + "      - matrix: [1e-90, 0, 0, 0, 1e-90, 0, 0, 0, "
+                                              "1e-90, 0, 0, 0]\n" * 4),
+    "transform_instances_underflow": obj("  - union:\n      - repeat: {i: {from: 1, to: 3}}\n"
+                                         "        sphere: {radius: 1}\n"
+                                         "        scale: '10^(-100*i)'\n    scale: 1e-100\n"),
+    "transform_coordinates_overflow": obj("  - sphere: {center: [1e300, 0, 0], radius: 1}\n"
+                                          "    scale: 1e10\n"),
     # --- semantic errors
     "camera_same_points": "camera: {location: [1, 1, 1], look_at: [1, 1, 1]}\nobjects: []\n",
     "set_unknown_param_in_file": "params: {a: b}\nobjects: []\n",

@@ -1,0 +1,8 @@
+camera: {location: [0, 0, -5], look_at: [0, 0, 0]}
+lights:
+  - {location: [9, 9, -9]}
+objects:
+  - sphere: {radius: 1}
+    transform:
+      - translate: [1e308, 0, 0]
+      - translate: [1e308, 0, 0]

@@ -1,0 +1,10 @@
+camera: {location: [0, 0, -5], look_at: [0, 0, 0]}
+lights:
+  - {location: [9, 9, -9]}
+objects:
+  - sphere: {radius: 1}
+    transform:
+      - matrix: [1e-90, 0, 0, 0, 1e-90, 0, 0, 0, 1e-90, 0, 0, 0]
+      - matrix: [1e-90, 0, 0, 0, 1e-90, 0, 0, 0, 1e-90, 0, 0, 0]
+      - matrix: [1e-90, 0, 0, 0, 1e-90, 0, 0, 0, 1e-90, 0, 0, 0]
+      - matrix: [1e-90, 0, 0, 0, 1e-90, 0, 0, 0, 1e-90, 0, 0, 0]
