@@ -19,9 +19,10 @@ from . import _meshio
 NAME = "obj"
 EXTENSIONS = (".obj", ".mtl")
 DESCRIPTION = "Wavefront OBJ with an MTL file of materials (y up)"
+SUPPORTS = _meshio.SUPPORTS
 
 
-def emit(scene, options: dict | None = None) -> dict:
+def emit(scene, options: dict | None = None, result=None) -> dict:
     """{'<stem>.obj': bytes, '<stem>.mtl': bytes}; the caller names the stem."""
     options = {} if options is None else options
     stem = options.get("stem", "scene")
@@ -30,7 +31,7 @@ def emit(scene, options: dict | None = None) -> dict:
         raise BackendError(f"the OBJ names its MTL file in an 'mtllib' line, which cannot hold "
                            f"'{stem}.mtl': choose an output file name without spaces, '#' or "
                            "control characters")
-    parts = _meshio.parts(scene, options)
+    parts = _meshio.parts(scene, options, _meshio.result_of(result))
     materials: dict = {}
     obj = [f"# gencompile from {obj_comment(source_name(scene.source_file))}\n",
            f"mtllib {obj_token(stem)}.mtl\n"]

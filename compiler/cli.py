@@ -205,8 +205,7 @@ def _target_options(a, dest: str) -> dict:
             "scale": a.scale, "strict": a.strict, "progress": sys.stderr.isatty(),
             "stem": os.path.splitext(os.path.basename(dest))[0] if dest != "-" else "scene",
             "only": a.objects.split(",") if a.objects else None,
-            "report": a.report is not None or a.target in ("stl", "3mf"),
-            "warnings": []}
+            "report": a.report is not None or a.target in ("stl", "3mf")}
 
 
 def _batch_exit_code(results) -> int:
@@ -300,7 +299,8 @@ def run(argv) -> int:
         _check_destinations(dest, a.report)
         options = _target_options(a, dest)
         if dest == "-":
-            out = gencompile.compile(a.scene, a.target, params, limits, options)
+            result = gencompile.compile_result(a.scene, a.target, params, limits, options)
+            out = result.output
             if isinstance(out, dict):
                 raise GenCompileError(f"target {a.target} writes several files; give -o FILE")
             if isinstance(out, str):
@@ -308,16 +308,15 @@ def run(argv) -> int:
             else:
                 sys.stdout.buffer.write(out)
         else:
-            gencompile.compile_to_file(a.scene, dest, a.target, params, limits, options)
-        _print_warnings(options.get("warnings", []))
-        if options.get("report_data") is not None:
+            result = gencompile.compile_to_file(a.scene, dest, a.target, params, limits, options)
+        _print_warnings(result.warnings)
+        if result.report is not None:
             import json
 
-            from .output import write_atomic
             from .report import format_report
-            print(format_report(options["report_data"]), file=sys.stderr)
+            print(format_report(result.report), file=sys.stderr)
             if a.report:
-                _write(a.report, json.dumps(options["report_data"], indent=2) + "\n")
+                _write(a.report, json.dumps(result.report, indent=2) + "\n")
         return 0
     if a.command == "render":
         from .povray import render_sdl

@@ -114,9 +114,6 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
                     parts.append(Part(f"{name}[{k}]", v, f, _material_at(tmat, k), m[None],
                                       n.span, nrm))
         return
-    if isinstance(n, ir.Plane):
-        ev.warn("an infinite plane has no finite mesh; it is left out", n.span)
-        return
     s = ev.solid(n)
     if s is None:
         return

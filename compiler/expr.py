@@ -26,34 +26,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from .diagnostics import ExpressionError, Span, did_you_mean
+from .functions import BUILTINS, FUNCTION_NAMES, Function  # noqa: F401  (the table)
+from .values import KINDS, Value, kind_name, num, vec  # noqa: F401  (the tagged type)
 
 MAX_EXPR_CHARS = 4000
 MAX_EXPR_DEPTH = 64
-
-
-class Value:
-    """A number or a 3-vector, each either single or one per instance (leading axis N)."""
-
-    __slots__ = ("vec", "a")
-
-    def __init__(self, vec: bool, a):
-        self.vec = vec
-        self.a = a
-
-    @property
-    def batched(self) -> bool:
-        return self.a.ndim == (2 if self.vec else 1)
-
-    def __repr__(self):
-        return f"Value({'vec' if self.vec else 'num'}, {self.a!r})"
-
-
-def num(x) -> Value:
-    return Value(False, np.asarray(x, dtype=float))
-
-
-def vec(x) -> Value:
-    return Value(True, np.asarray(x, dtype=float))
 
 
 AXES = {"x": vec([1, 0, 0]), "y": vec([0, 1, 0]), "z": vec([0, 0, 1])}
@@ -373,48 +350,15 @@ def _check_depth(tree, span):
 # ---------------------------------------------------------------- evaluation
 
 
-def _hash01(a):
-    """A deterministic hash of float values to [0, 1): the language's seeded `rand`."""
-    bits = np.ascontiguousarray(np.asarray(a, dtype=np.float64)).view(np.uint64)
-    with np.errstate(over="ignore"):
-        z = bits + np.uint64(0x9E3779B97F4A7C15)
-        z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
-        z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
-        z = z ^ (z >> np.uint64(31))
-    return (z >> np.uint64(11)).astype(np.float64) / float(1 << 53)
-
-
-_FUNCS = {
-    # name: (min args, max args, kinds, implementation, result kind)
-    "sin": (1, 1, np.sin), "cos": (1, 1, np.cos), "tan": (1, 1, np.tan),
-    "asin": (1, 1, np.arcsin), "acos": (1, 1, np.arccos), "atan": (1, 1, np.arctan),
-    "atan2": (2, 2, np.arctan2), "sqrt": (1, 1, np.sqrt), "pow": (2, 2, np.power),
-    "exp": (1, 1, np.exp), "log": (1, 1, np.log), "ln": (1, 1, np.log),
-    "log10": (1, 1, np.log10),
-    "abs": (1, 1, np.abs), "floor": (1, 1, np.floor), "ceil": (1, 1, np.ceil),
-    "int": (1, 1, np.trunc), "round": (1, 1, np.round), "sign": (1, 1, np.sign),
-    "radians": (1, 1, np.radians), "degrees": (1, 1, np.degrees),
-    "sinh": (1, 1, np.sinh), "cosh": (1, 1, np.cosh), "tanh": (1, 1, np.tanh),
-    "mod": (2, 2, np.fmod),
-    "min": (2, 64, None), "max": (2, 64, None), "clamp": (3, 3, None),
-    "rand": (1, 1, None), "if": (3, 3, None),
-    "vlength": (1, 1, None), "vnormalize": (1, 1, None), "vdot": (2, 2, None),
-    "vcross": (2, 2, None), "vx": (1, 1, None), "vy": (1, 1, None), "vz": (1, 1, None),
-    "vec": (3, 3, None),
-}
-
-FUNCTION_NAMES = sorted(_FUNCS)
-
-_VECTOR_ARGS = {"vlength", "vnormalize", "vdot", "vcross", "vx", "vy", "vz"}
-
-
 class Evaluator:
     """Evaluates parsed trees against a name table of Values."""
 
-    def __init__(self, names: dict, span: Span | None = None, extra_names: dict | None = None):
+    def __init__(self, names: dict, span: Span | None = None, extra_names: dict | None = None,
+                 functions: dict | None = None):
         self.names = names
         self.extra = extra_names or {}
         self.span = span
+        self.functions = BUILTINS if functions is None else functions
 
     def err(self, msg, node):
         return _error(msg, self.span, node.pos)
@@ -433,20 +377,17 @@ class Evaluator:
             if v is None:
                 v = self.extra.get(n.id)
             if v is None:
-                if n.id in _FUNCS:
+                if n.id in self.functions:
                     raise self.err(f"'{n.id}' is a function: call it as {n.id}(...)", n)
                 known = list(self.names) + list(self.extra)
                 raise self.err(f"unknown name '{n.id}'{did_you_mean(n.id, known)}", n)
             return v
         if isinstance(n, VecLit):
-            parts = [self._eval(i) for i in n.items]
-            for p, item in zip(parts, n.items):
-                if p.vec:
-                    raise self.err("a vector component must be a number, not a vector", item)
-            arrs = np.broadcast_arrays(*[p.a for p in parts])
-            return vec(np.stack(arrs, axis=-1))
+            return self.vector_of([self._eval(i) for i in n.items], n.items)
         if isinstance(n, Unary):
             a = self._eval(n.arg)
+            if a.kind not in ("number", "vector3"):
+                raise self.err(f"'{n.op}' works on numbers and vectors, not {kind_name(a)}", n)
             if n.op == "-":
                 return Value(a.vec, -a.a)
             if a.vec:
@@ -461,6 +402,9 @@ class Evaluator:
     def _binary(self, n: Binary) -> Value:
         a, b = self._eval(n.left), self._eval(n.right)
         op = n.op
+        for v in (a, b):
+            if v.kind not in ("number", "vector3"):
+                raise self.err(f"'{op}' works on numbers and vectors, not {kind_name(v)}", n)
         if op in ("+", "-"):
             if a.vec != b.vec:
                 raise self.err(f"cannot {'add' if op == '+' else 'subtract'} a number and a "
@@ -506,67 +450,36 @@ class Evaluator:
             raise self.err(what, node)
         return v
 
+    def vector_of(self, parts, nodes) -> Value:
+        """A vector from component Values (each a number), as `[a, b, c]` makes it."""
+        for p, item in zip(parts, nodes):
+            if p.kind != "number":
+                raise self.err("a vector component must be a number, not "
+                               + ("a vector" if p.vec else kind_name(p)), item)
+        return vec(np.stack(np.broadcast_arrays(*[p.a for p in parts]), axis=-1))
+
     def _call(self, n: Call) -> Value:
-        spec = _FUNCS.get(n.fn)
-        if spec is None:
-            raise self.err(f"unknown function '{n.fn}'{did_you_mean(n.fn, _FUNCS)}", n)
-        lo, hi, f = spec
+        f = self.functions.get(n.fn)
+        if f is None:
+            raise self.err(f"unknown function '{n.fn}'{did_you_mean(n.fn, self.functions)}", n)
+        lo, hi = f.min_args, f.max_args
         if not lo <= len(n.args) <= hi:
             want = str(lo) if lo == hi else f"{lo} to {hi}"
             raise self.err(f"{n.fn}() takes {want} argument{'s' if hi > 1 else ''}, "
                            f"not {len(n.args)}", n)
         args = [self._eval(a) for a in n.args]
-        with np.errstate(all="ignore"):
-            return self._finite(self._apply(n, args), n, f"{n.fn}() has no finite value here")
-
-    def _apply(self, n: Call, args) -> Value:
-        fn = n.fn
-        f = _FUNCS[fn][2]
-        if fn in _VECTOR_ARGS:
-            for a, node in zip(args, n.args):
-                if not a.vec:
-                    raise self.err(f"{fn}() needs a vector argument", node)
-            if fn == "vlength":
-                return num(np.linalg.norm(args[0].a, axis=-1))
-            if fn == "vnormalize":
-                length = np.linalg.norm(args[0].a, axis=-1)
-                if np.any(length == 0):
-                    raise self.err("vnormalize() of a zero vector", n)
-                return vec(args[0].a / length[..., None])
-            if fn == "vdot":
-                return num(np.sum(args[0].a * args[1].a, axis=-1))
-            if fn == "vcross":
-                return vec(np.cross(*np.broadcast_arrays(args[0].a, args[1].a)))
-            return num(args[0].a[..., "xyz".index(fn[1])])
-        if fn == "vec":
-            return self._eval(VecLit(n.args, n.pos))
-        if fn == "if":
-            c = args[0]
-            if c.vec:
-                raise self.err("if() needs a number as its condition", n.args[0])
-            if args[1].vec != args[2].vec:
-                raise self.err("if() needs both branches of the same kind", n)
-            cond = c.a != 0
-            if args[1].vec:
-                cond = cond[..., None] if cond.ndim else cond
-            return Value(args[1].vec, np.where(cond, args[1].a, args[2].a))
         for a, node in zip(args, n.args):
-            if a.vec:
-                raise self.err(f"{fn}() needs a number, not a vector", node)
-        if fn in ("min", "max"):
-            r = args[0].a
-            for a in args[1:]:
-                r = np.minimum(r, a.a) if fn == "min" else np.maximum(r, a.a)
-            return num(r)
-        if fn == "clamp":
-            return num(np.clip(args[0].a, args[1].a, args[2].a))
-        if fn == "rand":
-            return num(_hash01(args[0].a))
+            if f.args == "vector" and not a.vec:
+                raise self.err(f"{n.fn}() needs a vector argument", node)
+            if f.args == "number" and a.kind != "number":
+                raise self.err(f"{n.fn}() needs a number, not {kind_name(a)}", node)
+            if f.args == "any" and a.kind not in ("number", "vector3"):
+                raise self.err(f"{n.fn}() needs numbers or vectors, not {kind_name(a)}", node)
         with np.errstate(all="ignore"):
-            r = f(*[a.a for a in args])
-        if not np.all(np.isfinite(r)):
-            raise self.err(f"{fn}() has no finite value here (argument out of its domain)", n)
-        return num(r)
+            r = f.impl(self, n, args)
+        if KINDS[r.kind] is None:
+            return r
+        return self._finite(r, n, f"{n.fn}() has no finite value here")
 
 
 def _mul(a: Value, b: Value):
@@ -578,10 +491,11 @@ def _mul(a: Value, b: Value):
 
 
 def evaluate(text: str, names: dict, span: Span | None = None, extra: dict | None = None,
-             max_chars: int = MAX_EXPR_CHARS) -> Value:
+             max_chars: int = MAX_EXPR_CHARS, functions: dict | None = None) -> Value:
     """Parse (cached) and evaluate `text` with `names` bound; raises ExpressionError.
 
-    Every result is finite: an overflow or an undefined value is an error at the
-    operation that made it.
+    `functions` is the table of callable functions (BUILTINS by default; user functions
+    join it: dict(BUILTINS, **mine)). Every result is finite: an overflow or an
+    undefined value is an error at the operation that made it.
     """
-    return Evaluator(names, span, extra).eval(parse(text, span, max_chars))
+    return Evaluator(names, span, extra, functions).eval(parse(text, span, max_chars))

@@ -14,7 +14,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import kinds as _kinds
 from .diagnostics import Span
+from .nodes import Node as _Node
 
 # ---------------------------------------------------------------- materials
 
@@ -94,63 +96,10 @@ class Material:
 # ---------------------------------------------------------------- geometry
 
 
-@dataclass(eq=False)
-class Node:
-    span: Span
-    material: Material | None = None
-    transforms: list = field(default_factory=list)
-    hollow: bool = False
-    no_shadow: bool = False
-    name: str | None = None
-
-
-@dataclass(eq=False)
-class Sphere(Node):
-    center: np.ndarray = None
-    radius: np.ndarray = None
-
-
-@dataclass(eq=False)
-class Box(Node):
-    corner1: np.ndarray = None
-    corner2: np.ndarray = None
-
-
-@dataclass(eq=False)
-class Cylinder(Node):
-    base: np.ndarray = None
-    cap: np.ndarray = None
-    radius: np.ndarray = None
-    open: bool = False
-
-
-@dataclass(eq=False)
-class Cone(Node):
-    base: np.ndarray = None
-    base_radius: np.ndarray = None
-    cap: np.ndarray = None
-    cap_radius: np.ndarray = None
-    open: bool = False
-
-
-@dataclass(eq=False)
-class Torus(Node):
-    major: np.ndarray = None
-    minor: np.ndarray = None
-
-
-@dataclass(eq=False)
-class Plane(Node):
-    """The half-space n̂·p <= d (POV-Ray's convention: the normal points outside)."""
-
-    normal: np.ndarray = None
-    distance: np.ndarray = None
-
-
-@dataclass(eq=False)
-class CSG(Node):
-    op: str = "union"                     # union, merge, intersection, difference
-    children: list = field(default_factory=list)
+# Node (span, material, transforms, flags) is in .nodes; each kind's class (Sphere, Box,
+# ..., CSG) is made from its declaration in .kinds and exported here under its name.
+Node = _Node
+globals().update(_kinds.CLASSES)
 
 
 @dataclass(eq=False)
@@ -179,9 +128,21 @@ class InstanceSet(Node):
 
     count: int = 0
     template: Node = None
+    literal: object = None   # a LiteralRun (gencompile.expand.runs): siblings written out one by one
 
 
-PRIMITIVES = (Sphere, Box, Cylinder, Cone, Torus, Plane)
+@dataclass(eq=False)
+class TriangleMesh(Node):
+    """A closed triangle mesh a lowering pass made from a kind the backend lacks
+    (POV-Ray: mesh2). `source` is the kind it stands for."""
+
+    vertices: np.ndarray = None           # (V, 3)
+    triangles: np.ndarray = None          # (T, 3) int, outward (POV-Ray's frame)
+    source: str = ""
+
+
+# The kinds without children: one leaf of a CSG tree each.
+PRIMITIVES = tuple(k.node for k in _kinds.KINDS.values() if not k.family)
 
 
 # ---------------------------------------------------------------- the scene
