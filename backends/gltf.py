@@ -1,8 +1,9 @@
 """glTF 2.0, as .gltf (JSON with an embedded buffer) or .glb (binary).
 
 Right-handed and y up: POV-Ray's z is negated and triangle winding reversed, so faces
-stay outward; every mesh has vertex normals. An instance set is one mesh shared by one
-node per instance (or one EXT_mesh_gpu_instancing node), its colours per instance kept
+stay outward; curved surfaces have vertex normals (normalized bytes,
+KHR_mesh_quantization), flat-shaded faces none, which viewers shade flat (see
+_Writer.geometry). An instance set is one mesh shared by one node per instance (or one EXT_mesh_gpu_instancing node), its colours per instance kept
 (COLOUR_MESHES_MAX). Materials map to PBR by the table in gencompile.pbr, double-sided
 where the camera is inside the mesh; the camera becomes a perspective camera with the
 same vertical field of view; lights use KHR_lights_punctual, in candela by
@@ -40,7 +41,12 @@ GPU_INSTANCING_MIN = 100_000
 COLOUR_MESHES_MAX = 64
 
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
-_FLOAT, _UINT32 = 5126, 5125
+_BYTE, _FLOAT, _UINT32 = 5120, 5126, 5125
+
+# A face is shaded flat when each of its vertex normals is within this cosine of its own.
+FLAT_COS = 0.99999
+# Byte normals' lengths stay this close to 1: the glTF-Validator flags |1 - length| > 0.00674.
+_UNIT_TOLERANCE = 0.006
 
 
 def emit(scene, options: dict | None = None) -> bytes:
@@ -73,7 +79,11 @@ class _Buffer:
         self.views: list = []
         self.accessors: list = []
 
-    def add(self, array: np.ndarray, target: int, kind: str, ctype: int, minmax=False) -> int:
+    def add(self, array: np.ndarray, target: int, kind: str, ctype: int, minmax=False,
+            stride: int | None = None) -> int:
+        """An accessor of `array`'s rows in a new buffer view. With `stride` (bytes per
+        row, when the rows are padded: `array` holds the padding), the accessor reads
+        the first columns of each row as normalized integers."""
         data = np.ascontiguousarray(array).tobytes()
         pad = -self.size % 4
         if pad:
@@ -81,10 +91,14 @@ class _Buffer:
             self.size += pad
         self.views.append({"buffer": 0, "byteOffset": self.size, "byteLength": len(data),
                            "target": target})
+        if stride is not None:
+            self.views[-1]["byteStride"] = stride
         self.chunks.append(data)
         self.size += len(data)
         acc = {"bufferView": len(self.views) - 1, "componentType": ctype,
                "count": int(array.shape[0] if kind != "SCALAR" else array.size), "type": kind}
+        if stride is not None:
+            acc["normalized"] = True
         if minmax:
             acc["min"] = [float(x) for x in array.min(axis=0)]
             acc["max"] = [float(x) for x in array.max(axis=0)]
@@ -248,19 +262,39 @@ class _Writer:
             self.doc["materials"].append(entry)
         return self._materials[key]
 
-    def geometry(self, v, f, n) -> dict:
-        """A primitive's attributes and indices in the buffer (shared by meshes)."""
-        buf = self.buf
-        return {"attributes": {
-            "POSITION": buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT, minmax=True),
-            "NORMAL": buf.add(n.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT)},
-            "indices": buf.add(f.astype(np.uint32).ravel(), _ELEMENT_ARRAY_BUFFER, "SCALAR",
-                               _UINT32)}
+    def geometry(self, v, f, n) -> list:
+        """A mesh's primitives (attributes and indices in the buffer, shared by meshes).
 
-    def mesh(self, name, geometry: dict, material: int) -> int:
+        Faces shaded flat (all three vertex normals are the face's) go into a primitive
+        without normals and with its corners welded, which viewers shade flat, as glTF
+        asks of them; the rest into one with normals, as normalized bytes
+        (KHR_mesh_quantization). So normals cost 4 bytes per vertex of curved surfaces.
+        """
+        flat = _flat_faces(v, f, n)
+        primitives = []
+        if not flat.all():
+            used, ff = np.unique(f[~flat], return_inverse=True)
+            primitives.append(self._primitive(v[used], ff.reshape(-1, 3), n[used]))
+        if flat.any():
+            vv, ff = _weld(v.astype(np.float32), f[flat])
+            primitives.append(self._primitive(vv, ff, None))
+        return primitives
+
+    def _primitive(self, v, f, n) -> dict:
+        buf = self.buf
+        attrs = {"POSITION": buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT,
+                                     minmax=True)}
+        if n is not None:
+            attrs["NORMAL"] = buf.add(_byte_normals(n), _ARRAY_BUFFER, "VEC3", _BYTE, stride=4)
+            self.extensions.add("KHR_mesh_quantization")
+            self.required.add("KHR_mesh_quantization")   # byte normals are not core glTF
+        return {"attributes": attrs, "indices": buf.add(
+            f.astype(np.uint32).ravel(), _ELEMENT_ARRAY_BUFFER, "SCALAR", _UINT32)}
+
+    def mesh(self, name, geometry: list, material: int) -> int:
         self.doc["meshes"].append({"name": name, "primitives": [
-            {"attributes": dict(geometry["attributes"]), "indices": geometry["indices"],
-             "material": material}]})
+            {"attributes": dict(p["attributes"]), "indices": p["indices"], "material": material}
+            for p in geometry]})
         return len(self.doc["meshes"]) - 1
 
     def node(self, entry: dict) -> int:
@@ -338,6 +372,39 @@ class _Writer:
             mesh = self.mesh(name, geometry, material)
         return self.node({"name": name, "mesh": mesh,
                           "extensions": {"EXT_mesh_gpu_instancing": {"attributes": attrs}}})
+
+
+def _flat_faces(v: np.ndarray, f: np.ndarray, n: np.ndarray) -> np.ndarray:
+    """Which triangles have all three vertex normals equal to their own (FLAT_COS)."""
+    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    length = np.linalg.norm(fn, axis=1, keepdims=True)
+    fn = fn / np.where(length > 0, length, 1)
+    cos = np.einsum("tkc,tc->tk", n[f], fn)
+    return (length[:, 0] > 0) & np.all(cos > FLAT_COS, axis=1)
+
+
+def _weld(v: np.ndarray, f: np.ndarray):
+    """(distinct positions among those `f` uses, `f` re-indexed to them)."""
+    uniq, inverse = np.unique(v[f.ravel()], axis=0, return_inverse=True)
+    return uniq, inverse.reshape(-1, 3)
+
+
+def _byte_normals(n: np.ndarray) -> np.ndarray:
+    """Unit normals as normalized signed bytes, padded to 4 per vertex: of the 27 byte
+    vectors around each rounded normal, the nearest in angle whose length is within the
+    validator's tolerance of 1 (there always is one, at most 0.4 degrees away)."""
+    scaled = n * 127.0
+    base = np.round(scaled)
+    offsets = np.array(np.meshgrid([0, -1, 1], [0, -1, 1], [0, -1, 1], indexing="ij")
+                       ).reshape(3, -1).T                          # (27, 3), (0,0,0) first
+    cand = np.clip(base[:, None, :] + offsets[None], -127, 127)    # (V, 27, 3)
+    length = np.linalg.norm(cand, axis=2)
+    cos = np.einsum("vkc,vc->vk", cand, n) / np.maximum(length, 1e-9)
+    cos[np.abs(length / 127.0 - 1) > _UNIT_TOLERANCE] = -2
+    best = cand[np.arange(len(n)), np.argmax(cos, axis=1)]
+    out = np.zeros((len(n), 4), dtype=np.int8)
+    out[:, :3] = best
+    return out
 
 
 def _colour_groups(colors: np.ndarray):

@@ -12,7 +12,7 @@ import trimesh
 import gencompile
 from gencompile.backends import gltf
 
-from conftest import ROOT
+from conftest import EXAMPLES, ROOT
 
 THESIS = os.path.join(ROOT, "examples", "thesis")
 
@@ -30,13 +30,36 @@ def glb_parts(data: bytes):
 
 
 def accessor(doc, blob, index) -> np.ndarray:
+    """An accessor's elements (float32 or uint32, or normalized bytes read as floats)."""
     a = doc["accessors"][index]
     view = doc["bufferViews"][a["bufferView"]]
     width = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[a["type"]]
-    dtype = np.float32 if a["componentType"] == 5126 else np.uint32
-    raw = np.frombuffer(blob, dtype=dtype, count=a["count"] * width,
+    dtype = {5126: np.float32, 5125: np.uint32, 5120: np.int8}[a["componentType"]]
+    stride = view.get("byteStride", width * np.dtype(dtype).itemsize) // np.dtype(dtype).itemsize
+    raw = np.frombuffer(blob, dtype=dtype, count=a["count"] * stride,
                         offset=view["byteOffset"] + a.get("byteOffset", 0))
-    return raw.reshape(a["count"], width) if width > 1 else raw
+    rows = raw.reshape(a["count"], stride)[:, :width]
+    if a.get("normalized"):
+        rows = np.maximum(rows / np.iinfo(dtype).max, -1.0)
+    return rows if width > 1 else rows[:, 0]
+
+
+def normals_cost(glb: bytes) -> tuple:
+    """(bytes the normals add to a glb, the glb's size without them), from its accessors:
+    the NORMAL accessors' buffer views, and the positions written more than once (split
+    along creases) in each geometry (the POSITION accessors of one mesh's primitives)."""
+    doc, blob = glb_parts(glb)
+    normal_views, geometries, repeated = set(), set(), 0
+    for m in doc.get("meshes", []):
+        positions = tuple(p["attributes"]["POSITION"] for p in m["primitives"])
+        normal_views |= {doc["accessors"][p["attributes"]["NORMAL"]]["bufferView"]
+                         for p in m["primitives"] if "NORMAL" in p["attributes"]}
+        if positions not in geometries:
+            geometries.add(positions)
+            p = np.concatenate([accessor(doc, blob, k) for k in positions])
+            repeated += 12 * (len(p) - len(np.unique(p, axis=0)))
+    added = sum(doc["bufferViews"][v]["byteLength"] for v in normal_views) + repeated
+    return added, len(glb) - added
 
 
 def example_glb(name):
@@ -51,32 +74,34 @@ def test_sphere_normals_are_exact_and_box_creases_stay_sharp():
     doc, blob = glb_parts(compile_text(
         "objects:\n  - sphere: {center: [1, 2, 3], radius: 2}\n"
         "  - box: {corner1: [0, 0, 0], corner2: [1, 1, 1]}\n    translate: [5, 0, 0]\n", "glb"))
-    sphere, box = (m["primitives"][0]["attributes"] for m in doc["meshes"])
+    assert "KHR_mesh_quantization" in doc["extensionsRequired"]   # byte normals
+    (sphere,), (box,) = ([p["attributes"] for p in m["primitives"]] for m in doc["meshes"])
     p, n = accessor(doc, blob, sphere["POSITION"]), accessor(doc, blob, sphere["NORMAL"])
     centre = np.array([1, 2, -3])                 # glTF's z is POV-Ray's -z
     exact = (p - centre) / np.linalg.norm(p - centre, axis=1, keepdims=True)
-    assert np.abs(n - exact).max() < 1e-6
-    p, n = accessor(doc, blob, box["POSITION"]), accessor(doc, blob, box["NORMAL"])
-    assert len(p) == 24                            # each corner once per face
-    assert np.allclose(np.sort(np.abs(n), axis=1), [0, 0, 1])
+    cos = np.sum(n * exact, axis=1) / np.linalg.norm(n, axis=1)
+    assert np.degrees(np.arccos(np.clip(cos, -1, 1))).max() < 0.5   # bytes: within 0.5 deg
+    assert np.abs(np.linalg.norm(n, axis=1) - 1).max() < 0.00674     # the validator's bound
+    # the box is all flat faces: no normals (viewers shade it flat), each corner once
+    assert "NORMAL" not in box and len(accessor(doc, blob, box["POSITION"])) == 8
 
 
 def test_csg_edges_are_sharp_and_curved_parts_smooth():
     doc, blob = glb_parts(compile_text(
         "objects:\n  - difference:\n      - cylinder: {base: [0, 0, 0], cap: [0, 2, 0], radius: 1}\n"
         "      - box: {corner1: [0, 1, -2], corner2: [2, 3, 2]}\n", "glb"))
-    attrs = doc["meshes"][0]["primitives"][0]["attributes"]
-    p, n = accessor(doc, blob, attrs["POSITION"]), accessor(doc, blob, attrs["NORMAL"])
+    curved, flat = (p["attributes"] for p in doc["meshes"][0]["primitives"])
+    p, n = accessor(doc, blob, curved["POSITION"]), accessor(doc, blob, curved["NORMAL"])
+    # the wall is smooth, its normals horizontal; at the bottom rim, radial
+    assert np.abs(n[:, 1]).max() < 0.01
     rim = (np.abs(p[:, 1]) < 1e-6) & (np.abs(np.linalg.norm(p[:, [0, 2]], axis=1) - 1) < 1e-6)
     radial = p * [1, 0, 1]
-    wall = rim & (np.abs(n[:, 1]) < 1e-6)
-    cap = rim & np.isclose(n[:, 1], -1, atol=1e-6)
-    # each rim position twice: once with the bottom's normal, once smooth along the wall
-    assert wall.sum() == cap.sum() > 8
-    assert np.abs(n[wall] - radial[wall]).max() < 1e-3
-    # where the box cut the cylinder (y = 1, x > 0) the cut face's normal is kept apart
-    cut = (np.abs(p[:, 1] - 1) < 1e-6) & (p[:, 0] > 1e-6)
-    assert np.any(np.isclose(n[cut, 1], 1, atol=1e-6)) and np.any(np.abs(n[cut, 1]) < 1e-6)
+    assert rim.sum() > 8 and np.abs(n[rim] - radial[rim]).max() < 0.01
+    # the bottom cap and the cut's faces are flat: no normals, so the edges stay sharp
+    assert "NORMAL" not in flat
+    q = accessor(doc, blob, flat["POSITION"])
+    assert len(q) == len(np.unique(q, axis=0))      # welded: one vertex per position
+    assert np.sum(np.abs(q[:, 1]) < 1e-6) >= rim.sum() and np.any(np.abs(q[:, 1] - 1) < 1e-6)
 
 
 def test_obj_has_vertex_normals_on_every_face():
@@ -91,14 +116,13 @@ def test_obj_has_vertex_normals_on_every_face():
     assert np.abs(np.linalg.norm(mesh.vertex_normals, axis=1) - 1).max() < 1e-5
 
 
-def test_normals_are_at_most_two_fifths_of_a_glb():
-    for name in ("fig03", "fig19", "features"):
-        doc, _ = glb_parts(example_glb(name))
-        views = doc["bufferViews"]
-        size = sum(v["byteLength"] for v in views)
-        normals = sum(views[doc["accessors"][m["primitives"][0]["attributes"]["NORMAL"]]
-                            ["bufferView"]]["byteLength"] for m in doc["meshes"])
-        assert normals <= 0.4 * size, name
+def test_normals_add_at_most_two_fifths_to_any_examples_glb():
+    ratios = {}
+    for ex in EXAMPLES:
+        added, without = normals_cost(gencompile.compile(os.path.join(ROOT, ex), "glb"))
+        ratios[os.path.basename(ex)] = added / without
+    worst = max(ratios, key=ratios.get)
+    assert ratios[worst] <= 0.40, {k: round(v, 3) for k, v in sorted(ratios.items())}
 
 
 # ---------------------------------------------------------------- double-sided
@@ -158,7 +182,7 @@ def test_many_colours_stay_instanced_with_colour_per_instance():
     data = example_glb("modulated_wave")
     assert len(data) < 3_000_000
     doc, blob = glb_parts(data)
-    assert doc["extensionsRequired"] == ["EXT_mesh_gpu_instancing"]
+    assert doc["extensionsRequired"] == ["EXT_mesh_gpu_instancing", "KHR_mesh_quantization"]
     counts = []
     for n in doc["nodes"]:
         ext = n.get("extensions", {}).get("EXT_mesh_gpu_instancing")
@@ -169,11 +193,11 @@ def test_many_colours_stay_instanced_with_colour_per_instance():
     assert len(doc["meshes"]) == 2
 
 
-def test_few_colours_become_one_mesh_per_colour_without_extensions():
+def test_few_colours_become_one_mesh_per_colour_without_gpu_instancing():
     doc, blob = glb_parts(compile_text(
         "objects:\n  - repeat: {i: {from: 0, to: 5}}\n    sphere: {center: [i, 0, 0], "
         "radius: 0.3}\n    material: {pigment: \"if(i % 2, [1, 0, 0], [0, 0, 1])\"}\n", "glb"))
-    assert "extensionsRequired" not in doc
+    assert doc["extensionsRequired"] == ["KHR_mesh_quantization"]   # the normals' bytes
     assert len(doc["meshes"]) == 2 and len(doc["materials"]) == 2
     geometry = {m["primitives"][0]["attributes"]["POSITION"] for m in doc["meshes"]}
     assert len(geometry) == 1                         # one geometry, two materials
@@ -227,10 +251,12 @@ def test_merge_of_one_material_is_one_unioned_mesh_in_glb_and_obj():
     doc, blob = glb_parts(example_glb("features"))
     merged = [n for n in doc["nodes"] if n["name"] == "object1"]
     assert len(merged) == 1 and "mesh" in merged[0] and "children" not in merged[0]
-    mesh = trimesh.load(trimesh.util.wrap_as_stream(example_glb("features")), file_type="glb")
-    geom = mesh.geometry[doc["meshes"][merged[0]["mesh"]]["name"]]
-    geom = trimesh.Trimesh(geom.vertices, geom.faces)   # one vertex per position
-    geom.merge_vertices(merge_norm=True)
+    vertices, faces = [], []
+    for p in doc["meshes"][merged[0]["mesh"]]["primitives"]:   # curved and flat faces
+        faces.append(accessor(doc, blob, p["indices"]).reshape(-1, 3) + sum(map(len, vertices)))
+        vertices.append(accessor(doc, blob, p["attributes"]["POSITION"]))
+    geom = trimesh.Trimesh(np.concatenate(vertices), np.concatenate(faces))
+    geom.merge_vertices(merge_norm=True)                       # one vertex per position
     sphere, cylinder = 4 / 3 * math.pi * 0.8 ** 3, math.pi * 0.3 ** 2 * 2.4
     assert geom.is_watertight and geom.volume < 0.95 * (sphere + cylinder)
     out = gencompile.compile(os.path.join(ROOT, "examples", "features.yaml"), "obj",

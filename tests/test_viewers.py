@@ -140,7 +140,8 @@ def test_three_js_shows_what_povray_shows(renders, name):
     result = r["result"]
     assert result is not None and "error" not in result, result
     assert result["messages"] == [], result["messages"]        # GLTFLoader said nothing
-    assert result["info"]["meshes"] > 0 and result["info"]["normals"] == result["info"]["meshes"]
+    info = result["info"]   # every mesh has normals, or none and is shaded flat
+    assert info["meshes"] > 0 and info["normals"] + info["flat"] == info["meshes"], info
     if name in NOT_COMPARABLE:
         return
     pov_mask, pov_rgb = masks_and_rgb(r["pov"])
