@@ -136,7 +136,14 @@ def placed_bounds(parts) -> tuple | None:
 
 
 def _placed_boxes(p):
-    """(low, high) (N, 3) corners of the box around each placement of part p."""
+    """(low, high) (N, 3) corners of the box around each placement of part p (kept on
+    the part: the bounds and the camera test both ask)."""
+    if getattr(p, "_placed_boxes", None) is None:
+        p._placed_boxes = _boxes(p)
+    return p._placed_boxes
+
+
+def _boxes(p):
     lo, hi = p.vertices.min(axis=0), p.vertices.max(axis=0)
     c, h = (lo + hi) / 2, (hi - lo) / 2
     m = p.placements

@@ -20,7 +20,7 @@ from dataclasses import replace
 import numpy as np
 
 from gencompile import ir
-from gencompile.mesh import matrix_to_frame, to_frame
+from gencompile.mesh import FRAMES, matrix_to_frame, to_frame
 from gencompile.pbr import diffuse_weight, pbr
 from gencompile.text import source_name
 
@@ -122,9 +122,40 @@ def _node_transform(node: dict, m: np.ndarray) -> bool:
     return True
 
 
+def _placement_matrix(m: np.ndarray, scale: float) -> np.ndarray:
+    """A placement (scene frame) as a 4x4 matrix in glTF's frame and units."""
+    m = matrix_to_frame(m, "gltf")
+    m[..., :3, 3] *= scale
+    return m
+
+
+def _placements_trs(placements: np.ndarray, scale: float):
+    """_trs_batch of (N, 4, 4) placements in glTF's frame and units. Those that only
+    scale and move (a sphere set's) keep their scales, and their translations have z
+    negated, without the (N, 4, 4) matrices being converted."""
+    plain = _scale_and_move(placements)
+    t = placements[:, :3, 3] * (np.diag(FRAMES["gltf"]) * scale)
+    s = np.stack([placements[:, 0, 0], placements[:, 1, 1], placements[:, 2, 2]], axis=1)
+    q = np.zeros((len(placements), 4))
+    q[:, 3] = 1
+    ok = np.ones(len(placements), dtype=bool)
+    if not plain.all():
+        rest = ~plain
+        _, q[rest], s[rest], ok[rest] = _trs_batch(_placement_matrix(placements[rest], scale))
+    return t, q, s, ok
+
+
+def _scale_and_move(mats: np.ndarray) -> np.ndarray:
+    """Which (N, 4, 4) matrices have a 3x3 part that is diagonal and positive."""
+    plain = (mats[:, 0, 0] > 0) & (mats[:, 1, 1] > 0) & (mats[:, 2, 2] > 0)
+    for i, j in ((0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)):
+        plain &= mats[:, i, j] == 0
+    return plain
+
+
 def _trs_batch(mats: np.ndarray):
-    """(translations, quaternions xyzw, scales, decomposable mask) of (N, 4, 4) matrices;
-    a matrix that shears is not decomposable."""
+    """(translations, quaternions xyzw, scales, decomposable mask) of (N, 4, 4) matrices
+    (polar decomposition of the columns); a matrix that shears is not decomposable."""
     t = mats[:, :3, 3]
     a = mats[:, :3, :3]
     s = np.linalg.norm(a, axis=1)                      # column norms, (N, 3)
@@ -309,27 +340,26 @@ class _Writer:
         if p.placements is None:
             return self.node({"name": p.name, "mesh": self.mesh(
                 p.name, geometry, self.material(p.material, double_sided))})
-        mats = matrix_to_frame(p.placements, "gltf")
-        mats[:, :3, 3] *= self.scale
-        t, q, sc, ok = _trs_batch(mats)
+        count = len(p.placements)
+        t, q, sc, ok = _placements_trs(p.placements, self.scale)
         if p.instance_colors is None:
-            groups = [(None, np.arange(len(mats)))]
+            groups = [(None, np.arange(count))]
         else:
             groups = _colour_groups(p.instance_colors)
         if groups is None:        # many colours: per-instance colours on GPU instancing
             if ok.all():
                 return self._gpu_node(p.name, geometry, self.material(p.material, double_sided),
                                       t, q, sc, p.instance_colors)
-            groups = [(p.instance_colors[k], np.array([k])) for k in range(len(mats))]
-        meshes = np.zeros(len(mats), dtype=np.int64)
+            groups = [(p.instance_colors[k], np.array([k])) for k in range(count)]
+        meshes = np.zeros(count, dtype=np.int64)
         group_meshes = []
         for rgb, idx in groups:
             mi = self.mesh(p.name, geometry, self.material(p.material, double_sided, rgb))
             meshes[idx] = mi
             group_meshes.append(mi)
-        if len(mats) == 1 and ok[0]:
+        if count == 1 and ok[0]:
             entry = {"name": p.name, "mesh": int(meshes[0])}
-            _node_transform(entry, mats[0])
+            _node_transform(entry, _placement_matrix(p.placements[0], self.scale))
             return self.node(entry)
         parent = {"name": p.name, "children": []}
         root = self.node(parent)
@@ -345,7 +375,7 @@ class _Writer:
                                                  sc[rest], ok[rest]))
         parent["children"] += list(range(first, len(self.doc["nodes"])))
         for j in np.nonzero(~ok[rest])[0]:   # a shear: bake it into this instance's vertices
-            m = mats[rest[j]]
+            m = _placement_matrix(p.placements[rest[j]], self.scale)
             vv = v @ m[:3, :3].T + m[:3, 3]
             nn = n @ np.linalg.inv(m[:3, :3])
             nn /= np.maximum(np.linalg.norm(nn, axis=1, keepdims=True), 1e-300)
@@ -410,10 +440,12 @@ def _byte_normals(n: np.ndarray) -> np.ndarray:
 def _colour_groups(colors: np.ndarray):
     """[(rgb, instance indices)] per distinct colour, or None when there are more than
     COLOUR_MESHES_MAX of them (then the colours go on the instances, see the module)."""
-    q = np.round(np.clip(colors, 0, 1) * 1e6).astype(np.int64)   # 6 decimals, as written
-    key = (q[:, 0] * 1_000_001 + q[:, 1]) * 1_000_001 + q[:, 2]
-    if len(np.unique(key[:4096])) > COLOUR_MESHES_MAX:           # most sets end here
+    def keys(c):
+        q = np.round(np.clip(c, 0, 1) * 1e6).astype(np.int64)    # 6 decimals, as written
+        return q, (q[:, 0] * 1_000_001 + q[:, 1]) * 1_000_001 + q[:, 2]
+    if len(np.unique(keys(colors[:4096])[1])) > COLOUR_MESHES_MAX:   # most sets end here
         return None
+    q, key = keys(colors)
     uniq, first, inverse = np.unique(key, return_index=True, return_inverse=True)
     if len(uniq) > COLOUR_MESHES_MAX:
         return None

@@ -13,8 +13,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from . import ir
+from .diagnostics import LimitError
 from .mesh import (Evaluation, Evaluator, Quality, _batched_fields, _each_object,
-                   _object_name, _resolve_material, node_matrix)
+                   _object_name, _resolve_material, estimated_triangles, node_matrix, selected)
 
 # Edges whose faces meet at more than this angle (degrees) keep one normal per side:
 # a box's 90 degrees and the Sierpinski pyramid's 60 degrees stay sharp, while the
@@ -68,6 +69,7 @@ def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = 
     def one(ev, out, k, obj):
         name = _object_name(obj, k)
         parts: list = []
+        ev.display_max_triangles = max_triangles
         _display(ev, obj, np.eye(4), None, name, parts)
         if len(parts) == 1:
             parts[0].name = name
@@ -75,7 +77,46 @@ def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = 
             for p in parts:
                 p.group = name
         out.parts.extend(parts)
-    return _each_object(scene, quality, strict, progress, only, one, max_triangles)
+    if max_triangles is not None:
+        _check_display_budget(selected(scene, only), quality, max_triangles)
+    return _each_object(scene, quality, strict, progress, only, one, None)
+
+
+# The template fields by which instances may differ and stay one shared mesh
+# (Evaluator.template_and_placements).
+_INSTANCED_FIELDS = {ir.Sphere: {"center", "radius"}, ir.Box: {"corner1", "corner2"},
+                     ir.Cylinder: {"base", "cap", "radius"},
+                     ir.Cone: {"base", "cap", "base_radius", "cap_radius"}}
+
+
+def _shared_template(n: ir.InstanceSet) -> bool:
+    """Whether an instance set is (likely) written as one template mesh and placements."""
+    fields = set(_batched_fields(n.template))
+    return not fields or fields <= _INSTANCED_FIELDS.get(type(n.template), set())
+
+
+def display_triangles(n: ir.Node, q: Quality, defs: dict) -> float:
+    """An upper estimate of the triangles in the viewers' mesh of node `n`: an instance
+    set that shares one template mesh counts it once."""
+    if isinstance(n, ir.InstanceSet) and _shared_template(n):
+        return estimated_triangles(n.template, q, defs)
+    if isinstance(n, ir.CSG):
+        return sum(display_triangles(c, q, defs) for c in n.children)
+    return estimated_triangles(n, q, defs)
+
+
+def _check_display_budget(objects, q: Quality, max_triangles: int) -> None:
+    total, defs = 0.0, {}
+    for _, obj in objects:
+        total += display_triangles(obj, q, defs)
+        if total > max_triangles:
+            _over_budget(total, max_triangles, obj.span)
+
+
+def _over_budget(total, max_triangles, span):
+    raise LimitError(f"the mesh output would have about {total:.3g} triangles, more than "
+                     f"the limit of {max_triangles} (lower --segments or --fa, or raise it "
+                     "with --max-triangles)", span)
 
 
 def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, parts):
@@ -104,8 +145,15 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
             colors = None
             if _material_varies(tmat):   # one colour per instance, on the placements
                 colors, tmat = _instance_colors(tmat, n.count)
-            parts.append(Part(n.name or name, v, f, tmat, m @ mats, n.span, nrm, colors))
+            if not (mats.flags.writeable and np.array_equal(m, np.eye(4))):
+                mats = m @ mats             # (a set at the origin keeps its own array)
+            parts.append(Part(n.name or name, v, f, tmat, mats, n.span, nrm, colors))
             return
+        limit = getattr(ev, "display_max_triangles", None)
+        if limit is not None:   # written out one by one after all: its full count
+            total = n.count * estimated_triangles(t, ev.quality, {})
+            if total > limit:
+                _over_budget(total, limit, n.span)
         for k in range(n.count):
             s = ev.solid(t, k)
             if s is not None:

@@ -117,7 +117,10 @@ def node_matrix(node: ir.Node, index: int | None = None) -> np.ndarray:
 
 
 def node_matrices(node: ir.Node, count: int) -> np.ndarray:
-    """(count, 4, 4): a node's transforms for every instance, vectorised."""
+    """(count, 4, 4): a node's transforms for every instance, vectorised (a read-only
+    view of one identity when the node has none)."""
+    if not node.transforms:
+        return np.broadcast_to(np.eye(4), (count, 4, 4))
     out = np.broadcast_to(np.eye(4), (count, 4, 4)).copy()
     for t in node.transforms:
         v = np.asarray(t.value, dtype=float)
@@ -355,10 +358,11 @@ class Evaluator:
             r = np.broadcast_to(np.asarray(t.radius, dtype=float), (n.count,))
             c = np.broadcast_to(np.asarray(t.center, dtype=float), (n.count, 3))
             unit = m3d.Manifold.sphere(1.0, self.quality.circle(float(r.max())))
-            place = np.broadcast_to(np.eye(4), (n.count, 4, 4)).copy()
+            place = np.zeros((n.count, 4, 4))
             place[:, 0, 0] = place[:, 1, 1] = place[:, 2, 2] = r
             place[:, :3, 3] = c
-            return unit, mats @ place
+            place[:, 3, 3] = 1
+            return unit, place if not t.transforms else mats @ place
         if isinstance(t, ir.Box) and set(fields) <= {"corner1", "corner2"}:
             a = np.broadcast_to(np.asarray(t.corner1, dtype=float), (n.count, 3))
             b = np.broadcast_to(np.asarray(t.corner2, dtype=float), (n.count, 3))
@@ -399,7 +403,7 @@ class Evaluator:
         place[:, :3, :3] = _frames_to(axis / length[:, None]) * \
             np.stack([size, size, length], axis=1)[:, None, :]
         place[:, :3, 3] = base
-        return unit, mats @ place
+        return unit, place if not t.transforms else mats @ place
 
     def instances(self, n: ir.InstanceSet):
         """All instances unioned into one Manifold (for printing and for CSG)."""
@@ -565,9 +569,9 @@ _LARGEST_COORDINATE = float(np.finfo(np.float32).max) / 16
 
 def _check_coordinates(parts, solids, obj: ir.Node) -> None:
     """Refuse an object whose mesh coordinates overflow (e.g. a radius of 1e300)."""
-    def bad(a):
+    def bad(a):   # min and max are NaN if any value is (and make no temporary array)
         a = np.asarray(a)
-        return a.size and not (np.all(np.isfinite(a)) and np.abs(a).max() <= _LARGEST_COORDINATE)
+        return a.size and not (-_LARGEST_COORDINATE <= a.min() and a.max() <= _LARGEST_COORDINATE)
     for p in parts:
         if bad(p.vertices) or (p.placements is not None and bad(p.placements)):
             break

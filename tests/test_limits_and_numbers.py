@@ -89,15 +89,23 @@ def test_tessellation_options_are_bounded(option, scene_file, tmp_path):
 
 
 def test_a_mesh_output_is_refused_before_it_is_built_when_too_many_triangles(scene_file, tmp_path):
-    # 100 000 per-instance-coloured spheres of 64 segments: about 2e8 triangles (baked
-    # into one mesh, this was a MemoryError).
+    # 100 000 per-instance-coloured spheres of 64 segments: about 2e8 triangles in one
+    # printable solid (this was a MemoryError); a glb shares one sphere mesh among them.
     scene = scene_file(HEAD + "objects:\n  - repeat: {i: {from: 1, to: 100000}}\n"
                        "    sphere: {radius: 1, center: [i, 0, 0]}\n    material: [i/100000, 0, 0]\n")
-    for target in ("glb", "stl"):
-        r = run_cli(scene, "-t", target, "-o", str(tmp_path / f"out.{target}"), "--segments", "64")
-        assert r.returncode == 2, r.stderr
-        assert r.stderr.startswith(f"{scene}:5:5: error: the mesh output would have about 2.05e+08 "
-                                   "triangles, more than the limit of 20000000"), r.stderr
-    r = run_cli(scene, "-t", "glb", "-o", str(tmp_path / "small.glb"), "--segments", "8",
-                "--max-triangles", "4000000")
+    r = run_cli(scene, "-t", "stl", "-o", str(tmp_path / "out.stl"), "--segments", "64")
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith(f"{scene}:5:5: error: the mesh output would have about 2.05e+08 "
+                               "triangles, more than the limit of 20000000"), r.stderr
+    r = run_cli(scene, "-t", "glb", "-o", str(tmp_path / "out.glb"), "--segments", "64")
     assert r.returncode == 0, r.stderr
+    # tori of 100 000 sizes are meshed one by one for a viewer too: refused
+    tori = scene_file(HEAD + "objects:\n  - repeat: {i: {from: 1, to: 100000}}\n"
+                      "    torus: {major: 1 + i/100000, minor: 0.5}\n", "tori.yaml")
+    r = run_cli(tori, "-t", "glb", "-o", str(tmp_path / "tori.glb"), "--segments", "64")
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith(f"{tori}:5:5: error: the mesh output would have about "), r.stderr
+    # the shared sphere counts once (2 048 triangles): a limit below that refuses it
+    r = run_cli(scene, "-t", "glb", "-o", str(tmp_path / "small.glb"), "--segments", "64",
+                "--max-triangles", "2000")
+    assert r.returncode == 2 and "about 2.05e+03 triangles" in r.stderr, r.stderr
