@@ -21,7 +21,7 @@ import numpy as np
 
 from gencompile import ir
 from gencompile.mesh import FRAMES, matrix_to_frame, to_frame
-from gencompile.pbr import diffuse_weight, pbr
+from gencompile.pbr import ambient_weight, diffuse_weight, pbr
 from gencompile.text import source_name
 
 from . import _meshio
@@ -236,7 +236,8 @@ def build(scene: ir.Scene, options: dict):
         doc["nodes"][group_node]["children"].append(node)
 
     _camera(scene, doc, roots, scale, warnings)
-    _lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(parts))
+    lit = [p for p in parts if not _self_lit(p.material, scene.default_finish)]
+    _lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(lit or parts))
     _surroundings(scene, doc)
     if w.extensions:
         doc["extensionsUsed"] = sorted(w.extensions)
@@ -437,6 +438,11 @@ def _byte_normals(n: np.ndarray) -> np.ndarray:
     return out
 
 
+def _self_lit(material, default_finish) -> bool:
+    """Whether a material glows by itself (stars, a sky), so lights do not show on it."""
+    return any(pbr(material, default_finish).emissive)
+
+
 def _colour_groups(colors: np.ndarray):
     """[(rgb, instance indices)] per distinct colour, or None when there are more than
     COLOUR_MESHES_MAX of them (then the colours go on the instances, see the module)."""
@@ -541,7 +547,10 @@ def _lights(scene, doc, roots, scale, extensions, bounds):
 
 def _surroundings(scene, doc):
     """The background and ambient light, which glTF has no place for, kept as the
-    scene's `extras` for tools that want them (viewers ignore them)."""
+    scene's `extras` for tools that want them (viewers ignore them). `ambient` is the
+    uniform light POV-Ray's ambient term adds: the default finish's ambient times the
+    ambient light (0.1 x white unless set), which a viewer's environment of that radiance
+    reproduces."""
     extras = {}
     if scene.background is not None:
         extras["background"] = [round(float(x), 6) for x in
@@ -549,5 +558,7 @@ def _surroundings(scene, doc):
     ambient = scene.settings.ambient_light if scene.settings is not None else None
     if ambient is not None:
         extras["ambient_light"] = [round(float(x), 6) for x in np.broadcast_to(ambient.rgb, (3,))]
-    if extras:
-        doc["scenes"][0]["extras"] = extras
+    light = np.broadcast_to(ambient.rgb, (3,)) if ambient is not None else np.ones(3)
+    extras["ambient"] = [round(float(x), 6) for x in
+                         np.clip(light, 0, None) * ambient_weight(scene.default_finish)]
+    doc["scenes"][0]["extras"] = extras

@@ -5,12 +5,17 @@ The table (also in the README):
 | scene                                   | PBR                                            |
 |-----------------------------------------|------------------------------------------------|
 | pigment colour (a pattern: its mean)    | base colour; alpha = 1 - transmit              |
-| finish `metallic`, or a metal library   | metallic 1                                     |
+| finish `metallic`, or a metal library   | metallic r / (r + d'): reflection r, d' = diffuse x 3 / (brilliance + 2) |
 | otherwise finish `reflection` r         | metallic r (a mirror-like dielectric reads as metal) |
 | finish `specular` 0 and `phong` 0       | roughness 1 and specular 0 (matte, no highlight: KHR_materials_specular) |
 | otherwise finish `roughness` p          | roughness sqrt(p), clamped to [0.05, 1]        |
 | self-lit (ambient 1, diffuse 0)         | emissive = base colour, base colour black      |
 | no material                             | white, matte (POV-Ray has no default pigment colour; white reads best) |
+
+POV-Ray's metal finishes keep a diffuse part (F_MetalE: diffuse 0.7, brilliance 6,
+reflection 0.8); a PBR material blends a diffuse and a metal part by `metallic`, so that
+is the reflection's share. Brilliance b narrows the diffuse lobe to cos^b: a sphere lit
+head-on then reflects 3 / (b + 2) of the light a Lambertian one does, hence d'.
 """
 from __future__ import annotations
 
@@ -55,7 +60,10 @@ def pbr(m: ir.Material | None, default_finish: ir.Finish | None = None) -> PBR:
     metallic_kw = bool(_get(fin, POV_DEFAULT, "metallic"))
     reflection = float(_get(fin, POV_DEFAULT, "reflection"))
     if metallic_kw or (m is not None and m.library in METAL_LIBRARY):
-        metallic = 1.0
+        diffuse = float(_get(fin, POV_DEFAULT, "diffuse")) * 3 / (
+            2 + max(float(_get(fin, POV_DEFAULT, "brilliance")), 0.0))
+        metallic = float(np.clip(reflection / (reflection + diffuse), 0, 1)) \
+            if reflection + diffuse > 0 else 1.0
     else:
         metallic = float(np.clip(reflection, 0, 1))
     specular = float(_get(fin, POV_DEFAULT, "specular")) + float(_get(fin, POV_DEFAULT, "phong"))
@@ -77,3 +85,9 @@ def diffuse_weight(default_finish: ir.Finish | None = None) -> float:
     """The `diffuse` of the scene's default finish (POV-Ray's 0.6 unless `default` sets
     one): how much of a light's colour a surface of the scene typically reflects."""
     return float(_get(default_finish, POV_DEFAULT, "diffuse"))
+
+
+def ambient_weight(default_finish: ir.Finish | None = None) -> float:
+    """The `ambient` of the scene's default finish (POV-Ray's 0.1 unless `default` sets
+    one): the share of the ambient light a surface of the scene reflects."""
+    return max(float(_get(default_finish, POV_DEFAULT, "ambient")), 0.0)

@@ -107,7 +107,9 @@ def test_instance_set_shares_one_mesh():
 def test_materials_map_to_pbr_and_names_come_from_the_yaml():
     doc = glb_json(gencompile.compile(os.path.join(ROOT, "examples/thesis/fig04.yaml"), "glb"))
     (chrome,) = [m for m in doc["materials"] if m["name"] == "Chrome_Metal"]
-    assert chrome["pbrMetallicRoughness"]["metallicFactor"] == 1
+    # metallic: the reflection's share, r / (r + diffuse x 3 / (brilliance + 2))
+    assert chrome["pbrMetallicRoughness"]["metallicFactor"] == pytest.approx(
+        0.15 / (0.15 + 0.7 * 3 / 10), abs=1e-6)
     assert chrome["pbrMetallicRoughness"]["baseColorFactor"][:3] == [0.658824] * 3
     assert any(n.get("name") == "egb_part" for n in doc["nodes"])
     doc = glb_json(gencompile.compile(os.path.join(ROOT, "examples/thesis/fig03.yaml"), "glb"))
@@ -118,7 +120,8 @@ def test_materials_map_to_pbr_and_names_come_from_the_yaml():
                                 "  - sphere: {radius: 1}\n    material: {pigment: White, "
                                 "finish: {ambient: 1, diffuse: 0}}\n", "glb"))
     t5e, lit = doc["materials"]
-    assert t5e["pbrMetallicRoughness"]["metallicFactor"] == 1
+    assert t5e["pbrMetallicRoughness"]["metallicFactor"] == pytest.approx(   # F_MetalE
+        0.8 / (0.8 + 0.7 * 3 / 8), abs=1e-6)
     assert t5e["pbrMetallicRoughness"]["roughnessFactor"] == pytest.approx(math.sqrt(1 / 120), abs=1e-6)
     assert lit["emissiveFactor"] == [1, 1, 1]
 

@@ -164,8 +164,22 @@ def test_light_intensity_gives_povrays_illuminance_at_the_objects():
 def test_background_and_ambient_light_are_kept_as_scene_extras():
     doc, _ = glb_parts(example_glb("fig14"))
     assert doc["scenes"][0]["extras"]["background"] == [1, 1, 1]
+    assert doc["scenes"][0]["extras"]["ambient"] == [0.1, 0.1, 0.1]   # POV-Ray's ambient
     doc, _ = glb_parts(example_glb("radiosity"))
     assert doc["scenes"][0]["extras"]["ambient_light"] == [0, 0, 0]
+    assert doc["scenes"][0]["extras"]["ambient"] == [0, 0, 0]
+    doc, _ = glb_parts(compile_text(
+        "settings: {ambient_light: [1, 0.5, 0]}\ndefault: {finish: {ambient: 0.2}}\n"
+        "objects:\n  - sphere: {radius: 1}\n", "glb"))
+    assert doc["scenes"][0]["extras"]["ambient"] == [0.2, 0.1, 0]
+
+
+def test_lights_are_scaled_to_the_lit_objects_not_to_a_self_lit_sky():
+    # fig18: the star sphere (radius 950, self-lit) would put the box's centre at the
+    # origin; the lights are scaled to the pyramid's box, whose centre is (0, 2.5, 0)
+    doc, _ = glb_parts(example_glb("fig18"))
+    white = doc["extensions"]["KHR_lights_punctual"]["lights"][1]   # at (-20, 20, 0)
+    assert white["intensity"] == pytest.approx(math.pi * 0.6 * (20 ** 2 + 17.5 ** 2), rel=1e-3)
 
 
 def test_matte_materials_have_no_highlight():

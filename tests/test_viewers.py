@@ -5,15 +5,23 @@ gencompile's own POV-Ray render of the same scene at the same size.
 How the comparison is made, at 160x120:
 * POV-Ray renders the scene's SDL with `+UA` (alpha output), leaving out its top-level
   infinite planes, which no mesh format holds; three.js renders the glb with the file's
-  own camera and lights only, three.js's defaults otherwise, on a transparent clear
-  colour; POV-Ray's background is made see-through (transmit 1) for the alpha channel. For scenes whose objects are metal (a material of metallicFactor >= 0.5),
-  three.js's neutral RoomEnvironment is the scene's environment, as model-viewer does
-  by default: a PBR metal under point lights alone is black in every viewer.
+  own camera and lights only, three.js's defaults otherwise (physical light units, sRGB
+  output, no tone mapping: as POV-Ray 3.7 writes a linear scene to sRGB), on a
+  transparent clear colour; POV-Ray's background is made see-through (transmit 1) for
+  the alpha channel.
+* Besides its lights, POV-Ray lights every surface with its ambient term: pigment x
+  ambient x ambient_light, a uniform light. three.js gets the same as its environment:
+  a uniform one of the radiance the file's `extras.ambient` gives (0.1 by default),
+  which lights a white matte surface to 0.1 exactly and is what metals reflect (a PBR
+  metal under point lights alone is black). Nothing else is added. (three.js's neutral
+  RoomEnvironment, which model-viewer uses, is a bright studio: it lights a white matte
+  surface to 1.5, fifteen times POV-Ray's ambient, and made features 1.67x and the
+  radiosity room 1.62x as bright as POV-Ray, their walls clipped.)
 * An object pixel is one whose alpha is above half. The silhouette IoU counts a pixel
   of one mask as matching when it lies within 2 pixels (a 5x5 dilation) of the other
   mask: |(A & dilate(B)) | (B & dilate(A))| / |A | B|; it must be at least 0.85.
 * Object brightness is the mean of (R + G + B) / 3 over the pixels both masks hold;
-  three.js's must be within a factor of 2 of POV-Ray's, or within 4 (of 255) of it
+  three.js's must be within a factor of 1.5 of POV-Ray's, or within 4 (of 255) of it
   for black objects, where a factor means nothing.
 """
 import dataclasses
@@ -44,11 +52,12 @@ NOT_COMPARABLE = {
 
 # Scenes whose silhouettes are compared but not their brightness, with the reason.
 BRIGHTNESS_NOT_COMPARABLE = {
-    "fig19": "metals that POV-Ray shows against black surroundings (the scene has no "
-             "background) reflect the test's bright neutral room in three.js: 2.1x",
-    "mirrored_box": "a mirror box (reflection 0.85, a metal in PBR) that reflects a dark "
-                    "inside in POV-Ray reflects the test's bright neutral room: 2.1x",
+    "radiosity": "radiosity's bounce light, and a light that does not fade across a room "
+                 "whose walls lie 1.4 to 4 units from it; a glTF point light falls off as "
+                 "1/d^2 and nothing bounces: 0.45x",
 }
+
+BRIGHTNESS_FACTOR = 1.5
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 NODE_READY = shutil.which("node") is not None and all(
@@ -92,19 +101,11 @@ def silhouette_iou(a: np.ndarray, b: np.ndarray) -> float:
     return float(((a & dilate(b)) | (b & dilate(a))).sum() / union.sum())
 
 
-def _metal(glb: str) -> bool:
-    data = open(glb, "rb").read()
-    length = int.from_bytes(data[12:16], "little")
-    doc = json.loads(data[20:20 + length])
-    return any(m.get("pbrMetallicRoughness", {}).get("metallicFactor", 0) >= 0.5
-               for m in doc.get("materials", []))
-
-
 def render_three(jobs: list, tmp) -> dict:
-    """Render [(glb, png, room)] in one Chromium session; {glb: result line}."""
+    """Render [(glb, png)] in one Chromium session; {glb: result line}."""
     job = tmp / "job.json"
     job.write_text(json.dumps({"width": WIDTH, "height": HEIGHT, "chromium": CHROMIUM,
-                               "scenes": [{"glb": g, "png": p, "room": r} for g, p, r in jobs]}))
+                               "scenes": [{"glb": g, "png": p} for g, p in jobs]}))
     r = subprocess.run(["node", os.path.join(ROOT, "tests", "threejs", "render.mjs"), str(job)],
                        capture_output=True, text=True, cwd=ROOT, timeout=900)
     lines = [json.loads(ln) for ln in r.stdout.splitlines() if ln.startswith("{")]
@@ -126,7 +127,7 @@ def renders(tmp_path_factory):
             sdl = backends.get("pov").emit(_as_meshes_hold_it(gencompile.build(path)), {})
             render_sdl(sdl, pov, WIDTH, HEIGHT, "draft", extra_args=["+UA"])
         three = str(tmp / f"{name}.three.png")
-        jobs.append((glb, three, _metal(glb)))
+        jobs.append((glb, three))
         out[name] = {"glb": glb, "pov": pov, "three": three}
     results = render_three(jobs, tmp)
     for v in out.values():
@@ -150,9 +151,13 @@ def test_three_js_shows_what_povray_shows(renders, name):
     both = pov_mask & three_mask
     pov_mean = float(pov_rgb[both].mean()) if both.any() else 0.0
     three_mean = float(three_rgb[both].mean()) if both.any() else 0.0
-    print(f"{name}: IoU {iou:.3f}, brightness POV-Ray {pov_mean:.1f}, three.js {three_mean:.1f}")
+    ratio = three_mean / pov_mean if pov_mean > 0 else float("inf")
+    print(f"{name}: IoU {iou:.3f}, brightness POV-Ray {pov_mean:.1f}, three.js {three_mean:.1f} "
+          f"({ratio:.2f}x)")
     assert iou >= 0.85, f"{name}: silhouette IoU {iou:.3f}"
     if name in BRIGHTNESS_NOT_COMPARABLE:
         return
-    assert pov_mean / 2 <= three_mean <= pov_mean * 2 or abs(three_mean - pov_mean) <= 4, \
-        f"{name}: object brightness {three_mean:.1f} in three.js, {pov_mean:.1f} in POV-Ray"
+    f = BRIGHTNESS_FACTOR
+    assert pov_mean / f <= three_mean <= pov_mean * f or abs(three_mean - pov_mean) <= 4, \
+        f"{name}: object brightness {three_mean:.1f} in three.js, {pov_mean:.1f} in POV-Ray: " \
+        f"{ratio:.2f}x (at most {f}x either way)"

@@ -1,6 +1,6 @@
 // Render glb files with three.js in headless Chromium, in one browser session.
 // usage: node render.mjs JOB.json   where JOB is {"width": W, "height": H, "chromium": path,
-//   "scenes": [{"glb": path, "png": path, "room": bool}]}; prints one JSON line per scene.
+//   "scenes": [{"glb": path, "png": path}]}; prints one JSON line per scene.
 import { readFileSync, writeFileSync, mkdtempSync, rmSync } from "node:fs";
 import { createServer } from "node:http";
 import { tmpdir } from "node:os";
@@ -54,8 +54,8 @@ try {
     errors.length = 0;
     const start = Date.now();
     try {
-      const r = await page.evaluate(([url, w, h, room]) => window.renderGlb(url, w, h, room),
-                                    [`${base}/glb/${i}.glb`, job.width, job.height, s.room || false]);
+      const r = await page.evaluate(([url, w, h]) => window.renderGlb(url, w, h),
+                                    [`${base}/glb/${i}.glb`, job.width, job.height]);
       writeFileSync(s.png, Buffer.from(r.png.split(",")[1], "base64"));
       console.log(JSON.stringify({ glb: s.glb, info: r.info, ms: Date.now() - start,
                                    messages: [...errors] }));
