@@ -91,9 +91,11 @@ def printable_arrays(solid, options: dict) -> tuple:
     return v[used], f
 
 
-def parts(scene, options):
+def parts(scene, options, instanced: bool = True):
+    """The viewers' parts; `instanced`: the file shares a template mesh among its
+    instances (glTF), so the triangle budget counts it once (OBJ writes each out)."""
     ev = display_parts(scene, quality(options), options.get("strict", False), progress(options),
-                       options.get("only"), options.get("max_triangles"))
+                       options.get("only"), options.get("max_triangles"), instanced)
     options.setdefault("warnings", []).extend(ev.warnings)
     return ev.parts
 

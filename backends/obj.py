@@ -30,7 +30,7 @@ def emit(scene, options: dict | None = None) -> dict:
         raise BackendError(f"the OBJ names its MTL file in an 'mtllib' line, which cannot hold "
                            f"'{stem}.mtl': choose an output file name without spaces, '#' or "
                            "control characters")
-    parts = _meshio.parts(scene, options)
+    parts = _meshio.parts(scene, options, instanced=False)   # instances written out
     materials: dict = {}
     obj = [f"# gencompile from {obj_comment(source_name(scene.source_file))}\n",
            f"mtllib {obj_token(stem)}.mtl\n"]

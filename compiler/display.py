@@ -60,11 +60,13 @@ def display_arrays(man, sphere: np.ndarray | None = None) -> tuple:
 
 
 def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,
-                  progress=None, only=None, max_triangles=None) -> Evaluation:
+                  progress=None, only=None, max_triangles=None,
+                  instanced: bool = True) -> Evaluation:
     """Meshes for viewers: unions kept as members, instance sets kept as placements.
 
     A top-level object that yields one part gives it its name; one that yields several
-    puts its name on their `group`.
+    puts its name on their `group`. The triangle budget counts a template shared by its
+    instances once when the file is `instanced` (glTF), each instance otherwise (OBJ).
     """
     def one(ev, out, k, obj):
         name = _object_name(obj, k)
@@ -77,6 +79,8 @@ def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = 
             for p in parts:
                 p.group = name
         out.parts.extend(parts)
+    if not instanced:   # every instance written out: the full count
+        return _each_object(scene, quality, strict, progress, only, one, max_triangles)
     if max_triangles is not None:
         _check_display_budget(selected(scene, only), quality, max_triangles)
     return _each_object(scene, quality, strict, progress, only, one, None)

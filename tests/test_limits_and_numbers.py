@@ -93,10 +93,11 @@ def test_a_mesh_output_is_refused_before_it_is_built_when_too_many_triangles(sce
     # printable solid (this was a MemoryError); a glb shares one sphere mesh among them.
     scene = scene_file(HEAD + "objects:\n  - repeat: {i: {from: 1, to: 100000}}\n"
                        "    sphere: {radius: 1, center: [i, 0, 0]}\n    material: [i/100000, 0, 0]\n")
-    r = run_cli(scene, "-t", "stl", "-o", str(tmp_path / "out.stl"), "--segments", "64")
-    assert r.returncode == 2, r.stderr
-    assert r.stderr.startswith(f"{scene}:5:5: error: the mesh output would have about 2.05e+08 "
-                               "triangles, more than the limit of 20000000"), r.stderr
+    for target in ("stl", "obj"):    # OBJ writes every instance out
+        r = run_cli(scene, "-t", target, "-o", str(tmp_path / f"out.{target}"), "--segments", "64")
+        assert r.returncode == 2, r.stderr
+        assert r.stderr.startswith(f"{scene}:5:5: error: the mesh output would have about "
+                                   "2.05e+08 triangles, more than the limit of 20000000"), r.stderr
     r = run_cli(scene, "-t", "glb", "-o", str(tmp_path / "out.glb"), "--segments", "64")
     assert r.returncode == 0, r.stderr
     # tori of 100 000 sizes are meshed one by one for a viewer too: refused
