@@ -2,7 +2,8 @@
 its own venv `.venv-blender`, which `make test` makes: its wheel pins a numpy that the
 project's does not match) imports every example's glb and obj (but the OBJ_TOO_BIG ones) with no warning and the
 objects, meshes, materials, cameras and lights the file holds; a Cycles render of fig03
-is as bright as POV-Ray's.
+(its world a uniform light of the file's extras.ambient, POV-Ray's ambient term) is
+within a factor of 1.5 of POV-Ray's brightness.
 """
 import json
 import os
@@ -125,4 +126,5 @@ def test_cycles_render_of_fig03_is_as_bright_as_povrays(fig03_renders):
     both = (pov[..., 3] > 127) & (cycles[..., 3] > 127)
     assert both.sum() > 0.9 * (pov[..., 3] > 127).sum()
     p, c = (img[..., :3].mean(axis=2)[both].mean() for img in (pov, cycles))
-    assert p / 2 <= c <= p * 2, (p, c)
+    print(f"fig03: brightness POV-Ray {p:.1f}, Cycles {c:.1f} ({c / p:.2f}x)")
+    assert p / 1.5 <= c <= p * 1.5, f"POV-Ray {p:.1f}, Cycles {c:.1f}: {c / p:.2f}x (at most 1.5x)"

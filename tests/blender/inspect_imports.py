@@ -58,6 +58,14 @@ def summary(path):
             "light_watts": sorted(round(o.data.energy, 3) for o in objs if o.type == "LIGHT")}
 
 
+def glb_ambient(path):
+    """The scene's extras.ambient of a glb (POV-Ray's ambient light), else black."""
+    with open(path, "rb") as f:
+        data = f.read()
+    doc = json.loads(data[20:20 + int.from_bytes(data[12:16], "little")])
+    return tuple(doc["scenes"][0].get("extras", {}).get("ambient", (0.0, 0.0, 0.0)))
+
+
 def render(path, out):
     # "Unitless": candela shown as web viewers show it (three.js, model-viewer: a
     # surface lit at 1 lux shows 1/pi of its albedo). Blender's default "Standard"
@@ -75,6 +83,14 @@ def render(path, out):
     scene.render.image_settings.file_format = "PNG"
     scene.render.image_settings.color_mode = "RGBA"
     scene.render.filepath = out
+    # The world: a uniform light of the file's extras.ambient, POV-Ray's ambient term
+    # (as the three.js test's environment), which lights a matte surface as it does.
+    world = bpy.data.worlds.new("ambient")
+    world.use_nodes = True
+    background = world.node_tree.nodes["Background"]
+    background.inputs["Color"].default_value = (*glb_ambient(path), 1.0)
+    background.inputs["Strength"].default_value = 1.0
+    scene.world = world
     captured(lambda: bpy.ops.render.render(write_still=True))
     print(json.dumps({"file": path, "png": out}))
 
