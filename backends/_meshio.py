@@ -8,6 +8,10 @@ import numpy as np
 from gencompile.diagnostics import Warning_
 from gencompile.display import display_parts
 from gencompile.mesh import Quality, print_solids, to_frame
+from gencompile.result import Result
+
+# What every mesh backend declares to gencompile.lowering: only finite solids.
+SUPPORTS = {"finite_only": True}
 
 UNITS = {"mm": "millimeter", "cm": "centimeter", "m": "meter", "in": "inch",
          "ft": "foot", "um": "micron"}
@@ -32,31 +36,36 @@ def progress(options: dict):
     return show
 
 
-def solids(scene, options):
+def result_of(result: Result | None) -> Result:
+    """The Result a backend reports into (a fresh one when the caller gave none)."""
+    return Result() if result is None else result
+
+
+def solids(scene, options, result: Result):
+    """The printable solids; their warnings and (when asked) the report go to `result`."""
     ev = print_solids(scene, quality(options), options.get("strict", False), progress(options),
                       options.get("only"), options.get("max_triangles"))
-    options.setdefault("warnings", []).extend(ev.warnings)
+    result.warnings.extend(ev.warnings)
     if options.get("report"):
         from gencompile.report import printability
-        options["report_data"] = printability(ev.solids, options.get("scale", 1.0),
-                                              options.get("min_wall", 0.8),
-                                              options.get("units", "mm"),
-                                              quality(options).fuse_contacts)
+        result.report = printability(ev.solids, options.get("scale", 1.0),
+                                     options.get("min_wall", 0.8), options.get("units", "mm"),
+                                     quality(options).fuse_contacts)
     return ev.solids
 
 
-def finish_report(options: dict) -> None:
+def finish_report(result: Result) -> None:
     """Give the report its `warnings`: every warning the compile prints, the file-level
     ones (such as float32 watertightness, known only once the file is written) and each
     object's."""
-    report = options.get("report_data")
+    report = result.report
     if report is None:
         return
-    report["warnings"] = [w.message for w in options.get("warnings", [])] + \
+    report["warnings"] = [w.message for w in result.warnings] + \
         [f"'{o['name']}': {w}" for o in report["objects"] for w in o["warnings"]]
 
 
-def printable_arrays(solid, options: dict) -> tuple:
+def printable_arrays(solid, options: dict, result: Result) -> tuple:
     """A solid's (vertices, triangles) as printers read them: z up, scaled, float32.
 
     STL stores float32 and slicers read 3MF into float32, so vertices that float32
@@ -85,18 +94,19 @@ def printable_arrays(solid, options: dict) -> tuple:
     edges = np.sort(f[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
     _, uses = np.unique(edges[:, 0] * int(used.sum()) + edges[:, 1], return_counts=True)
     if np.any(uses != 2):
-        options.setdefault("warnings", []).append(Warning_(
+        result.warnings.append(Warning_(
             f"'{solid.name}' is not watertight at the file's float32 precision "
             f"({int(np.sum(uses != 2))} edges)", solid.span))
     return v[used], f
 
 
-def parts(scene, options, instanced: bool = True):
-    """The viewers' parts; `instanced`: the file shares a template mesh among its
-    instances (glTF), so the triangle budget counts it once (OBJ writes each out)."""
+def parts(scene, options, result: Result, instanced: bool = True):
+    """The display parts; their warnings go to `result`. `instanced`: the file shares a
+    template mesh among its instances (glTF), so the triangle budget counts it once
+    (OBJ writes each out)."""
     ev = display_parts(scene, quality(options), options.get("strict", False), progress(options),
                        options.get("only"), options.get("max_triangles"), instanced)
-    options.setdefault("warnings", []).extend(ev.warnings)
+    result.warnings.extend(ev.warnings)
     return ev.parts
 
 

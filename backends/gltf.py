@@ -29,6 +29,8 @@ from . import _meshio
 NAME = "glb"
 EXTENSIONS = (".glb",)
 DESCRIPTION = "glTF 2.0 binary (y up, PBR materials, camera, KHR_lights_punctual)"
+# glTF has perspective cameras only: gencompile.lowering gives it the nearest one.
+SUPPORTS = dict(_meshio.SUPPORTS, cameras=("perspective",))
 
 # Instance sets at least this large use EXT_mesh_gpu_instancing (one node, binary
 # per-instance TRS); smaller ones get one node per instance, which every viewer reads.
@@ -49,15 +51,15 @@ FLAT_COS = 0.99999
 _UNIT_TOLERANCE = 0.006
 
 
-def emit(scene, options: dict | None = None) -> bytes:
+def emit(scene, options: dict | None = None, result=None) -> bytes:
     """The scene as a .glb."""
-    doc, blob = build(scene, {} if options is None else options)
+    doc, blob = build(scene, {} if options is None else options, _meshio.result_of(result))
     return glb_bytes(doc, blob)
 
 
-def emit_gltf(scene, options: dict | None = None) -> bytes:
+def emit_gltf(scene, options: dict | None = None, result=None) -> bytes:
     """The scene as a .gltf with its buffer embedded as a data URI."""
-    doc, blob = build(scene, {} if options is None else options)
+    doc, blob = build(scene, {} if options is None else options, _meshio.result_of(result))
     doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + \
         base64.b64encode(blob).decode("ascii")
     return (json.dumps(doc, indent=1, sort_keys=False) + "\n").encode()
@@ -213,11 +215,10 @@ def _look_at(eye, target, up):
     return m
 
 
-def build(scene: ir.Scene, options: dict):
-    """(glTF JSON document, binary buffer)."""
+def build(scene: ir.Scene, options: dict, result):
+    """(glTF JSON document, binary buffer); the camera is a perspective one (lowering)."""
     scale = float(options.get("scale", 1.0))
-    warnings = options.setdefault("warnings", [])
-    parts = _meshio.parts(scene, options)
+    parts = _meshio.parts(scene, options, result)
     w = _Writer(scene, options)
     doc, buf = w.doc, w.buf
     roots = doc["scenes"][0]["nodes"]
@@ -235,7 +236,7 @@ def build(scene: ir.Scene, options: dict):
             roots.append(group_node)
         doc["nodes"][group_node]["children"].append(node)
 
-    _camera(scene, doc, roots, scale, warnings)
+    _camera(scene, doc, roots, scale)
     lit = [p for p in parts if not _self_lit(p.material, scene.default_finish)]
     _lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(lit or parts))
     _surroundings(scene, doc)
@@ -458,9 +459,8 @@ def _colour_groups(colors: np.ndarray):
     return [(q[first[j]] / 1e6, np.nonzero(inverse == j)[0]) for j in range(len(uniq))]
 
 
-def _camera(scene, doc, roots, scale, warnings):
-    from gencompile.diagnostics import Warning_
-
+def _camera(scene, doc, roots, scale):
+    """The perspective camera (gencompile.lowering made any other kind perspective)."""
     c = scene.camera
     up = c.sky if c.sky is not None else (c.up if c.up is not None else np.array([0.0, 1, 0]))
     # Without `right`, the SDL fits the image's aspect ratio (POV-Ray's 1.33 at 4:3), so
@@ -469,17 +469,10 @@ def _camera(scene, doc, roots, scale, warnings):
     up_len = float(np.linalg.norm(c.up)) if c.up is not None else 1.0
     right_len = float(np.linalg.norm(c.right)) if c.right is not None else 1.33 * up_len
     aspect = right_len / up_len
-    if c.kind == "fisheye":
-        hfov = min(c.angle if c.angle is not None else 180.0, 150.0)
-        warnings.append(Warning_(f"glTF has no fisheye camera: written as the nearest "
-                                 f"perspective camera ({hfov:g} degrees across)", c.span))
-    elif c.angle is not None:
+    if c.angle is not None:
         hfov = c.angle
     else:
         hfov = math.degrees(2 * math.atan(right_len / 2))   # POV-Ray's direction length 1
-    if c.kind == "orthographic":
-        warnings.append(Warning_("the orthographic camera is written as a perspective one",
-                                 c.span))
     yfov = 2 * math.atan(math.tan(math.radians(hfov) / 2) / aspect)
     s = np.diag([1.0, 1.0, -1.0])
     world = _look_at(s @ c.location * scale, s @ c.look_at * scale, s @ up)

@@ -217,14 +217,13 @@ class Preview:
 
         self._publish(building=True, status="compiling", command=self.command_line(overrides))
         t0 = time.perf_counter()
-        warnings: list = []
         try:
             doc = gencompile.load(self.scene, self.limits)
             built = gencompile.build(doc, overrides, self.limits)
-            glb = gencompile.compile(doc, "glb", overrides, self.limits,
-                                     {"quality": quality_from(None, PREVIEW_FA, 0.0),
-                                      "gpu_instancing_min": PREVIEW_INSTANCING_MIN,
-                                      "warnings": warnings})
+            shown = gencompile.compile_result(doc, "glb", overrides, self.limits,
+                                              {"quality": quality_from(None, PREVIEW_FA, 0.0),
+                                               "gpu_instancing_min": PREVIEW_INSTANCING_MIN})
+            glb, warnings = shown.output, shown.warnings
         except GenCompileError as e:
             self._publish(status="error", building=False, diagnostics=e.format(source_of(e.span)))
             return
@@ -277,8 +276,7 @@ class Preview:
                 if not render or not view or render["build"] != view["build"]:
                     raise GenCompileError("the render of the current scene is not finished yet")
                 return self.files["render.png"]
-        out = gencompile.compile(self.scene, kind, overrides, self.limits,
-                                 {"stem": self.stem(), "warnings": []})
+        out = gencompile.compile(self.scene, kind, overrides, self.limits, {"stem": self.stem()})
         return out.encode("utf-8") if isinstance(out, str) else out
 
     def stem(self) -> str:

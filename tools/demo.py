@@ -81,15 +81,15 @@ def main() -> int:
         for target in ("stl", "3mf"):
             options = {"only": [part], "scale": scale, "report": True,
                        "quality": quality_from(None, 12.0, 0.0, fuse)}
-            gencompile.compile_to_file(rel, os.path.join(a.out, f"{part}.{target}"), target,
-                                       options=options)
-            for w in options["warnings"]:
+            result = gencompile.compile_to_file(rel, os.path.join(a.out, f"{part}.{target}"),
+                                                target, options=options)
+            for w in result.warnings:
                 text = f"{part}.{target}: " + w.format(source_of(w.span, {}))
                 if text not in printed:
                     printed.append(text)
         write_atomic(os.path.join(a.out, f"{part}.report.json"),
-                     json.dumps(options["report_data"], indent=2) + "\n")
-        reports.append("\n".join(printed + [format_report(options["report_data"])]))
+                     json.dumps(result.report, indent=2) + "\n")
+        reports.append("\n".join(printed + [format_report(result.report)]))
     progress(steps, steps, "done")
     print(f"{'scene':<16} {'compile s':>10} {'render s':>10} {'glb s':>8}")
     for name, c, r, g in rows:
