@@ -3,11 +3,12 @@
 Right-handed and y up: POV-Ray's z is negated and triangle winding reversed, so faces
 stay outward; curved surfaces have vertex normals (normalized bytes,
 KHR_mesh_quantization), flat-shaded faces none, which viewers shade flat (see
-_Writer.geometry). An instance set is one mesh shared by one node per instance (or one EXT_mesh_gpu_instancing node), its colours per instance kept
-(COLOUR_MESHES_MAX). Materials map to PBR by the table in gencompile.pbr, double-sided
-where the camera is inside the mesh; the camera becomes a perspective camera with the
-same vertical field of view; lights use KHR_lights_punctual, in candela by
-light_intensity's rule; background and ambient light go into the scene's extras.
+_Writer.geometry). An instance set is one mesh shared by one node per instance (or one
+EXT_mesh_gpu_instancing node), its colours per instance kept (COLOUR_MESHES_MAX).
+Materials map to PBR by the table in gencompile.pbr, double-sided where the camera is
+inside the mesh; the camera becomes a perspective camera with the same vertical field
+of view; lights use KHR_lights_punctual, in candela by light_intensity's rule;
+background and ambient light go into the scene's extras.
 """
 from __future__ import annotations
 
@@ -425,8 +426,7 @@ def _byte_normals(n: np.ndarray) -> np.ndarray:
     """Unit normals as normalized signed bytes, padded to 4 per vertex: of the 27 byte
     vectors around each rounded normal, the nearest in angle whose length is within the
     validator's tolerance of 1 (there always is one, at most 0.4 degrees away)."""
-    scaled = n * 127.0
-    base = np.round(scaled)
+    base = np.round(n * 127.0)
     offsets = np.array(np.meshgrid([0, -1, 1], [0, -1, 1], [0, -1, 1], indexing="ij")
                        ).reshape(3, -1).T                          # (27, 3), (0,0,0) first
     cand = np.clip(base[:, None, :] + offsets[None], -127, 127)    # (V, 27, 3)
