@@ -154,8 +154,8 @@ def test_three_js_shows_what_povray_shows(renders, name):
     pov_mean = float(pov_rgb[both].mean()) if both.any() else 0.0
     three_mean = float(three_rgb[both].mean()) if both.any() else 0.0
     ratio = three_mean / pov_mean if pov_mean > 0 else float("inf")
-    print(f"{name}: IoU {iou:.3f}, brightness POV-Ray {pov_mean:.1f}, three.js {three_mean:.1f} "
-          f"({ratio:.2f}x)")
+    print(f"{name}: IoU {iou:.3f}, brightness POV-Ray {pov_mean:.1f}, three.js {three_mean:.1f}"
+          + (f" ({ratio:.2f}x)" if pov_mean > 0 else ""))
     assert iou >= 0.85, f"{name}: silhouette IoU {iou:.3f}"
     if name in BRIGHTNESS_NOT_COMPARABLE:
         return
