@@ -319,7 +319,7 @@ def test_the_page_follows_saves_params_and_errors_in_chromium(tmp_path):
     proc, url = start_preview(scene, "--width", "160", "--height", "120")
     try:
         broken = SCENE.replace("radius: size}", "radius: size")
-        load, orbit, reset, dark, lit, blue, error, fixed, slider, glb, png = drive(url, scene, [
+        load, orbit, reset, studio, own, blue, error, fixed, slider, glb, png = drive(url, scene, [
             {"drag": [150, 40]},
             {"click": "#reset-camera"},
             {"click": "#environment"},
@@ -345,9 +345,9 @@ def test_the_page_follows_saves_params_and_errors_in_chromium(tmp_path):
         orbit["view"]["mean"] != load["view"]["mean"]
     assert reset["view"]["fraction"] == pytest.approx(load["view"]["fraction"], abs=1e-3)
     assert reset["view"]["mean"] == pytest.approx(load["view"]["mean"], abs=0.5)
-    # without the neutral environment only the glb's (not yet physical) lights are left
-    assert sum(dark["view"]["fgMean"]) < sum(lit["view"]["fgMean"]) - 30
-    assert lit["view"]["mean"] == pytest.approx(load["view"]["mean"], abs=0.5)
+    # the studio environment lights the view more than the scene's own ambient light
+    assert sum(studio["view"]["fgMean"]) > sum(own["view"]["fgMean"]) + 30
+    assert own["view"]["mean"] == pytest.approx(load["view"]["mean"], abs=0.5)
     # a save turns both views blue within 2 s
     assert blue["viewMs"] < 2000
     assert redness(blue["view"]["fgMean"]) < -40 and redness(blue["render"]["mean"]) < -40

@@ -18,7 +18,15 @@ const scene = new THREE.Scene();
 scene.background = new THREE.Color(0x20242a);
 const camera = new THREE.PerspectiveCamera(50, 4 / 3, 0.01, 1000);
 const controls = new OrbitControls(camera, renderer.domElement);
-const environment = new THREE.PMREMGenerator(renderer).fromScene(new RoomEnvironment(), 0.04).texture;
+// Two environments: the scene's own ambient light (uniform, of the radiance the glb's
+// `extras.ambient` gives, as POV-Ray's ambient term lights a surface: the default), and
+// three.js's studio RoomEnvironment, brighter, for looking at metals' shapes.
+const pmrem = new THREE.PMREMGenerator(renderer);
+const studio = pmrem.fromScene(new RoomEnvironment(), 0.04).texture;
+const white = new THREE.Scene();
+white.background = new THREE.Color(1, 1, 1);
+const uniform = pmrem.fromScene(white).texture;
+let sceneAmbient = 0.1;
 const loader = new GLTFLoader();
 let model = null;
 let wantedView = null;
@@ -36,7 +44,9 @@ function resize() {
 new ResizeObserver(resize).observe(view);
 
 function setEnvironment() {
-  scene.environment = $('environment').checked ? environment : null;
+  const useStudio = $('environment').checked;
+  scene.environment = useStudio ? studio : uniform;
+  scene.environmentIntensity = useStudio ? 1 : sceneAmbient;
   draw();
 }
 $('environment').addEventListener('change', setEnvironment);
@@ -89,7 +99,10 @@ async function loadView(v) {
     const first = model === null;
     if (model) { scene.remove(model); dispose(model); }
     model = gltf.scene;
+    const ambient = (gltf.parser.json.scenes[0].extras || {}).ambient || [0, 0, 0];
+    sceneAmbient = (ambient[0] + ambient[1] + ambient[2]) / 3;
     scene.add(model);
+    setEnvironment();
     if (first) resetCamera();
     draw();
     view.dataset.build = String(v.build);
