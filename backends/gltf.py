@@ -1,12 +1,14 @@
 """glTF 2.0, as .gltf (JSON with an embedded buffer) or .glb (binary).
 
 Right-handed and y up: POV-Ray's z is negated and triangle winding reversed, so faces
-stay outward; every mesh has vertex normals. An instance set is one mesh shared by one
-node per instance (or one EXT_mesh_gpu_instancing node), its colours per instance kept
-(COLOUR_MESHES_MAX). Materials map to PBR by the table in gencompile.pbr, double-sided
-where the camera is inside the mesh; the camera becomes a perspective camera with the
-same vertical field of view; lights use KHR_lights_punctual, in candela by
-light_intensity's rule; background and ambient light go into the scene's extras.
+stay outward; curved surfaces have vertex normals (normalized bytes,
+KHR_mesh_quantization), flat-shaded faces none, which viewers shade flat (see
+_Writer.geometry). An instance set is one mesh shared by one node per instance (or one
+EXT_mesh_gpu_instancing node), its colours per instance kept (COLOUR_MESHES_MAX).
+Materials map to PBR by the table in gencompile.pbr, double-sided where the camera is
+inside the mesh; the camera becomes a perspective camera with the same vertical field
+of view; lights use KHR_lights_punctual, in candela by light_intensity's rule;
+background and ambient light go into the scene's extras.
 """
 from __future__ import annotations
 
@@ -19,8 +21,8 @@ from dataclasses import replace
 import numpy as np
 
 from gencompile import ir
-from gencompile.mesh import matrix_to_frame, to_frame
-from gencompile.pbr import diffuse_weight, pbr
+from gencompile.mesh import FRAMES, matrix_to_frame, to_frame
+from gencompile.pbr import ambient_weight, diffuse_weight, pbr
 from gencompile.text import source_name
 
 from . import _meshio
@@ -42,7 +44,12 @@ GPU_INSTANCING_MIN = 100_000
 COLOUR_MESHES_MAX = 64
 
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
-_FLOAT, _UINT32 = 5126, 5125
+_BYTE, _FLOAT, _UINT32 = 5120, 5126, 5125
+
+# A face is shaded flat when each of its vertex normals is within this cosine of its own.
+FLAT_COS = 0.99999
+# Byte normals' lengths stay this close to 1: the glTF-Validator flags |1 - length| > 0.00674.
+_UNIT_TOLERANCE = 0.006
 
 
 def emit(scene, options: dict | None = None, result=None) -> bytes:
@@ -75,7 +82,11 @@ class _Buffer:
         self.views: list = []
         self.accessors: list = []
 
-    def add(self, array: np.ndarray, target: int, kind: str, ctype: int, minmax=False) -> int:
+    def add(self, array: np.ndarray, target: int, kind: str, ctype: int, minmax=False,
+            stride: int | None = None) -> int:
+        """An accessor of `array`'s rows in a new buffer view. With `stride` (bytes per
+        row, when the rows are padded: `array` holds the padding), the accessor reads
+        the first columns of each row as normalized integers."""
         data = np.ascontiguousarray(array).tobytes()
         pad = -self.size % 4
         if pad:
@@ -83,10 +94,14 @@ class _Buffer:
             self.size += pad
         self.views.append({"buffer": 0, "byteOffset": self.size, "byteLength": len(data),
                            "target": target})
+        if stride is not None:
+            self.views[-1]["byteStride"] = stride
         self.chunks.append(data)
         self.size += len(data)
         acc = {"bufferView": len(self.views) - 1, "componentType": ctype,
                "count": int(array.shape[0] if kind != "SCALAR" else array.size), "type": kind}
+        if stride is not None:
+            acc["normalized"] = True
         if minmax:
             acc["min"] = [float(x) for x in array.min(axis=0)]
             acc["max"] = [float(x) for x in array.max(axis=0)]
@@ -110,9 +125,40 @@ def _node_transform(node: dict, m: np.ndarray) -> bool:
     return True
 
 
+def _placement_matrix(m: np.ndarray, scale: float) -> np.ndarray:
+    """A placement (scene frame) as a 4x4 matrix in glTF's frame and units."""
+    m = matrix_to_frame(m, "gltf")
+    m[..., :3, 3] *= scale
+    return m
+
+
+def _placements_trs(placements: np.ndarray, scale: float):
+    """_trs_batch of (N, 4, 4) placements in glTF's frame and units. Those that only
+    scale and move (a sphere set's) keep their scales, and their translations have z
+    negated, without the (N, 4, 4) matrices being converted."""
+    plain = _scale_and_move(placements)
+    t = placements[:, :3, 3] * (np.diag(FRAMES["gltf"]) * scale)
+    s = np.stack([placements[:, 0, 0], placements[:, 1, 1], placements[:, 2, 2]], axis=1)
+    q = np.zeros((len(placements), 4))
+    q[:, 3] = 1
+    ok = np.ones(len(placements), dtype=bool)
+    if not plain.all():
+        rest = ~plain
+        _, q[rest], s[rest], ok[rest] = _trs_batch(_placement_matrix(placements[rest], scale))
+    return t, q, s, ok
+
+
+def _scale_and_move(mats: np.ndarray) -> np.ndarray:
+    """Which (N, 4, 4) matrices have a 3x3 part that is diagonal and positive."""
+    plain = (mats[:, 0, 0] > 0) & (mats[:, 1, 1] > 0) & (mats[:, 2, 2] > 0)
+    for i, j in ((0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)):
+        plain &= mats[:, i, j] == 0
+    return plain
+
+
 def _trs_batch(mats: np.ndarray):
-    """(translations, quaternions xyzw, scales, decomposable mask) of (N, 4, 4) matrices;
-    a matrix that shears is not decomposable."""
+    """(translations, quaternions xyzw, scales, decomposable mask) of (N, 4, 4) matrices
+    (polar decomposition of the columns); a matrix that shears is not decomposable."""
     t = mats[:, :3, 3]
     a = mats[:, :3, :3]
     s = np.linalg.norm(a, axis=1)                      # column norms, (N, 3)
@@ -192,7 +238,8 @@ def build(scene: ir.Scene, options: dict, result):
         doc["nodes"][group_node]["children"].append(node)
 
     _camera(scene, doc, roots, scale)
-    _lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(parts))
+    lit = [p for p in parts if not _self_lit(p.material, scene.default_finish)]
+    _lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(lit or parts))
     _surroundings(scene, doc)
     if w.extensions:
         doc["extensionsUsed"] = sorted(w.extensions)
@@ -249,19 +296,39 @@ class _Writer:
             self.doc["materials"].append(entry)
         return self._materials[key]
 
-    def geometry(self, v, f, n) -> dict:
-        """A primitive's attributes and indices in the buffer (shared by meshes)."""
-        buf = self.buf
-        return {"attributes": {
-            "POSITION": buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT, minmax=True),
-            "NORMAL": buf.add(n.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT)},
-            "indices": buf.add(f.astype(np.uint32).ravel(), _ELEMENT_ARRAY_BUFFER, "SCALAR",
-                               _UINT32)}
+    def geometry(self, v, f, n) -> list:
+        """A mesh's primitives (attributes and indices in the buffer, shared by meshes).
 
-    def mesh(self, name, geometry: dict, material: int) -> int:
+        Faces shaded flat (all three vertex normals are the face's) go into a primitive
+        without normals and with its corners welded, which viewers shade flat, as glTF
+        asks of them; the rest into one with normals, as normalized bytes
+        (KHR_mesh_quantization). So normals cost 4 bytes per vertex of curved surfaces.
+        """
+        flat = _flat_faces(v, f, n)
+        primitives = []
+        if not flat.all():
+            used, ff = np.unique(f[~flat], return_inverse=True)
+            primitives.append(self._primitive(v[used], ff.reshape(-1, 3), n[used]))
+        if flat.any():
+            vv, ff = _weld(v.astype(np.float32), f[flat])
+            primitives.append(self._primitive(vv, ff, None))
+        return primitives
+
+    def _primitive(self, v, f, n) -> dict:
+        buf = self.buf
+        attrs = {"POSITION": buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT,
+                                     minmax=True)}
+        if n is not None:
+            attrs["NORMAL"] = buf.add(_byte_normals(n), _ARRAY_BUFFER, "VEC3", _BYTE, stride=4)
+            self.extensions.add("KHR_mesh_quantization")
+            self.required.add("KHR_mesh_quantization")   # byte normals are not core glTF
+        return {"attributes": attrs, "indices": buf.add(
+            f.astype(np.uint32).ravel(), _ELEMENT_ARRAY_BUFFER, "SCALAR", _UINT32)}
+
+    def mesh(self, name, geometry: list, material: int) -> int:
         self.doc["meshes"].append({"name": name, "primitives": [
-            {"attributes": dict(geometry["attributes"]), "indices": geometry["indices"],
-             "material": material}]})
+            {"attributes": dict(p["attributes"]), "indices": p["indices"], "material": material}
+            for p in geometry]})
         return len(self.doc["meshes"]) - 1
 
     def node(self, entry: dict) -> int:
@@ -276,27 +343,26 @@ class _Writer:
         if p.placements is None:
             return self.node({"name": p.name, "mesh": self.mesh(
                 p.name, geometry, self.material(p.material, double_sided))})
-        mats = matrix_to_frame(p.placements, "gltf")
-        mats[:, :3, 3] *= self.scale
-        t, q, sc, ok = _trs_batch(mats)
+        count = len(p.placements)
+        t, q, sc, ok = _placements_trs(p.placements, self.scale)
         if p.instance_colors is None:
-            groups = [(None, np.arange(len(mats)))]
+            groups = [(None, np.arange(count))]
         else:
             groups = _colour_groups(p.instance_colors)
         if groups is None:        # many colours: per-instance colours on GPU instancing
             if ok.all():
                 return self._gpu_node(p.name, geometry, self.material(p.material, double_sided),
                                       t, q, sc, p.instance_colors)
-            groups = [(p.instance_colors[k], np.array([k])) for k in range(len(mats))]
-        meshes = np.zeros(len(mats), dtype=np.int64)
+            groups = [(p.instance_colors[k], np.array([k])) for k in range(count)]
+        meshes = np.zeros(count, dtype=np.int64)
         group_meshes = []
         for rgb, idx in groups:
             mi = self.mesh(p.name, geometry, self.material(p.material, double_sided, rgb))
             meshes[idx] = mi
             group_meshes.append(mi)
-        if len(mats) == 1 and ok[0]:
+        if count == 1 and ok[0]:
             entry = {"name": p.name, "mesh": int(meshes[0])}
-            _node_transform(entry, mats[0])
+            _node_transform(entry, _placement_matrix(p.placements[0], self.scale))
             return self.node(entry)
         parent = {"name": p.name, "children": []}
         root = self.node(parent)
@@ -312,7 +378,7 @@ class _Writer:
                                                  sc[rest], ok[rest]))
         parent["children"] += list(range(first, len(self.doc["nodes"])))
         for j in np.nonzero(~ok[rest])[0]:   # a shear: bake it into this instance's vertices
-            m = mats[rest[j]]
+            m = _placement_matrix(p.placements[rest[j]], self.scale)
             vv = v @ m[:3, :3].T + m[:3, 3]
             nn = n @ np.linalg.inv(m[:3, :3])
             nn /= np.maximum(np.linalg.norm(nn, axis=1, keepdims=True), 1e-300)
@@ -341,13 +407,52 @@ class _Writer:
                           "extensions": {"EXT_mesh_gpu_instancing": {"attributes": attrs}}})
 
 
+def _flat_faces(v: np.ndarray, f: np.ndarray, n: np.ndarray) -> np.ndarray:
+    """Which triangles have all three vertex normals equal to their own (FLAT_COS)."""
+    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    length = np.linalg.norm(fn, axis=1, keepdims=True)
+    fn = fn / np.where(length > 0, length, 1)
+    cos = np.einsum("tkc,tc->tk", n[f], fn)
+    return (length[:, 0] > 0) & np.all(cos > FLAT_COS, axis=1)
+
+
+def _weld(v: np.ndarray, f: np.ndarray):
+    """(distinct positions among those `f` uses, `f` re-indexed to them)."""
+    uniq, inverse = np.unique(v[f.ravel()], axis=0, return_inverse=True)
+    return uniq, inverse.reshape(-1, 3)
+
+
+def _byte_normals(n: np.ndarray) -> np.ndarray:
+    """Unit normals as normalized signed bytes, padded to 4 per vertex: of the 27 byte
+    vectors around each rounded normal, the nearest in angle whose length is within the
+    validator's tolerance of 1 (there always is one, at most 0.4 degrees away)."""
+    base = np.round(n * 127.0)
+    offsets = np.array(np.meshgrid([0, -1, 1], [0, -1, 1], [0, -1, 1], indexing="ij")
+                       ).reshape(3, -1).T                          # (27, 3), (0,0,0) first
+    cand = np.clip(base[:, None, :] + offsets[None], -127, 127)    # (V, 27, 3)
+    length = np.linalg.norm(cand, axis=2)
+    cos = np.einsum("vkc,vc->vk", cand, n) / np.maximum(length, 1e-9)
+    cos[np.abs(length / 127.0 - 1) > _UNIT_TOLERANCE] = -2
+    best = cand[np.arange(len(n)), np.argmax(cos, axis=1)]
+    out = np.zeros((len(n), 4), dtype=np.int8)
+    out[:, :3] = best
+    return out
+
+
+def _self_lit(material, default_finish) -> bool:
+    """Whether a material glows by itself (stars, a sky), so lights do not show on it."""
+    return any(pbr(material, default_finish).emissive)
+
+
 def _colour_groups(colors: np.ndarray):
     """[(rgb, instance indices)] per distinct colour, or None when there are more than
     COLOUR_MESHES_MAX of them (then the colours go on the instances, see the module)."""
-    q = np.round(np.clip(colors, 0, 1) * 1e6).astype(np.int64)   # 6 decimals, as written
-    key = (q[:, 0] * 1_000_001 + q[:, 1]) * 1_000_001 + q[:, 2]
-    if len(np.unique(key[:4096])) > COLOUR_MESHES_MAX:           # most sets end here
+    def keys(c):
+        q = np.round(np.clip(c, 0, 1) * 1e6).astype(np.int64)    # 6 decimals, as written
+        return q, (q[:, 0] * 1_000_001 + q[:, 1]) * 1_000_001 + q[:, 2]
+    if len(np.unique(keys(colors[:4096])[1])) > COLOUR_MESHES_MAX:   # most sets end here
         return None
+    q, key = keys(colors)
     uniq, first, inverse = np.unique(key, return_index=True, return_inverse=True)
     if len(uniq) > COLOUR_MESHES_MAX:
         return None
@@ -435,7 +540,10 @@ def _lights(scene, doc, roots, scale, extensions, bounds):
 
 def _surroundings(scene, doc):
     """The background and ambient light, which glTF has no place for, kept as the
-    scene's `extras` for tools that want them (viewers ignore them)."""
+    scene's `extras` for tools that want them (viewers ignore them). `ambient` is the
+    uniform light POV-Ray's ambient term adds: the default finish's ambient times the
+    ambient light (0.1 x white unless set), which a viewer's environment of that radiance
+    reproduces."""
     extras = {}
     if scene.background is not None:
         extras["background"] = [round(float(x), 6) for x in
@@ -443,5 +551,7 @@ def _surroundings(scene, doc):
     ambient = scene.settings.ambient_light if scene.settings is not None else None
     if ambient is not None:
         extras["ambient_light"] = [round(float(x), 6) for x in np.broadcast_to(ambient.rgb, (3,))]
-    if extras:
-        doc["scenes"][0]["extras"] = extras
+    light = np.broadcast_to(ambient.rgb, (3,)) if ambient is not None else np.ones(3)
+    extras["ambient"] = [round(float(x), 6) for x in
+                         np.clip(light, 0, None) * ambient_weight(scene.default_finish)]
+    doc["scenes"][0]["extras"] = extras
