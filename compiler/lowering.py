@@ -160,8 +160,10 @@ def member(n: ir.InstanceSet, i: int):
         material = gather_material(material, i)
         if material is t.material:
             material = replace(material)     # each object has its own, as when expanded alone
-    return replace(t, span=n.literal.span(i), transforms=[_transform_at(x, i) for x in
-                                                            t.transforms],
+    run = n.literal
+    transforms = [replace(_transform_at(x, i), path=run.member_path(x.path, i))
+                  for x in t.transforms]
+    return replace(t, span=run.span(i), transforms=transforms,
                    material=material, **values)
 
 
@@ -225,7 +227,7 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
 def _transform_at(t: ir.Transform, i):
     base = 2 if t.op == "matrix" else 1
     v = np.asarray(t.value)
-    return t if i is None or v.ndim == base else ir.Transform(t.op, v[i])
+    return t if i is None or v.ndim == base else ir.Transform(t.op, v[i], t.path)
 
 
 def _is_half_space(n) -> bool:

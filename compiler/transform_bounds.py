@@ -59,6 +59,14 @@ class _Bounds:
             if key not in self.bodies:
                 self.bodies[key] = self.of(node.definition.body)
             inner = self.bodies[key]
+        elif isinstance(node, ir.InstanceSet) and node.literal is not None:
+            try:
+                inner = self.of(node.template)
+            except ExpandError:           # reported at the member that holds it
+                from .lowering import member
+                for i in range(node.count):
+                    self.of(member(node, i))
+                raise
         elif isinstance(node, ir.InstanceSet):
             inner = self.of(node.template)
         else:

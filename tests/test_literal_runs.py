@@ -121,6 +121,21 @@ def test_an_error_in_a_member_is_reported_where_it_is():
     assert f"runs.yaml:{3 + 2 * 37 + 1}:" in messages[0]
 
 
+def test_a_transform_that_underflows_in_a_member_is_reported_at_that_member():
+    rows = [f"  - sphere: {{radius: 1, center: [{i}, 0, 0]}}\n    scale: 0.5\n" for i in range(30)]
+    rows[21] = rows[21].replace("scale: 0.5", "scale: 1.0e-301")
+    text = HEADER + "objects:\n" + "".join(rows)
+    doc = gencompile.load_string(text, "runs.yaml")
+    validate(doc)
+    messages = []
+    for vectorise in (True, False):
+        with pytest.raises(GenCompileError) as e:
+            expand(doc, vectorise=vectorise)
+        messages.append(e.value.format(text))
+    assert messages[0] == messages[1]
+    assert f"runs.yaml:{3 + 2 * 21 + 2}:" in messages[0], messages[0]
+
+
 numbers = st.one_of(st.integers(-10**6, 10**6), st.floats(-1e9, 1e9, allow_nan=False),
                     st.sampled_from([0.0, -0.0, 1e-13, -1e-13, 5e-324, 0.1, 1 / 3, 123456789.0]))
 

@@ -38,6 +38,13 @@ class LiteralRun:
     lines: np.ndarray
     columns: np.ndarray
 
+    def member_path(self, path, i: int):
+        """A document path inside the run's first member, moved to member i."""
+        k = len(self.path)
+        if path is None or tuple(path[:k]) != self.path or len(path) <= k:
+            return path
+        return self.path + (self.first + i,) + tuple(path[k + 1:])
+
     def span(self, i: int):
         from ..diagnostics import Span
         return Span(self.file, int(self.lines[i]), int(self.columns[i]),
