@@ -15,6 +15,8 @@ from gencompile import materials as lib
 from gencompile.diagnostics import format_path
 from gencompile.text import sdl_comment, source_name
 
+from .pov_implicit import ImplicitSDL
+
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 NAME = "pov"
@@ -49,7 +51,7 @@ def emit(scene: ir.Scene, options: dict | None = None, result=None) -> str:
     return PovGenerator(scene, options or {}).generate()
 
 
-class PovGenerator:
+class PovGenerator(ImplicitSDL):
     def __init__(self, scene: ir.Scene, options: dict):
         self.scene = scene
         self.options = options
@@ -294,6 +296,8 @@ class PovGenerator:
     def modifiers(self, n: ir.Node, depth: int, skip_material: bool = False):
         if n.material is not None and not skip_material:
             self.line(self.material(n.material), depth)
+        if n.clipped_by or n.bounded_by:     # in the object's own frame: before transforms
+            self.clip_modifiers(n, depth)
         for t in n.transforms:
             self.line(self.transform(t), depth)
         flags = [f for f in ("hollow", "no_shadow") if getattr(n, f)]
@@ -378,7 +382,7 @@ class PovGenerator:
         t = n.template
         shared = t.material is not None and not _material_batched(t.material)
         wrap = parent in ("top", "union") or head is not None or n.material is not None \
-            or n.transforms or n.hollow or n.no_shadow
+            or n.transforms or n.hollow or n.no_shadow or n.clipped_by or n.bounded_by
         if wrap:
             self._open("union", head, depth)
             self.line(f"// {n.count} instances", depth + 1)

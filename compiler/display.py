@@ -82,12 +82,14 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
     mat = _resolve_material(n, inherited)
     one_surface = n.op == "merge" and not any(_has_material(c) for c in n.children) \
         if isinstance(n, ir.CSG) else False
-    if isinstance(n, ir.CSG) and n.op in ("union", "merge") and not one_surface:
+    clipped = bool(n.clipped_by or n.bounded_by)   # shown as the one clipped solid
+    if isinstance(n, ir.CSG) and n.op in ("union", "merge") and not one_surface \
+            and not clipped:
         m = parent @ node_matrix(n)
         for j, c in enumerate(n.children):
             _display(ev, c, m, mat, c.name or f"{name}.{j}", parts)
         return
-    if isinstance(n, ir.InstanceSet):
+    if isinstance(n, ir.InstanceSet) and not clipped:
         m = parent @ node_matrix(n)
         t = n.template
         tmat = _resolve_material(t, mat)

@@ -123,12 +123,20 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
         return ir.TriangleMesh(span=n.span, material=gather_material(n.material, i) if n.material else None,
                                transforms=[_transform_at(t, i) for t in n.transforms],
                                hollow=n.hollow, no_shadow=n.no_shadow, name=n.name,
+                               clipped_by=n.clipped_by, bounded_by=n.bounded_by,
                                vertices=v, triangles=f, source=kinds.of(src).name)
 
     defs: dict = {}
 
     def lowered(n) -> list:
         """n lowered: a list, as an instance set of varying meshes becomes its members."""
+        if n.clipped_by or n.bounded_by:      # the clip objects are lowered too
+            clips = {k: [c for o in getattr(n, k) or () for c in lowered(o)] or None
+                     for k in ("clipped_by", "bounded_by")}
+            inner = lowered(replace(n, clipped_by=None, bounded_by=None))
+            if len(inner) == 1:
+                return [replace(inner[0], **clips)]
+            return [ir.CSG(span=n.span, op="union", children=inner, **clips)]
         if isinstance(n, ir.CSG):
             return [replace(n, children=[c for k in n.children for c in lowered(k)])]
         if isinstance(n, ir.Use):

@@ -16,3 +16,5 @@ class Node:
     hollow: bool = False
     no_shadow: bool = False
     name: str | None = None
+    clipped_by: list | None = None        # objects whose common inside keeps this one's
+    bounded_by: list | None = None        # objects that bound it (POV-Ray: a speed hint)

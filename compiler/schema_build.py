@@ -280,6 +280,12 @@ MODIFIERS = {'translate': {'$ref': '#/$defs/vector'},
  'material': {'$ref': '#/$defs/material'},
  'hollow': {'type': 'boolean'},
  'no_shadow': {'type': 'boolean'},
+ 'clipped_by': {'anyOf': [{'$ref': '#/$defs/node'}, {'$ref': '#/$defs/node_list'}],
+                'description': 'Keeps only the part of the object inside these objects (all '
+                               'of them); POV-Ray leaves the cut open, meshes are closed.'},
+ 'bounded_by': {'anyOf': [{'$ref': '#/$defs/node'}, {'$ref': '#/$defs/node_list'}],
+                'description': "POV-Ray's bounding hint: objects that contain this one "
+                               '(meshes: clipped by them, as clipped_by).'},
  'name': {'type': 'string',
           'pattern': '^[^\\u0000-\\u001f\\u007f-\\u009f\\u2028\\u2029]*$',
           'maxLength': 200,

@@ -14,7 +14,8 @@ from .values import NeedsLoop
 
 CONTROL = ("if", "then", "else")
 MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
-             "no_shadow", "name", "repeat")
+             "no_shadow", "name", "repeat", "clipped_by", "bounded_by")
+CLIPS = ("clipped_by", "bounded_by")
 
 
 def kind_names() -> tuple:
@@ -72,7 +73,8 @@ class Objects:
         finally:
             self.csg_depth -= 1
         if all(p.origin is None for p in parts):
-            node = k.node(span=self.span(path), op=kind, children=[p.node for p in parts])
+            op = {"op": kind} if k.family else {}
+            node = k.node(span=self.span(path), children=[p.node for p in parts], **op)
             return self.modify([Part(node, env.n, None)], d, path, env)
         if kind != "union":   # only a union's members may be instance sets of other sizes
             raise NeedsLoop
@@ -97,7 +99,10 @@ class Objects:
         """Apply the modifiers of mapping `d` to each part, per instance of the batch."""
         own = self.transforms(d, path, env)
         mat = self.material(d["material"], path + ("material",), env) if "material" in d else None
+        clips = {k: self._clip_objects(d[k], path + (k,), env) for k in CLIPS if k in d}
         for p in parts:
+            if clips:
+                p.node = self._clipped(p.node, clips, path)
             node = p.node
             if own:
                 node.transforms = node.transforms + [
@@ -110,6 +115,25 @@ class Objects:
         if "name" in d and len(parts) == 1 and parts[0].origin is None:
             parts[0].node.name = d["name"]
         return parts
+
+    def _clip_objects(self, v, path, env) -> list:
+        """The objects of a clipped_by / bounded_by (one object or a list), in the
+        object's own frame; inside a vectorised generator, member by member."""
+        if env.n is not None:
+            raise NeedsLoop
+        items = v if isinstance(v, list) else [v]
+        sub = (lambda i: path + (i,)) if isinstance(v, list) else (lambda i: path)
+        return [n for i, c in enumerate(items) for n in self.node(c, sub(i), env)]
+
+    def _clipped(self, node, clips: dict, path):
+        """`node` with the clips, in its current frame: a node already transformed or
+        clipped is first wrapped in a union of one, which takes them."""
+        if node.transforms or node.clipped_by or node.bounded_by or \
+                isinstance(node, ir.InstanceSet):
+            node = ir.CSG(span=self.span(path), op="union", children=[node])
+        node.clipped_by = clips.get("clipped_by")
+        node.bounded_by = clips.get("bounded_by")
+        return node
 
     def group(self, parts, d, path, env) -> list:
         """Parts of a construct (a call, an `if`) with `d`'s modifiers: one node takes
@@ -174,6 +198,11 @@ class Objects:
             return bool(v)
         if t == "string":
             return str(v)
+        if t == "function":
+            from ..scalar_function import checked
+            return checked(str(v), self._expr_span(path, str(v)), env.names, f.variables)
+        if t == "variants":
+            return self._variants(f, v, path, env)
         if t in ("child", "children"):
             items = [v] if t == "child" else v
             parts = [p for i, c in enumerate(items)
@@ -186,6 +215,31 @@ class Objects:
             return nodes[0] if len(nodes) == 1 else \
                 ir.CSG(span=self.span(path), op="union", children=nodes)
         raise AssertionError(t)
+
+    def _variants(self, f: kinds.Field, items, path, env) -> list:
+        """A list of one-key mappings {tag: {sub-fields}} -> [(tag, values), ...]."""
+        tags = dict(f.variants)
+        out = []
+        for i, item in enumerate(items):
+            (tag, a), = item.items()
+            here = path + (i, tag)
+            values = {}
+            for sub in tags[tag]:
+                if sub.name in a:
+                    val = self.field(sub, a[sub.name], here + (sub.name,), env)
+                    if sub.rank is not None and np.ndim(val) > sub.rank:
+                        raise NeedsLoop      # one value per instance: member by member
+                elif sub.required:
+                    raise ExpandError(f"missing key '{sub.name}' in {tag}", self.span(here))
+                else:
+                    val = np.asarray(sub.default, dtype=float) if sub.rank is not None \
+                        else sub.default
+                if sub.positive and np.any(np.asarray(val) <= 0):
+                    raise ExpandError(f"the {sub.positive} must be positive",
+                                      self.span(here + (sub.name,)))
+                values[sub.name] = val
+            out.append((tag, values))
+        return out
 
     def _branch(self, d, path, cond) -> str | None:
         branch = "then" if cond != 0 else "else"

@@ -43,6 +43,10 @@ FIELD_TYPES = {
     "file": (None, {"type": "string", "minLength": 1}),
     "child": (None, {"$ref": "#/$defs/node"}),
     "children": (None, {"$ref": "#/$defs/node_list"}),
+    # an expression string of the field's `variables` (x, y, z), parsed once in expansion
+    "function": (None, {"type": "string", "minLength": 1}),
+    # a list of one-key mappings {tag: {sub-fields}}, the tags and sub-fields in `variants`
+    "variants": (None, None),
 }
 
 
@@ -61,6 +65,8 @@ class Field:
     positive: str | None = None
     per_instance: bool = True
     description: str = ""
+    variables: tuple = ("x", "y", "z")     # "function": the names it is a function of
+    variants: tuple = ()                   # "variants": ((tag, (Field, ...)), ...)
 
     def __post_init__(self):
         if self.type not in FIELD_TYPES:
@@ -75,6 +81,22 @@ class Field:
     @property
     def required(self) -> bool:
         return self.default is REQUIRED
+
+    def schema(self) -> dict:
+        """This field's JSON Schema fragment."""
+        if self.type != "variants":
+            return dict(FIELD_TYPES[self.type][1])
+        items = []
+        for tag, fields in self.variants:
+            inner = {"type": "object",
+                     "properties": {f.name: f.schema() for f in fields},
+                     "additionalProperties": False}
+            req = [f.name for f in fields if f.required]
+            if req:
+                inner["required"] = req
+            items.append({"type": "object", "properties": {tag: inner}, "required": [tag],
+                          "additionalProperties": False})
+        return {"type": "array", "items": {"oneOf": items}, "minItems": 1}
 
 
 @dataclass(eq=False)
@@ -112,7 +134,7 @@ class Kind:
         """This kind's JSON Schema fragment (the value under its key)."""
         if self.list_form:
             return dict(FIELD_TYPES["children"][1])
-        props = {f.name: dict(FIELD_TYPES[f.type][1]) for f in self.fields}
+        props = {f.name: f.schema() for f in self.fields}
         out = {"type": "object", "properties": props}
         req = [f.name for f in self.fields if f.required]
         if req:
@@ -136,7 +158,7 @@ class Kind:
 def _node_class(kind: Kind, class_name: str, extra=()) -> type:
     fields = list(extra)
     for f in kind.fields:
-        if f.type == "children":
+        if f.type in ("children", "variants"):
             fields.append((f.name, list, dc_field(default_factory=list)))
         elif f.type == "bool":
             fields.append((f.name, bool, dc_field(default=bool(f.default)
@@ -148,7 +170,7 @@ def _node_class(kind: Kind, class_name: str, extra=()) -> type:
     return cls
 
 
-MODULES = ("shapes", "csg")
+MODULES = ("shapes", "csg", "ops", "implicit")
 
 KINDS: dict = {}           # name -> Kind, in declaration order
 CLASSES: dict = {}         # IR class name -> class

@@ -182,7 +182,7 @@ class Evaluator:
     def primitive(self, n: ir.Node, i: int | None = None):
         """A kind's node (instance i if batched) in its own frame, by its kind's builder."""
         kind = kinds.of(n)
-        ctx = builders.Context(self.quality, self.warn, n)
+        ctx = builders.Context(self.quality, self.warn, n, self)
         return builders.all_builders()[kind.name](kind.instance(n, i), ctx)
 
     def solid(self, n: ir.Node, i: int | None = None):
@@ -199,9 +199,27 @@ class Evaluator:
             raise AssertionError(type(n))
         if man is None:
             return None
+        if n.clipped_by or n.bounded_by:
+            man = self.clipped(man, n)
         if n.transforms:
             man = man.transform(affine(node_matrix(n, i)))
         return man
+
+    def clipped(self, man, n: ir.Node):
+        """`man` (node n in its own frame) cut to the inside of each clipped_by and
+        bounded_by object: a closed solid (POV-Ray leaves a clipped surface open)."""
+        for o in (n.clipped_by or []) + (n.bounded_by or []):
+            kind = kinds.of(o)
+            if kind is not None and kind.half_space:
+                nrm, d = self.plane(o)
+                man = _trimmed(man, -nrm, -d)
+                continue
+            if kind is not None and kind.no_mesh is not None:
+                raise BackendError(f"a clipped_by or bounded_by object must be a solid or a "
+                                   f"plane: {kind.no_mesh}", o.span)
+            s = self.solid(o)
+            man = m3d.Manifold() if s is None else man ^ s
+        return _nonempty(self.check(man, n, "the clipped object"))
 
     def definition(self, d: ir.Definition):
         if d.name not in self._defs:
@@ -278,6 +296,8 @@ class Evaluator:
         if not fields:
             base = self.solid(_without_transforms(t))
             return base, mats
+        if t.clipped_by or t.bounded_by:
+            return None, None
         if isinstance(t, ir.Sphere) and set(fields) <= {"center", "radius"}:
             r = np.broadcast_to(np.asarray(t.radius, dtype=float), (n.count,))
             c = np.broadcast_to(np.asarray(t.center, dtype=float), (n.count, 3))

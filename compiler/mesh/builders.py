@@ -20,7 +20,7 @@ except ImportError:  # only the mesh targets need it; gencompile.mesh reports it
     m3d = None
 
 BUILDERS: dict = {}
-FAMILIES = ("primitives",)
+FAMILIES = ("primitives", "ops", "implicit")
 _loaded: list = []
 
 
@@ -44,10 +44,15 @@ def builder(kind: str):
 
 
 class Context:
-    """What a builder may use: the tessellation, warnings and the node (for its span)."""
+    """What a builder may use: the tessellation, warnings, the node (for its span) and,
+    for kinds with child objects, `solid(child)` (the child as a Manifold, or None)."""
 
-    def __init__(self, quality, warn, node):
+    def __init__(self, quality, warn, node, evaluator=None):
         self.quality, self.warn, self.node = quality, warn, node
+        self.evaluator = evaluator
+
+    def solid(self, child):
+        return self.evaluator.solid(child)
 
     def fail(self, message: str):
         raise BackendError(message, self.node.span)
