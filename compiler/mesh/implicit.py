@@ -3,8 +3,8 @@
 The grid: the solid's box is sampled with an edge length of (its largest side) / n,
 n = the segment count the tessellation gives a circle of that side's diameter (with
 `--segments N`: N edges across). manifold3d calls a Python function once per grid
-point; gencompile first asks it which points it will sample, evaluates the field at all
-of them at once with numpy, and then answers from that table.
+point; gencompile evaluates the field at every point of manifold3d's grid at once with
+numpy, and that function only looks the value up.
 """
 from __future__ import annotations
 
@@ -20,32 +20,36 @@ def edge_length(lo, hi, ctx: Context) -> float:
     return side / ctx.quality.circle(side / 2)
 
 
+def grid(lo, hi, edge: float):
+    """manifold3d's level-set grid for this box: n = floor(side / edge) cells per axis of
+    size s = side / n; its body-centred points are lo + j*s/2, j = -1 .. 2n+1, with j
+    all even or all odd. Returns (n, s/2)."""
+    n = np.maximum(np.floor((hi - lo) / edge), 1).astype(int)
+    return n, (hi - lo) / n / 2
+
+
 def level_set(field, lo, hi, ctx: Context):
-    """The solid where field(points (N, 3)) > 0, within the box lo..hi."""
+    """The solid where field(points (N, 3)) > 0, within the box lo..hi: the field is
+    evaluated on the whole grid at once, manifold3d's callback only looks values up."""
     lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
     edge = edge_length(lo, hi, ctx)
-    cells = np.prod(np.ceil((hi - lo) / edge) + 2)
-    if 2 * cells > MAX_GRID_POINTS:
-        ctx.fail(f"this implicit surface would be sampled at about {2 * cells:.3g} points, "
-                 f"more than {MAX_GRID_POINTS} (lower --segments or raise --fa)")
-    bounds = [*lo.tolist(), *hi.tolist()]
-    asked: list = []
+    n, half = grid(lo, hi, edge)
+    if 2 * float(np.prod(n + 2)) > MAX_GRID_POINTS:
+        ctx.fail(f"this implicit surface would be sampled at about {2 * np.prod(n + 2):.3g} "
+                 f"points, more than {MAX_GRID_POINTS} (lower --segments or raise --fa)")
+    tables = []
+    for first, count in ((-1, n + 2), (0, n + 1)):           # odd j, even j
+        axes = [lo[a] + (first + 2 * np.arange(count[a])) * half[a] for a in range(3)]
+        pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+        tables.append(field(pts).reshape(tuple(count)).tolist())
+    odd, even = tables
+    (lx, ly, lz), (hx, hy, hz) = lo.tolist(), (1 / half).tolist()
 
-    def record(x, y, z):
-        asked.append((x, y, z))
-        return -1.0
-    m3d.Manifold.level_set(record, bounds, edge)
-    table = {}
-    if asked:
-        values = field(np.array(asked, dtype=np.float64))
-        table = dict(zip(asked, values.tolist()))
-
-    def lookup(x, y, z):
-        v = table.get((x, y, z))
-        if v is None:   # a point the first pass did not ask for
-            v = float(field(np.array([[x, y, z]], dtype=np.float64))[0])
-        return v
-    return m3d.Manifold.level_set(lookup, bounds, edge)
+    def lookup(x, y, z):    # i = j + 1 >= 0: even i is an odd j
+        i = int((x - lx) * hx + 1.5)
+        t = even if i & 1 else odd
+        return t[i >> 1][int((y - ly) * hy + 1.5) >> 1][int((z - lz) * hz + 1.5) >> 1]
+    return m3d.Manifold.level_set(lookup, [*lo.tolist(), *hi.tolist()], edge)
 
 
 def _container(box):
