@@ -184,6 +184,22 @@ CASES = {
     "non_utf8_after_accents": b"objects: []  # caf" + "\u00e9 cr\u00e8me".encode() + b" \xff\n",
     "control_char_line_six": obj("  - sphere: {radius: 1}\n    name: a\x07b\n"),
     "escape_byte_in_source": obj("  - sphere: {radius: 1, centre: 0}  # \x1b[2J\n"),
+    # --- hull, minkowski, clipped_by, isosurface, blob
+    "hull_empty": obj("  - hull: []\n"),
+    "clipped_by_not_object": obj("  - sphere: {radius: 1}\n    clipped_by: 3\n"),
+    "isosurface_unknown_name": obj("  - isosurface: {function: 'x*x + y*y + zz - 1'}\n"),
+    "isosurface_vector_function": obj("  - isosurface: {function: 'vlength([x, y, z]) - 1'}\n"),
+    "isosurface_rand": obj("  - isosurface: {function: 'x + rand(y)'}\n"),
+    "isosurface_python": obj("  - isosurface: {function: '__import__(\"os\").system(\"id\")'}\n"),
+    "isosurface_container_cylinder": obj("  - isosurface:\n      function: x\n"
+                                         "      contained_by: {cylinder: {base: 0, cap: 1, radius: 1}}\n"),
+    "isosurface_missing_function": obj("  - isosurface: {threshold: 1}\n"),
+    "blob_cylinder_same_ends": obj("  - blob:\n      components:\n"
+                                   "        - cylinder: {base: 1, cap: 1, radius: 1}\n"),
+    "blob_unknown_component": obj("  - blob:\n      components:\n"
+                                  "        - box: {corner1: 0, corner2: 1}\n"),
+    "blob_negative_radius": obj("  - blob:\n      components:\n"
+                                "        - sphere: {radius: -2, strength: 1}\n"),
 }
 
 
