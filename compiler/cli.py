@@ -120,6 +120,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="grow every member of a union by this fraction of its size (e.g. "
                         "0.01), so parts touching only at an edge or a vertex overlap and "
                         "fuse into one solid a slicer takes without repair")
+    m.add_argument("--openscad-spheres", action="store_true",
+                   help="tessellate spheres as OpenSCAD does (rings at half steps, no "
+                        "poles), to compare with OpenSCAD's output at the same $fn")
     m.add_argument("--units", default="mm", choices=["mm", "cm", "m", "in", "ft", "um"],
                    help="what one scene unit is in the 3MF file")
     m.add_argument("--scale", type=_positive, default=1.0, help="scale the mesh output by this")
@@ -200,7 +203,8 @@ def _target_options(a, dest: str) -> dict:
     quality = None
     if a.target in MESH_TARGETS:   # imports manifold3d; `--target pov` stays light
         from .mesh_options import quality_from
-        quality = quality_from(a.segments, a.fa, a.fs or 0.0, a.fuse_contacts)
+        quality = quality_from(a.segments, a.fa, a.fs or 0.0, a.fuse_contacts,
+                               a.openscad_spheres)
     return {"quality": quality, "units": a.units,
             "scale": a.scale, "strict": a.strict, "progress": sys.stderr.isatty(),
             "stem": os.path.splitext(os.path.basename(dest))[0] if dest != "-" else "scene",

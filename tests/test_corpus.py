@@ -35,7 +35,11 @@ SEGMENTS = 64
 # 0.56% and 0.40% below the exact volume). example004, a cube minus a sphere, keeps 8% of
 # the cube, so the spheres' difference weighs 11 times more in its volume: it is compared
 # where both spheres are finer.
-SEGMENTS_FOR = {"Old/example004": 128}
+SEGMENTS_FOR = {"Old/example004": 128, "Old/example006": 8}
+# OpenSCAD's spheres have no vertex at the poles, so the flat faces of a hull of spheres
+# lie (1 - cos(90/rings)) of a radius inside manifold3d's (0.9% of example006's volume at
+# 16 segments): such scenes are exported with OpenSCAD's sphere tessellation.
+OPTIONS_FOR = {"Old/example006": ["--openscad-spheres"]}
 
 
 def pairs(package: str, ext: str) -> list:
@@ -109,9 +113,9 @@ def openscad_stl(scad: str, out: str, segments: int) -> str:
     return out
 
 
-def gencompile_stl(yaml_path: str, out: str, segments: int) -> str:
+def gencompile_stl(yaml_path: str, out: str, segments: int, options=()) -> str:
     r = subprocess.run([sys.executable, "-m", "gencompile.cli", yaml_path, "-t", "stl",
-                        "--segments", str(segments), "-o", out],
+                        "--segments", str(segments), *options, "-o", out],
                        capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, f"gencompile failed on {yaml_path}:\n{r.stderr[-2000:]}"
     return out
@@ -151,7 +155,8 @@ def openscad_exports(request, tmp_path_factory):
 @pytest.mark.parametrize("name", OPENSCAD_PAIRS)
 def test_openscad_translation_exports_like_the_original(name, openscad_exports, tmp_path):
     ours = gencompile_stl(os.path.join(CORPUS, "openscad", name + ".yaml"),
-                          str(tmp_path / "ours.stl"), SEGMENTS_FOR.get(name, SEGMENTS))
+                          str(tmp_path / "ours.stl"), SEGMENTS_FOR.get(name, SEGMENTS),
+                          OPTIONS_FOR.get(name, ()))
     assert mesh_mismatch(ours, openscad_exports[name]) == []
 
 

@@ -306,3 +306,13 @@ def test_isosurface_renders_like_the_sphere_it_describes(tmp_path):
         gencompile.render(d, str(tmp_path / f"{name}.png"), width=160, height=120)
         images.append(load_rgb(str(tmp_path / f"{name}.png")))
     assert psnr(*images) >= 40
+
+
+def test_openscad_spheres_are_openscads_polyhedra():
+    scene = gencompile.build(doc("  - sphere: {radius: 2}\n"))
+    ours = print_solids(scene, Quality(segments=8)).solids[0].manifold
+    theirs = print_solids(scene, Quality(segments=8, openscad_spheres=True)).solids[0].manifold
+    box = np.asarray(theirs.bounding_box())
+    assert box[5] == pytest.approx(2 * math.cos(math.radians(22.5)))   # 4 rings, no poles
+    assert box[3] == pytest.approx(2 * math.sin(math.radians(67.5)))   # a ring's vertex on x
+    assert theirs.num_vert() == 32 and theirs.volume() < ours.volume()

@@ -50,6 +50,7 @@ class Quality:
     fs: float = 0.0           # segment length at most, in scene units (0: off)
     min_segments: int = 8
     fuse_contacts: float = 0.0  # each union member grows by this fraction of its size
+    openscad_spheres: bool = False  # spheres as OpenSCAD's polyhedra (mesh/primitives.py)
 
     def __post_init__(self):
         from ..diagnostics import GenCompileError
@@ -301,7 +302,8 @@ class Evaluator:
         if isinstance(t, ir.Sphere) and set(fields) <= {"center", "radius"}:
             r = np.broadcast_to(np.asarray(t.radius, dtype=float), (n.count,))
             c = np.broadcast_to(np.asarray(t.center, dtype=float), (n.count, 3))
-            unit = m3d.Manifold.sphere(1.0, self.quality.circle(float(r.max())))
+            from .primitives import sphere_mesh
+            unit = sphere_mesh(1.0, self.quality.circle(float(r.max())), self.quality)
             place = np.broadcast_to(np.eye(4), (n.count, 4, 4)).copy()
             place[:, 0, 0] = place[:, 1, 1] = place[:, 2, 2] = r
             place[:, :3, 3] = c

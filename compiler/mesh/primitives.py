@@ -6,10 +6,25 @@ import numpy as np
 from .builders import Context, affine, builder, frame_to, m3d
 
 
+def sphere_mesh(r: float, segments: int, quality):
+    """A sphere of `segments` per circle: manifold3d's, or with --openscad-spheres,
+    OpenSCAD's polyhedron (segments // 2 rings of `segments` points at polar angles
+    (i + 1/2)*180/rings, no vertex at the poles), which lies inside manifold3d's."""
+    if not quality.openscad_spheres:
+        return m3d.Manifold.sphere(r, segments)
+    rings = (segments + 1) // 2
+    phi = np.radians(180.0 * (np.arange(rings) + 0.5) / rings)
+    theta = np.radians(360.0 * np.arange(segments) / segments)
+    ring_r = r * np.sin(phi)
+    pts = np.stack([np.outer(ring_r, np.cos(theta)), np.outer(ring_r, np.sin(theta)),
+                    np.repeat((r * np.cos(phi))[:, None], segments, axis=1)], axis=-1)
+    return m3d.Manifold.hull_points(pts.reshape(-1, 3))
+
+
 @builder("sphere")
 def sphere(v, ctx: Context):
     r = float(v["radius"])
-    return m3d.Manifold.sphere(r, ctx.quality.circle(r)).translate(tuple(v["center"]))
+    return sphere_mesh(r, ctx.quality.circle(r), ctx.quality).translate(tuple(v["center"]))
 
 
 @builder("box")
