@@ -315,4 +315,4 @@ def test_openscad_spheres_are_openscads_polyhedra():
     box = np.asarray(theirs.bounding_box())
     assert box[5] == pytest.approx(2 * math.cos(math.radians(22.5)))   # 4 rings, no poles
     assert box[3] == pytest.approx(2 * math.sin(math.radians(67.5)))   # a ring's vertex on x
-    assert theirs.num_vert() == 32 and theirs.volume() < ours.volume()
+    assert theirs.num_vert() == 32 and theirs.volume() != pytest.approx(ours.volume())

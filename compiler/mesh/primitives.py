@@ -9,7 +9,7 @@ from .builders import Context, affine, builder, frame_to, m3d
 def sphere_mesh(r: float, segments: int, quality):
     """A sphere of `segments` per circle: manifold3d's, or with --openscad-spheres,
     OpenSCAD's polyhedron (segments // 2 rings of `segments` points at polar angles
-    (i + 1/2)*180/rings, no vertex at the poles), which lies inside manifold3d's."""
+    (i + 1/2)*180/rings, no vertex at the poles), for comparisons with OpenSCAD."""
     if not quality.openscad_spheres:
         return m3d.Manifold.sphere(r, segments)
     rings = (segments + 1) // 2
