@@ -50,11 +50,11 @@ ASPECT = r"\bright\s+-?(?:x\s*\*\s*)?\(?\s*image_width\s*/\s*image_height\s*\)?(
 
 POVRAY_FEATURES = [
     # --- geometry (issue 11)
-    Feature("shape: blob", "11.5", shape("blob")),
+    Feature("shape: blob", None, shape("blob")),
     Feature("shape: bicubic_patch", "11", shape("bicubic_patch")),
     Feature("shape: disc", "11.4", shape("disc")),
     Feature("shape: height_field", "11.3", shape("height_field")),
-    Feature("shape: isosurface", "11.5", shape("isosurface")),
+    Feature("shape: isosurface", None, shape("isosurface")),
     Feature("shape: julia_fractal", "11", shape("julia_fractal")),
     Feature("shape: lathe", "11.1", shape("lathe")),
     Feature("shape: sor", "11.1", shape("sor")),
@@ -70,7 +70,7 @@ POVRAY_FEATURES = [
     Feature("shape: superellipsoid", "11", shape("superellipsoid")),
     Feature("shape: text", "11.2", shape("text")),
     Feature("shape: ovus/lemon", "11", shape("ovus", "lemon")),
-    Feature("clipped_by/bounded_by", "11.4", words("clipped_by", "bounded_by")),
+    Feature("clipped_by/bounded_by", None, words("clipped_by", "bounded_by")),
     Feature("CSG inverse", "11", words("inverse")),
     # --- finishes (issue 12, item 1)
     Feature("finish: phong_size", "12.1", words("phong_size")),
@@ -176,8 +176,8 @@ OPENSCAD_FEATURES = [
     Feature("polyhedron", "11.3", _call("polyhedron")),
     Feature("linear_extrude", "11.1", _call("linear_extrude")),
     Feature("rotate_extrude", "11.1", _call("rotate_extrude")),
-    Feature("hull", "11.4", _call("hull")),
-    Feature("minkowski", "11.4", _call("minkowski")),
+    Feature("hull", None, _call("hull")),
+    Feature("minkowski", None, _call("minkowski")),
     Feature("projection", "11.4", _call("projection")),
     Feature("resize", "11.4", _call("resize")),
     Feature("user functions", "12.8", r"\bfunction\s+\w+\s*\("),
