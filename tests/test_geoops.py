@@ -316,3 +316,11 @@ def test_openscad_spheres_are_openscads_polyhedra():
     assert box[5] == pytest.approx(2 * math.cos(math.radians(22.5)))   # 4 rings, no poles
     assert box[3] == pytest.approx(2 * math.sin(math.radians(67.5)))   # a ring's vertex on x
     assert theirs.num_vert() == 32 and theirs.volume() != pytest.approx(ours.volume())
+
+
+def test_a_hull_counts_its_members_triangles_against_the_limit():
+    from gencompile.diagnostics import LimitError
+    scene = gencompile.build(doc("  - hull:\n      - repeat: {i: {from: 1, to: 2000}}\n"
+                                 "        sphere: {center: [i, 0, 0], radius: 1}\n"))
+    with pytest.raises(LimitError, match="triangles"):
+        print_solids(scene, Quality(segments=64), max_triangles=1_000_000)

@@ -569,6 +569,10 @@ def estimated_triangles(n: ir.Node, q: Quality, defs: dict) -> float:
         if name not in defs:
             defs[name] = estimated_triangles(n.definition.body, q, defs)
         return defs[name]
+    kind = kinds.of(n)
+    if kind is not None and kind.name in ("hull", "minkowski"):   # what their members make
+        each = [estimated_triangles(c, q, defs) for c in n.children]
+        return float(np.prod(each)) if kind.name == "minkowski" else sum(each)
     if isinstance(n, ir.Sphere):
         k = circle(n.radius)
         return k * k / 2.0
