@@ -324,3 +324,18 @@ def test_a_hull_counts_its_members_triangles_against_the_limit():
                                  "        sphere: {center: [i, 0, 0], radius: 1}\n"))
     with pytest.raises(LimitError, match="triangles"):
         print_solids(scene, Quality(segments=64), max_triangles=1_000_000)
+
+
+def test_implicit_surfaces_inside_csg_and_generators():
+    # a blob sphere (radius rho) minus the half y > 0, three times along x
+    s, R, t = 2.0, 1.5, 0.5
+    rho = R * math.sqrt(1 - math.sqrt(t / s))
+    body = ("  - repeat: {i: {from: 0, to: 2}}\n    difference:\n"
+            f"      - blob: {{threshold: {t}, components: [{{sphere: {{radius: {R}, strength: {s}}}}}]}}\n"
+            "      - box: {corner1: [-2, 0, -2], corner2: 2}\n    translate: [4*i, 0, 0]\n")
+    vs, _ = volumes(body, 48)
+    assert len(vs) in (1, 3) and sum(vs) == pytest.approx(3 * 2 / 3 * math.pi * rho ** 3, rel=1e-2)
+    (v,), ev = volumes("  - isosurface: {function: 'x*x + y*y + z*z', threshold: 0.64, open: true}\n"
+                       "    scale: 2\n", 48)
+    assert v == pytest.approx(8 * 4 / 3 * math.pi * 0.8 ** 3, rel=1e-2)
+    assert any("open isosurface is meshed closed" in str(w) for w in ev.warnings)
