@@ -35,11 +35,12 @@ SEGMENTS = 64
 # 0.56% and 0.40% below the exact volume). example004, a cube minus a sphere, keeps 8% of
 # the cube, so the spheres' difference weighs 11 times more in its volume: it is compared
 # where both spheres are finer.
-SEGMENTS_FOR = {"Old/example004": 128, "Old/example006": 8}
+SEGMENTS_FOR = {"Old/example004": 128, "Old/example006": 8, "Advanced/animation": 16}
 # OpenSCAD's spheres have no vertex at the poles, so the flat faces of a hull of spheres
 # lie (1 - cos(90/rings)) of a radius inside manifold3d's (0.9% of example006's volume at
 # 16 segments): such scenes are exported with OpenSCAD's sphere tessellation.
-OPTIONS_FOR = {"Old/example006": ["--openscad-spheres"]}
+OPTIONS_FOR = {"Old/example006": ["--openscad-spheres"],
+               "Advanced/animation": ["--openscad-spheres"]}
 
 
 def pairs(package: str, ext: str) -> list:
