@@ -8,13 +8,12 @@ with a POV-Ray spelling may be called.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from .diagnostics import ExpressionError, Span
-from .expr import Binary, Call, Evaluator, Name, Num, Unary, VecLit, _error, parse
+from .diagnostics import Span
+from .expr import BUILTINS, Binary, Call, Evaluator, Name, Num, Unary, VecLit, _error, parse
 from .values import num
 
 # builtin -> POV-Ray function spelling: a name, or a format over the arguments
@@ -85,14 +84,19 @@ def checked(text: str, span: Span | None, names, variables=("x", "y", "z")) -> S
             if n.fn not in SDL_FUNCTIONS:
                 raise _error(f"{n.fn}() cannot be used in a function of x, y, z (it works on "
                              "vectors, or is not a builtin with a POV-Ray spelling)", span, n.pos)
+            f = BUILTINS[n.fn]
+            if not f.min_args <= len(n.args) <= f.max_args:
+                want = str(f.min_args) if f.min_args == f.max_args else \
+                    f"{f.min_args} to {f.max_args}"
+                raise _error(f"{n.fn}() takes {want} argument{'s' if f.max_args > 1 else ''}, "
+                             f"not {len(n.args)}", span, n.pos)
             stack.extend(n.args)
         elif isinstance(n, Binary):
             stack.extend((n.left, n.right))
         elif isinstance(n, Unary):
             stack.append(n.arg)
-    fn = ScalarFunction(text, tree, tuple(variables), tuple(sorted(bound.items())), span)
-    fn.values(np.zeros((1, len(variables))) + 0.5)   # arity and types checked once, here
-    return fn
+    # every value is a number (no vectors, only number builtins): nothing else to check
+    return ScalarFunction(text, tree, tuple(variables), tuple(sorted(bound.items())), span)
 
 
 def _number(x: float) -> str:

@@ -339,3 +339,9 @@ def test_implicit_surfaces_inside_csg_and_generators():
                        "    scale: 2\n", 48)
     assert v == pytest.approx(8 * 4 / 3 * math.pi * 0.8 ** 3, rel=1e-2)
     assert any("open isosurface is meshed closed" in str(w) for w in ev.warnings)
+
+
+def test_a_function_undefined_at_some_points_is_accepted_where_it_is_defined():
+    # 1/(x - 0.5) has no value at x = 0.5; the SDL is written, POV-Ray samples around it
+    sdl = gencompile.compile(doc("  - isosurface: {function: '1/(x - 0.5) + y'}\n"))
+    assert "function { ((1 / (x - 0.5)) + y) }" in sdl
