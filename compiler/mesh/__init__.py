@@ -204,26 +204,11 @@ class Evaluator:
         if man is None:
             return None
         if n.clipped_by or n.bounded_by:
-            man = self.clipped(man, n)
+            from .ops import clipped
+            man = clipped(self, man, n)
         if n.transforms:
             man = man.transform(affine(node_matrix(n, i)))
         return man
-
-    def clipped(self, man, n: ir.Node):
-        """`man` (node n in its own frame) cut to the inside of each clipped_by and
-        bounded_by object: a closed solid (POV-Ray leaves a clipped surface open)."""
-        for o in (n.clipped_by or []) + (n.bounded_by or []):
-            kind = kinds.of(o)
-            if kind is not None and kind.half_space:
-                nrm, d = self.plane(o)
-                man = _trimmed(man, -nrm, -d)
-                continue
-            if kind is not None and kind.no_mesh is not None:
-                raise BackendError(f"a clipped_by or bounded_by object must be a solid or a "
-                                   f"plane: {kind.no_mesh}", o.span)
-            s = self.solid(o)
-            man = m3d.Manifold() if s is None else man ^ s
-        return _nonempty(self.check(man, n, "the clipped object"))
 
     def definition(self, d: ir.Definition):
         if d.name not in self._defs:
@@ -573,10 +558,9 @@ def estimated_triangles(n: ir.Node, q: Quality, defs: dict) -> float:
         if name not in defs:
             defs[name] = estimated_triangles(n.definition.body, q, defs)
         return defs[name]
-    kind = kinds.of(n)
-    if kind is not None and kind.name in ("hull", "minkowski"):   # what their members make
-        each = [estimated_triangles(c, q, defs) for c in n.children]
-        return float(np.prod(each)) if kind.name == "minkowski" else sum(each)
+    if isinstance(n, (ir.Hull, ir.Minkowski)):     # what their members make
+        from .ops import estimated_triangles as of_members
+        return of_members(n, lambda c: estimated_triangles(c, q, defs))
     if isinstance(n, ir.Sphere):
         k = circle(n.radius)
         return k * k / 2.0

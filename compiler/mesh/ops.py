@@ -1,7 +1,11 @@
-"""Builders of the operations over child objects: hull and minkowski."""
+"""Builders of the operations over child objects (hull, minkowski), their triangle
+estimate, and clipped_by / bounded_by on meshes."""
 from __future__ import annotations
 
+import numpy as np
+
 from .. import kinds
+from ..diagnostics import BackendError
 from .builders import Context, builder, m3d
 
 
@@ -34,3 +38,27 @@ def minkowski(v, ctx: Context):
     for m in members[1:]:
         out = out.minkowski_sum(m)
     return out
+
+
+def estimated_triangles(n, each) -> float:
+    """A hull's or Minkowski sum's triangle estimate from its members' (`each(child)`)."""
+    counts = [each(c) for c in n.children]
+    return float(np.prod(counts)) if kinds.of(n).name == "minkowski" else float(sum(counts))
+
+
+def clipped(ev, man, n):
+    """`man` (node n in its own frame) cut to the inside of each clipped_by and
+    bounded_by object: a closed solid (POV-Ray leaves a clipped surface open)."""
+    from . import _nonempty, _trimmed
+    for o in (n.clipped_by or []) + (n.bounded_by or []):
+        kind = kinds.of(o)
+        if kind is not None and kind.half_space:
+            nrm, d = ev.plane(o)
+            man = _trimmed(man, -nrm, -d)
+            continue
+        if kind is not None and kind.no_mesh is not None:
+            raise BackendError(f"a clipped_by or bounded_by object must be a solid or a "
+                               f"plane: {kind.no_mesh}", o.span)
+        s = ev.solid(o)
+        man = m3d.Manifold() if s is None else man ^ s
+    return _nonempty(ev.check(man, n, "the clipped object"))
