@@ -13,6 +13,7 @@ import numpy as np
 from gencompile import ir, kinds
 from gencompile import materials as lib
 from gencompile.diagnostics import format_path
+from gencompile.backends.pov_sweeps import NATIVE_IF, SweepsSDL
 from gencompile.text import sdl_comment, source_name
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
@@ -49,7 +50,9 @@ def emit(scene: ir.Scene, options: dict | None = None, result=None) -> str:
     return PovGenerator(scene, options or {}).generate()
 
 
-class PovGenerator:
+class PovGenerator(SweepsSDL):
+    HOLE = _HOLE
+
     def __init__(self, scene: ir.Scene, options: dict):
         self.scene = scene
         self.options = options
@@ -103,6 +106,8 @@ class PovGenerator:
             self.line("")
             self.line(f"#default {{ {self.finish(s.default_finish, default=True)} }}")
         for d in s.definitions:
+            if d.dimension == 2:      # a 2D region: only sweeps' profiles use it
+                continue
             self.line("")
             self.line(f"// define.{sdl_comment(d.name)} (line {d.span.line})")
             head = f"#declare {self.def_name(d)} ="
@@ -431,7 +436,8 @@ def _rows(fmt: str, table) -> str:
 # What this backend writes natively (gencompile.lowering makes the rest mesh2): every
 # kind with a node_<kind> handler, every camera and environment.
 SUPPORTS = {"kinds": tuple(k.name for k in kinds.KINDS.values()
-                           if hasattr(PovGenerator, "node_" + k.node.__name__.lower()))}
+                           if hasattr(PovGenerator, "node_" + k.node.__name__.lower())),
+            "native_if": NATIVE_IF}
 
 
 def _material_batched(m: ir.Material) -> bool:

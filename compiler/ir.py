@@ -108,6 +108,7 @@ class Definition:
     name: str
     body: Node
     span: Span
+    dimension: int = 3        # 2: a 2D region, used only inside sweeps' profiles
 
 
 @dataclass(eq=False)

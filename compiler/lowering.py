@@ -28,9 +28,12 @@ def lower(scene: ir.Scene, supports: dict, result, options: dict | None = None) 
     native = supports.get("kinds")
     if native is not None:           # a backend that writes kinds natively (SDL)
         forced = set(options.get("lower_to_mesh") or ())
-        lacking = {k for k in kinds.KINDS if k not in native or k in forced}
-        if lacking:
-            scene = meshes(scene, lacking, options.get("quality"))
+        lacking = {k for k, kind in kinds.KINDS.items()
+                   if kind.dimension == 3 and (k not in native or k in forced)}
+        native_if = {k: f for k, f in (supports.get("native_if") or {}).items()
+                     if k not in lacking}
+        if lacking or native_if:
+            scene = meshes(scene, lacking, options.get("quality"), native_if, options)
     if supports.get("finite_only"):
         scene = finite(scene, result.warn)
     cameras = supports.get("cameras")
@@ -104,9 +107,19 @@ class Finite:
         return replace(n, children=children)
 
 
-def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
-    """The scene with every node of a kind in `lacking` made a TriangleMesh."""
+def meshes(scene: ir.Scene, lacking: set, quality=None, native_if=None,
+           options=None) -> ir.Scene:
+    """The scene with every node of a kind in `lacking` made a TriangleMesh, and every
+    node of a kind in `native_if` whose predicate(node, options) is false (a twisted
+    linear_extrude: POV-Ray's prism cannot twist)."""
     state = {}
+    native_if = native_if or {}
+
+    def lacks(n, kind) -> bool:
+        if kind.name in lacking:
+            return True
+        test = native_if.get(kind.name)
+        return test is not None and not test(n, options or {})
 
     def evaluator():
         if "ev" not in state:
@@ -139,7 +152,7 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
             return [replace(n, definition=defs[d.name])]
         if isinstance(n, ir.InstanceSet):
             t, kind = n.template, kinds.of(n.template)
-            if isinstance(t, ir.CSG) or kind is None or kind.name not in lacking:
+            if isinstance(t, ir.CSG) or kind is None or not lacks(t, kind):
                 inner = lowered(t) if isinstance(t, ir.CSG) else [t]
                 return [replace(n, template=inner[0])]
             if not any(np.ndim(getattr(t, f)) > r for f, r in kind.batch_fields):
@@ -149,13 +162,13 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
                            transforms=n.transforms, hollow=n.hollow, no_shadow=n.no_shadow,
                            name=n.name)]
         kind = kinds.of(n)
-        if kind is not None and kind.name in lacking:
+        if kind is not None and lacks(n, kind):
             return [triangles(n, None)]
         return [n]
 
     objects = [c for o in scene.objects for c in lowered(o)]
     for d in scene.definitions:       # definitions no object uses stay as they are
-        if d.name not in defs:
+        if d.name not in defs and d.dimension == 3:
             lowered(ir.Use(span=d.span, definition=d))
     return replace(scene, objects=objects,
                    definitions=[defs.get(d.name, d) for d in scene.definitions])

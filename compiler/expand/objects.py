@@ -63,6 +63,8 @@ class Objects:
         if kind in self.defs_src and kind not in kinds.KINDS:
             return self.call(kind, d, path, env)
         k = kinds.get(kind)
+        if not k.family:
+            self.check_dimension(k.name, k.dimension, path + (kind,))
         if not k.list_form:
             node = self._primitive(k, d[kind], path + (kind,), env)
             return self.modify([Part(node, env.n, None)], d, path, env)
@@ -123,6 +125,28 @@ class Objects:
             return self.modify([Part(wrap, None, None)], d, path, env)
         return self.modify(parts, d, path, env)
 
+    def check_dimension(self, what: str, dimension: int, path):
+        """Refuse a 2D kind (or definition) outside a profile, and a 3D one inside it."""
+        here = getattr(self, "dimension", 3)
+        if dimension == here:
+            return
+        if dimension == 2:
+            raise ExpandError(f"'{what}' is a 2D shape: it is valid only as the profile of a "
+                              "sweep (linear_extrude, rotate_extrude) or inside 2D CSG or "
+                              "offset there, not as a solid", self.span(path, key=True))
+        raise ExpandError(f"'{what}' is a solid, but a profile is 2D: use 2D shapes (polygon, "
+                          "circle, square, offset, projection, slice) and 2D CSG of them here",
+                          self.span(path, key=True))
+
+    def in_dimension(self, dimension: int, expand):
+        """expand() with objects expected to be of `dimension` (2 inside a profile)."""
+        saved = getattr(self, "dimension", 3)
+        self.dimension = dimension
+        try:
+            return expand()
+        finally:
+            self.dimension = saved
+
     def _enter_csg(self, path):
         self.csg_depth += 1
         if self.csg_depth > MAX_CSG_NESTING:
@@ -174,10 +198,15 @@ class Objects:
             return bool(v)
         if t == "string":
             return str(v)
-        if t in ("child", "children"):
-            items = [v] if t == "child" else v
-            parts = [p for i, c in enumerate(items)
-                     for p in self.parts(c, path + ((i,) if t == "children" else ()), env)]
+        if t == "paths":
+            return tuple(tuple(int(k) for k in p) for p in v)
+        if t in ("child", "children", "profile"):
+            if t != "children" and env.n is not None:
+                raise NeedsLoop        # a sweep's profile is evaluated member by member
+            items = [v] if t != "children" else v
+            parts = self.in_dimension(2 if t == "profile" else 3, lambda: [
+                p for i, c in enumerate(items)
+                for p in self.parts(c, path + ((i,) if t == "children" else ()), env)])
             if any(p.origin is not None for p in parts):
                 raise NeedsLoop
             nodes = [p.node for p in parts]

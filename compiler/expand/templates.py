@@ -79,6 +79,7 @@ class Templates:
                 raise ExpandError(f"definition '{name}' takes no arguments",
                                   self.span(path + (name, k), key=True))
             definition = self._definition(name, body, bpath, path)
+            self.check_dimension(name, definition.dimension, path + (name,))
             self._count_use(definition, path, env)
             node = ir.Use(span=self.span(path), definition=definition)
             return self.modify([Part(node, env.n, None)], d, path, env)
@@ -114,7 +115,8 @@ class Templates:
             self.instances, self.csg_depth = saved
         node = nodes[0] if len(nodes) == 1 else ir.CSG(span=self.span(bpath), op="union",
                                                       children=nodes)
-        d = ir.Definition(name=name, body=node, span=self.span(bpath))
+        d = ir.Definition(name=name, body=node, span=self.span(bpath),
+                          dimension=getattr(self, "dimension", 3))
         self._def_sizes[name] = (leaves(node, self._def_sizes), csg_depth(node, self._def_sizes))
         self.definitions[name] = d
         return d

@@ -42,6 +42,12 @@ FIELD_TYPES = {
     "string": (None, {"type": "string"}),
     "file": (None, {"type": "string", "minLength": 1}),
     "child": (None, {"$ref": "#/$defs/node"}),
+    # one 2D object (a shape, 2D CSG, offset, projection): a sweep's profile
+    "profile": (None, {"$ref": "#/$defs/node"}),
+    # OpenSCAD's polygon paths: lists of indices into `points`
+    "paths": (None, {"type": "array", "items": {"type": "array", "minItems": 3,
+                                                "items": {"type": "integer", "minimum": 0}},
+                     "minItems": 1}),
     "children": (None, {"$ref": "#/$defs/node_list"}),
 }
 
@@ -61,6 +67,7 @@ class Field:
     positive: str | None = None
     per_instance: bool = True
     description: str = ""
+    choices: tuple = ()       # a string field's allowed values (the schema's enum)
 
     def __post_init__(self):
         if self.type not in FIELD_TYPES:
@@ -87,6 +94,10 @@ class Kind:
     or None when `gencompile.mesh.builders` has a builder for it; `half_space`: as a
     direct member of an intersection or difference it trims the others. `family` names an IR
     class shared by several kinds (the CSG operations share `CSG`, told apart by `op`).
+    `dimension` 2 marks a 2D kind (a flat region in the x-y plane): valid only as a sweep's
+    `profile` (a field of type "profile") or inside 2D CSG and offset there; expansion
+    refuses it anywhere else, and a 3D kind inside a profile. CSG kinds take the dimension
+    of where they stand.
     """
 
     name: str
@@ -96,6 +107,7 @@ class Kind:
     no_mesh: str | None = None
     half_space: bool = False
     family: str | None = None
+    dimension: int = 3
     node: type = dc_field(default=None, repr=False)
 
     @property
@@ -112,7 +124,8 @@ class Kind:
         """This kind's JSON Schema fragment (the value under its key)."""
         if self.list_form:
             return dict(FIELD_TYPES["children"][1])
-        props = {f.name: dict(FIELD_TYPES[f.type][1]) for f in self.fields}
+        props = {f.name: {"enum": list(f.choices)} if f.choices else dict(FIELD_TYPES[f.type][1])
+                 for f in self.fields}
         out = {"type": "object", "properties": props}
         req = [f.name for f in self.fields if f.required]
         if req:
@@ -148,7 +161,7 @@ def _node_class(kind: Kind, class_name: str, extra=()) -> type:
     return cls
 
 
-MODULES = ("shapes", "csg")
+MODULES = ("shapes", "csg", "profiles", "sweeps")
 
 KINDS: dict = {}           # name -> Kind, in declaration order
 CLASSES: dict = {}         # IR class name -> class
