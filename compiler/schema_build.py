@@ -295,8 +295,10 @@ NODE = {'title': 'object',
  'description': "One object: exactly one kind key (a primitive, a CSG operation, 'if' or "
                 'the name of a definition) and optional modifiers.'}
 
-VECTOR2 = {"title": "2D vector ([x, y])", "type": "array", "items": {"$ref": "#/$defs/number"},
-           "minItems": 2, "maxItems": 2}
+VECTOR2 = {"title": "2D vector ([x, y], or a number or expression for both)",
+           "anyOf": [{"type": "array", "items": {"$ref": "#/$defs/number"},
+                      "minItems": 2, "maxItems": 2},
+                     {"type": "number"}, {"$ref": "#/$defs/expression"}]}
 
 NAME_PATTERN = "[A-Za-z_][A-Za-z0-9_]*"
 

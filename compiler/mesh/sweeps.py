@@ -144,8 +144,15 @@ def linear_extrude(v, ctx: Context):
     h = float(v["height"])
     scale = tuple(float(s) for s in np.broadcast_to(v["scale"], (2,)))
     slices = twist_slices(v, cs, ctx.quality)
-    # OpenSCAD turns the top clockwise seen from above; manifold counter-clockwise
-    man = m3d.Manifold.extrude(cs, h, slices - 1, -float(v["twist"]), scale)
+    # OpenSCAD turns the top clockwise seen from above by a positive twist, manifold
+    # counter-clockwise. A clockwise twist is made as the mirror image of a counter-
+    # clockwise one, which also splits each side quad along the diagonal OpenSCAD uses.
+    twist = float(v["twist"])
+    if twist > 0:
+        man = m3d.Manifold.extrude(cs.mirror((1.0, 0.0)), h, slices - 1, twist,
+                                   scale).mirror((1.0, 0.0, 0.0))
+    else:
+        man = m3d.Manifold.extrude(cs, h, slices - 1, -twist, scale)
     return man.translate((0, 0, -h / 2)) if v["center"] else man
 
 
