@@ -44,7 +44,7 @@ def _linear_extrude_native(n, options) -> bool:
 
 def _rotate_extrude_native(n, options) -> bool:
     from gencompile.mesh.sweeps import signed_area
-    return float(n.angle) == 360 and all(signed_area(c) > 0 for c in _revolve_polygons(n, options))
+    return abs(float(n.angle)) == 360 and all(signed_area(c) > 0 for c in _revolve_polygons(n, options))
 
 
 # kind -> predicate(node, options): POV-Ray writes the node natively when it is true

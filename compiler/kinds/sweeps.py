@@ -18,8 +18,8 @@ def _linear_extrude(v, fail):
 
 def _rotate_extrude(v, fail):
     a = v["angle"]
-    if np.any(a <= 0) or np.any(a > 360):
-        fail("the angle of a rotate_extrude is in (0, 360] degrees", "angle")
+    if np.any(a == 0) or np.any(np.abs(a) > 360):
+        fail("the angle of a rotate_extrude is between -360 and 360 degrees, not 0", "angle")
 
 
 def _each(points):
@@ -82,7 +82,8 @@ register(Kind("rotate_extrude", (
     Field("angle", "number", default=360),
     Field("profile", "profile"),
 ), doc="The profile (x: distance from the axis, y: height) turned about the z axis by "
-       "`angle` degrees from +x, as OpenSCAD's rotate_extrude. A profile on both sides of "
+       "`angle` degrees from +x (counter-clockwise seen from above; negative: clockwise), as "
+       "OpenSCAD's rotate_extrude. A profile on both sides of "
        "the axis is an error.", check=_rotate_extrude))
 
 register(Kind("prism", (

@@ -156,9 +156,10 @@ def linear_extrude(v, ctx: Context):
     return man.translate((0, 0, -h / 2)) if v["center"] else man
 
 
-def checked_revolve_profile(cs, ctx: Context):
-    """The profile of a revolve, on the +x side (mirrored from -x, as OpenSCAD does);
-    a profile on both sides of the axis is an error."""
+def checked_revolve_profile(cs, ctx: Context, flipped: list | None = None):
+    """The profile of a revolve, on the +x side (mirrored from -x, as OpenSCAD does, which
+    then starts the turn at -x: `flipped` gets True); a profile on both sides of the axis
+    is an error."""
     if cs.is_empty():
         return cs
     x0, _, x1, _ = cs.bounds()
@@ -168,20 +169,26 @@ def checked_revolve_profile(cs, ctx: Context):
                  f"{x1:.6g}; it must lie on one side of x = 0)")
     if x1 <= PROFILE_TOLERANCE * size:
         cs = cs.mirror((1.0, 0.0))
+        if flipped is not None:
+            flipped.append(True)
     return cs
 
 
 @builder("rotate_extrude")
 def rotate_extrude(v, ctx: Context):
-    cs = checked_revolve_profile(section(v["profile"], ctx), ctx)
+    flipped: list = []
+    cs = checked_revolve_profile(section(v["profile"], ctx), ctx, flipped)
     if cs.is_empty():
         return m3d.Manifold()
     r = max(abs(cs.bounds()[0]), abs(cs.bounds()[2]))
     angle = float(v["angle"])
     n = ctx.quality.circle(r)
-    if angle < 360:
-        n = max(1, int(np.ceil(n * angle / 360.0)))
-    return m3d.Manifold.revolve(cs, n, angle)
+    if abs(angle) < 360:     # OpenSCAD's count for a part of a turn, rounded down
+        n = max(1, int(n * abs(angle) / 360.0 + 1e-9))
+    man = m3d.Manifold.revolve(cs, n, abs(angle))
+    if angle < 0:
+        man = man.mirror((0.0, 1.0, 0.0))
+    return man.rotate((0.0, 0.0, 180.0)) if flipped else man
 
 
 # ---------------------------------------------------------------- POV-Ray's sweeps
@@ -221,7 +228,8 @@ def _revolved_about_y(cs, ctx: Context):
 @builder("lathe")
 def lathe(v, ctx: Context):
     curve = splines.sample(v["points"], v["spline"], spline_steps(ctx.quality))
-    if not np.allclose(curve[0], curve[-1]) and not (curve[0, 0] == 0 == curve[-1, 0]):
+    on_axis = abs(curve[0, 0]) < 1e-9 and abs(curve[-1, 0]) < 1e-9
+    if not np.allclose(curve[0], curve[-1]) and not on_axis:
         ctx.warn("an open lathe is meshed closed by the line between its ends", ctx.node.span)
     cs = m3d.CrossSection([np.ascontiguousarray(curve)], m3d.FillRule.EvenOdd)
     if cs.is_empty():

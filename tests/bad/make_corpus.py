@@ -184,6 +184,34 @@ CASES = {
     "non_utf8_after_accents": b"objects: []  # caf" + "\u00e9 cr\u00e8me".encode() + b" \xff\n",
     "control_char_line_six": obj("  - sphere: {radius: 1}\n    name: a\x07b\n"),
     "escape_byte_in_source": obj("  - sphere: {radius: 1, centre: 0}  # \x1b[2J\n"),
+    # --- 2D profiles and sweeps
+    "polygon_self_intersecting": obj("  - linear_extrude:\n      height: 1\n      profile:\n"
+                                     "        polygon: {points: [[0, 0], [2, 2], [2, 0], [0, 2]]}\n"),
+    "polygon_path_index": obj("  - linear_extrude:\n      height: 1\n      profile:\n"
+                              "        polygon: {points: [[0, 0], [1, 0], [0, 1]], "
+                              "paths: [[0, 1, 3]]}\n"),
+    "circle_as_a_solid": obj("  - circle: {radius: 1}\n"),
+    "circle_in_3d_csg": obj("  - union:\n      - sphere: {radius: 1}\n      - square: {size: 1}\n"),
+    "sphere_in_a_profile": obj("  - linear_extrude:\n      height: 1\n"
+                               "      profile: {sphere: {radius: 1}}\n"),
+    "rotate_extrude_crosses_axis": obj("  - rotate_extrude:\n      profile:\n"
+                                       "        square: {size: [2, 1]}\n"
+                                       "        translate: [-1, 0, 0]\n"),
+    "rotate_extrude_angle_zero": obj("  - rotate_extrude: {angle: 0, profile: {circle: {radius: 1}}}\n"),
+    "linear_extrude_no_height": obj("  - linear_extrude: {profile: {circle: {radius: 1}}}\n"),
+    "profile_tilted": obj("  - linear_extrude:\n      height: 1\n"
+                          "      profile: {circle: {radius: 1}, rotate: [30, 0, 0]}\n"),
+    "offset_r_and_delta": obj("  - linear_extrude:\n      height: 1\n      profile:\n"
+                              "        offset: {r: 1, delta: 1, profile: {square: {size: 1}}}\n"),
+    "prism_not_closed": obj("  - prism: {height1: 0, height2: 1, spline: cubic,\n"
+                            "            points: [[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]}\n"),
+    "prism_bad_spline": obj("  - prism: {height1: 0, height2: 1, spline: bspline,\n"
+                            "            points: [[0, 0], [1, 0], [1, 1], [0, 0]]}\n"),
+    "lathe_negative_radius": obj("  - lathe: {points: [[0, 0], [-1, 0], [1, 1], [0, 1]]}\n"),
+    "sor_heights_not_increasing": obj("  - sor: {points: [[0, 0], [1, 1], [1, 0.5], [0, 2]]}\n"),
+    "circle_definition_as_solid": "define:\n  disc2d: {circle: {radius: 1}}\nobjects:\n"
+                                  "  - linear_extrude: {height: 1, profile: {disc2d: }}\n"
+                                  "  - disc2d:\n",
 }
 
 

@@ -1,0 +1,8 @@
+camera: {location: [0, 0, -5], look_at: [0, 0, 0]}
+lights:
+  - {location: [9, 9, -9]}
+objects:
+  - linear_extrude:
+      height: 1
+      profile:
+        offset: {r: 1, delta: 1, profile: {square: {size: 1}}}
