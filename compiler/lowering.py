@@ -131,6 +131,9 @@ def meshes(scene: ir.Scene, lacking: set, quality=None, native_if=None,
     def triangles(n, i, template_of=None):
         from .expand.generators import gather_material
         ev = evaluator()
+        budget = (options or {}).get("max_triangles")
+        if budget is not None:        # refuse a mesh2 too big to build, before building it
+            state["mesh"].check_triangle_budget([n], ev.quality, budget)
         v, f = state["mesh"].mesh_arrays(ev.check(ev.primitive(n, i), n, "the mesh"))
         src = template_of or n
         return ir.TriangleMesh(span=n.span, material=gather_material(n.material, i) if n.material else None,

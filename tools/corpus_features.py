@@ -340,8 +340,9 @@ REVIEW: dict = {
         "projections of the result"},
     "openscad/Advanced/assert.scad": {"note": "size() is a user function around assert(); "
         "the asserts themselves have no geometry"},
-    "openscad/Advanced/offset.scad": {"note": "offset of 2D shapes, scaled linear_extrude; "
-        "the % (background) objects are not part of the export"},
+    "openscad/Advanced/offset.scad": {"drop": ["children()"], "note": "offset of 2D "
+        "shapes, scaled linear_extrude; the % (background) objects are not part of the "
+        "export; module outline() and its children() are used once and written out"},
     "openscad/Advanced/surface_image.scad": {"note": "projection(cut) slices of a "
         "surface() of a shipped PNG, extruded"},
     "openscad/Basics/CSG.scad": {"note": "cube/sphere union, intersection, difference; "
@@ -369,8 +370,10 @@ REVIEW: dict = {
         "note": "one polyhedron; its point and face lists are the polyhedron's arguments"},
     "openscad/Old/example016.scad": {"note": "a block minus four rotated copies of a part "
         "that subtracts an imported STL"},
-    "openscad/Old/example017.scad": {"note": "2D profiles, rotate_extrude and lists of "
-        "points"},
+    "openscad/Old/example017.scad": {"drop": ["lists: indexing, list literals, is_list"],
+        "note": "2D profiles and linear_extrude; its default mode (assembled) needs no "
+        "list values: polygon points are literal, `for (alpha = [0, 120, 240])` a repeat "
+        "over a list; the rotate_extrude'd bottle is a % background object"},
     "openscad/Old/example019.scad": {"note": "lookup() in a user function sets cylinder "
         "heights"},
     "openscad/Old/example022.scad": {"note": "roundedBox indexes a list of rotations and "

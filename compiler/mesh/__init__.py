@@ -557,6 +557,10 @@ def estimated_triangles(n: ir.Node, q: Quality, defs: dict) -> float:
     if isinstance(n, ir.Torus):
         major = np.asarray(n.major, dtype=float) + np.asarray(n.minor, dtype=float)
         return 2.0 * circle(major) * circle(n.minor)
+    from . import sweeps
+    swept = sweeps.estimated_triangles(n, q) if kinds.of(n) is not None else None
+    if swept is not None:
+        return swept
     return 12.0     # a box; a plane trims and adds a face
 
 

@@ -247,3 +247,50 @@ def sor(v, ctx: Context):
     if cs.is_empty():
         cs = m3d.CrossSection([np.ascontiguousarray(outline[::-1])], m3d.FillRule.Positive)
     return _revolved_about_y(cs, ctx)
+
+
+# ---------------------------------------------------------------- budget
+
+
+def _most_segments(quality) -> int:
+    """The segments of the largest circle (an upper bound where the radius is not known)."""
+    return quality.circle(1e12)
+
+
+def profile_vertices(n: ir.Node, quality) -> float:
+    """An upper estimate of the vertices of a profile's polygons."""
+    from . import estimated_triangles
+    if isinstance(n, ir.CSG):
+        return sum(profile_vertices(c, quality) for c in n.children)
+    if isinstance(n, ir.InstanceSet):
+        return n.count * profile_vertices(n.template, quality)
+    if isinstance(n, ir.Use):
+        return profile_vertices(n.definition.body, quality)
+    name = kinds.of(n).name
+    if name == "circle":
+        return quality.circle(float(np.max(n.radius)))
+    if name == "polygon":
+        return np.asarray(n.points).shape[-2]
+    if name == "offset":
+        return 2 * profile_vertices(n.profile, quality) + _most_segments(quality)
+    if name in ("projection", "slice"):
+        return estimated_triangles(n.child, quality, {})
+    return 4.0
+
+
+def estimated_triangles(n: ir.Node, quality) -> float | None:
+    """An upper estimate of a sweep's triangles (None: not a sweep)."""
+    name = kinds.of(n).name
+    steps = spline_steps(quality)
+    if name == "linear_extrude":
+        v = profile_vertices(n.profile, quality)
+        slices = float(np.max(n.slices)) or max(1.0, np.ceil(
+            _most_segments(quality) * abs(float(np.max(np.abs(n.twist)))) / 360))
+        return 2 * v * (slices + 1)
+    if name == "rotate_extrude":
+        return 2 * profile_vertices(n.profile, quality) * (_most_segments(quality) + 1)
+    if name == "prism":
+        return 4.0 * np.asarray(n.points).shape[-2] * steps
+    if name in ("lathe", "sor"):
+        return 2.0 * np.asarray(n.points).shape[-2] * steps * _most_segments(quality)
+    return None

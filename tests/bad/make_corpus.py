@@ -209,6 +209,8 @@ CASES = {
                             "            points: [[0, 0], [1, 0], [1, 1], [0, 0]]}\n"),
     "lathe_negative_radius": obj("  - lathe: {points: [[0, 0], [-1, 0], [1, 1], [0, 1]]}\n"),
     "sor_heights_not_increasing": obj("  - sor: {points: [[0, 0], [1, 1], [1, 0.5], [0, 2]]}\n"),
+    "linear_extrude_too_many_slices": obj("  - linear_extrude: {height: 1, twist: 10, slices: 1e8,\n"
+                                          "                     profile: {circle: {radius: 1}}}\n"),
     "circle_definition_as_solid": "define:\n  disc2d: {circle: {radius: 1}}\nobjects:\n"
                                   "  - linear_extrude: {height: 1, profile: {disc2d: }}\n"
                                   "  - disc2d:\n",

@@ -1,0 +1,6 @@
+camera: {location: [0, 0, -5], look_at: [0, 0, 0]}
+lights:
+  - {location: [9, 9, -9]}
+objects:
+  - linear_extrude: {height: 1, twist: 10, slices: 1e8,
+                     profile: {circle: {radius: 1}}}
