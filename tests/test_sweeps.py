@@ -303,3 +303,13 @@ def test_sweeps_match_openscad(tmp_path):
     lo, hi = bounds(ours)
     zup = np.array([[1, 0, 0], [0, 0, 1], [0, 1, 0]])
     assert np.allclose(np.sort(np.stack([lo, hi]) @ zup.T, axis=0), theirs.bounds, atol=1e-3)
+
+
+def test_a_generator_first_in_a_2d_difference_or_intersection_stands_for_its_members():
+    # as in 3D CSG: the first instance minus the others, what all instances share
+    diff = ("difference:\n  - repeat: {k: {from: 0, to: 1}}\n    square: {size: 2}\n"
+            "    translate: [k, 0, 0]")
+    assert extruded_area(diff) == pytest.approx(2)
+    inter = ("intersection:\n  - repeat: {k: {from: 0, to: 1}}\n    square: {size: 2}\n"
+             "    translate: [k, 0, 0]")
+    assert extruded_area(inter) == pytest.approx(2)

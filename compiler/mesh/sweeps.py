@@ -28,7 +28,12 @@ def spline_steps(quality) -> int:
 def section(n: ir.Node, ctx: Context, i=None):
     """A 2D node (and its transforms) as a CrossSection in its parent's frame."""
     if isinstance(n, ir.CSG):
-        parts = [section(c, ctx, i) for c in n.children]
+        parts = []
+        for c in n.children:
+            if isinstance(c, ir.InstanceSet) and n.op in ("intersection", "difference"):
+                parts += _members(c, ctx)   # each instance a member in its own right
+            else:
+                parts.append(section(c, ctx, i))
         if not parts:
             cs = m3d.CrossSection()
         elif n.op in ("union", "merge"):
@@ -56,6 +61,17 @@ def section(n: ir.Node, ctx: Context, i=None):
                 "in x and y, rotate about z)")
         cs = cs.transform(np.ascontiguousarray(m[:2, [0, 1, 3]], dtype=np.float64))
     return cs
+
+
+def _members(n: ir.InstanceSet, ctx: Context) -> list:
+    """The instances of a 2D instance set, each a CrossSection in the set's parent frame."""
+    out = [section(n.template, ctx, k) for k in range(n.count)]
+    if n.transforms:
+        from . import node_matrix
+        m = node_matrix(n)
+        out = [cs.transform(np.ascontiguousarray(m[:2, [0, 1, 3]], dtype=np.float64))
+               for cs in out]
+    return out
 
 
 def profile_polygons(n: ir.Node, quality, warn=None) -> list:
