@@ -313,3 +313,28 @@ def test_a_generator_first_in_a_2d_difference_or_intersection_stands_for_its_mem
     inter = ("intersection:\n  - repeat: {k: {from: 0, to: 1}}\n    square: {size: 2}\n"
              "    translate: [k, 0, 0]")
     assert extruded_area(inter) == pytest.approx(2)
+
+
+def test_literal_runs_of_prisms_and_of_2d_shapes():
+    # runs of written-out siblings (gencompile.expand.runs) give the bytes one by one does
+    from gencompile import backends
+    from gencompile.expand import expand
+    from gencompile.result import Result
+    from gencompile.schema import validate
+    prisms = "".join(f"  - prism: {{height1: 0, height2: {1 + i / 10}, points: [[0, 0], "
+                     f"[{i + 1}, 0], [0, 1], [0, 0]]}}\n" for i in range(20))
+    circles = "".join(f"          - circle: {{radius: 0.2}}\n            translate: [{i}, 0, 0]\n"
+                      for i in range(20))
+    text = ("objects:\n" + prisms + "  - linear_extrude:\n      height: 1\n      profile:\n"
+            "        union:\n" + circles)
+    d = doc(text)
+    validate(d)
+    fast, slow = expand(d), expand(d, vectorise=False)
+    assert isinstance(fast.objects[0], gencompile.ir.InstanceSet) and len(fast.objects) == 2
+    assert backends.emit("pov", fast, {}, Result()) == backends.emit("pov", slow, {}, Result())
+    # mesh targets get the run's members back: the same solids as one by one
+    q = {"quality": Quality(segments=16)}
+    assert backends.emit("stl", fast, q, Result()) == backends.emit("stl", slow, q, Result())
+    vs = sum(s.manifold.volume() for s in print_solids(slow, Quality(segments=16)).solids)
+    assert vs == pytest.approx(sum((i + 1) / 2 * (1 + i / 10) for i in range(20))
+                               + 20 * ngon_area(0.2, 16), rel=1e-9)
