@@ -53,12 +53,11 @@ def test_the_scan_tells_features_apart():
     assert "pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)" not in found
     assert found["finish: phong_size"] == "12.1"
     found = scan("camera { right x*image_width/image_height } #declare A = image_width;")
-    assert found["camera: right from the image's aspect (image_width/image_height)"] == "12.7"
+    assert found["camera: right from the image's aspect (image_width/image_height)"] is None
     assert "image_width/image_height in expressions" in found
     assert "image_width/image_height in expressions" not in scan(
         "camera { right -x*image_width/image_height }")
-    assert scan("sphere {0,1 pigment { gradient y }}")[
-        "pattern: gradient x/y/z (SDL gencompile writes is rejected today)"] == "9.16"
+    assert scan("sphere {0,1 pigment { gradient y }}")["pattern: gradient x/y/z"] is None
     assert "pattern: radial" not in scan("sphere {0,1 pigment { Red }} // radial")
     assert "pattern: radial" in scan("box {0,1 normal { radial 0.5 }}")
     assert scan("sphere {0,1 texture { pigment {Red} } texture { pigment {rgbt 1} } }")[

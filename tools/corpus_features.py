@@ -4,7 +4,7 @@ made by reading the sampled scenes.
 A feature's `issue` is None when gencompile's language has it today (README's tour and
 schemas/scene.schema.json), else where it is asked for: "11.N" / "12.N" (item N of issue 11,
 geometry, or 12, appearance, camera and language), "11" / "12" (in that issue's scope but in
-none of its items), "9.16" (a defect of issue 9 that makes the feature fail today), or
+none of its items), or
 "none" (asked for by no issue).
 """
 from __future__ import annotations
@@ -17,7 +17,7 @@ from dataclasses import dataclass
 @dataclass(frozen=True)
 class Feature:
     name: str
-    issue: str | None             # None, "11.N", "12.N", "11", "12", "9.16" or "none"
+    issue: str | None             # None, "11.N", "12.N", "11", "12" or "none"
     pattern: str                  # a regular expression
     inside: str | None = None     # only within `inside { ... }` blocks
     unless: str | None = None     # text matching this is removed first
@@ -89,7 +89,7 @@ POVRAY_FEATURES = [
     # --- patterns and maps (item 3)
     *[Feature(f"pattern: {p}", "12.3", words(p), inside=b)
       for p in OTHER_PATTERNS for b in PATTERN_BLOCKS],
-    *[Feature("pattern: gradient x/y/z (SDL gencompile writes is rejected today)", "9.16",
+    *[Feature("pattern: gradient x/y/z", None,
               r"\bgradient\s+[xyz]\b", inside=b) for b in PATTERN_BLOCKS],
     Feature("pattern: gradient <vector>", "12.3", r"\bgradient\s+(?![xyz]\b)", inside="pigment"),
     Feature("pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)", "12.3",
@@ -137,7 +137,8 @@ POVRAY_FEATURES = [
             inside="camera"),
     # `direction` only sets the field of view once look_at is given: written as `angle`
     Feature("camera: direction", None, words("direction"), inside="camera"),
-    Feature("camera: right from the image's aspect (image_width/image_height)", "12.7", ASPECT),
+    # the default camera applies the image's aspect (issue 9 item 15): expressible
+    Feature("camera: right from the image's aspect (image_width/image_height)", None, ASPECT),
     Feature("image_width/image_height in expressions", "12.7", words("image_width", "image_height"),
             unless=ASPECT),
     # --- object modifiers
@@ -278,8 +279,8 @@ def library_status(text: str, includes: list, include_dir: str) -> dict:
 # Corrections from reading each sampled scene: features the scan finds that the scene does
 # not need ("drop"), features it misses ("add": name -> issue), and what was seen ("note").
 INVERSE = "CSG inverse"
-ASPECT_ONLY = ("`right x*image_width/image_height` renders like a translation without it at "
-               "4:3 but not at other sizes; issue 9 item 15 makes that the default")
+ASPECT_ONLY = ("`right x*image_width/image_height` is the default camera's right vector "
+               "(issue 9 item 15)")
 REVIEW: dict = {
     # ---- POV-Ray
     "povray/advanced/blocks/stackerday.pov": {"note": "stacks of blocks placed by rand() "
