@@ -13,7 +13,10 @@ import numpy as np
 from gencompile import ir, kinds
 from gencompile import materials as lib
 from gencompile.diagnostics import format_path
+from gencompile.backends.pov_sweeps import NATIVE_IF, SweepsSDL
 from gencompile.text import sdl_comment, source_name
+
+from .pov_implicit import ImplicitSDL
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
@@ -50,7 +53,9 @@ def emit(scene: ir.Scene, options: dict | None = None, result=None) -> str:
     return PovGenerator(scene, options or {}).generate()
 
 
-class PovGenerator:
+class PovGenerator(SweepsSDL, ImplicitSDL):
+    HOLE = _HOLE
+
     def __init__(self, scene: ir.Scene, options: dict):
         self.scene = scene
         self.options = options
@@ -105,6 +110,8 @@ class PovGenerator:
             self.line("")
             self.line(f"#default {{ {self.finish(s.default_finish, default=True)} }}")
         for d in s.definitions:
+            if d.dimension == 2:      # a 2D region: only sweeps' profiles use it
+                continue
             self.line("")
             self.line(f"// define.{sdl_comment(d.name)} (line {d.span.line})")
             head = f"#declare {self.def_name(d)} ="
@@ -299,6 +306,8 @@ class PovGenerator:
     def modifiers(self, n: ir.Node, depth: int, skip_material: bool = False):
         if n.material is not None and not skip_material:
             self.line(self.material(n.material), depth)
+        if n.clipped_by or n.bounded_by:     # in the object's own frame: before transforms
+            self.clip_modifiers(n, depth)
         for t in n.transforms:
             self.line(self.transform(t), depth)
         flags = [f for f in ("hollow", "no_shadow") if getattr(n, f)]
@@ -409,7 +418,7 @@ class PovGenerator:
         t = n.template
         shared = t.material is not None and not _material_batched(t.material)
         wrap = parent in ("top", "union") or head is not None or n.material is not None \
-            or n.transforms or n.hollow or n.no_shadow
+            or n.transforms or n.hollow or n.no_shadow or n.clipped_by or n.bounded_by
         if wrap:
             self._open("union", head, depth)
             self.line(f"// {n.count} instances", depth + 1)
@@ -481,7 +490,8 @@ def _rows(fmt: str, table) -> str:
 # What this backend writes natively (gencompile.lowering makes the rest mesh2): every
 # kind with a node_<kind> handler, every camera and environment.
 SUPPORTS = {"literal_runs": True, "kinds": tuple(k.name for k in kinds.KINDS.values()
-                           if hasattr(PovGenerator, "node_" + k.node.__name__.lower()))}
+                           if hasattr(PovGenerator, "node_" + k.node.__name__.lower())),
+            "native_if": NATIVE_IF}
 
 
 def _material_batched(m: ir.Material) -> bool:

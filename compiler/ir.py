@@ -37,6 +37,7 @@ class Transform:
 
     op: str
     value: np.ndarray  # (3,) for translate/rotate/scale, (4, 3) for matrix; may be batched
+    path: tuple | None = None  # where the scene wrote it (a path in the document)
 
 
 @dataclass
@@ -108,6 +109,7 @@ class Definition:
     name: str
     body: Node
     span: Span
+    dimension: int = 3        # 2: a 2D region, used only inside sweeps' profiles
 
 
 @dataclass(eq=False)

@@ -281,6 +281,12 @@ MODIFIERS = {'translate': {'$ref': '#/$defs/vector'},
  'material': {'$ref': '#/$defs/material'},
  'hollow': {'type': 'boolean'},
  'no_shadow': {'type': 'boolean'},
+ 'clipped_by': {'anyOf': [{'$ref': '#/$defs/node'}, {'$ref': '#/$defs/node_list'}],
+                'description': 'Keeps only the part of the object inside these objects (all '
+                               'of them); POV-Ray leaves the cut open, meshes are closed.'},
+ 'bounded_by': {'anyOf': [{'$ref': '#/$defs/node'}, {'$ref': '#/$defs/node_list'}],
+                'description': "POV-Ray's bounding hint: objects that contain this one "
+                               '(meshes: clipped by them, as clipped_by).'},
  'name': {'type': 'string',
           'pattern': '^[^\\u0000-\\u001f\\u007f-\\u009f\\u2028\\u2029]*$',
           'maxLength': 200,
@@ -296,8 +302,10 @@ NODE = {'title': 'object',
  'description': "One object: exactly one kind key (a primitive, a CSG operation, 'if' or "
                 'the name of a definition) and optional modifiers.'}
 
-VECTOR2 = {"title": "2D vector ([x, y])", "type": "array", "items": {"$ref": "#/$defs/number"},
-           "minItems": 2, "maxItems": 2}
+VECTOR2 = {"title": "2D vector ([x, y], or a number or expression for both)",
+           "anyOf": [{"type": "array", "items": {"$ref": "#/$defs/number"},
+                      "minItems": 2, "maxItems": 2},
+                     {"type": "number"}, {"$ref": "#/$defs/expression"}]}
 
 NAME_PATTERN = "[A-Za-z_][A-Za-z0-9_]*"
 

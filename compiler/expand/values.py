@@ -297,12 +297,12 @@ class Values:
                 if np.any(np.linalg.det(m[..., :3, :]) == 0):
                     raise ExpandError("this matrix is singular (it flattens space, like a "
                                       "scale by zero)", self.span(path + (k,)))
-                out.append(ir.Transform("matrix", m))
+                out.append(ir.Transform("matrix", m, path + (k,)))
             elif k in ("translate", "rotate", "scale"):
                 vv = self.vector(v, path + (k,), env)
                 if k == "scale" and np.any(vv == 0):
                     raise ExpandError("scale by zero", self.span(path + (k,)))
-                out.append(ir.Transform(k, vv))
+                out.append(ir.Transform(k, vv, path + (k,)))
             elif k == "transform":
                 for i, step in enumerate(v):
                     out.extend(self.transforms(step, path + (k, i), env))

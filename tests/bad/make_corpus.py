@@ -160,6 +160,30 @@ CASES = {
                                    "    material: {pigment: {pattern: bozo, turbulence: t, "
                                    "color_map: [[0, Red], [1, Blue]]}}\n"),
     "generator_huge_count": obj("  - repeat: {t: {from: 0, to: 1, count: 1e12}}\n    sphere: {radius: 1}\n"),
+    # --- transforms that compose to nothing or to infinity
+    "transform_chain_underflow": "define:\n  t:\n    params: [n]\n    if: n > 0\n    then:\n"
+                                 "      t: {n: n - 1}\n      scale: 1e-30\n    else:\n"
+                                 "      sphere: {radius: 1}\nobjects:\n  - t: {n: 12}\n",
+    "transform_chain_underflow_csg": "define:\n  t:\n    params: [n]\n    if: n > 0\n    then:\n"
+                                     "      union:\n        - t: {n: n - 1}\n"
+                                     "        - sphere: {radius: 1}\n      scale: [1, 1e-40, 1]\n"
+                                     "    else:\n      sphere: {radius: 1}\nobjects:\n  - t: {n: 9}\n",
+    "transform_chain_overflow": "define:\n  t:\n    params: [n]\n    if: n > 0\n    then:\n"
+                                "      t: {n: n - 1}\n      scale: 1e40\n    else:\n"
+                                "      sphere: {radius: 1}\nobjects:\n  - t: {n: 9}\n",
+    "transform_chain_translate_overflow": obj("  - sphere: {radius: 1}\n    transform:\n"
+                                              + "      - translate: [1e308, 0, 0]\n" * 2),
+    "transform_definitions_underflow": "define:\n  d0: {sphere: {radius: 1}}\n" + "".join(
+        f"  d{k}:\n    d{k - 1}:\n    scale: 1e-40\n" for k in range(1, 9))
+        + "objects:\n  - d8:\n",
+    "transform_matrix_chain_underflow": obj("  - sphere: {radius: 1}\n    transform:\n"
+                                            + "      - matrix: [1e-90, 0, 0, 0, 1e-90, 0, 0, 0, "
+                                              "1e-90, 0, 0, 0]\n" * 4),
+    "transform_instances_underflow": obj("  - union:\n      - repeat: {i: {from: 1, to: 3}}\n"
+                                         "        sphere: {radius: 1}\n"
+                                         "        scale: '10^(-100*i)'\n    scale: 1e-100\n"),
+    "transform_coordinates_overflow": obj("  - sphere: {center: [1e300, 0, 0], radius: 1}\n"
+                                          "    scale: 1e10\n"),
     # --- semantic errors
     "camera_same_points": "camera: {location: [1, 1, 1], look_at: [1, 1, 1]}\nobjects: []\n",
     "set_unknown_param_in_file": "params: {a: b}\nobjects: []\n",
@@ -208,6 +232,52 @@ CASES = {
     "import_missing": "import: [not_there.yaml]\nobjects: []\n",
     "import_outside": "import: [../../../etc/passwd]\nobjects: []\n",
     "import_cycle": "import: [import_cycle.yaml]\nobjects: []\n",
+    # --- hull, minkowski, clipped_by, isosurface, blob
+    "hull_empty": obj("  - hull: []\n"),
+    "clipped_by_not_object": obj("  - sphere: {radius: 1}\n    clipped_by: 3\n"),
+    "isosurface_unknown_name": obj("  - isosurface: {function: 'x*x + y*y + zz - 1'}\n"),
+    "isosurface_vector_function": obj("  - isosurface: {function: 'vlength([x, y, z]) - 1'}\n"),
+    "isosurface_rand": obj("  - isosurface: {function: 'x + rand(y)'}\n"),
+    "isosurface_python": obj("  - isosurface: {function: '__import__(\"os\").system(\"id\")'}\n"),
+    "isosurface_container_cylinder": obj("  - isosurface:\n      function: x\n"
+                                         "      contained_by: {cylinder: {base: 0, cap: 1, radius: 1}}\n"),
+    "isosurface_missing_function": obj("  - isosurface: {threshold: 1}\n"),
+    "blob_cylinder_same_ends": obj("  - blob:\n      components:\n"
+                                   "        - cylinder: {base: 1, cap: 1, radius: 1}\n"),
+    "blob_unknown_component": obj("  - blob:\n      components:\n"
+                                  "        - box: {corner1: 0, corner2: 1}\n"),
+    "blob_negative_radius": obj("  - blob:\n      components:\n"
+                                "        - sphere: {radius: -2, strength: 1}\n"),
+    # --- 2D profiles and sweeps
+    "polygon_self_intersecting": obj("  - linear_extrude:\n      height: 1\n      profile:\n"
+                                     "        polygon: {points: [[0, 0], [2, 2], [2, 0], [0, 2]]}\n"),
+    "polygon_path_index": obj("  - linear_extrude:\n      height: 1\n      profile:\n"
+                              "        polygon: {points: [[0, 0], [1, 0], [0, 1]], "
+                              "paths: [[0, 1, 3]]}\n"),
+    "circle_as_a_solid": obj("  - circle: {radius: 1}\n"),
+    "circle_in_3d_csg": obj("  - union:\n      - sphere: {radius: 1}\n      - square: {size: 1}\n"),
+    "sphere_in_a_profile": obj("  - linear_extrude:\n      height: 1\n"
+                               "      profile: {sphere: {radius: 1}}\n"),
+    "rotate_extrude_crosses_axis": obj("  - rotate_extrude:\n      profile:\n"
+                                       "        square: {size: [2, 1]}\n"
+                                       "        translate: [-1, 0, 0]\n"),
+    "rotate_extrude_angle_zero": obj("  - rotate_extrude: {angle: 0, profile: {circle: {radius: 1}}}\n"),
+    "linear_extrude_no_height": obj("  - linear_extrude: {profile: {circle: {radius: 1}}}\n"),
+    "profile_tilted": obj("  - linear_extrude:\n      height: 1\n"
+                          "      profile: {circle: {radius: 1}, rotate: [30, 0, 0]}\n"),
+    "offset_r_and_delta": obj("  - linear_extrude:\n      height: 1\n      profile:\n"
+                              "        offset: {r: 1, delta: 1, profile: {square: {size: 1}}}\n"),
+    "prism_not_closed": obj("  - prism: {height1: 0, height2: 1, spline: cubic,\n"
+                            "            points: [[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]}\n"),
+    "prism_bad_spline": obj("  - prism: {height1: 0, height2: 1, spline: bspline,\n"
+                            "            points: [[0, 0], [1, 0], [1, 1], [0, 0]]}\n"),
+    "lathe_negative_radius": obj("  - lathe: {points: [[0, 0], [-1, 0], [1, 1], [0, 1]]}\n"),
+    "sor_heights_not_increasing": obj("  - sor: {points: [[0, 0], [1, 1], [1, 0.5], [0, 2]]}\n"),
+    "linear_extrude_too_many_slices": obj("  - linear_extrude: {height: 1, twist: 10, slices: 1e8,\n"
+                                          "                     profile: {circle: {radius: 1}}}\n"),
+    "circle_definition_as_solid": "define:\n  disc2d: {circle: {radius: 1}}\nobjects:\n"
+                                  "  - linear_extrude: {height: 1, profile: {disc2d: }}\n"
+                                  "  - disc2d:\n",
 }
 
 
