@@ -8,6 +8,7 @@ import numpy as np
 from gencompile.diagnostics import Warning_
 from gencompile.display import display_parts
 from gencompile.mesh import Quality, print_solids, to_frame
+from gencompile.pbr import approximated
 from gencompile.result import Result
 
 # What every mesh backend declares to gencompile.lowering: only finite solids.
@@ -105,6 +106,11 @@ def parts(scene, options, result: Result):
     ev = display_parts(scene, quality(options), options.get("strict", False), progress(options),
                        options.get("only"), options.get("max_triangles"))
     result.warnings.extend(ev.warnings)
+    for p in ev.parts:
+        lost = approximated(p.material)
+        if lost:
+            result.warn(f"'{p.name}': {lost}: a mesh material has one colour, so it gets "
+                        "the mean colour of its map (POV-Ray's SDL keeps the pattern)", p.span)
     return ev.parts
 
 

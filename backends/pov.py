@@ -12,6 +12,7 @@ import numpy as np
 
 from gencompile import ir, kinds
 from gencompile import materials as lib
+from gencompile.backends.pov_patterns import PovPatterns
 from gencompile.diagnostics import format_path
 from gencompile.text import sdl_comment, source_name
 
@@ -23,10 +24,6 @@ DESCRIPTION = "POV-Ray 3.7 scene description language"
 
 _HOLE = "\x01"          # a per-instance value inside a template, replaced by %.8g
 _CHUNK = 65536          # instances formatted per pass
-
-# Pattern names of the language that are not single POV-Ray keywords.
-_POV_PATTERN = {"gradient_x": "gradient x", "gradient_y": "gradient y", "gradient_z": "gradient z"}
-
 
 def _clean(a):
     a = np.asarray(a, dtype=float)
@@ -49,7 +46,9 @@ def emit(scene: ir.Scene, options: dict | None = None, result=None) -> str:
     return PovGenerator(scene, options or {}).generate()
 
 
-class PovGenerator:
+class PovGenerator(PovPatterns):
+    num = staticmethod(num)
+
     def __init__(self, scene: ir.Scene, options: dict):
         self.scene = scene
         self.options = options
@@ -214,7 +213,14 @@ class PovGenerator:
     # ------------------------------------------------------------ materials
 
     def material(self, m: ir.Material) -> str:
-        if m.library is not None:
+        if m.layers:
+            return self.layered(m)
+        if m.texture_map:
+            return f"texture {{ {self.texture_body(m)} }}"
+        return self.plain_material(m)
+
+    def plain_material(self, m: ir.Material) -> str:
+        if m.library is not None and m.library in lib.TEXTURES:
             self.includes.add(lib.TEXTURES[m.library]["include"])
             extra = []
             if "pigment" in m.overrides:
@@ -231,21 +237,8 @@ class PovGenerator:
             parts.append(self.finish(m.finish))
         if m.normal is not None:
             parts.append(self.normal(m.normal))
+        parts.extend(m.sdl_extra)
         return " ".join(parts)
-
-    def pigment(self, p: ir.Pigment) -> str:
-        if p.pattern is None:
-            return f"pigment {{ {self.color(p.color)} }}"
-        items = [_POV_PATTERN.get(p.pattern, p.pattern)]
-        if p.turbulence is not None:
-            items.append(f"turbulence {num(p.turbulence)}")
-        if p.pattern == "checker":  # takes its two colours directly, not a color_map
-            items.extend(self.color(c) for _, c in p.color_map)
-        else:
-            cmap = " ".join(f"[{num(pos)} {self.color(c)}]" for pos, c in p.color_map)
-            items.append(f"color_map {{ {cmap} }}")
-        items.extend(self.transform(t) for t in p.transforms)
-        return f"pigment {{ {' '.join(items)} }}"
 
     def finish(self, f: ir.Finish, default: bool = False) -> str:
         items = []
@@ -268,11 +261,8 @@ class PovGenerator:
                 items.append("metallic" if v else "metallic 0")
             else:   # one value, or a column of per-instance values inside instances()
                 items.append(f"{k} {self.scalar(v)}")
+        items.extend(f.sdl_extra)
         return f"finish {{ {' '.join(items)} }}"
-
-    def normal(self, n: ir.Normal) -> str:
-        items = [f"{n.pattern} {num(n.amount)}"] + [self.transform(t) for t in n.transforms]
-        return f"normal {{ {' '.join(items)} }}"
 
     def transform(self, t: ir.Transform) -> str:
         if t.op == "matrix":

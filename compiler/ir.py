@@ -41,7 +41,12 @@ class Transform:
 
 @dataclass
 class Pigment:
-    """A solid colour, or a pattern with a colour map."""
+    """A solid colour, or a pattern (compiler/patterns.py) with a colour or pigment map.
+
+    `color` is always set: a pattern's is the mean of its map, for backends without
+    patterns. `args` are the pattern's own arguments, `modifiers` its turbulence,
+    octaves, waveform ..., `warps` a list of (warp name, {argument: value}).
+    """
 
     color: Color | None = None
     pattern: str | None = None            # bozo, granite, agate, marble, ...
@@ -49,6 +54,22 @@ class Pigment:
     turbulence: float | None = None
     transforms: list = field(default_factory=list)
     library: str | None = None            # a library pigment name, e.g. P_Chrome5
+    args: dict = field(default_factory=dict)
+    modifiers: dict = field(default_factory=dict)
+    warps: list = field(default_factory=list)
+    pigment_map: list = field(default_factory=list)  # [(position, Pigment)]
+    image: "ImageMap | None" = None
+
+
+@dataclass
+class ImageMap:
+    """A PNG from the scene's folder tree, projected onto the object."""
+
+    path: str                              # as written in the scene (relative to it)
+    data: bytes = b""
+    map_type: str = "planar"
+    interpolate: int | None = None
+    once: bool = False
 
 
 @dataclass
@@ -63,16 +84,24 @@ class Finish:
     phong: float | None = None
     emission: float | None = None
     library: str | None = None            # e.g. F_MetalE; the fields hold its values
+    phong_size: float | None = None
+    sdl_extra: tuple = ()                 # library finish keywords without a field, as SDL
 
     FIELDS = ("ambient", "diffuse", "specular", "roughness", "brilliance", "reflection",
-              "metallic", "phong", "emission")
+              "metallic", "phong", "emission", "phong_size")
 
 
 @dataclass
 class Normal:
-    pattern: str                          # bumps, dents, wrinkles, ripples, waves
-    amount: float
+    """A normal pattern with its bump size (`amount`), or a map of normals."""
+
+    pattern: str                          # any normal pattern of compiler/patterns.py
+    amount: float | None
     transforms: list = field(default_factory=list)
+    args: dict = field(default_factory=dict)
+    modifiers: dict = field(default_factory=dict)
+    warps: list = field(default_factory=list)
+    normal_map: list = field(default_factory=list)   # [(position or weight, Normal)]
 
 
 @dataclass
@@ -90,6 +119,10 @@ class Material:
     normal: Normal | None = None
     overrides: tuple = ()                 # which parts the user gave on top of `library`
     self_lit: bool = False
+    layers: list = field(default_factory=list)       # a layered texture: its layers, bottom first
+    map_pattern: Pigment | None = None    # a texture_map's pattern, modifiers, transforms
+    texture_map: list = field(default_factory=list)  # [(position, Material)]
+    sdl_extra: tuple = ()                 # library parts without a field (interior), as SDL
 
 
 # ---------------------------------------------------------------- geometry

@@ -11,6 +11,11 @@ The table (also in the README):
 | otherwise finish `roughness` p          | roughness sqrt(p), clamped to [0.05, 1]        |
 | self-lit (ambient 1, diffuse 0)         | emissive = base colour, base colour black      |
 | no material                             | white, matte (POV-Ray has no default pigment colour; white reads best) |
+| layered textures                        | each layer's mean colour over the ones below, by its mean opacity |
+| a texture_map                           | the mean colour of its entries (an average's: weighted) |
+| a normal pattern                        | dropped (the mesh's own normals), with the pattern warning |
+
+A pattern (pigment, texture_map, layers, normal) is approximated as above, with a warning.
 """
 from __future__ import annotations
 
@@ -77,3 +82,21 @@ def diffuse_weight(default_finish: ir.Finish | None = None) -> float:
     """The `diffuse` of the scene's default finish (POV-Ray's 0.6 unless `default` sets
     one): how much of a light's colour a surface of the scene typically reflects."""
     return float(_get(default_finish, POV_DEFAULT, "diffuse"))
+
+
+def approximated(m: ir.Material | None) -> str:
+    """What of a material a one-colour PBR material loses ('' when nothing), e.g.
+    "pattern bozo"; a library texture made only of a pattern counts too."""
+    if m is None:
+        return ""
+    if m.layers:
+        return "layered textures"
+    if m.texture_map:
+        return f"texture_map of pattern {m.map_pattern.pattern}"
+    lost = []
+    if m.pigment is not None and (m.pigment.pattern is not None or m.pigment.image is not None):
+        lost.append("image_map" if m.pigment.image is not None else
+                    f"pattern {m.pigment.pattern}")
+    if m.normal is not None:
+        lost.append(f"normal {m.normal.pattern}")
+    return " and ".join(lost)

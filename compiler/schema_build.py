@@ -11,7 +11,7 @@ import json
 import os
 import sys
 
-from . import kinds
+from . import kinds, patterns
 
 DOCUMENT = {'$schema': 'https://json-schema.org/draft/2020-12/schema',
  '$id': 'https://gencompile.invalid/schemas/scene.schema.json',
@@ -139,42 +139,6 @@ DEFS_BEFORE_NODE = {'expression': {'title': 'expression',
                         'scale': {'$ref': '#/$defs/vector'},
                         'transform': {'type': 'array',
                                       'items': {'$ref': '#/$defs/transform_step'}}},
- 'pigment': {'title': 'pigment (a colour, or a pattern mapping)',
-             'anyOf': [{'$ref': '#/$defs/color'},
-                       {'type': 'object',
-                        'properties': {'color': {'$ref': '#/$defs/color'},
-                                       'pattern': {'type': 'string',
-                                                   'enum': ['bozo',
-                                                            'granite',
-                                                            'agate',
-                                                            'marble',
-                                                            'wood',
-                                                            'spotted',
-                                                            'leopard',
-                                                            'onion',
-                                                            'gradient_x',
-                                                            'gradient_y',
-                                                            'gradient_z',
-                                                            'checker',
-                                                            'wrinkles',
-                                                            'ripples',
-                                                            'waves',
-                                                            'dents',
-                                                            'bumps']},
-                                       'turbulence': {'$ref': '#/$defs/number'},
-                                       'color_map': {'type': 'array',
-                                                     'minItems': 1,
-                                                     'items': {'type': 'array',
-                                                               'minItems': 2,
-                                                               'maxItems': 2,
-                                                               'prefixItems': [{'$ref': '#/$defs/number'},
-                                                                               {'$ref': '#/$defs/color'}]}},
-                                       'translate': {'$ref': '#/$defs/vector'},
-                                       'rotate': {'$ref': '#/$defs/vector'},
-                                       'scale': {'$ref': '#/$defs/vector'},
-                                       'transform': {'type': 'array',
-                                                     'items': {'$ref': '#/$defs/transform_step'}}},
-                        'additionalProperties': False}]},
  'finish': {'title': 'finish (a library name such as F_MetalE, or a mapping)',
             'anyOf': [{'type': 'string'},
                       {'type': 'object',
@@ -187,36 +151,9 @@ DEFS_BEFORE_NODE = {'expression': {'title': 'expression',
                                       'reflection': {'$ref': '#/$defs/number'},
                                       'metallic': {'type': 'boolean'},
                                       'phong': {'$ref': '#/$defs/number'},
-                                      'emission': {'$ref': '#/$defs/number'}},
+                                      'emission': {'$ref': '#/$defs/number'},
+                                      'phong_size': {'$ref': '#/$defs/number'}},
                        'additionalProperties': False}]},
- 'normal': {'title': 'normal (a pattern with an amount, e.g. {bumps: 0.5, scale: 0.1})',
-            'type': 'object',
-            'properties': {'bumps': {'$ref': '#/$defs/number'},
-                           'dents': {'$ref': '#/$defs/number'},
-                           'wrinkles': {'$ref': '#/$defs/number'},
-                           'ripples': {'$ref': '#/$defs/number'},
-                           'waves': {'$ref': '#/$defs/number'},
-                           'translate': {'$ref': '#/$defs/vector'},
-                           'rotate': {'$ref': '#/$defs/vector'},
-                           'scale': {'$ref': '#/$defs/vector'}},
-            'additionalProperties': False,
-            'minProperties': 1},
- 'material': {'title': 'material (a library or scene material name, a colour, or a '
-                       'mapping)',
-              'anyOf': [{'type': 'string'},
-                        {'type': 'array',
-                         'items': {'$ref': '#/$defs/number'},
-                         'minItems': 3,
-                         'maxItems': 5},
-                        {'type': 'object',
-                         'properties': {'base': {'type': 'string',
-                                                 'description': 'a library or scene '
-                                                                'material to start from, '
-                                                                'e.g. Chrome_Metal'},
-                                        'pigment': {'$ref': '#/$defs/pigment'},
-                                        'finish': {'$ref': '#/$defs/finish'},
-                                        'normal': {'$ref': '#/$defs/normal'}},
-                         'additionalProperties': False}]},
  'range': {'title': 'loop range ({from, to, step} or {from, to, count} or a list of '
                     'values)',
            'anyOf': [{'type': 'object',
@@ -321,6 +258,8 @@ def scene_schema() -> dict:
         defs["vector2"] = VECTOR2
     defs["node"] = node_schema()
     defs.update(DEFS_AFTER_NODE)
+    defs.update(patterns.schema_defs())      # pigment, normal, material, warp, image_map
+    defs.setdefault("vector2", VECTOR2)
     doc = dict(DOCUMENT)
     doc["$defs"] = defs
     return doc

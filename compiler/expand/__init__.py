@@ -17,6 +17,7 @@ from ..expr import CONSTANTS
 from ..limits import Limits
 from ..loader import Document
 from .appearance import Appearance
+from .patterns import Patterns
 from .generators import Generators
 from .objects import Objects
 from .scene import SceneParts
@@ -24,7 +25,7 @@ from .templates import Templates
 from .values import Values
 
 
-class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators):
+class Expander(Values, SceneParts, Appearance, Patterns, Objects, Templates, Generators):
     """Turns a validated Document into an ir.Scene."""
 
     def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits(),

@@ -43,15 +43,18 @@ class Appearance:
         else:
             m = ir.Material()
         over = list(m.overrides)
+        if "layers" in v or "pattern" in v or "texture_map" in v:
+            self.texture_parts(m, v, path, env)
+            return m
         if "pigment" in v:
-            m.pigment = self._pigment(v["pigment"], path + ("pigment",), env)
+            m.pigment = self.pigment_of(v["pigment"], path + ("pigment",), env)
             over.append("pigment")
         if "finish" in v:
             m.finish = self._finish(v["finish"], path + ("finish",), env)
             over.append("finish")
             m.self_lit = bool(np.all(m.finish.ambient == 1) and np.all(m.finish.diffuse == 0))
         if "normal" in v:
-            m.normal = self._normal(v["normal"], path + ("normal",), env)
+            m.normal = self.normal_of(v["normal"], path + ("normal",), env)
             over.append("normal")
         m.overrides = tuple(dict.fromkeys(over)) if m.library else ()
         return m
@@ -80,39 +83,6 @@ class Appearance:
         return ir.Material(library=name, pigment=pig, finish=finish,
                            self_lit=bool(t.get("self_lit")))
 
-    def _pigment(self, v, path, env) -> ir.Pigment:
-        if not isinstance(v, dict):
-            return ir.Pigment(color=self.color(v, path, env))
-        p = ir.Pigment()
-        if "color" in v:
-            p.color = self.color(v["color"], path + ("color",), env)
-        if "pattern" in v:
-            p.pattern = v["pattern"]
-            if "color_map" not in v:
-                raise ExpandError("a pattern pigment needs a color_map", self.span(path))
-            last = -np.inf
-            for i, (pos, col) in enumerate(v["color_map"]):
-                ep = path + ("color_map", i)
-                x = self.scalar(pos, ep + (0,), env)
-                if not 0 <= x <= 1 or x < last:
-                    raise ExpandError("color_map positions rise from 0 to 1", self.span(ep + (0,)))
-                last = x
-                p.color_map.append((x, self.color(col, ep + (1,), env)))
-            if p.pattern == "checker" and len(p.color_map) != 2:
-                raise ExpandError("a checker pattern takes exactly two colours",
-                                  self.span(path + ("color_map",)))
-            if p.color is None:
-                rgbs = np.array([np.broadcast_to(c.rgb, (3,)) for _, c in p.color_map])
-                p.color = ir.Color(rgbs.mean(axis=0))
-        elif "color_map" in v:
-            raise ExpandError("a color_map needs a pattern (e.g. pattern: bozo)", self.span(path))
-        if p.color is None:
-            raise ExpandError("a pigment needs a color or a pattern", self.span(path))
-        if "turbulence" in v:
-            p.turbulence = self.scalar(v["turbulence"], path + ("turbulence",), env)
-        p.transforms = self.transforms(v, path, env)
-        return p
-
     def _finish(self, v, path, env) -> ir.Finish:
         if isinstance(v, str):
             v = {"base": v}
@@ -128,12 +98,3 @@ class Appearance:
                 setattr(f, k, bool(v[k]) if k == "metallic" else
                         self.per_instance(v[k], path + (k,), env))
         return f
-
-    def _normal(self, v, path, env) -> ir.Normal:
-        pats = [k for k in v if k in lib.NORMAL_PATTERNS]
-        if len(pats) != 1:
-            raise ExpandError("a normal has exactly one pattern: "
-                              + ", ".join(lib.NORMAL_PATTERNS), self.span(path))
-        k = pats[0]
-        return ir.Normal(k, self.scalar(v[k], path + (k,), env), self.transforms(v, path, env))
-

@@ -84,7 +84,7 @@ class SceneParts:
                 setattr(cam, k, self.vector(c[k], path + (k,), env))
         cam.transforms = self.transforms(c, path, env)
         if "normal" in c:
-            cam.normal = self._normal(c["normal"], path + ("normal",), env)
+            cam.normal = self.normal_of(c["normal"], path + ("normal",), env)
         return cam
 
     def _light(self, li, path, env) -> ir.Light:

@@ -41,5 +41,5 @@ union {
 // objects[1] (line 27)
 plane {
   <0, 1, 0>, -1.7320508
-  pigment { checker color White color Gray30 } finish { ambient 0.1 diffuse 0.6 specular 0 roughness 0.05 brilliance 1 reflection 0.2 metallic 0 phong 0 }
+  pigment { checker color White, color Gray30 } finish { ambient 0.1 diffuse 0.6 specular 0 roughness 0.05 brilliance 1 reflection 0.2 metallic 0 phong 0 }
 }

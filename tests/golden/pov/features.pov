@@ -30,7 +30,7 @@ light_source {
 // objects[0] (line 27)
 plane {
   <0, 1, 0>, 0
-  pigment { granite turbulence 0.4 color_map { [0 rgb <0.55, 0.5, 0.45>] [0.6 rgb <0.35, 0.3, 0.28>] [1 rgb <0.8, 0.78, 0.7>] } scale <2, 2, 2> } normal { bumps 0.3 scale <0.2, 0.2, 0.2> }
+  pigment { granite color_map { [0 rgb <0.55, 0.5, 0.45>] [0.6 rgb <0.35, 0.3, 0.28>] [1 rgb <0.8, 0.78, 0.7>] } turbulence 0.4 scale <2, 2, 2> } normal { bumps 0.3 scale <0.2, 0.2, 0.2> }
 }
 
 // objects[1] (line 29)

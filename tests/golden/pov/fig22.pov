@@ -41,7 +41,7 @@ light_source {
 // objects[0] (line 33)
 plane {
   <0, 1, 0>, 10
-  pigment { bozo turbulence 0.92 color_map { [0 rgb <0.175, 0.245, 0.7>] [0.5 rgb <0.175, 0.245, 0.7>] [0.7 rgb <1, 1, 1>] [0.85 rgb <0.25, 0.25, 0.25>] [1 rgb <0.5, 0.5, 0.5>] } scale <2.5, 2.5, 3.75> } finish { ambient 1 diffuse 0 specular 0 roughness 0.05 brilliance 1 reflection 0 metallic 0 phong 0 }
+  pigment { bozo color_map { [0 rgb <0.175, 0.245, 0.7>] [0.5 rgb <0.175, 0.245, 0.7>] [0.7 rgb <1, 1, 1>] [0.85 rgb <0.25, 0.25, 0.25>] [1 rgb <0.5, 0.5, 0.5>] } turbulence 0.92 scale <2.5, 2.5, 3.75> } finish { ambient 1 diffuse 0 specular 0 roughness 0.05 brilliance 1 reflection 0 metallic 0 phong 0 }
   scale <100, 100, 100>
   hollow
 }
