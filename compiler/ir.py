@@ -58,18 +58,6 @@ class Pigment:
     modifiers: dict = field(default_factory=dict)
     warps: list = field(default_factory=list)
     pigment_map: list = field(default_factory=list)  # [(position, Pigment)]
-    image: "ImageMap | None" = None
-
-
-@dataclass
-class ImageMap:
-    """A PNG from the scene's folder tree, projected onto the object."""
-
-    path: str                              # as written in the scene (relative to it)
-    data: bytes = b""
-    map_type: str = "planar"
-    interpolate: int | None = None
-    once: bool = False
 
 
 @dataclass

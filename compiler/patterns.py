@@ -166,7 +166,6 @@ def schema_defs() -> dict:
     pig["color"] = {"$ref": "#/$defs/color"}
     pig["color_map"] = _map("#/$defs/color")
     pig["pigment_map"] = _map("#/$defs/pigment")
-    pig["image_map"] = {"$ref": "#/$defs/image_map"}
     normal = _pattern_props("normal")
     normal["amount"] = {"$ref": "#/$defs/number",
                         "description": "the bump size (POV-Ray's bump_size)"}
@@ -199,12 +198,4 @@ def schema_defs() -> dict:
                                {"type": "object", "properties": mat,
                                 "additionalProperties": False}]},
         "warp": _warp_schema(),
-        "image_map": {"title": "image_map (a PNG in the scene's folder tree)",
-                      "type": "object",
-                      "properties": {"file": {"type": "string"},
-                                     "map_type": {"enum": ["planar", "spherical",
-                                                           "cylindrical", "torus"]},
-                                     "interpolate": {"enum": [0, 2, 4]},
-                                     "once": {"type": "boolean"}},
-                      "required": ["file"], "additionalProperties": False},
     }

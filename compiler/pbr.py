@@ -94,9 +94,8 @@ def approximated(m: ir.Material | None) -> str:
     if m.texture_map:
         return f"texture_map of pattern {m.map_pattern.pattern}"
     lost = []
-    if m.pigment is not None and (m.pigment.pattern is not None or m.pigment.image is not None):
-        lost.append("image_map" if m.pigment.image is not None else
-                    f"pattern {m.pigment.pattern}")
+    if m.pigment is not None and m.pigment.pattern is not None:
+        lost.append(f"pattern {m.pigment.pattern}")
     if m.normal is not None:
         lost.append(f"normal {m.normal.pattern}")
     return " and ".join(lost)

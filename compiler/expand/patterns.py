@@ -108,20 +108,10 @@ class Patterns:
         p = ir.Pigment()
         if "color" in v:
             p.color = self.color(v["color"], path + ("color",), env)
-        maps = [k for k in ("color_map", "pigment_map", "image_map") if k in v]
+        maps = [k for k in ("color_map", "pigment_map") if k in v]
         if len(maps) > 1:
-            raise ExpandError(f"a pigment has one of color_map, pigment_map and image_map, "
+            raise ExpandError(f"a pigment has one of color_map and pigment_map, "
                               f"not {' and '.join(maps)}", self.span(path + (maps[1],), key=True))
-        if "image_map" in v:
-            if "pattern" in v:
-                raise ExpandError("an image_map is a pigment of its own: it takes no pattern",
-                                  self.span(path + ("pattern",), key=True))
-            p.image = self.image_map(v["image_map"], path + ("image_map",), env)
-            self.pattern_parts(p, {k: x for k, x in v.items() if k not in ("pattern",)},
-                               path, env, "pigment", name=None)
-            if p.color is None:
-                p.color = ir.Color(np.array(p.image.mean, dtype=float))
-            return p
         pat = self.pattern_parts(p, v, path, env, "pigment")
         if pat is not None:
             if not maps:
