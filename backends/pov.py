@@ -10,7 +10,7 @@ import re
 
 import numpy as np
 
-from gencompile import ir, kinds
+from gencompile import ir, kinds, library
 from gencompile import materials as lib
 from gencompile.backends.pov_patterns import PovPatterns
 from gencompile.diagnostics import format_path
@@ -214,10 +214,14 @@ class PovGenerator(PovPatterns):
 
     def material(self, m: ir.Material) -> str:
         if m.layers:
-            return self.layered(m)
-        if m.texture_map:
-            return f"texture {{ {self.texture_body(m)} }}"
-        return self.plain_material(m)
+            text = self.layered(m)
+        elif m.texture_map:
+            text = f"texture {{ {self.texture_body(m)} }}"
+        else:
+            text = self.plain_material(m)
+        if m.library is not None and m.library not in lib.TEXTURES:   # written by value
+            text = f"/* {m.library}, {library.include_of(m.library)} */ {text}"
+        return text
 
     def plain_material(self, m: ir.Material) -> str:
         if m.library is not None and m.library in lib.TEXTURES:
@@ -235,6 +239,10 @@ class PovGenerator(PovPatterns):
             parts.append(self.pigment(m.pigment))
         if m.finish is not None:
             parts.append(self.finish(m.finish))
+        elif m.library is not None and self.scene.default_finish is not None:
+            # a library texture has the finish it had when its file was included, before
+            # the scene's #default: POV-Ray's own default
+            parts.append(self.finish(ir.Finish()))
         if m.normal is not None:
             parts.append(self.normal(m.normal))
         parts.extend(m.sdl_extra)
@@ -242,20 +250,14 @@ class PovGenerator(PovPatterns):
 
     def finish(self, f: ir.Finish, default: bool = False) -> str:
         items = []
-        if f.library is not None:
-            self.includes.add(lib.FINISH_INCLUDE[f.library])
-            items.append(f.library)
-            base = lib.METAL_FINISHES[f.library]
-        else:
-            base = {}
-        needs_full = not default and self.scene.default_finish is not None and f.library is None
+        needs_full = not default and self.scene.default_finish is not None
         for k in ir.Finish.FIELDS:
             v = getattr(f, k)
             # where a scene-wide default finish is active, POV-Ray's own defaults are
             # written out, so that an explicit finish means exactly what it says
             if v is None and needs_full and k in lib.POV_DEFAULT_FINISH:
                 v = lib.POV_DEFAULT_FINISH[k]
-            if v is None or (np.ndim(v) == 0 and k in base and base[k] == v):
+            if v is None:
                 continue
             if k == "metallic":
                 items.append("metallic" if v else "metallic 0")

@@ -179,25 +179,10 @@ METAL_FINISHES = {
 FINISH_INCLUDE = {name: "metals.inc" for name in METAL_FINISHES}
 
 
-def _metal_textures():
-    out = {}
-    for metal, count in (("Brass", 5), ("Copper", 5), ("Chrome", 5), ("Silver", 5)):
-        for i in range(1, count + 1):
-            for letter in "ABCDE":
-                out[f"T_{metal}_{i}{letter}"] = dict(
-                    color=METAL_PIGMENTS[f"P_{metal}{i}"], finish=f"F_Metal{letter}",
-                    include="metals.inc")
-    return out
-
-
 # Library textures: name -> solid colour or pattern, a finish (a library name or values),
 # the include file that declares it, and whether it is self-lit (ambient 1, diffuse 0).
+# (Those of textures.inc, metals.inc, woods.inc ... are data: compiler/library.py.)
 TEXTURES = {
-    **_metal_textures(),
-    "Chrome_Metal": dict(color=(0.658824, 0.658824, 0.658824),
-                         finish=dict(ambient=0.3, diffuse=0.7, reflection=0.15,
-                                     brilliance=8, specular=0.8, roughness=0.1),
-                         include="textures.inc"),
     "Starfield1": dict(pattern="granite", turbulence=1.0,
                        color_map=[(0.000, (0, 0, 0)), (0.270, (0, 0, 0)),
                                   (0.270, (0.5, 0.5, 0.4)), (0.280, (0.8, 0.8, 0.4)),

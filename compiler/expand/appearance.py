@@ -6,6 +6,7 @@ from dataclasses import replace
 import numpy as np
 
 from .. import ir
+from .. import library
 from .. import materials as lib
 from ..diagnostics import ExpandError, did_you_mean
 from ..expr import CONSTANTS
@@ -21,22 +22,27 @@ class Appearance:
         if isinstance(v, str):
             if v in self.mats_src:
                 return self._scene_material(v, path, env)
+            if v in library.textures():
+                return self.library_material(v, path)
             if v in lib.TEXTURES:
                 return self._library_material(v)
             if v in lib.COLORS or not v.isidentifier():
                 return ir.Material(pigment=ir.Pigment(color=self.color(v, path, env)))
-            if v in lib.METAL_FINISHES:
+            if v in library.finishes():
                 return ir.Material(finish=self._finish(v, path, env))
-            known = list(self.mats_src) + list(lib.TEXTURES) + list(lib.COLORS)
+            known = list(self.mats_src) + list(library.textures()) + list(lib.TEXTURES) \
+                + list(lib.COLORS)
             raise ExpandError(f"unknown material '{v}'{did_you_mean(v, known)}", self.span(path))
         base = v.get("base")
         if base is not None:
             if base in self.mats_src:
                 m = self._scene_material(base, path + ("base",), env)
+            elif base in library.textures():
+                m = self.library_material(base, path + ("base",))
             elif base in lib.TEXTURES:
                 m = self._library_material(base)
             else:
-                known = list(self.mats_src) + list(lib.TEXTURES)
+                known = list(self.mats_src) + list(library.textures()) + list(lib.TEXTURES)
                 raise ExpandError(f"unknown base material '{base}'{did_you_mean(base, known)}",
                                   self.span(path + ("base",)))
             m = replace(m)          # a copy with every field; the parts below replace its own
@@ -46,6 +52,11 @@ class Appearance:
         if "layers" in v or "pattern" in v or "texture_map" in v:
             self.texture_parts(m, v, path, env)
             return m
+        if m.layers or m.texture_map:
+            part = next((k for k in ("pigment", "finish", "normal") if k in v), None)
+            if part is not None:
+                raise ExpandError(f"'{base}' is a layered or texture_map material: it takes "
+                                  f"no {part} on top", self.span(path + (part,), key=True))
         if "pigment" in v:
             m.pigment = self.pigment_of(v["pigment"], path + ("pigment",), env)
             over.append("pigment")
@@ -56,6 +67,8 @@ class Appearance:
         if "normal" in v:
             m.normal = self.normal_of(v["normal"], path + ("normal",), env)
             over.append("normal")
+        if "sdl" in v:            # library data only: an interior, as SDL
+            m.sdl_extra = tuple(v["sdl"])
         m.overrides = tuple(dict.fromkeys(over)) if m.library else ()
         return m
 
@@ -69,6 +82,20 @@ class Appearance:
         self._mat_stack.pop()
         self._mat_cache[name] = m
         return m
+
+    def library_material(self, name: str, path) -> ir.Material:
+        """A texture of POV-Ray's include files, from the library data (compiler/library.py),
+        expanded like a scene material; it keeps its name."""
+        key = ("library", name)
+        if key not in self._mat_cache:
+            saved, self.in_library = getattr(self, "in_library", False), True
+            try:
+                m = self.material(library.textures()[name], path, Env(Scope(dict(CONSTANTS))))
+            finally:
+                self.in_library = saved
+            _mark_library(m, name)
+            self._mat_cache[key] = m
+        return self._mat_cache[key]
 
     def _library_material(self, name) -> ir.Material:
         t = lib.TEXTURES[name]
@@ -89,12 +116,23 @@ class Appearance:
         f = ir.Finish()
         if "base" in v:
             name = v["base"]
-            if name not in lib.METAL_FINISHES:
-                raise ExpandError(f"unknown finish '{name}'{did_you_mean(name, lib.METAL_FINISHES)}",
+            known = library.finishes()
+            if name not in known:
+                raise ExpandError(f"unknown finish '{name}'{did_you_mean(name, known)}",
                                   self.span(path + ("base",) if "base" in v and len(v) > 1 else path))
-            f = ir.Finish(library=name, **lib.METAL_FINISHES[name])
+            f = replace(self._finish(known[name], path, Env(Scope(dict(CONSTANTS)))),
+                        library=name)
+        if "sdl" in v:            # library data only: keywords without a field, as SDL
+            f.sdl_extra = tuple(v["sdl"])
         for k in ir.Finish.FIELDS:
             if k in v:
                 setattr(f, k, bool(v[k]) if k == "metallic" else
                         self.per_instance(v[k], path + (k,), env))
         return f
+
+
+def _mark_library(m: ir.Material, name: str) -> None:
+    """Mark a library material and every layer or map entry in it as the library's."""
+    m.library = name
+    for sub in m.layers + [e for _, e in m.texture_map]:
+        _mark_library(sub, name)

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import ir
+from .. import library
 from .. import patterns as reg
 from ..diagnostics import ExpandError, did_you_mean
 from .values import NeedsLoop
@@ -103,6 +104,14 @@ class Patterns:
 
     def pigment_of(self, v, path, env) -> ir.Pigment:
         """A pigment: a colour, or a pattern with a colour map, pigment map or entries."""
+        if isinstance(v, str) and v in library.pigments() and v not in env.names:
+            saved, self.in_library = getattr(self, "in_library", False), True
+            try:
+                p = self.pigment_of(library.pigments()[v], path, env)
+            finally:
+                self.in_library = saved
+            p.library = v
+            return p
         if not isinstance(v, dict):
             return ir.Pigment(color=self.color(v, path, env))
         p = ir.Pigment()
@@ -151,7 +160,8 @@ class Patterns:
             if weights:
                 if x <= 0:
                     raise ExpandError("an average's weights are positive", self.span(ep + (0,)))
-            elif count is None and (not 0 <= x <= 1 or x < last):
+            elif count is None and not getattr(self, "in_library", False) and \
+                    (not 0 <= x <= 1 or x < last):   # POV-Ray's own files go past 1
                 raise ExpandError(f"{path[-1]} positions rise from 0 to 1", self.span(ep + (0,)))
             last = x
             out.append((x, entry(val, ep + (1,), env)))
