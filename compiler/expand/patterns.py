@@ -194,7 +194,7 @@ class Patterns:
         if "normal_map" in v:
             n.normal_map = self._map(v["normal_map"], path + ("normal_map",), env,
                                      self.normal_of, pat)
-        elif pat.name == "average" or pat.entries is not None:
+        elif pat.name == "average":
             raise ExpandError(f"pattern {pat.name} in a normal needs a normal_map",
                               self.span(path))
         return n

@@ -2,7 +2,6 @@
 #version 3.7;
 
 #include "colors.inc"
-#include "metals.inc"
 
 global_settings {
   max_trace_level 16
@@ -27,7 +26,7 @@ light_source {
   rgb <0.8, 0, 0.8>
 }
 
-#default { finish { F_MetalE } }
+#default { finish { ambient 0.1 diffuse 0.7 specular 0.8 roughness 0.0083333333 brilliance 6 reflection 0.8 metallic } }
 
 // objects[0] (line 17)
 union {

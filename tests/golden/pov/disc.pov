@@ -2,7 +2,6 @@
 #version 3.7;
 
 #include "colors.inc"
-#include "metals.inc"
 
 background { rgb <0.12, 0.14, 0.18> }
 camera {
@@ -39,7 +38,7 @@ union {
   disc { <-1.6, 0.83, 0>, <0.015869623, 1, -0.011040684>, 0.42 }
   disc { <-1.6, 0.92, 0>, <-0.0384559, 1, -0.021313321>, 0.4 }
   disc { <-1.6, 1.01, 0>, <-0.005959961, 1, 0.039441793>, 0.38 }
-  texture { T_Brass_3C }
+  /* T_Brass_3C, metals.inc */ pigment { rgb <0.58, 0.42, 0.2> } finish { ambient 0.25 diffuse 0.5 specular 0.8 roughness 0.0125 brilliance 4 reflection 0.5 metallic }
 }
 
 // objects[2] (line 19)

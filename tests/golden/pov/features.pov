@@ -2,7 +2,6 @@
 #version 3.7;
 
 #include "colors.inc"
-#include "metals.inc"
 
 background { rgb <0.15, 0.17, 0.2> }
 camera {
@@ -42,7 +41,12 @@ merge {
 }
 
 // objects[2] (line 34)
-torus { 0.8, 0.25 texture { T_Brass_3C } rotate <70, 0, 0> translate <0, 1, 0> }
+torus {
+  0.8, 0.25
+  /* T_Brass_3C, metals.inc */ pigment { rgb <0.58, 0.42, 0.2> } finish { ambient 0.25 diffuse 0.5 specular 0.8 roughness 0.0125 brilliance 4 reflection 0.5 metallic }
+  rotate <70, 0, 0>
+  translate <0, 1, 0>
+}
 
 // objects[3] (line 38)
 box {

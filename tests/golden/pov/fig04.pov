@@ -2,7 +2,6 @@
 #version 3.7;
 
 #include "colors.inc"
-#include "textures.inc"
 
 camera {
   location <40, 40, -70>
@@ -82,13 +81,25 @@ light_source {
 }
 
 // objects[0] (line 61)
-plane { <1, 0, 0>, 0 texture { Chrome_Metal } }
+plane {
+  <1, 0, 0>, 0
+  /* Chrome_Metal, textures.inc */ pigment { rgb <0.658824, 0.658824, 0.658824> } finish { ambient 0.3 diffuse 0.7 specular 0.8 roughness 0.1 brilliance 8 reflection 0.15 }
+}
 
 // objects[1] (line 63)
-plane { <0, 1, 0>, 0 texture { Chrome_Metal } }
+plane {
+  <0, 1, 0>, 0
+  /* Chrome_Metal, textures.inc */ pigment { rgb <0.658824, 0.658824, 0.658824> } finish { ambient 0.3 diffuse 0.7 specular 0.8 roughness 0.1 brilliance 8 reflection 0.15 }
+}
 
 // objects[2] (line 65)
-plane { <0, 0, 1>, 0 texture { Chrome_Metal } }
+plane {
+  <0, 0, 1>, 0
+  /* Chrome_Metal, textures.inc */ pigment { rgb <0.658824, 0.658824, 0.658824> } finish { ambient 0.3 diffuse 0.7 specular 0.8 roughness 0.1 brilliance 8 reflection 0.15 }
+}
 
 // objects[3] (line 67)
-object { Def_fertig texture { Chrome_Metal } }
+object {
+  Def_fertig
+  /* Chrome_Metal, textures.inc */ pigment { rgb <0.658824, 0.658824, 0.658824> } finish { ambient 0.3 diffuse 0.7 specular 0.8 roughness 0.1 brilliance 8 reflection 0.15 }
+}

@@ -2,7 +2,6 @@
 #version 3.7;
 
 #include "colors.inc"
-#include "textures.inc"
 
 global_settings {
   max_trace_level 20
@@ -19,13 +18,22 @@ light_source {
 }
 
 // objects[0] (line 15)
-plane { <1, 0, 0>, -4 texture { Chrome_Metal } }
+plane {
+  <1, 0, 0>, -4
+  /* Chrome_Metal, textures.inc */ pigment { rgb <0.658824, 0.658824, 0.658824> } finish { ambient 0.3 diffuse 0.7 specular 0.8 roughness 0.1 brilliance 8 reflection 0.15 }
+}
 
 // objects[1] (line 17)
-plane { <0, 1, 0>, -2 texture { Chrome_Metal pigment { color Red } } }
+plane {
+  <0, 1, 0>, -2
+  /* Chrome_Metal, textures.inc */ pigment { color Red } finish { ambient 0.3 diffuse 0.7 specular 0.8 roughness 0.1 brilliance 8 reflection 0.15 }
+}
 
 // objects[2] (line 19)
-plane { <0, 0, 1>, 2 texture { Chrome_Metal } }
+plane {
+  <0, 0, 1>, 2
+  /* Chrome_Metal, textures.inc */ pigment { rgb <0.658824, 0.658824, 0.658824> } finish { ambient 0.3 diffuse 0.7 specular 0.8 roughness 0.1 brilliance 8 reflection 0.15 }
+}
 
 // objects[3] (line 21)
 union {

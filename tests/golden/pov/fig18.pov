@@ -2,7 +2,6 @@
 #version 3.7;
 
 #include "colors.inc"
-#include "metals.inc"
 #include "stars.inc"
 
 global_settings {
@@ -15668,9 +15667,12 @@ union {
     object { Def_pyramid scale <0.09375, 0.09375, 0.09375> translate <3.9375, 0.5, -0.0625> }
     object { Def_pyramid scale <0.09375, 0.09375, 0.09375> translate <3.9375, 0.5, 3.9375> }
   }
-  texture { T_Chrome_5E }
+  /* T_Chrome_5E, metals.inc */ pigment { rgb <0.95, 0.95, 0.95> } finish { ambient 0.1 diffuse 0.7 specular 0.8 roughness 0.0083333333 brilliance 6 reflection 0.8 metallic }
   scale <0.8, 1, 0.8>
 }
 
 // objects[2] (line 41)
-plane { <0, 1, 0>, 0.5 texture { T_Chrome_5E } }
+plane {
+  <0, 1, 0>, 0.5
+  /* T_Chrome_5E, metals.inc */ pigment { rgb <0.95, 0.95, 0.95> } finish { ambient 0.1 diffuse 0.7 specular 0.8 roughness 0.0083333333 brilliance 6 reflection 0.8 metallic }
+}

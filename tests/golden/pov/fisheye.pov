@@ -2,7 +2,6 @@
 #version 3.7;
 
 #include "colors.inc"
-#include "textures.inc"
 
 background { rgb <0.05, 0.05, 0.1> }
 camera {
@@ -315,4 +314,7 @@ union {
 }
 
 // objects[1] (line 16)
-torus { 3, 0.3 texture { Chrome_Metal pigment { color Gold } } }
+torus {
+  3, 0.3
+  /* Chrome_Metal, textures.inc */ pigment { color Gold } finish { ambient 0.3 diffuse 0.7 specular 0.8 roughness 0.1 brilliance 8 reflection 0.15 }
+}

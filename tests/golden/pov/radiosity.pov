@@ -2,7 +2,6 @@
 #version 3.7;
 
 #include "colors.inc"
-#include "metals.inc"
 
 global_settings {
   assumed_gamma 1
@@ -55,4 +54,7 @@ box {
 sphere { <-0.7, 0.6, 0.3>, 0.6 pigment { color White } finish { ambient 0 diffuse 0.8 } }
 
 // objects[4] (line 23)
-sphere { <0.8, 0.45, -0.5>, 0.45 texture { T_Chrome_5E } }
+sphere {
+  <0.8, 0.45, -0.5>, 0.45
+  /* T_Chrome_5E, metals.inc */ pigment { rgb <0.95, 0.95, 0.95> } finish { ambient 0.1 diffuse 0.7 specular 0.8 roughness 0.0083333333 brilliance 6 reflection 0.8 metallic }
+}
