@@ -80,10 +80,18 @@ def test_every_documented_pattern_and_normal_renders(scene_file, tmp_path):
     patterns = _schema_patterns()
     assert "gradient_x" in patterns and len(patterns) >= 17
     objects = []
+    from gencompile import patterns as reg
+    needed = {"gradient": "direction: x, ", "mandel": "iterations: 20, ", "spiral1": "arms: 3, ",
+              "julia": "complex: [0.3, 0.5], iterations: 20, ", "spiral2": "arms: 3, "}
     for i, p in enumerate(patterns):
-        cmap = "[[0, Red], [1, Blue]]"
+        n = reg.PATTERNS[p].entries or 2
+        cmap = "[" + ", ".join(f"[{k + 1 if p == 'average' else k / (n - 1)}, "
+                               f"{['Red', 'Blue', 'Green', 'White', 'Black', 'Gray50'][k]}]"
+                               for k in range(n)) + "]"
+        key = "pigment_map" if p == "average" else "color_map"
         objects.append(f"  - sphere: {{center: [{i % 6 - 2.5}, {i // 6 - 1}, 0], radius: 0.4}}\n"
-                       f"    material: {{pigment: {{pattern: {p}, color_map: {cmap}}}}}\n")
+                       f"    material: {{pigment: {{pattern: {p}, {needed.get(p, '')}"
+                       f"{key}: {cmap}}}}}\n")
     for i, n in enumerate(lib.NORMAL_PATTERNS):
         objects.append(f"  - box: {{corner1: [{i - 2.5}, -2.4, 0], corner2: [{i - 2.1}, -2, 0.4]}}\n"
                        f"    material: {{pigment: White, normal: {{{n}: 0.5, scale: 0.1}}}}\n")

@@ -29,6 +29,15 @@ class Feature:
         return any(re.search(self.pattern, b) for b in bodies)
 
 
+def _registry_patterns() -> set:
+    """The patterns of gencompile's registry (compiler/patterns.py)."""
+    try:
+        from gencompile import patterns
+    except ImportError:          # run with the project's .venv/bin/python
+        raise SystemExit("corpus_sample: run it with the project's .venv/bin/python")
+    return set(patterns.PATTERNS)
+
+
 def words(*names) -> str:
     return r"\b(?:%s)\b" % "|".join(names)
 
@@ -73,7 +82,7 @@ POVRAY_FEATURES = [
     Feature("clipped_by/bounded_by", "11.4", words("clipped_by", "bounded_by")),
     Feature("CSG inverse", "11", words("inverse")),
     # --- finishes (issue 12, item 1)
-    Feature("finish: phong_size", "12.1", words("phong_size")),
+    Feature("finish: phong_size", None, words("phong_size")),
     Feature("finish: metallic amount", "12.1", r"\bmetallic\s+[\d.]"),
     Feature("finish: crand/irid/conserve_energy", "12.1", words("crand", "irid", "conserve_energy")),
     Feature("finish: reflection block/fresnel", "12.1",
@@ -87,21 +96,20 @@ POVRAY_FEATURES = [
             r"\binterior\s*\{|\bior\b|\bcaustics\b|\bdispersion\b"),
     Feature("media", "12.2", shape("media")),
     # --- patterns and maps (item 3)
-    *[Feature(f"pattern: {p}", "12.3", words(p), inside=b)
-      for p in OTHER_PATTERNS for b in PATTERN_BLOCKS],
-    *[Feature("pattern: gradient x/y/z (SDL gencompile writes is rejected today)", "9.16",
-              r"\bgradient\s+[xyz]\b", inside=b) for b in PATTERN_BLOCKS],
-    Feature("pattern: gradient <vector>", "12.3", r"\bgradient\s+(?![xyz]\b)", inside="pigment"),
-    Feature("pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)", "12.3",
+    *[Feature(f"pattern: {p}", None if p in _registry_patterns() else "12.3", words(p),
+              inside=b) for p in OTHER_PATTERNS for b in PATTERN_BLOCKS],
+    Feature("pattern: gradient <vector>", None, r"\bgradient\s+(?![xyz]\b)", inside="pigment"),
+    Feature("pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)", None,
             words("octaves", "omega", "lambda", "frequency", "phase", "warp", "ramp_wave",
                   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave", "poly_wave"),
             unless=r"\bfog\s*\{[^{}]*\}"),                # a fog's own (counted as fog's)
-    Feature("maps (pigment_map, normal_map, texture_map, material_map, slope_map)", "12.3",
-            words("pigment_map", "normal_map", "texture_map", "material_map", "slope_map",
-                  "density_map")),
+    Feature("maps (pigment_map, normal_map, texture_map)", None,
+            words("pigment_map", "normal_map", "texture_map")),
+    Feature("maps (material_map, slope_map, density_map)", "12.3",
+            words("material_map", "slope_map", "density_map")),
     Feature("image_map/bump_map/uv_mapping", "12.3", words("image_map", "bump_map", "uv_mapping",
                                                        "uv_vectors")),
-    Feature("normal: turbulence/bump_size/other pattern", "12.3",
+    Feature("normal: turbulence/bump_size/other pattern", None,
             r"\bturbulence\b|\bbump_size\b|\b(?:%s)\b" % "|".join(
                 ("agate", "granite", "marble", "wood", "bozo", "spotted", "leopard", "onion",
                  "checker", "gradient", "quilted", "crackle", "hexagon", "brick", "radial",
@@ -145,8 +153,8 @@ POVRAY_FEATURES = [
             words("no_image", "no_reflection", "double_illuminate")),
     Feature("#default texture/pigment/normal", "12",
             r"(?:#|\b)default\s*\{\s*(?:texture|pigment|normal)"),
-    Feature("layered textures", "12.3", r"\btexture\s*\{%s\}\s*texture\s*\{" % NESTED),
-    Feature("texture patterns (checker texture ...)", "12.3", r"\b(?:checker|hexagon|brick)\s+texture\b"),
+    Feature("layered textures", None, r"\btexture\s*\{%s\}\s*texture\s*\{" % NESTED),
+    Feature("texture patterns (checker texture ...)", None, r"\b(?:checker|hexagon|brick)\s+texture\b"),
     # --- language (items 8-11)
     Feature("user functions", "12.8", r"\bfunction\s*[\{(]"),
     Feature("arrays", "12.9", r"\barray\s*\["),
@@ -245,8 +253,12 @@ def _gencompile_library() -> set:
         from gencompile import materials
     except ImportError:          # run with the project's .venv/bin/python
         raise SystemExit("corpus_sample: run it with the project's .venv/bin/python")
+    from gencompile import library
+    data = library.data()
     return set(materials.COLORS) | set(materials.TEXTURES) | set(materials.METAL_FINISHES) \
-        | set(materials.METAL_PIGMENTS) | set(materials.RADIOSITY_PRESETS)
+        | set(materials.METAL_PIGMENTS) | set(materials.RADIOSITY_PRESETS) \
+        | set(data["textures"]) | set(data["pigments"]) | set(data["finishes"]) \
+        | set(data["colors"])
 
 
 def library_status(text: str, includes: list, include_dir: str) -> dict:

@@ -123,6 +123,9 @@ class Patterns:
                               f"not {' and '.join(maps)}", self.span(path + (maps[1],), key=True))
         pat = self.pattern_parts(p, v, path, env, "pigment")
         if pat is not None:
+            if pat.name == "average" and "color_map" in v:
+                raise ExpandError("pattern average averages pigments: give it a pigment_map",
+                                  self.span(path + ("color_map",), key=True))
             if not maps:
                 raise ExpandError("a pattern pigment needs a color_map or a pigment_map",
                                   self.span(path))
