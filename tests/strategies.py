@@ -4,6 +4,8 @@ from __future__ import annotations
 import yaml
 from hypothesis import strategies as st
 
+from gencompile import patterns as _patterns
+
 EXPR_TOKENS = ["1", "0", "2.5", "1e3", ".5", "t", "x", "y", "z", "pi", "s", "+", "-", "*", "/",
                "%", "^", "(", ")", "[", "]", ",", "<", ">=", "==", "&&", "||", "!", " ",
                "sin(", "sqrt(", "max(", "vlength(", "if(", "rand(", "__", ".", "'", "lambda",
@@ -33,17 +35,19 @@ coord = st.floats(-3, 3, allow_nan=False).map(lambda v: round(v, 3))
 vec3 = st.lists(coord, min_size=3, max_size=3)
 colours = st.sampled_from(["Red", "Green", "Blue", "White", "Yellow", "[0.2, 0.4, 0.6]",
                            "White*0.5", [0.9, 0.5, 0.1], [0.2, 0.8, 0.4, 0, 0.3]])
-PATTERNS = ["bozo", "granite", "agate", "marble", "wood", "spotted", "leopard", "onion",
-            "gradient_x", "gradient_y", "gradient_z", "checker", "wrinkles", "ripples",
-            "waves", "dents", "bumps"]
+# The registry's pigment patterns that need no argument (gradient's direction ...) and take
+# a colour map (average takes a pigment_map).
+PATTERNS = [p for p in _patterns.names_for("pigment")
+            if p not in _patterns.REQUIRED and p != "average"]
 NORMALS = ["bumps", "dents", "wrinkles", "ripples", "waves"]
 FINISH_BASES = ["F_MetalA", "F_MetalB", "F_MetalC", "F_MetalD", "F_MetalE"]
 amount = st.sampled_from([0, 0.1, 0.5, 1])
 
 
 def _pigment(pattern, turb, scale):
-    cmap = [[0, "Red"], [1, "Blue"]] if pattern == "checker" else [[0, "Red"], [0.5, "White"],
-                                                                    [1, [0, 0, 1]]]
+    n = _patterns.PATTERNS[pattern].entries
+    cmap = [[0, c] for c in ["Red", "Blue", "White", "Green", "Black", "Yellow"][:n]] if n \
+        else [[0, "Red"], [0.5, "White"], [1, [0, 0, 1]]]
     p = {"pattern": pattern, "color_map": cmap, "scale": scale}
     if turb:
         p["turbulence"] = turb

@@ -152,7 +152,9 @@ def test_materials_as_data():
     assert np.allclose(chrome.pigment.color.rgb, 0.658824)
     assert red_chrome.overrides == ("pigment",) and red_chrome.pigment.color.name == "Red"
     assert red_chrome.finish.brilliance == 8
-    assert t5e.finish.library == "F_MetalE" and t5e.finish.metallic and t5e.finish.reflection == 0.8
+    # metals.inc's values, from the library data (the finish is inlined there, by value)
+    assert t5e.library == "T_Chrome_5E" and t5e.finish.metallic and t5e.finish.reflection == 0.8
+    assert t5e.finish.brilliance == 6 and np.isclose(t5e.finish.roughness, 1 / 120)
 
 
 def test_texture_inheritance_is_left_to_members_without_their_own():

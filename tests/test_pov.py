@@ -53,8 +53,9 @@ def test_header_version_and_only_used_includes(monkeypatch):
     assert lines[1] == "#version 3.7;"
     assert [ln for ln in lines if ln.startswith("#include")] == ['#include "colors.inc"']
     sdl18 = gencompile.compile("examples/thesis/fig18.yaml")
+    # metals.inc's T_Chrome_5E is written by value (library data); stars.inc is not data
     assert [ln for ln in sdl18.splitlines() if ln.startswith("#include")] == \
-        ['#include "colors.inc"', '#include "metals.inc"', '#include "stars.inc"']
+        ['#include "colors.inc"', '#include "stars.inc"']
 
 
 def test_explicit_finish_is_not_changed_by_the_default_finish(tmp_path):
@@ -62,7 +63,9 @@ def test_explicit_finish_is_not_changed_by_the_default_finish(tmp_path):
             "  - sphere: {radius: 1}\n    material: {pigment: Red}\n"
             "  - sphere: {radius: 1}\n    material: {pigment: Red, finish: {ambient: 1, diffuse: 0}}\n")
     sdl = gencompile.compile(gencompile.load_string(text, "t.yaml"))
-    assert "#default { finish { F_MetalE } }" in sdl
+    # F_MetalE by value (metals.inc's values, from the library data)
+    assert "#default { finish { ambient 0.1 diffuse 0.7 specular 0.8 roughness 0.0083333333 " \
+           "brilliance 6 reflection 0.8 metallic } }" in sdl
     # the explicit finish spells out POV-Ray's defaults for what it leaves open
     assert "finish { ambient 1 diffuse 0 specular 0 roughness 0.05 brilliance 1 reflection 0 " \
            "metallic 0 phong 0 }" in sdl

@@ -100,6 +100,8 @@ def test_random_scenes_draw_from_every_documented_pattern_normal_and_finish():
     from gencompile.schema import schema_text
     text = schema_text()
     start = text.index('"pattern": {')
-    assert S.PATTERNS == json.loads(text[text.index("[", start):text.index("]", start) + 1])
+    from gencompile import patterns as reg
+    every = json.loads(text[text.index("[", start):text.index("]", start) + 1])
+    assert S.PATTERNS == [p for p in every if p not in reg.REQUIRED and p != "average"]
     assert S.NORMALS == list(lib.NORMAL_PATTERNS)
     assert S.FINISH_BASES == list(lib.METAL_FINISHES)
