@@ -20,12 +20,13 @@ from .appearance import Appearance
 from .patterns import Patterns
 from .generators import Generators
 from .objects import Objects
+from .runs import Runs
 from .scene import SceneParts
 from .templates import Templates
 from .values import Values
 
 
-class Expander(Values, SceneParts, Appearance, Patterns, Objects, Templates, Generators):
+class Expander(Values, SceneParts, Appearance, Patterns, Objects, Templates, Generators, Runs):
     """Turns a validated Document into an ir.Scene."""
 
     def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits(),
