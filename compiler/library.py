@@ -37,3 +37,7 @@ def finishes() -> dict:
 def include_of(name: str) -> str:
     """The include file that declares `name`."""
     return data()["include"][name]
+
+
+def color_maps() -> dict:
+    return data()["color_maps"]

@@ -164,7 +164,11 @@ def schema_defs() -> dict:
     """The schema of `pigment`, `normal`, `material` and `warp`, from the table."""
     pig = _pattern_props("pigment")
     pig["color"] = {"$ref": "#/$defs/color"}
-    pig["color_map"] = _map("#/$defs/color")
+    pig["color_map"] = {"anyOf": [_map("#/$defs/color"), {
+        "type": "string", "description": "a colour map of POV-Ray's include files, e.g. M_Wood1A"}]}
+    pig["base"] = {"type": "string", "description": "a pigment of POV-Ray's include files to "
+                   "start from (e.g. P_WoodGrain8A): what is given here is added to it, "
+                   "transforms after its own"}
     pig["pigment_map"] = _map("#/$defs/pigment")
     normal = _pattern_props("normal")
     normal["amount"] = {"$ref": "#/$defs/number",

@@ -604,9 +604,9 @@ def library() -> dict:
         r.load(f)
     out = {"source": "POV-Ray 3.7 include files (" + ", ".join(FILES) + "), read by "
                      "tools/povray_library.py",
-           "colors": {}, "pigments": {}, "finishes": {}, "normals": {}, "textures": {},
-           "sky_spheres": {}, "include": {}}
-    section = {"color": "colors", "pigment": "pigments", "finish": "finishes",
+           "colors": {}, "color_maps": {}, "pigments": {}, "finishes": {}, "normals": {},
+           "textures": {}, "sky_spheres": {}, "include": {}}
+    section = {"color": "colors", "color_map": "color_maps", "pigment": "pigments", "finish": "finishes",
                "normal": "normals", "texture": "textures", "material": "textures",
                "sky_sphere": "sky_spheres"}
     last = {name: i for i, (name, *_rest) in enumerate(r.decls)}

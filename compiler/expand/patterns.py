@@ -114,6 +114,8 @@ class Patterns:
             return p
         if not isinstance(v, dict):
             return ir.Pigment(color=self.color(v, path, env))
+        if "base" in v:
+            return self._based_pigment(v, path, env)
         p = ir.Pigment()
         if "color" in v:
             p.color = self.color(v["color"], path + ("color",), env)
@@ -148,10 +150,44 @@ class Patterns:
             p.turbulence = p.modifiers["turbulence"]
         return p
 
+    def _based_pigment(self, v: dict, path, env) -> ir.Pigment:
+        """A library pigment with the scene's additions: its keys replace the library's,
+        its transforms follow the library's own."""
+        name = v["base"]
+        known = library.pigments()
+        if name not in known:
+            raise ExpandError(f"unknown library pigment '{name}'{did_you_mean(name, known)}",
+                              self.span(path + ("base",)))
+        base = known[name]
+        merged = dict(base) if isinstance(base, dict) else {"color": base}
+        steps = list(merged.pop("transform", []))
+        for k, x in v.items():
+            if k == "base":
+                continue
+            if k in reg.TRANSFORM_KEYS:
+                steps.extend(x if k == "transform" else [{k: x}])
+            else:
+                merged[k] = x
+        if steps:
+            merged["transform"] = steps
+        p = self.pigment_of(merged, path, env)
+        p.library = name
+        return p
+
     def _map(self, items, path, env, entry, pat: reg.Pattern) -> list:
         """A map's [position, entry] pairs: positions rise within [0, 1] (an average's
         are weights, any positive numbers); a list pattern takes exactly its count."""
         weights, count = pat.name == "average", pat.entries
+        if isinstance(items, str):          # a colour map of the library, by name
+            known = library.color_maps()
+            if items not in known:
+                raise ExpandError(f"unknown library colour map '{items}'"
+                                  f"{did_you_mean(items, known)}", self.span(path))
+            saved, self.in_library = getattr(self, "in_library", False), True
+            try:
+                return self._map(known[items], path, env, entry, pat)
+            finally:
+                self.in_library = saved
         if count is not None and len(items) != count:
             raise ExpandError(f"pattern {pat.name} takes exactly {count} entries, "
                               f"not {len(items)}",
