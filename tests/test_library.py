@@ -49,9 +49,9 @@ def test_the_library_has_every_family_the_issue_names():
     assert library.textures()["T_Wood1"]["layers"][1]["pigment"]["lambda"] == 3.25
 
 
-def _grid(names, by_value: bool) -> str:
+def _grid(names, by_value: bool, default: bool = False) -> str:
     """A grid of spheres, one per library texture: as a gencompile scene or as SDL that
-    #includes POV-Ray's own files."""
+    #includes POV-Ray's own files (with a scene-wide default finish after them)."""
     cols = 8
     spots = [((i % cols) - (cols - 1) / 2, (len(names) // cols) / 2 - i // cols)
              for i in range(len(names))]
@@ -61,14 +61,17 @@ def _grid(names, by_value: bool) -> str:
         return ("camera: {location: [0, 0, -14], look_at: [0, 0, 0], right: [1.3333333, 0, 0]}\n"
                 "lights: [{location: [-20, 30, -40], color: White}]\n"
                 "settings: {assumed_gamma: 1.0}\nenvironment: {background: [0.3, 0.3, 0.4]}\n"
-                "objects:\n" + objs)
+                + ("default: {finish: {specular: 0.9, roughness: 0.002, ambient: 0.4}}\n"
+                   if default else "") + "objects:\n" + objs)
     incs = "".join(f'#include "{f}"\n' for f in ("colors.inc",) + FILES)
     objs = "".join(f"sphere {{ <{x * 1.1}, {y * 1.1}, 0>, 0.5 {_keyword(n)} {{ {n} }} }}\n"
                    for n, (x, y) in zip(names, spots))
     return ("#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n" + incs +
             "background { rgb <0.3, 0.3, 0.4> }\n"
             "camera { location <0, 0, -14> right <1.3333333, 0, 0> look_at <0, 0, 0> }\n"
-            "light_source { <-20, 30, -40> color White }\n" + objs)
+            "light_source { <-20, 30, -40> color White }\n"
+            + ("#default { finish { specular 0.9 roughness 0.002 ambient 0.4 } }\n"
+               if default else "") + objs)
 
 
 def _keyword(name: str) -> str:
@@ -103,3 +106,20 @@ def test_library_textures_render_like_povrays_own_include(part, tmp_path):
     a = _render(str(ours), str(tmp_path / "ours.png"))
     b = _render(str(theirs), str(tmp_path / "theirs.png"))
     assert psnr(a, b) >= 40
+
+
+@needs_povray
+@needs_includes
+def test_library_textures_keep_their_finish_under_a_scene_default_finish(tmp_path):
+    # a library texture has the finish it had when its file was included (POV-Ray's own
+    # default for those that give none: T_Wood1, T_Stone1 ...), not the scene's #default
+    names = ["T_Wood1", "T_Wood20", "T_Stone1", "T_Stone30", "T_Grnt5", "T_Gold_3C",
+             "Chrome_Metal", "T_Cloud1"]
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(_grid(names, True, default=True), encoding="utf-8")
+    ours = tmp_path / "ours.pov"
+    gencompile.compile_to_file(str(scene), str(ours))
+    theirs = tmp_path / "theirs.pov"
+    theirs.write_text(_grid(names, False, default=True), encoding="utf-8")
+    assert psnr(_render(str(ours), str(tmp_path / "ours.png")),
+                _render(str(theirs), str(tmp_path / "theirs.png"))) >= 40

@@ -258,7 +258,7 @@ def _gencompile_library() -> set:
     return set(materials.COLORS) | set(materials.TEXTURES) | set(materials.METAL_FINISHES) \
         | set(materials.METAL_PIGMENTS) | set(materials.RADIOSITY_PRESETS) \
         | set(data["textures"]) | set(data["pigments"]) | set(data["finishes"]) \
-        | set(data["colors"])
+        | set(data["colors"]) | set(data["color_maps"])
 
 
 def library_status(text: str, includes: list, include_dir: str) -> dict:
