@@ -83,6 +83,15 @@ class PovPatterns:
         return f"pigment {{ {self.pigment_body(p)} }}"
 
     def pigment_body(self, p: ir.Pigment) -> str:
+        if p.image is not None:
+            im = p.image
+            items = [f'png "{im.path}"', f"map_type {reg.IMAGE_MAP_TYPES[im.map_type]}"]
+            if im.interpolate is not None:
+                items.append(f"interpolate {im.interpolate}")
+            if im.once:
+                items.append("once")
+            return " ".join([f"image_map {{ {' '.join(items)} }}"] +
+                            [self.transform(tr) for tr in p.transforms])
         if p.pattern is None:
             return self.color(p.color)
         items = [self.pattern_head(p)]

@@ -58,6 +58,17 @@ class Pigment:
     modifiers: dict = field(default_factory=dict)
     warps: list = field(default_factory=list)
     pigment_map: list = field(default_factory=list)  # [(position, Pigment)]
+    image: "ImageMap | None" = None
+
+
+@dataclass
+class ImageMap:
+    """A PNG of the scene's folder tree, projected onto the object (POV-Ray's image_map)."""
+
+    path: str                              # the file's real path
+    map_type: str = "planar"               # planar, spherical, cylindrical, torus
+    interpolate: int | None = None         # 2 bilinear, 4 normalised distance
+    once: bool = False
 
 
 @dataclass

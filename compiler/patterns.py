@@ -97,6 +97,9 @@ WARPS = {
                    Arg("turbulence", "vector")),
 }
 
+# image_map projections and their SDL map_type numbers
+IMAGE_MAP_TYPES = {"planar": 0, "spherical": 1, "cylindrical": 2, "torus": 5}
+
 TRANSFORM_KEYS = ("translate", "rotate", "scale", "matrix", "transform")
 
 
@@ -170,6 +173,7 @@ def schema_defs() -> dict:
                    "start from (e.g. P_WoodGrain8A): what is given here is added to it, "
                    "transforms after its own"}
     pig["pigment_map"] = _map("#/$defs/pigment")
+    pig["image_map"] = {"$ref": "#/$defs/image_map"}
     normal = _pattern_props("normal")
     normal["amount"] = {"$ref": "#/$defs/number",
                         "description": "the bump size (POV-Ray's bump_size)"}
@@ -202,4 +206,11 @@ def schema_defs() -> dict:
                                {"type": "object", "properties": mat,
                                 "additionalProperties": False}]},
         "warp": _warp_schema(),
+        "image_map": {"title": "image_map (a PNG file in the scene's folder tree)",
+                      "type": "object",
+                      "properties": {"file": {"type": "string"},
+                                     "map_type": {"enum": list(IMAGE_MAP_TYPES)},
+                                     "interpolate": {"enum": [2, 4]},
+                                     "once": {"type": "boolean"}},
+                      "required": ["file"], "additionalProperties": False},
     }

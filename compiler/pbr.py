@@ -13,6 +13,7 @@ The table (also in the README):
 | no material                             | white, matte (POV-Ray has no default pigment colour; white reads best) |
 | layered textures                        | each layer's mean colour over the ones below, by its mean opacity |
 | a texture_map                           | the mean colour of its entries (an average's: weighted) |
+| an image_map                            | the image's mean colour (averaged in linear light) |
 | a normal pattern                        | dropped (the mesh's own normals), with the pattern warning |
 
 A pattern (pigment, texture_map, layers, normal) is approximated as above, with a warning.
@@ -94,7 +95,9 @@ def approximated(m: ir.Material | None) -> str:
     if m.texture_map:
         return f"texture_map of pattern {m.map_pattern.pattern}"
     lost = []
-    if m.pigment is not None and m.pigment.pattern is not None:
+    if m.pigment is not None and m.pigment.image is not None:
+        lost.append("image_map")
+    elif m.pigment is not None and m.pigment.pattern is not None:
         lost.append(f"pattern {m.pigment.pattern}")
     if m.normal is not None:
         lost.append(f"normal {m.normal.pattern}")

@@ -37,7 +37,7 @@ def _compile(text: str, tmp_path, name="scene.yaml", target="pov"):
     scene = tmp_path / name
     scene.write_text(text, encoding="utf-8")
     out = tmp_path / ("out." + target)
-    result = gencompile.compile_to_file(str(scene), str(out))
+    result = gencompile.compile_to_file(str(scene), str(out), target=target)
     return out, result
 
 
@@ -173,3 +173,53 @@ def test_library_pigments_and_finishes_are_names_too(tmp_path):
     text = out.read_text(encoding="utf-8")
     assert "marble" in text and "phong 1 phong_size 300" in text and "#include" not in \
         text.replace('#include "colors.inc"', "")
+
+
+def _checker_png(path):
+    from PIL import Image
+    im = Image.new("RGB", (8, 8))
+    for i in range(8):
+        for j in range(8):
+            im.putpixel((i, j), (255 * (i % 2), 128, 255 * (j % 2)))
+    im.save(path)
+
+
+IMAGE_SCENE = HEAD + """objects:
+  - box: {corner1: [-2, -1, 0], corner2: [0, 1, 1]}
+    material: {pigment: {image_map: {file: tex.png, interpolate: 2}, scale: 2, translate: [-2, -1, 0]}}
+  - sphere: {radius: 0.9, center: [1.2, 0, 0]}
+    material: {pigment: {image_map: {file: tex.png, map_type: spherical}, rotate: [0, 30, 0]}}
+"""
+
+
+@needs_povray
+def test_image_map_renders_like_handwritten_sdl(tmp_path):
+    _checker_png(tmp_path / "tex.png")
+    out, _ = _compile(IMAGE_SCENE, tmp_path)
+    hand = tmp_path / "hand.pov"
+    hand.write_text(f"""#version 3.7;
+global_settings {{ assumed_gamma 1.0 }}
+camera {{ location <0, 0, -6> right <1.3333333, 0, 0> look_at <0, 0, 0> }}
+light_source {{ <-10, 20, -30> color rgb 1 }}
+box {{ <-2, -1, 0>, <0, 1, 1> pigment {{ image_map {{ png "{tmp_path}/tex.png" interpolate 2 }}
+      scale 2 translate <-2, -1, 0> }} }}
+sphere {{ <1.2, 0, 0>, 0.9 pigment {{ image_map {{ png "{tmp_path}/tex.png" map_type 1 }}
+      rotate <0, 30, 0> }} }}
+""", encoding="utf-8")
+    assert psnr(_render(str(out), str(tmp_path / "ours.png")),
+                _render(str(hand), str(tmp_path / "hand.png"))) >= 40
+
+
+def test_image_map_files_stay_in_the_scene_folder_and_mesh_targets_get_the_mean(tmp_path):
+    _checker_png(tmp_path / "tex.png")
+    _, r = _compile(IMAGE_SCENE, tmp_path, target="gltf")
+    assert any("image_map" in w.message for w in r.warnings)
+    assert any(d[0].endswith("tex.png") for d in r.dependencies)
+    for bad, message in (("../tex.png", "outside the scene's folder"),
+                         ("none.png", "No such file")):
+        (tmp_path / "bad.yaml").write_text(IMAGE_SCENE.replace("tex.png, interpolate",
+                                                                f"{bad}, interpolate"))
+        with pytest.raises(gencompile.GenCompileError, match=message) as e:
+            gencompile.compile_to_file(str(tmp_path / "bad.yaml"), str(tmp_path / "bad.pov"))
+        assert e.value.span.line == 6
+        assert not (tmp_path / "bad.pov").exists()

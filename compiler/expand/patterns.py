@@ -119,10 +119,18 @@ class Patterns:
         p = ir.Pigment()
         if "color" in v:
             p.color = self.color(v["color"], path + ("color",), env)
-        maps = [k for k in ("color_map", "pigment_map") if k in v]
+        maps = [k for k in ("color_map", "pigment_map", "image_map") if k in v]
         if len(maps) > 1:
-            raise ExpandError(f"a pigment has one of color_map and pigment_map, "
+            raise ExpandError(f"a pigment has one of color_map, pigment_map and image_map, "
                               f"not {' and '.join(maps)}", self.span(path + (maps[1],), key=True))
+        if "image_map" in v:
+            if "pattern" in v:
+                raise ExpandError("an image_map is a pigment of its own: it takes no pattern",
+                                  self.span(path + ("pattern",), key=True))
+            p.image, mean = self._image_map(v["image_map"], path + ("image_map",))
+            self.pattern_parts(p, v, path, env, "pigment")
+            p.color = p.color or ir.Color(mean)
+            return p
         pat = self.pattern_parts(p, v, path, env, "pigment")
         if pat is not None:
             if pat.name == "average" and "color_map" in v:
@@ -149,6 +157,37 @@ class Patterns:
         if isinstance(p.modifiers.get("turbulence"), float):   # the field backends read
             p.turbulence = p.modifiers["turbulence"]
         return p
+
+    def _image_map(self, v: dict, path):
+        """The image_map's PNG, read through the scene's Sources (inside its folder tree,
+        size-limited, a dependency), checked, with its mean colour."""
+        import io
+
+        from PIL import Image, UnidentifiedImageError
+
+        sources = self.doc.sources
+        name = v["file"]
+        if sources is None:
+            raise ExpandError("an image_map file needs a scene read from a file (its folder "
+                              "holds the image)", self.span(path + ("file",)))
+        span = self.span(path + ("file",))
+        data = sources.read(name, span=span)
+        try:
+            with Image.open(io.BytesIO(data)) as im:
+                if im.format != "PNG":
+                    raise UnidentifiedImageError
+                im.load()
+                rgb = np.asarray(im.convert("RGB"), dtype=float) / 255.0
+        except (UnidentifiedImageError, OSError, ValueError, Image.DecompressionBombError):
+            raise ExpandError(f"'{name}' is not a PNG image", span) from None
+        real = sources.resolve(name, span=span)
+        if any(c in real for c in '"\\') or not real.isprintable():
+            raise ExpandError(f"the path of '{name}' cannot be written in SDL (it holds a "
+                              "quote, a backslash or a control character)", span)
+        # POV-Ray's images are gamma-encoded (sRGB): the mean of the decoded colours
+        mean = (rgb ** 2.2).reshape(-1, 3).mean(axis=0) ** (1 / 2.2)
+        return ir.ImageMap(real, v.get("map_type", "planar"), v.get("interpolate"),
+                           bool(v.get("once", False))), mean
 
     def _based_pigment(self, v: dict, path, env) -> ir.Pigment:
         """A library pigment with the scene's additions: its keys replace the library's,

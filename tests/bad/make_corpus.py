@@ -178,6 +178,8 @@ CASES = {
     "normal_average_without_map": obj("  - sphere: {radius: 1}\n    material: {normal: {pattern: average}}\n"),
     "average_negative_weight": obj("  - sphere: {radius: 1}\n    material: {normal: {pattern: average, normal_map: [[-1, {bumps: 1}], [1, {dents: 1}]]}}\n"),
     "average_of_colours": obj("  - sphere: {radius: 1}\n    material: {pigment: {pattern: average, color_map: [[1, Red], [1, Blue]]}}\n"),
+    "image_map_not_png": obj("  - sphere: {radius: 1}\n    material: {pigment: {image_map: {file: image_map_not_png.yaml}}}\n"),
+    "image_map_with_pattern": obj("  - sphere: {radius: 1}\n    material: {pigment: {pattern: bozo, image_map: {file: x.png}}}\n"),
     "pigment_map_falling": obj("  - sphere: {radius: 1}\n    material: {pigment: {pattern: bozo, pigment_map: [[0.5, Red], [0.2, Blue]]}}\n"),
     "texture_map_with_pigment": obj("  - sphere: {radius: 1}\n    material: {pattern: checker, pigment: Red, texture_map: [[0, Red], [1, Blue]]}\n"),
     "texture_pattern_without_map": obj("  - sphere: {radius: 1}\n    material: {pattern: checker, turbulence: 0.2}\n"),
