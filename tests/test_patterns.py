@@ -223,3 +223,17 @@ def test_image_map_files_stay_in_the_scene_folder_and_mesh_targets_get_the_mean(
             gencompile.compile_to_file(str(tmp_path / "bad.yaml"), str(tmp_path / "bad.pov"))
         assert e.value.span.line == 6
         assert not (tmp_path / "bad.pov").exists()
+
+
+@pytest.mark.parametrize("material", [
+    '{pigment: {pattern: bozo, color_map: [[0, "[t/3, 0, 0]"], [1, Blue]]}}',
+    '{pigment: {pattern: bozo, pigment_map: [[0, "[t/3, 0, 0]"], [1, Blue]]}}',
+    '{layers: [{pigment: "[t/3, 0, 0]"}, {pigment: Blue}]}',
+    '{pattern: checker, texture_map: [[0, "[t/3, 0, 0]"], [1, Blue]]}'])
+def test_colours_per_instance_inside_maps_and_layers(material, tmp_path):
+    text = ("objects:\n  - repeat: {t: {from: 0, to: 3}}\n    sphere: {center: [t, 0, 0], "
+            f"radius: 0.3}}\n    material: {material}\n")
+    out, _ = _compile(text, tmp_path)
+    sdl = out.read_text(encoding="utf-8")
+    assert "rgb <0.33333333, 0, 0>" in sdl and "rgb <1, 0, 0>" in sdl
+    _compile(text, tmp_path, target="glb")

@@ -143,10 +143,10 @@ class Patterns:
                                 self.color if maps[0] == "color_map" else self.pigment_of, pat)
             if maps[0] == "color_map":
                 p.color_map = entries
-                rgbs = [np.broadcast_to(c.rgb, (3,)) for _, c in entries]
+                rgbs = [c.rgb for _, c in entries]
             else:
                 p.pigment_map = entries
-                rgbs = [np.broadcast_to(q.color.rgb, (3,)) for _, q in entries]
+                rgbs = [q.color.rgb for _, q in entries]
             if p.color is None:
                 p.color = ir.Color(_mean(rgbs, entries, pat.name == "average"))
         elif maps:
@@ -242,8 +242,19 @@ class Patterns:
                     (not 0 <= x <= 1 or x < last):   # POV-Ray's own files go past 1
                 raise ExpandError(f"{path[-1]} positions rise from 0 to 1", self.span(ep + (0,)))
             last = x
-            out.append((x, entry(val, ep + (1,), env)))
+            e = entry(val, ep + (1,), env)
+            if entry != self.color and _varies(e):
+                self._per_instance_inside(env, ep)
+            out.append((x, e))
         return out
+
+    def _per_instance_inside(self, env, path):
+        """A colour that differs per instance inside a map entry or a layer: the generator
+        expands one instance at a time (its colours are then single colours)."""
+        if env.n is not None:
+            raise NeedsLoop
+        raise ExpandError("this value cannot differ per instance of a generator",
+                          self.span(path))
 
     # ------------------------------------------------------------ normals
 
@@ -288,6 +299,9 @@ class Patterns:
                                   f"its own {other[0]})", self.span(path + (other[0],), key=True))
             m.layers = [self.material(x, path + ("layers", i), env)
                         for i, x in enumerate(v["layers"])]
+            for i, layer in enumerate(m.layers):
+                if _varies(layer):
+                    self._per_instance_inside(env, path + ("layers", i))
             m.pigment = ir.Pigment(color=ir.Color(_layered_color(m.layers)))
             return
         if "pattern" not in v:
@@ -313,11 +327,26 @@ class Patterns:
 
 
 def _mean(rgbs, entries, weighted: bool) -> np.ndarray:
-    rgbs = np.array(rgbs, dtype=float)
+    """The mean of the entries' colours (per instance where they vary)."""
+    a = np.stack(np.broadcast_arrays(*[np.asarray(r, dtype=float) for r in rgbs]))
     if weighted:
-        w = np.array([x for x, _ in entries], dtype=float)
-        return (rgbs * w[:, None]).sum(axis=0) / w.sum()
-    return rgbs.mean(axis=0)
+        w = np.array([x for x, _ in entries], dtype=float).reshape((-1,) + (1,) * (a.ndim - 1))
+        return (a * w).sum(axis=0) / w.sum()
+    return a.mean(axis=0)
+
+
+def _varies(x) -> bool:
+    """Whether a pigment, normal or material holds a colour that differs per instance."""
+    if isinstance(x, ir.Material):
+        return any(_varies(y) for y in (x.pigment, x.normal)) or \
+            any(_varies(e) for _, e in x.texture_map) or any(_varies(y) for y in x.layers)
+    if isinstance(x, ir.Pigment):
+        return (x.color is not None and np.ndim(x.color.rgb) > 1) or \
+            any(np.ndim(c.rgb) > 1 for _, c in x.color_map) or \
+            any(_varies(q) for _, q in x.pigment_map)
+    if isinstance(x, ir.Normal):
+        return any(_varies(q) for _, q in x.normal_map)
+    return False
 
 
 def _material_color(m: ir.Material) -> np.ndarray:
