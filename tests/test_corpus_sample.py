@@ -51,7 +51,8 @@ def test_the_scan_tells_features_apart():
     found = scan("fog { distance 2 octaves 5 } sphere {0,1 finish { phong 1 phong_size 40 }}")
     assert "fog: octaves/omega/lambda" in found
     assert "pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)" not in found
-    assert found["finish: phong_size"] == "12.1"
+    assert found["finish: phong_size"] is None          # gencompile has it
+    assert scan("sphere {0,1 finish { crand 0.2 }}")["finish: crand/irid/conserve_energy"] == "12.1"
     found = scan("camera { right x*image_width/image_height } #declare A = image_width;")
     assert found["camera: right from the image's aspect (image_width/image_height)"] == "12.7"
     assert "image_width/image_height in expressions" in found
@@ -72,14 +73,17 @@ def test_library_items_by_kind(tmp_path):
                                              "#declare Paraboloid_Y = quadric { <1,0,1>,"
                                              " <0,0,0>, <0,-1,0>, 0 }\n")
     (tmp_path / "woods.inc").write_text("#declare P_WoodGrain1A = pigment { wood }\n"
+                                        "#declare P_NotInTheData = pigment { wood }\n"
                                         "#macro Make(A) sphere {0, A} #end\n")
     includes = ["colors.inc", "shapes_old.inc", "woods.inc"]
     assert cf.library_status("object { Cube pigment { Orange } }", includes, str(tmp_path)) == {}
     assert cf.library_status("object { Paraboloid_Y }", includes, str(tmp_path)) == {
         "library data: shapes_old.inc": "11"}
-    assert cf.library_status("Make(1) box {0,1 pigment {P_WoodGrain1A}}", includes,
+    assert cf.library_status("Make(1) box {0,1 pigment {P_NotInTheData}}", includes,
                              str(tmp_path)) == {"woods.inc macros": "12.8",
                                                 "library data: woods.inc": "12.4"}
+    # items of gencompile's library data (compiler/library_data.json) are expressible
+    assert cf.library_status("box {0,1 pigment {P_WoodGrain1A}}", includes, str(tmp_path)) == {}
     # gencompile's own library items are expressible
     assert cf.library_status("texture { T_Chrome_5E }", ["woods.inc"], str(tmp_path)) == {}
 
