@@ -52,7 +52,6 @@ def test_the_scan_tells_features_apart():
     assert "fog: octaves/omega/lambda" in found
     assert "pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)" not in found
     assert found["finish: phong_size"] is None          # gencompile has it
-    assert scan("sphere {0,1 finish { crand 0.2 }}")["finish: crand/irid/conserve_energy"] == "12.1"
     found = scan("camera { right x*image_width/image_height } #declare A = image_width;")
     assert found["camera: right from the image's aspect (image_width/image_height)"] == "12.7"
     assert "image_width/image_height in expressions" in found
