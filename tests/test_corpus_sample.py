@@ -57,8 +57,9 @@ def test_the_scan_tells_features_apart():
     assert "image_width/image_height in expressions" in found
     assert "image_width/image_height in expressions" not in scan(
         "camera { right -x*image_width/image_height }")
-    assert scan("sphere {0,1 pigment { gradient y }}")[
-        "pattern: gradient x/y/z (SDL gencompile writes is rejected today)"] == "9.16"
+    # gradient x/y/z and <vector> are gencompile's (SDL `gradient x`): nothing blocks
+    assert all(issue is None for issue in scan("sphere {0,1 pigment { gradient y }}").values())
+    assert scan("sphere {0,1 pigment { gradient <1, 1, 0> }}")["pattern: gradient <vector>"] is None
     assert "pattern: radial" not in scan("sphere {0,1 pigment { Red }} // radial")
     assert "pattern: radial" in scan("box {0,1 normal { radial 0.5 }}")
     assert scan("sphere {0,1 texture { pigment {Red} } texture { pigment {rgbt 1} } }")[
