@@ -63,7 +63,9 @@ def test_the_scan_tells_features_apart():
     assert "pattern: radial" not in scan("sphere {0,1 pigment { Red }} // radial")
     assert "pattern: radial" in scan("box {0,1 normal { radial 0.5 }}")
     assert scan("sphere {0,1 texture { pigment {Red} } texture { pigment {rgbt 1} } }")[
-        "layered textures"] == "12.3"
+        "layered textures"] is None                 # found, and gencompile has it
+    assert scan("box {0,1 pigment { bozo slope_map { [0 Red] } }}")[
+        "maps (material_map, slope_map, density_map)"] == "12.3"
     assert "layered textures" not in scan("#declare T = texture { pigment {Red} } box {0,1}")
 
 
