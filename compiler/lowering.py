@@ -160,8 +160,10 @@ def member(n: ir.InstanceSet, i: int):
         material = gather_material(material, i)
         if material is t.material:
             material = replace(material)     # each object has its own, as when expanded alone
-    return replace(t, span=n.literal.span(i), transforms=[_transform_at(x, i) for x in
-                                                            t.transforms],
+    run = n.literal
+    transforms = [replace(_transform_at(x, i), path=run.member_path(x.path, i))
+                  for x in t.transforms]
+    return replace(t, span=run.span(i), transforms=transforms,
                    material=material, **values)
 
 
@@ -184,12 +186,20 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
         return ir.TriangleMesh(span=n.span, material=gather_material(n.material, i) if n.material else None,
                                transforms=[_transform_at(t, i) for t in n.transforms],
                                hollow=n.hollow, no_shadow=n.no_shadow, name=n.name,
+                               clipped_by=n.clipped_by, bounded_by=n.bounded_by,
                                vertices=v, triangles=f, source=kinds.of(src).name)
 
     defs: dict = {}
 
     def lowered(n) -> list:
         """n lowered: a list, as an instance set of varying meshes becomes its members."""
+        if n.clipped_by or n.bounded_by:      # the clip objects are lowered too
+            clips = {k: [c for o in getattr(n, k) or () for c in lowered(o)] or None
+                     for k in ("clipped_by", "bounded_by")}
+            inner = lowered(replace(n, clipped_by=None, bounded_by=None))
+            if len(inner) == 1:
+                return [replace(inner[0], **clips)]
+            return [ir.CSG(span=n.span, op="union", children=inner, **clips)]
         if isinstance(n, ir.CSG):
             return [replace(n, children=[c for k in n.children for c in lowered(k)])]
         if isinstance(n, ir.Use):
@@ -225,7 +235,7 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
 def _transform_at(t: ir.Transform, i):
     base = 2 if t.op == "matrix" else 1
     v = np.asarray(t.value)
-    return t if i is None or v.ndim == base else ir.Transform(t.op, v[i])
+    return t if i is None or v.ndim == base else ir.Transform(t.op, v[i], t.path)
 
 
 def _is_half_space(n) -> bool:

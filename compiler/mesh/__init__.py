@@ -50,6 +50,7 @@ class Quality:
     fs: float = 0.0           # segment length at most, in scene units (0: off)
     min_segments: int = 8
     fuse_contacts: float = 0.0  # each union member grows by this fraction of its size
+    openscad_spheres: bool = False  # spheres as OpenSCAD's polyhedra (mesh/primitives.py)
 
     def __post_init__(self):
         from ..diagnostics import GenCompileError
@@ -185,7 +186,7 @@ class Evaluator:
     def primitive(self, n: ir.Node, i: int | None = None):
         """A kind's node (instance i if batched) in its own frame, by its kind's builder."""
         kind = kinds.of(n)
-        ctx = builders.Context(self.quality, self.warn, n)
+        ctx = builders.Context(self.quality, self.warn, n, self)
         return builders.all_builders()[kind.name](kind.instance(n, i), ctx)
 
     def solid(self, n: ir.Node, i: int | None = None):
@@ -202,6 +203,9 @@ class Evaluator:
             raise AssertionError(type(n))
         if man is None:
             return None
+        if n.clipped_by or n.bounded_by:
+            from .ops import clipped
+            man = clipped(self, man, n)
         if n.transforms:
             man = man.transform(affine(node_matrix(n, i)))
         return man
@@ -281,10 +285,13 @@ class Evaluator:
         if not fields:
             base = self.solid(_without_transforms(t))
             return base, mats
+        if t.clipped_by or t.bounded_by:
+            return None, None
         if isinstance(t, ir.Sphere) and set(fields) <= {"center", "radius"}:
             r = np.broadcast_to(np.asarray(t.radius, dtype=float), (n.count,))
             c = np.broadcast_to(np.asarray(t.center, dtype=float), (n.count, 3))
-            unit = m3d.Manifold.sphere(1.0, self.quality.circle(float(r.max())))
+            from .primitives import sphere_mesh
+            unit = sphere_mesh(1.0, self.quality.circle(float(r.max())), self.quality)
             place = np.zeros((n.count, 4, 4))
             place[:, 0, 0] = place[:, 1, 1] = place[:, 2, 2] = r
             place[:, :3, 3] = c
@@ -581,6 +588,9 @@ def estimated_triangles(n: ir.Node, q: Quality, defs: dict) -> float:
         if name not in defs:
             defs[name] = estimated_triangles(n.definition.body, q, defs)
         return defs[name]
+    if isinstance(n, (ir.Hull, ir.Minkowski)):     # what their members make
+        from .ops import estimated_triangles as of_members
+        return of_members(n, lambda c: estimated_triangles(c, q, defs))
     if isinstance(n, ir.Sphere):
         k = circle(n.radius)
         return k * k / 2.0
