@@ -19,6 +19,7 @@ from ..limits import Limits
 from ..loader import Document
 from ..transform_bounds import check_scene_transforms
 from .appearance import Appearance
+from .patterns import Patterns
 from .generators import Generators
 from .library import Library
 from .objects import Objects
@@ -28,7 +29,8 @@ from .templates import Templates
 from .values import Values
 
 
-class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators, Runs, Library):
+class Expander(Values, SceneParts, Appearance, Patterns, Objects, Templates, Generators, Runs,
+               Library):
     """Turns a validated Document into an ir.Scene."""
 
     def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits(),
