@@ -15,6 +15,8 @@ from gencompile import materials as lib
 from gencompile.diagnostics import format_path
 from gencompile.text import sdl_comment, source_name
 
+from .pov_data import DataShapes
+
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 NAME = "pov"
@@ -49,7 +51,7 @@ def emit(scene: ir.Scene, options: dict | None = None, result=None) -> str:
     return PovGenerator(scene, options or {}).generate()
 
 
-class PovGenerator:
+class PovGenerator(DataShapes):
     def __init__(self, scene: ir.Scene, options: dict):
         self.scene = scene
         self.options = options
@@ -359,7 +361,9 @@ class PovGenerator:
         self.line(f"face_indices {{ {len(n.triangles)},", depth + 1)
         self.lines.append(_rows("  " * (depth + 2) + "<%d, %d, %d>,\n", n.triangles)[:-2])
         self.line("}", depth + 1)
-        self.line("inside_vector <0, 0, 1>", depth + 1)   # closed: it has an inside for CSG
+        # closed: it has an inside for CSG; a direction along no axis, so that the inside
+        # test from a point on a coordinate plane does not run along the mesh's edges
+        self.line("inside_vector <0.2718, 0.5772, 0.7071>", depth + 1)
         self.modifiers(n, depth + 1)
         self.line("}", depth)
 

@@ -53,6 +53,7 @@ class Result:
     psnr: float | None = None
     changed: bool = False
     internal: bool = False   # failed by a bug in gencompile, not by the scene
+    dependencies: list = field(default_factory=list)   # [(path, sha256)] the scene read
     files: dict = field(default_factory=dict, repr=False)   # name in out_dir -> bytes
 
 
@@ -63,7 +64,8 @@ def find_scenes(paths) -> list:
 
 
 def task_key(task: Task, povray_version: str) -> str:
-    """sha256 of the scene's bytes, params, target options and tool versions."""
+    """sha256 of the scene's bytes, params, target options and tool versions (the other
+    files a scene reads are checked by their hashes in the cache record)."""
     h = hashlib.sha256()
     h.update(task.source)
     decided = {"target": task.target, "params": task.params, "gencompile": __version__}
@@ -82,20 +84,24 @@ def run_task(task: Task) -> Result:
 
     import gencompile
     from gencompile.diagnostics import GenCompileError
-    from gencompile.loader import load_bytes
+    from gencompile.sources import Sources
 
     t0 = time.perf_counter()
     folder = os.path.dirname(task.output_name)
     try:
-        doc = load_bytes(task.source, task.scene)
+        # the scene from its bytes; the files it refers to (meshes, fonts, images) are
+        # read where the task runs, and listed with their hashes for the cache
+        doc = Sources(task.scene, scene_bytes=task.source).scene()
         if task.target == "png":
             from gencompile.povray import render_sdl
-            sdl = gencompile.compile(doc, "pov", task.params)
-            files = {task.output_name: render_sdl(sdl, None, task.width, task.height,
-                                                  task.quality).data}
+            compiled = gencompile.compile_result(doc, "pov", task.params)
+            files = {task.output_name: render_sdl(compiled.output, None, task.width,
+                                                  task.height, task.quality).data}
         else:
             stem = os.path.basename(task.name)
-            out = gencompile.compile(doc, task.target, task.params, options={"stem": stem})
+            compiled = gencompile.compile_result(doc, task.target, task.params,
+                                                 options={"stem": stem})
+            out = compiled.output
             if isinstance(out, dict):
                 files = {_join(folder, n): data for n, data in out.items()}
             else:
@@ -108,7 +114,7 @@ def run_task(task: Task) -> Result:
                       f"{task.scene}: internal error ({task.target}): this is a bug in "
                       f"gencompile, please report it\n{traceback.format_exc()}", internal=True)
     return Result(task.name, task.target, task.output, "ok", time.perf_counter() - t0,
-                  files=files)
+                  files=files, dependencies=[list(d) for d in compiled.dependencies[1:]])
 
 
 def _join(folder: str, name: str) -> str:
@@ -302,7 +308,7 @@ def _locked_batch(tasks, out_dir, targets, jobs, scheduler, compare, threshold,
             for rel, data in r.files.items():
                 write_atomic(os.path.join(out_dir, rel), data)
             cache.record(task.output_name, task.key, r.files, seconds=r.seconds,
-                         name=task.name, target=task.target)
+                         name=task.name, target=task.target, dependencies=r.dependencies)
         except GenCompileError as e:       # a full disk, a folder in the way
             r.status, r.message = "failed", e.format()
 

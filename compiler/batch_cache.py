@@ -4,8 +4,9 @@
 `--out` run one after the other instead of losing each other's records. Each output
 has its own record `DIR/.gencompile/cache/<hash>.json`, written atomically right after
 the output itself, holding the key that decided it and the sha256 of every file it
-wrote. An output counts as cached only when its record's key matches and its files
-still have those hashes, so a run killed at any moment (before or after an output, or
+wrote, and the sha256 of every other file the scene read (meshes, fonts, images:
+`dependencies`). An output counts as cached only when its record's key matches, its files
+still have those hashes and so does every dependency, so a run killed at any moment (before or after an output, or
 between it and its record) can never make a later run trust a file it did not record.
 A record that cannot be read is a warning and counts as missing.
 """
@@ -105,6 +106,12 @@ class Cache:
         for rel, digest in files.items():
             if file_hash(os.path.join(self.out_dir, rel)) != digest:
                 return None
+        from .sources import current
+        deps = record.get("dependencies", [])
+        if not isinstance(deps, list) or not all(
+                isinstance(d, list) and len(d) == 2 and all(isinstance(x, str) for x in d)
+                for d in deps) or not current(deps):
+            return None
         return record
 
     def forget(self, output_name: str) -> None:

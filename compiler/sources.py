@@ -4,30 +4,49 @@ A `Sources` belongs to one scene file. It keeps every path inside the scene's fo
 tree (no `..` out of it, no symlink out of it), enforces the size limit on each file,
 holds one Document per YAML file so that a diagnostic names the file it is in, and
 lists the files read with their sha256 (`dependencies()`), which the batch cache checks.
-The scene file is the first dependency; the language's file references (imports, mesh
-and font files: issues 11 and 12) read through `read()` and `document()`. (The batch
-cache does not use the list yet: its workers compile from the scene's bytes alone, and
-will need the bytes of each dependency once a scene can refer to other files.)
+The scene file is the first dependency; the language's file references (a `file` field
+of a kind: mesh, height_field and font files; imports) read through `read()` (or
+`read_library()` for a font among POV-Ray's) and `document()`. The batch cache keeps
+the list in each record and redoes an output when any of those files changed.
 """
 from __future__ import annotations
 
 import hashlib
 import os
+from dataclasses import dataclass, field
 
 from .diagnostics import LoadError, Span
 from .limits import Limits
 from .loader import Document, load_bytes, read_scene_bytes
 
 
+@dataclass(frozen=True, eq=False)
+class SourceFile:
+    """A file a scene refers to, read once in expansion: the name as written, its real
+    path and its bytes."""
+
+    name: str
+    path: str
+    data: bytes = field(repr=False)
+
+    @property
+    def sha256(self) -> str:
+        return hashlib.sha256(self.data).hexdigest()
+
+
 class Sources:
     """The files of one scene, confined to the folder tree of `scene_path`."""
 
-    def __init__(self, scene_path: str, limits: Limits = Limits()):
+    def __init__(self, scene_path: str, limits: Limits = Limits(), scene_bytes: bytes | None = None):
+        """`scene_bytes`: the scene file's bytes when the caller read them already (a
+        batch worker gets them with its task); other files are read from disk."""
         self.scene_path = scene_path
+        self.scene_bytes = scene_bytes
         self.root = os.path.realpath(os.path.dirname(os.path.abspath(scene_path)))
         self.limits = limits
         self._documents: dict = {}     # real path -> Document
         self._hashes: dict = {}        # real path -> sha256 of the bytes read, in read order
+        self._files: dict = {}         # (real path, name) -> SourceFile
 
     def scene(self) -> Document:
         """The scene file's Document."""
@@ -48,6 +67,23 @@ class Sources:
         """The bytes of file `name`, checked for place and size, recorded as a dependency."""
         return self._read(self.resolve(name, relative_to, span), name, span, max_bytes)
 
+    def file(self, name: str, relative_to: str | None = None,
+             span: Span | None = None) -> SourceFile:
+        """`read()` as a SourceFile (name as written, real path, bytes)."""
+        real = self.resolve(name, relative_to, span)
+        return self._file(real, name, span)
+
+    def read_library(self, name: str, folders, span: Span | None = None) -> SourceFile:
+        """The file called `name` (a bare file name) in one of the given library folders
+        (POV-Ray's fonts), as a SourceFile recorded as a dependency."""
+        if name == os.path.basename(name) and name not in (".", ".."):
+            for folder in folders:      # the library's own files (POV-Ray's are symlinks)
+                path = os.path.join(folder, name)
+                if os.path.isfile(path):
+                    return self._file(path, name, span)
+        raise LoadError(f"'{name}' is not in the scene's folder nor in "
+                        f"{', '.join(folders)}", span)
+
     def document(self, name: str, relative_to: str | None = None,
                  span: Span | None = None) -> Document:
         """The YAML file `name` as a Document (read once per file)."""
@@ -56,6 +92,12 @@ class Sources:
     def dependencies(self) -> list:
         """[(path, sha256)] of every file read so far, the scene file first."""
         return list(self._hashes.items())
+
+    def _file(self, real: str, name: str, span) -> SourceFile:
+        key = (real, name)
+        if key not in self._files:        # read once, however many objects refer to it
+            self._files[key] = SourceFile(name, real, self._read(real, name, span, None))
+        return self._files[key]
 
     def _document(self, path: str, shown: str, span) -> Document:
         real = os.path.realpath(path)
@@ -71,6 +113,9 @@ class Sources:
         the file as the user wrote it; at `span` for a file the scene refers to)."""
         limit = self.limits.max_file_bytes if max_bytes is None else max_bytes
         scene_file = shown == self.scene_path
+        if scene_file and self.scene_bytes is not None:
+            self._hashes[real] = hashlib.sha256(self.scene_bytes).hexdigest()
+            return self.scene_bytes
         try:
             raw = read_scene_bytes(shown if scene_file else real, limit)
         except LoadError as e:

@@ -5,12 +5,14 @@ a scalar object being a batch of one.
 """
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 from .. import ir, kinds
 from ..diagnostics import ExpandError, LimitError, did_you_mean
 from .generators import MAX_CSG_NESTING, Part, gather, gather_env, gather_material, reindexed
-from .values import NeedsLoop
+from .values import Expression, NeedsLoop, Scope
 
 CONTROL = ("if", "then", "else")
 MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
@@ -174,6 +176,18 @@ class Objects:
             return bool(v)
         if t == "string":
             return str(v)
+        if t == "file":
+            return self.source_file(f, v, path)
+        if t == "faces":
+            return tuple(tuple(int(i) for i in face) for face in v)
+        if t == "expression":
+            if env.n is not None:      # a grid of values per member: expand one by one
+                raise NeedsLoop
+            names = env.names if isinstance(env.names, Scope) else Scope(dict(env.names))
+            e = Expression(str(v), names, f.variables, self._expr_span(path, str(v)),
+                           self.limits.max_expr_chars)
+            e(**{name: 0.5 for name in f.variables})   # its errors now, at its line
+            return e
         if t in ("child", "children"):
             items = [v] if t == "child" else v
             parts = [p for i, c in enumerate(items)
@@ -186,6 +200,19 @@ class Objects:
             return nodes[0] if len(nodes) == 1 else \
                 ir.CSG(span=self.span(path), op="union", children=nodes)
         raise AssertionError(t)
+
+    def source_file(self, f: kinds.Field, name, path):
+        """A file field: the file read once, through the scene's Sources (inside its folder
+        tree, size-limited, recorded as a dependency), as a SourceFile."""
+        span = self.span(path)
+        sources = self.doc.sources
+        if sources is None:
+            raise ExpandError(f"'{name}': a scene given as text cannot read files; load it "
+                              "from a file", span)
+        if f.library and "/" not in name and "\\" not in name and not os.path.exists(
+                os.path.join(os.path.dirname(os.path.abspath(self.doc.file)), name)):
+            return sources.read_library(name, f.library, span)
+        return sources.file(name, relative_to=self.doc.file, span=span)
 
     def _branch(self, d, path, cond) -> str | None:
         branch = "then" if cond != 0 else "else"

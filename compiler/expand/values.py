@@ -84,6 +84,35 @@ class Env:
         return Env(names, self.n if n is None else n, self.depth if depth is None else depth)
 
 
+class Expression:
+    """An expression field's text with the names in scope where it was written, called
+    later with arrays for its variables (a height field's function of x and z)."""
+
+    def __init__(self, text: str, names, variables: tuple, span: Span, max_chars: int):
+        self.text, self.names, self.variables = text, names, variables
+        self.span, self.max_chars = span, max_chars
+
+    def __call__(self, **arrays) -> np.ndarray:
+        """The expression's numbers for the variables' arrays (ExpressionError at its
+        column when it is not a number)."""
+        scope = Scope(self.names, {k: Value(False, np.asarray(a, dtype=float))
+                                   for k, a in arrays.items()})
+        try:
+            r = evaluate(self.text, scope, None, None, self.max_chars)
+        except ExpressionError as e:
+            if e.span is None:
+                e.span = self.span.at_column(e.offset)
+            raise
+        if r.kind != "number":
+            raise ExpressionError(f"this expression of {', '.join(self.variables)} gives "
+                                  "a vector; it must give a number", self.span)
+        return np.broadcast_to(r.a, np.broadcast_shapes(*(np.shape(a) for a in
+                                                          arrays.values())))
+
+    def __repr__(self):
+        return f"Expression({self.text!r})"
+
+
 class NeedsLoop(Exception):
     """This batch cannot be expanded over arrays; expand it member by member."""
 

@@ -41,6 +41,11 @@ FIELD_TYPES = {
     "bool": (None, {"type": "boolean"}),
     "string": (None, {"type": "string"}),
     "file": (None, {"type": "string", "minLength": 1}),
+    # a polyhedron's faces: lists of point indices
+    "faces": (None, {"type": "array", "minItems": 1, "items": {
+        "type": "array", "minItems": 3, "items": {"type": "integer", "minimum": 0}}}),
+    # an expression of the field's `variables`, evaluated later (gencompile.expand.Function)
+    "expression": (None, {"type": "string", "minLength": 1}),
     "child": (None, {"$ref": "#/$defs/node"}),
     "children": (None, {"$ref": "#/$defs/node_list"}),
 }
@@ -52,7 +57,8 @@ class Field:
 
     `positive`: the value must be > 0; the text names it in the error ("the radius must
     be positive"). `per_instance`: whether a generator may give each instance its own
-    value (only for types with a batch rank).
+    value (only for types with a batch rank). `library`: for a file, folders where a bare
+    file name not found in the scene's folder is looked for (POV-Ray's fonts).
     """
 
     name: str
@@ -61,6 +67,9 @@ class Field:
     positive: str | None = None
     per_instance: bool = True
     description: str = ""
+    library: tuple = ()
+    choices: tuple = ()
+    variables: tuple = ()
 
     def __post_init__(self):
         if self.type not in FIELD_TYPES:
@@ -112,7 +121,8 @@ class Kind:
         """This kind's JSON Schema fragment (the value under its key)."""
         if self.list_form:
             return dict(FIELD_TYPES["children"][1])
-        props = {f.name: dict(FIELD_TYPES[f.type][1]) for f in self.fields}
+        props = {f.name: dict(FIELD_TYPES[f.type][1]) if not f.choices
+                 else {"enum": list(f.choices)} for f in self.fields}
         out = {"type": "object", "properties": props}
         req = [f.name for f in self.fields if f.required]
         if req:
@@ -148,7 +158,7 @@ def _node_class(kind: Kind, class_name: str, extra=()) -> type:
     return cls
 
 
-MODULES = ("shapes", "csg")
+MODULES = ("shapes", "csg", "data")
 
 KINDS: dict = {}           # name -> Kind, in declaration order
 CLASSES: dict = {}         # IR class name -> class
