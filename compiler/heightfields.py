@@ -43,9 +43,8 @@ def image_heights(source, span) -> np.ndarray:
             a = np.asarray(im)
     except BackendError:
         raise
-    except Exception as e:   # Pillow raises many kinds for a broken file
-        raise BackendError(f"{source.name} is not a PNG image Pillow can read ({e})", span) \
-            from None
+    except Exception:   # Pillow raises many kinds for a broken file
+        raise BackendError(f"{source.name} is not a PNG image", span) from None
     if mode in ("L", "P"):
         h = a.astype(float) / 255.0
     elif mode in ("I;16", "I;16B", "I"):

@@ -58,8 +58,8 @@ class Sources:
         base = os.path.dirname(os.path.abspath(relative_to or self.scene_path))
         real = os.path.realpath(os.path.join(base, name))
         if os.path.commonpath([real, self.root]) != self.root:
-            raise LoadError(f"'{name}' is outside the scene's folder ({self.root}); a scene "
-                            "reads only files in its own folder tree", span)
+            raise LoadError(f"'{name}' is outside the scene's folder; a scene reads only "
+                            "files in its own folder tree", span)
         return real
 
     def read(self, name: str, relative_to: str | None = None, span: Span | None = None,
@@ -121,7 +121,8 @@ class Sources:
         except LoadError as e:
             if scene_file:
                 raise
-            raise LoadError(f"{shown}: {e.message}", span or e.span) from None
+            # named as the user wrote it, not by a real path of this machine
+            raise LoadError(e.message.replace(real, shown), span or e.span) from None
         self._hashes[real] = hashlib.sha256(raw).hexdigest()
         return raw
 

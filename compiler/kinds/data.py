@@ -53,18 +53,30 @@ register(Kind("polyhedron", (
    check=_polyhedron))
 
 
+def _mesh(v, fail):
+    from ..mesh.data import read_mesh
+    read_mesh(v["file"], v["repair"], lambda message: fail(message, "file"))
+
+
 register(Kind("mesh", (
     Field("file", "file"),
     Field("repair", "bool", default=False),
 ), doc="A triangle mesh read from an STL, OBJ, 3MF or glb file in the scene's folder tree, "
        "in the frame gencompile writes each format in (STL and 3MF z up, OBJ and glb y up), "
        "so a solid exported and imported again stands where it was; it must be a closed "
-       "manifold solid, or be repaired into one with `repair: true`."))
+       "manifold solid, or be repaired into one with `repair: true`.", check=_mesh))
 
 
 def _height_field(v, fail):
     if (v["file"] is None) == (v["function"] is None):
         fail("a height_field has either a file (a grayscale PNG) or a function of x and z")
+    if v["file"] is not None:            # the image's problems at its line, now
+        from ..diagnostics import BackendError
+        from ..heightfields import image_heights
+        try:
+            image_heights(v["file"], None)
+        except BackendError as e:
+            fail(e.message, "file")
     if np.any(v["resolution"] < 2) or np.any(v["resolution"] > 4096) \
             or np.any(v["resolution"] != np.round(v["resolution"])):
         fail("the resolution is a whole number from 2 to 4096", "resolution")

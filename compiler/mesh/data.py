@@ -60,28 +60,33 @@ def polyhedron(v, ctx: Context):
 
 @builder("mesh")
 def imported(v, ctx: Context):
-    source = v["file"]
-    key = (source.sha256, bool(v["repair"]))
+    vertices, triangles = read_mesh(v["file"], v["repair"], ctx.fail)
+    return manifold_of(vertices, triangles, ctx, v["file"].name)
+
+
+def read_mesh(source, repair: bool, fail) -> tuple:
+    """(vertices, triangles) of a mesh file (a SourceFile) in POV-Ray's frame, read once
+    per content; what keeps it from being a closed manifold solid is `fail(message)`."""
+    key = (source.sha256, bool(repair))
     if key not in _IMPORTED:
-        _IMPORTED[key] = _read_mesh(source, bool(v["repair"]), ctx)
-    vertices, triangles = _IMPORTED[key]
-    return manifold_of(vertices, triangles, ctx, source.name)
+        _IMPORTED[key] = _read_mesh(source, bool(repair), fail)
+    return _IMPORTED[key]
 
 
-def _read_mesh(source, repair: bool, ctx: Context) -> tuple:
+def _read_mesh(source, repair: bool, fail) -> tuple:
     import trimesh
 
     ext = os.path.splitext(source.name)[1].lower()
     if ext not in MESH_FORMATS:
-        ctx.fail(f"{source.name}: a mesh is read from {', '.join(MESH_FORMATS)} files, "
+        fail(f"{source.name}: a mesh is read from {', '.join(MESH_FORMATS)} files, "
                  f"not {ext or 'a file without extension'}")
     try:
         mesh = trimesh.load(io.BytesIO(source.data), file_type=MESH_FORMATS[ext],
                             force="mesh", process=True)
-    except Exception as e:       # trimesh raises many kinds for a broken file
-        ctx.fail(f"{source.name} is not a {ext[1:].upper()} file trimesh can read ({e})")
+    except Exception:       # trimesh raises many kinds for a broken file
+        fail(f"{source.name} is not a {ext[1:].upper()} file trimesh can read")
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-        ctx.fail(f"{source.name} holds no triangles")
+        fail(f"{source.name} holds no triangles")
     # a solid is its positions: corners split for normals or texture coordinates are one
     mesh.merge_vertices(merge_tex=True, merge_norm=True)
     if repair:
@@ -99,7 +104,7 @@ def _read_mesh(source, repair: bool, ctx: Context) -> tuple:
     elif mesh.volume < 0:
         problems.append("it is inside out")
     if problems:
-        ctx.fail(f"{source.name} is not a closed manifold solid: {problems[0]}"
+        fail(f"{source.name} is not a closed manifold solid: {problems[0]}"
                  + ("; it could not be repaired" if repair else
                     " (add `repair: true` to let gencompile try to close it)"))
     from . import to_frame     # each frame is its own inverse

@@ -184,6 +184,25 @@ CASES = {
     "non_utf8_after_accents": b"objects: []  # caf" + "\u00e9 cr\u00e8me".encode() + b" \xff\n",
     "control_char_line_six": obj("  - sphere: {radius: 1}\n    name: a\x07b\n"),
     "escape_byte_in_source": obj("  - sphere: {radius: 1, centre: 0}  # \x1b[2J\n"),
+    # --- shapes made from data (text, polyhedron, mesh, height_field) and their files
+    "polyhedron_not_closed": obj("  - polyhedron:\n      points: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]\n"
+                                 "      faces: [[0, 1, 2], [0, 3, 1], [0, 2, 3]]\n"),
+    "polyhedron_index_out_of_range": obj("  - polyhedron:\n      points: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n"
+                                         "      faces: [[0, 1, 2], [0, 2, 3]]\n"),
+    "polyhedron_faces_disagree": obj("  - polyhedron:\n      points: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]\n"
+                                     "      faces: [[0, 1, 2], [0, 1, 3], [0, 3, 2], [1, 2, 3]]\n"),
+    "text_font_outside_folder": obj('  - text: {text: "hi", font: ../../examples/text.yaml}\n'),
+    "text_font_not_a_font": obj('  - text: {text: "hi", font: text_font_not_a_font.yaml}\n'),
+    "text_font_unknown": obj('  - text: {text: "hi", font: arial.ttf}\n'),
+    "text_missing_glyph": obj('  - text: {text: "h\u263a", font: povlogo.ttf}\n'),
+    "text_bad_halign": obj('  - text: {text: "hi", font: timrom.ttf, halign: middle}\n'),
+    "mesh_file_missing": obj("  - mesh: {file: nothing_here.stl}\n"),
+    "mesh_not_a_mesh_format": obj("  - mesh: {file: mesh_not_a_mesh_format.yaml}\n"),
+    "mesh_file_outside_folder": obj("  - mesh: {file: /etc/hostname}\n"),
+    "height_field_file_and_function": obj("  - height_field: {file: height_field_file_and_function.yaml, function: x*z}\n"),
+    "height_field_function_vector": obj("  - height_field: {function: '[x, 0, z]'}\n"),
+    "height_field_function_unknown_name": obj("  - height_field: {function: 'x*y + w'}\n"),
+    "height_field_not_png": obj("  - height_field: {file: height_field_not_png.yaml}\n"),
 }
 
 
