@@ -63,8 +63,13 @@ def triangles(points: np.ndarray, faces) -> np.ndarray:
         axis = int(np.argmax(np.abs(normal)))
         keep = [k for k in range(3) if k != axis]
         flat = q[:, keep]
+        order = np.arange(len(face))
+        area = np.sum(flat[:, 0] * np.roll(flat[:, 1], -1) - np.roll(flat[:, 0], -1) * flat[:, 1])
+        if area < 0:                             # manifold3d triangulates counter-clockwise
+            order = order[::-1]
         try:
-            tris = np.asarray(m3d.triangulate([np.ascontiguousarray(flat)]), dtype=int)
+            tris = order[np.asarray(m3d.triangulate([np.ascontiguousarray(flat[order])]),
+                                    dtype=int)].reshape(-1, 3)
         except Exception:   # a degenerate face: a fan is all that can be said of it
             tris = np.empty((0, 3), dtype=int)
         if len(tris) != len(face) - 2:
