@@ -6,7 +6,8 @@
 (Section 3, the mesh targets, is bench/mesh.py; section 4, batch rendering, bench/batch.py;
 section 5, the preview's save-to-view time in headless Chromium, bench/preview.py;
 section 6, glTF sizes and coloured instances, bench/gltf.py; section 7, literal scenes
-written out object by object, bench/frontend.py.)
+written out object by object, bench/frontend.py; section 8, the breadth shapes against
+OpenSCAD, bench/breadth.py.)
 
 1. A 3D Lissajous curve of N spheres from one generator (bench/lissajous_1m.yaml):
    - gencompile's whole compile, process start to SDL written, against POV-Ray 3.7's
@@ -87,7 +88,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=1_000_000)
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--only", choices=["pov", "mesh", "batch", "preview", "gltf", "frontend"],
+    ap.add_argument("--only", choices=["pov", "mesh", "batch", "preview", "gltf", "frontend",
+                                        "breadth"],
                     help="run one part")
     ap.add_argument("--quick", action="store_true", help="skip the slow fig14 reference run")
     a = ap.parse_args()
@@ -110,6 +112,10 @@ def main() -> int:
     if a.only == "frontend":
         import frontend
         frontend.main(a.repeat)
+        return 0
+    if a.only == "breadth":
+        import breadth
+        breadth.main(a.repeat)
         return 0
     tmp = tempfile.mkdtemp(prefix="gencompile-bench-")
     version = subprocess.run(["povray", "--version"], capture_output=True, text=True)
@@ -159,6 +165,9 @@ def main() -> int:
         print()
         import frontend
         frontend.main(a.repeat)
+        print()
+        import breadth
+        breadth.main(a.repeat)
     return 0
 
 

@@ -36,6 +36,8 @@ SEGMENTS = 64
 # the cube, so the spheres' difference weighs 11 times more in its volume: it is compared
 # where both spheres are finer.
 SEGMENTS_FOR = {"Old/example004": 128}
+# What an original reads beside it: include files, meshes, images, fonts.
+DATA_FILES = (".inc", ".stl", ".png", ".ttf")
 
 
 def pairs(package: str, ext: str) -> list:
@@ -178,7 +180,7 @@ def test_every_corpus_file_is_an_original_with_its_translation():
     originals = {f"povray/{n}" for n in POVRAY_PAIRS} | {f"openscad/{n}" for n in OPENSCAD_PAIRS}
     for f in files:
         stem, ext = os.path.splitext(f)
-        if f == "README.md" or ext == ".inc":      # an original's own include files
+        if f == "README.md" or ext in DATA_FILES:      # an original's own files
             continue
         assert stem in originals, f"{f} has no original or no translation beside it"
     assert len(OPENSCAD_PAIRS) >= 1

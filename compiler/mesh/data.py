@@ -81,10 +81,14 @@ def _read_mesh(source, repair: bool, fail) -> tuple:
         fail(f"{source.name}: a mesh is read from {', '.join(MESH_FORMATS)} files, "
                  f"not {ext or 'a file without extension'}")
     try:
-        mesh = trimesh.load(io.BytesIO(source.data), file_type=MESH_FORMATS[ext],
-                            force="mesh", process=True)
+        if ext == ".3mf":
+            from .threemf_read import read_3mf
+            mesh = trimesh.Trimesh(*read_3mf(source.data), process=True)
+        else:
+            mesh = trimesh.load(io.BytesIO(source.data), file_type=MESH_FORMATS[ext],
+                                force="mesh", process=True)
     except Exception:       # trimesh raises many kinds for a broken file
-        fail(f"{source.name} is not a {ext[1:].upper()} file trimesh can read")
+        fail(f"{source.name} is not a {ext[1:].upper()} file gencompile can read")
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         fail(f"{source.name} holds no triangles")
     # a solid is its positions: corners split for normals or texture coordinates are one
