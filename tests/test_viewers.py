@@ -30,6 +30,8 @@ import gencompile
 from gencompile import backends, ir
 from gencompile.povray import render_sdl
 
+from gencompile.result import Result
+
 from conftest import EXAMPLES, ROOT, requires
 
 WIDTH, HEIGHT = 160, 120
@@ -125,7 +127,8 @@ def renders(tmp_path_factory):
         gencompile.compile_to_file(path, glb, "glb")
         pov = str(tmp / f"{name}.pov.png")
         if name not in NOT_COMPARABLE:
-            sdl = backends.get("pov").emit(_as_meshes_hold_it(gencompile.build(path)), {})
+            sdl = backends.emit("pov", _as_meshes_hold_it(gencompile.build(path)), {},
+                                Result())     # lowered: a polyhedron is a mesh2
             render_sdl(sdl, pov, WIDTH, HEIGHT, "draft", extra_args=["+UA"])
         three = str(tmp / f"{name}.three.png")
         jobs.append((glb, three, _metal(glb)))
