@@ -82,8 +82,11 @@ class Objects:
 
     def children(self, items, op, path, env) -> list:
         """A CSG node's members; in a union, sibling calls of one template expand together."""
-        parts = []
         groups = self.call_groups(items) if op == "union" else {}
+        if op == "union" and not groups:
+            return self.items_parts(items, path, env,
+                                    lambda i: self.parts(items[i], path + (i,), env))
+        parts = []
         grouped = {j for g in groups.values() for j in g}
         for i, c in enumerate(items):
             if i in groups:
@@ -171,7 +174,10 @@ class Objects:
         if t == "vector2":
             return self.vector2(v, path, env)
         if t in ("points2", "points3"):
-            return self.points(v, path, env, 2 if t == "points2" else 3)
+            pts = self.points(v, path, env, 2 if t == "points2" else 3)
+            if not f.per_instance and pts.ndim > 2:     # one value for every instance
+                raise NeedsLoop
+            return pts
         if t == "bool":
             return bool(v)
         if t == "string":
@@ -179,7 +185,9 @@ class Objects:
         if t == "file":
             return self.source_file(f, v, path)
         if t == "faces":
-            return tuple(tuple(int(i) for i in face) for face in v)
+            if not all(type(i) is int for face in v for i in face):
+                raise NeedsLoop          # a literal run's column: one polyhedron at a time
+            return tuple(tuple(face) for face in v)
         if t == "expression":
             if env.n is not None:      # a grid of values per member: expand one by one
                 raise NeedsLoop
