@@ -316,3 +316,19 @@ def test_the_batch_redoes_a_scene_whose_mesh_file_changed(tmp_path):
     assert "1 made, 0 cached" in batch()
     assert trimesh.load(out / "part.stl").volume == pytest.approx(2.0)
     assert "0 made, 1 cached" in batch()
+
+
+def test_literal_runs_of_data_shapes_expand_one_by_one_where_they_must(tmp_path):
+    # 20 siblings differing only in numbers are a literal run; a polyhedron's points and
+    # faces, a text's size are one value per object, so such runs expand member by member
+    tet = "  - polyhedron: {{points: [[0,0,0],[1,0,0],[0,1,0],[0,0,{h}]], " \
+          "faces: [[0,1,2],[0,3,1],[0,2,{k}],[1,3,2]]}}\n"
+    text = "objects:\n" + "".join(tet.format(h=i + 1, k=3) for i in range(20)) + \
+        "".join(f"  - text: {{text: a, font: timrom.ttf, size: {i + 1}}}\n" for i in range(20))
+    scene = gencompile.build(write(tmp_path, text))
+    assert [type(o).__name__ for o in scene.objects] == ["Polyhedron"] * 20 + ["Text"] * 20
+    assert [float(o.points[3][2]) for o in scene.objects[:20]] == list(range(1, 21))
+    bad = "objects:\n" + "".join(tet.format(h=1, k=3 if i != 7 else 4) for i in range(20))
+    with pytest.raises(GenCompileError, match="face 2 refers to point 4") as e:
+        gencompile.build(write(tmp_path, bad, "bad.yaml"))
+    assert e.value.span.line == 9
