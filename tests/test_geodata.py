@@ -332,3 +332,20 @@ def test_literal_runs_of_data_shapes_expand_one_by_one_where_they_must(tmp_path)
     with pytest.raises(GenCompileError, match="face 2 refers to point 4") as e:
         gencompile.build(write(tmp_path, bad, "bad.yaml"))
     assert e.value.span.line == 9
+
+
+def test_repair_turns_faces_and_closes_holes(tmp_path):
+    box = trimesh.creation.box((1, 2, 3))
+    f = box.faces.copy()
+    f[3] = f[3][::-1]                                       # one face turned round
+    trimesh.Trimesh(box.vertices, f[:-2], process=False).export(tmp_path / "bad.stl")  # a hole
+    path = write(tmp_path, "objects:\n  - mesh: {file: bad.stl}\n")
+    with pytest.raises(GenCompileError, match="not oriented consistently"):
+        gencompile.build(path)
+    inside_out = trimesh.Trimesh(box.vertices, box.faces[:, ::-1], process=False)
+    inside_out.export(tmp_path / "inv.stl")
+    with pytest.raises(GenCompileError, match="inside out"):
+        gencompile.build(write(tmp_path, "objects:\n  - mesh: {file: inv.stl}\n", "i.yaml"))
+    for name in ("bad.stl", "inv.stl"):
+        fixed = write(tmp_path, f"objects:\n  - mesh: {{file: {name}, repair: true}}\n", "r.yaml")
+        assert solid(fixed).volume() == pytest.approx(6.0)

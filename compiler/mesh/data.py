@@ -93,27 +93,18 @@ def _read_mesh(source, repair: bool, fail) -> tuple:
         fail(f"{source.name} holds no triangles")
     # a solid is its positions: corners split for normals or texture coordinates are one
     mesh.merge_vertices(merge_tex=True, merge_norm=True)
+    v = np.asarray(mesh.vertices, dtype=float)
+    f = np.asarray(mesh.faces, dtype=np.int64)
+    from . import repair as fix
     if repair:
-        mesh.update_faces(mesh.nondegenerate_faces())
-        mesh.update_faces(mesh.unique_faces())
-        mesh.remove_unreferenced_vertices()
-        mesh.merge_vertices()
-        trimesh.repair.fill_holes(mesh)
-        trimesh.repair.fix_normals(mesh)
-    problems = []
-    if not mesh.is_watertight:
-        problems.append("it has open edges or edges shared by more than two faces")
-    elif not mesh.is_winding_consistent:
-        problems.append("its faces are not oriented consistently")
-    elif mesh.volume < 0:
-        problems.append("it is inside out")
-    if problems:
-        fail(f"{source.name} is not a closed manifold solid: {problems[0]}"
-                 + ("; it could not be repaired" if repair else
-                    " (add `repair: true` to let gencompile try to close it)"))
+        f = fix.repair(v, f)
+    problem = fix.problem(v, f)
+    if problem:
+        fail(f"{source.name} is not a closed manifold solid: {problem}"
+             + ("; it could not be repaired" if repair else
+                " (add `repair: true` to let gencompile try to close it)"))
     from . import to_frame     # each frame is its own inverse
-    return to_frame(np.asarray(mesh.vertices, dtype=float),
-                    np.asarray(mesh.faces, dtype=np.int64), FILE_FRAMES[ext])
+    return to_frame(v, f, FILE_FRAMES[ext])
 
 
 @builder("height_field")
