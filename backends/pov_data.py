@@ -44,14 +44,17 @@ class DataShapes:
         size, spacing = float(n.size), float(n.spacing)
         dx, dy = fonts.offset(font, n.text, spacing, n.halign, n.valign)
         name = file_name(n.font)
+        if any(ord(c) > 126 for c in n.text):
+            self.utf8 = True
         thickness = self.scalar(float(n.depth) / size)
         lines = n.text.split("\n")
         if spacing == 1 and len(lines) == 1:
             glyphs = [(n.text, 0.0, 0.0)]
         else:
             chars = [c for line in lines for c in line]
-            glyphs = [(c, p.x, p.y) for c, p in zip(chars, font.layout(n.text, spacing))
-                      if c != " "]
+            # POV-Ray puts a one-glyph text's outline at x = 0: shift it to the layout's
+            glyphs = [(c, p.x + font.xmin(p.glyph) / font.upm, p.y)
+                      for c, p in zip(chars, font.layout(n.text, spacing)) if c != " "]
         if len(glyphs) == 1:
             s, x, y = glyphs[0]
             self._open("text", head, depth)

@@ -1,8 +1,9 @@
 """Fonts for `text`: glyph outlines and layout from fontTools (TrueType and OpenType).
 
 Units are POV-Ray's: the em is 1 (font units / unitsPerEm), the baseline at y = 0, the
-first glyph's origin at x = 0; each glyph advances by its advance width times the
-spacing, with the pair kerning of the font's `kern` table as POV-Ray applies it.
+first glyph's outline starting at x = 0; each glyph advances by its advance width times
+the spacing, with the pair kerning of the font's `kern` table, as POV-Ray's text object
+places them (source/core/shape/truetype.cpp, ProcessNewTTF).
 """
 from __future__ import annotations
 
@@ -56,28 +57,51 @@ class Font:
     def has(self, char: str) -> bool:
         return ord(char) in self.cmap
 
+    def xmin(self, glyph: str) -> float:
+        """The left edge of a glyph's outline (its bounding box), in font units."""
+        if "glyf" not in self.tt:
+            return float(self.hmtx[glyph][1])
+        glyf = self.tt["glyf"]
+        g = glyf[glyph]
+        xmin = float(getattr(g, "xMin", 0) or 0)
+        if g.isComposite():
+            # POV-Ray compares a composite's header xMin (font units) with its points'
+            # x in em and keeps the smaller: in effect the leftmost point in em
+            coords = g.getCoordinates(glyf)[0]
+            if len(coords):
+                xmin = min(xmin, float(min(x for x, _ in coords)) / self.upm)
+        return xmin
+
+    def _line(self, line: str, spacing: float) -> tuple:
+        """([Placed], where a next glyph would start) of one line, in em, placed as
+        POV-Ray places them: the first glyph's outline starts at x = 0 (its left side
+        bearing dropped), each next one at the advance so far plus its own left side
+        bearing and the pair's kerning (at least -1 em)."""
+        out, total, prev = [], 0.0, None
+        for ch in line:
+            g = self.cmap[ord(ch)]
+            advance, lsb = self.hmtx[g]
+            if prev is None:
+                out.append(Placed(g, -self.xmin(g), 0.0))
+                total = advance * spacing - lsb
+            else:
+                kern = max(self.kern.get((prev, g), 0), -self.upm)
+                out.append(Placed(g, total + lsb - self.xmin(g) + kern, 0.0))
+                total += advance * spacing + kern
+            prev = g
+        return [Placed(p.glyph, p.x / self.upm, 0.0) for p in out], total / self.upm
+
     def layout(self, text: str, spacing: float = 1.0) -> list:
-        """The glyphs of `text` (one line per '\\n', each 1 em below the last), placed."""
+        """The glyphs of `text` (one line per '\n', each 1 em below the last), placed:
+        Placed.x, .y is the shift of the glyph's outline (in em)."""
         out = []
         for row, line in enumerate(text.split("\n")):
-            x, prev = 0.0, None
-            for ch in line:
-                g = self.cmap[ord(ch)]
-                if prev is not None:
-                    x += self.kern.get((prev, g), 0) / self.upm
-                out.append(Placed(g, x, -float(row)))
-                x += self.hmtx[g][0] / self.upm * spacing
-                prev = g
+            out += [Placed(p.glyph, p.x, -float(row)) for p in self._line(line, spacing)[0]]
         return out
 
     def advance(self, text: str, spacing: float = 1.0) -> float:
         """The width of the longest line of `text`: where a next glyph would start."""
-        widths = []
-        for line in text.split("\n"):
-            placed = self.layout(line, spacing)
-            widths.append(placed[-1].x + self.hmtx[placed[-1].glyph][0] / self.upm * spacing
-                          if placed else 0.0)
-        return max(widths)
+        return max(self._line(line, spacing)[1] for line in text.split("\n"))
 
     def outline(self, glyph: str, steps: int) -> list:
         """The glyph's closed contours in em, curves sampled by `steps` points each."""

@@ -49,7 +49,7 @@ def native_and_mesh_psnr(path, kind) -> float:
     native = gencompile.compile(path, "pov")
     meshed = gencompile.compile(path, "pov", options={"lower_to_mesh": [kind],
                                                      "quality": Quality(segments=64)})
-    assert native != meshed and "mesh2" in meshed and "mesh2" not in native
+    assert native != meshed and "mesh2 {" in meshed and "mesh2 {" not in native
     return psnr(render(native), render(meshed))
 
 
@@ -245,7 +245,8 @@ def test_text_is_the_glyph_outlines_extruded(tmp_path):
     assert abs(fine - exact) < abs(coarse - exact)     # curves converge as sampling grows
     lo, hi = np.array(solid(path).bounding_box()).reshape(2, 3)
     assert lo[2] == pytest.approx(0) and hi[2] == pytest.approx(0.5)    # z from 0 to depth
-    assert lo[1] < -0.1 and lo[0] > 0                   # 'g' below the baseline
+    assert lo[1] < -0.1                                 # 'g' below the baseline
+    assert lo[0] == pytest.approx(0, abs=1e-9)          # the first outline starts at x = 0
 
 
 def test_text_alignment_and_spacing(tmp_path):
@@ -281,16 +282,27 @@ def test_a_font_from_the_scenes_folder(tmp_path):
     assert solid(path).volume() > 0
 
 
+LIBERATION = os.path.join(ROOT, "tests", "corpus", "openscad", "Parametric",
+                          "LiberationSans-Regular.ttf")
+
+
 @needs_povray
-def test_povrays_text_and_the_mesh_agree(tmp_path):
+@pytest.mark.parametrize("font, string, extra", [
+    ("timrom.ttf", "AVATAR g", ""),                  # kerning pairs (measured 55 dB)
+    ("timrom.ttf", "AVATAR g", ", spacing: 1.3"),    # one text object per glyph (58 dB)
+    ("mine.ttf", "e\\u00e9e \\u263a", ""),           # a composite glyph, charset utf8 (47 dB)
+])
+def test_povrays_text_and_the_mesh_agree(tmp_path, font, string, extra):
+    shutil.copy(LIBERATION, tmp_path / "mine.ttf")
     text = ("camera: {location: [1.6, 0.3, -3], look_at: [1.6, 0.3, 0]}\n"
             "lights: [{location: [5, 10, -10]}]\n"
-            "objects:\n  - text: {text: 'AVATAR g', font: timrom.ttf, depth: 0.3}\n"
+            f'objects:\n  - text: {{text: "{string}", font: {font}, depth: 0.3{extra}}}\n'
             "    rotate: [-20, 0, 0]\n    material: {pigment: [1, 0.5, 0]}\n")
     path = write(tmp_path, text)
-    # measured 35 dB: the renders differ only in anti-aliased edge pixels. Without the
-    # font's kerning (which POV-Ray applies) the mesh is 18 dB away.
-    assert native_and_mesh_psnr(path, "text") >= 32
+    # POV-Ray's placement (the first glyph's side bearing dropped, kerning, its reading of
+    # composite glyphs) is what gencompile's layout follows: without the kerning the
+    # first case is 18 dB away, with the first glyph's bearing kept 35 dB
+    assert native_and_mesh_psnr(path, "text") >= 45
 
 
 # ------------------------------------------------------------------ the batch cache

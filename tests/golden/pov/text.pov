@@ -29,7 +29,7 @@ box { <-2.6, 0, -0.3>, <2.6, 0.5, 0.6> pigment { rgb <0.3, 0.32, 0.4> } }
 // objects[2] (line 15)
 text {
   ttf "timrom.ttf" "gencompile" 0.22727273, 0
-  translate <-2.387, 0, 0>
+  translate <-2.377, 0, 0>
   scale 1.1
   pigment { rgb <0.95, 0.6, 0.15> } finish { specular 0.5 roughness 0.03 }
   translate <0, 0.5, 0>
@@ -39,72 +39,72 @@ text {
 union {
   // 6 instances
   union {
-    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.2009, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4497, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.5759, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1585, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9649, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.6177, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.1629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4507, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.6139, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1965, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.5897, -0.263, 0> }
     scale 0.6
     pigment { rgb <0.2, 0.5, 1> }
     rotate <0, -30, 0>
     translate <0, 2.1, 1.5>
   }
   union {
-    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.2009, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4497, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.5759, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1585, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9649, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.6177, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.1629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4507, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.6139, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1965, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.5897, -0.263, 0> }
     scale 0.6
     pigment { rgb <0.35, 0.5, 0.85> }
     rotate <0, -18, 0>
     translate <0, 2.15, 2>
   }
   union {
-    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.2009, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4497, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.5759, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1585, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9649, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.6177, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.1629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4507, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.6139, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1965, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.5897, -0.263, 0> }
     scale 0.6
     pigment { rgb <0.5, 0.5, 0.7> }
     rotate <0, -6, 0>
     translate <0, 2.2, 2.5>
   }
   union {
-    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.2009, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4497, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.5759, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1585, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9649, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.6177, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.1629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4507, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.6139, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1965, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.5897, -0.263, 0> }
     scale 0.6
     pigment { rgb <0.65, 0.5, 0.55> }
     rotate <0, 6, 0>
     translate <0, 2.25, 3>
   }
   union {
-    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.2009, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4497, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.5759, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1585, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9649, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.6177, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.1629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4507, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.6139, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1965, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.5897, -0.263, 0> }
     scale 0.6
     pigment { rgb <0.8, 0.5, 0.4> }
     rotate <0, 18, 0>
     translate <0, 2.3, 3.5>
   }
   union {
-    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.2009, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4497, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.5759, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1585, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9649, -0.263, 0> }
-    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.6177, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "P" 0.16666667, 0 translate <-2.1629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "O" 0.16666667, 0 translate <-1.4507, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "V" 0.16666667, 0 translate <-0.6139, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "R" 0.16666667, 0 translate <0.1965, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "a" 0.16666667, 0 translate <0.9629, -0.263, 0> }
+    text { ttf "cyrvetic.ttf" "y" 0.16666667, 0 translate <1.5897, -0.263, 0> }
     scale 0.6
     pigment { rgb <0.95, 0.5, 0.25> }
     rotate <0, 30, 0>
