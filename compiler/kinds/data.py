@@ -13,6 +13,10 @@ VALIGN = ("baseline", "bottom", "center", "top")
 def _text(v, fail):
     if np.any(v["spacing"] <= 0):
         fail("the spacing must be positive", "spacing")
+    beyond = [c for c in v["text"] if ord(c) > 0xFFFF or (ord(c) < 32 and c != "\n")]
+    if beyond:
+        fail(f"a text cannot hold {beyond[0]!r} (POV-Ray's strings take U+0020 to U+FFFF "
+             "and new lines)", "text")
     from ..fonts import font_of
     font = font_of(v["font"], lambda message: fail(message, "font"))
     missing = sorted({c for c in v["text"] if c not in "\n" and not font.has(c)})

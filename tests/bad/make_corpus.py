@@ -195,6 +195,7 @@ CASES = {
     "text_font_not_a_font": obj('  - text: {text: "hi", font: text_font_not_a_font.yaml}\n'),
     "text_font_unknown": obj('  - text: {text: "hi", font: arial.ttf}\n'),
     "text_missing_glyph": obj('  - text: {text: "h\u263a", font: povlogo.ttf}\n'),
+    "text_beyond_the_bmp": obj('  - text: {text: "a\\U0001F600", font: timrom.ttf}\n'),
     "text_bad_halign": obj('  - text: {text: "hi", font: timrom.ttf, halign: middle}\n'),
     "mesh_file_missing": obj("  - mesh: {file: nothing_here.stl}\n"),
     "mesh_not_a_mesh_format": obj("  - mesh: {file: mesh_not_a_mesh_format.yaml}\n"),
