@@ -120,7 +120,10 @@ def node_matrix(node: ir.Node, index: int | None = None) -> np.ndarray:
 
 
 def node_matrices(node: ir.Node, count: int) -> np.ndarray:
-    """(count, 4, 4): a node's transforms for every instance, vectorised."""
+    """(count, 4, 4): a node's transforms for every instance, vectorised (a read-only
+    view of one identity when the node has none)."""
+    if not node.transforms:
+        return np.broadcast_to(np.eye(4), (count, 4, 4))
     out = np.broadcast_to(np.eye(4), (count, 4, 4)).copy()
     for t in node.transforms:
         v = np.asarray(t.value, dtype=float)
@@ -282,10 +285,11 @@ class Evaluator:
             r = np.broadcast_to(np.asarray(t.radius, dtype=float), (n.count,))
             c = np.broadcast_to(np.asarray(t.center, dtype=float), (n.count, 3))
             unit = m3d.Manifold.sphere(1.0, self.quality.circle(float(r.max())))
-            place = np.broadcast_to(np.eye(4), (n.count, 4, 4)).copy()
+            place = np.zeros((n.count, 4, 4))
             place[:, 0, 0] = place[:, 1, 1] = place[:, 2, 2] = r
             place[:, :3, 3] = c
-            return unit, mats @ place
+            place[:, 3, 3] = 1
+            return unit, place if not t.transforms else mats @ place
         if isinstance(t, ir.Box) and set(fields) <= {"corner1", "corner2"}:
             a = np.broadcast_to(np.asarray(t.corner1, dtype=float), (n.count, 3))
             b = np.broadcast_to(np.asarray(t.corner2, dtype=float), (n.count, 3))
@@ -326,7 +330,7 @@ class Evaluator:
         place[:, :3, :3] = _frames_to(axis / length[:, None]) * \
             np.stack([size, size, length], axis=1)[:, None, :]
         place[:, :3, 3] = base
-        return unit, mats @ place
+        return unit, place if not t.transforms else mats @ place
 
     def instances(self, n: ir.InstanceSet):
         """All instances unioned into one Manifold (for printing and for CSG)."""
@@ -487,9 +491,9 @@ _LARGEST_COORDINATE = float(np.finfo(np.float32).max) / 16
 
 def _check_coordinates(parts, solids, obj: ir.Node) -> None:
     """Refuse an object whose mesh coordinates overflow (e.g. a radius of 1e300)."""
-    def bad(a):
+    def bad(a):   # min and max are NaN if any value is (and make no temporary array)
         a = np.asarray(a)
-        return a.size and not (np.all(np.isfinite(a)) and np.abs(a).max() <= _LARGEST_COORDINATE)
+        return a.size and not (-_LARGEST_COORDINATE <= a.min() and a.max() <= _LARGEST_COORDINATE)
     for p in parts:
         if bad(p.vertices) or (p.placements is not None and bad(p.placements)):
             break
@@ -512,9 +516,39 @@ def print_solids(scene: ir.Scene, quality: Quality = Quality(), strict: bool = F
     def one(ev, out, k, obj):
         s = ev.solid(obj)
         if s is not None and s.num_tri() > 0:
-            out.solids.append(Solid(_object_name(obj, k), ev.check(s, obj, "the object"),
-                                    obj.material, obj.span))
+            solid = Solid(_object_name(obj, k), ev.check(s, obj, "the object"),
+                          obj.material, obj.span)
+            out.solids.append(_without_pinches(solid))
     return _each_object(scene, quality, strict, progress, only, one, max_triangles)
+
+
+def _without_pinches(solid: Solid) -> Solid:
+    """`solid` without the zero-area triangles a boolean of coincident faces can leave.
+
+    Where members overlap with coplanar faces and a corner of one lies on an edge of
+    another (grown contacts, --fuse-contacts), manifold3d resolves the coincidence
+    symbolically: two vertices at one position joined by zero-area triangles. Valid for
+    manifold3d, but a file (positions alone) reads it back as an edge of four
+    triangles. manifold3d's simplify at its own tolerance collapses those triangles
+    without moving the surface; it runs only where distinct vertices share a position.
+    """
+    v, f = solid.arrays()
+    if not _shared_positions(v, f):
+        return solid
+    simpler = solid.manifold.simplify(0.0)
+    if simpler.status() != m3d.Error.NoError or simpler.num_tri() == 0:
+        return solid
+    return Solid(solid.name, simpler, solid.material, solid.span)
+
+
+def _shared_positions(v: np.ndarray, f: np.ndarray) -> bool:
+    """Do two distinct vertices that triangles use sit at exactly one position?"""
+    used = np.unique(f)
+    if len(used) < 2:
+        return False
+    p = v[used]
+    p = p[np.lexsort(p.T[::-1])]
+    return bool(np.any(np.all(p[1:] == p[:-1], axis=1)))
 
 
 # ---------------------------------------------------------------- budget
