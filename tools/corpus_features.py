@@ -173,9 +173,10 @@ OPENSCAD_FEATURES = [
     Feature("2D: circle/square", "11.1", _call("circle", "square")),
     Feature("2D: offset", "11.1", _call("offset")),
     Feature("text", None, _call("text")),
-    Feature("import (STL/OBJ/3MF)", None, r"\bimport\s*\([^)]*\.(?:stl|obj|3mf)\b"),
-    Feature("import (DXF/SVG/OFF)", "11.3",
-            r"\bimport\s*\([^)]*\.(?:dxf|svg|off)\b|\b(?:dxf_dim|dxf_cross)\s*\("),
+    # the scan blanks strings, so it cannot tell an STL from a DXF by its name: an import
+    # counts as an STL/OBJ/3MF one, and REVIEW adds the DXF ones
+    Feature("import (STL/OBJ/3MF)", None, _call("import")),
+    Feature("import (DXF/SVG/OFF)", "11.3", _call("dxf_dim", "dxf_cross")),
     Feature("surface (height field)", "11.3", _call("surface")),
     Feature("polyhedron", None, _call("polyhedron")),
     Feature("linear_extrude", "11.1", _call("linear_extrude")),
@@ -366,7 +367,9 @@ REVIEW: dict = {
         "axis) with axis vectors"},
     "openscad/Old/example003.scad": {"note": "a union of centred cubes minus three bars"},
     "openscad/Old/example004.scad": {"note": "a cube minus a sphere"},
-    "openscad/Old/example007.scad": {"note": "DXF import with dxf_dim, extrusions"},
+    "openscad/Old/example007.scad": {"add": {"import (DXF/SVG/OFF)": "11.3"},
+                                     "drop": ["import (STL/OBJ/3MF)"],
+                                     "note": "DXF import with dxf_dim, extrusions"},
     "openscad/Old/example009.scad": {"note": "DXF import, dxf_dim/dxf_cross, twisted "
         "linear_extrude"},
     "openscad/Old/example011.scad": {"drop": ["lists: indexing, list literals, is_list"],
