@@ -19,7 +19,7 @@ def heights(file, function, resolution, span) -> np.ndarray:
         return image_heights(file, span)
     n = int(resolution)
     x, z = np.meshgrid(np.linspace(0, 1, n), np.linspace(0, 1, n))
-    h = np.asarray(function(x=x, z=z), dtype=float)
+    h = function.values(np.column_stack([x.ravel(), z.ravel()])).reshape(x.shape)
     if not np.all(np.isfinite(h)):
         raise BackendError("the height_field's function is not finite everywhere on the "
                            "unit square", span)

@@ -30,13 +30,16 @@ def lower(scene: ir.Scene, supports: dict, result, options: dict | None = None) 
     options = options or {}
     native = supports.get("kinds")
     forced = set(options.get("lower_to_mesh") or ())
-    lacking = {k for k in kinds.KINDS if k not in native or k in forced} if native else set()
+    lacking = {k for k, kind in kinds.KINDS.items() if kind.dimension == 3
+               and (k not in native or k in forced)} if native else set()
     if _has_literal_runs(scene):
         keep = supports.get("literal_runs", False)
         scene = literal_members(scene, lambda t: keep and kinds.of(t).name not in lacking)
     if native is not None:           # a backend that writes kinds natively (SDL)
-        if lacking:
-            scene = meshes(scene, lacking, options.get("quality"))
+        native_if = {k: f for k, f in (supports.get("native_if") or {}).items()
+                     if k not in lacking}
+        if lacking or native_if:
+            scene = meshes(scene, lacking, options.get("quality"), native_if, options)
     if supports.get("finite_only"):
         scene = finite(scene, result.warn)
     cameras = supports.get("cameras")
@@ -160,14 +163,26 @@ def member(n: ir.InstanceSet, i: int):
         material = gather_material(material, i)
         if material is t.material:
             material = replace(material)     # each object has its own, as when expanded alone
-    return replace(t, span=n.literal.span(i), transforms=[_transform_at(x, i) for x in
-                                                            t.transforms],
+    run = n.literal
+    transforms = [replace(_transform_at(x, i), path=run.member_path(x.path, i))
+                  for x in t.transforms]
+    return replace(t, span=run.span(i), transforms=transforms,
                    material=material, **values)
 
 
-def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
-    """The scene with every node of a kind in `lacking` made a TriangleMesh."""
+def meshes(scene: ir.Scene, lacking: set, quality=None, native_if=None,
+           options=None) -> ir.Scene:
+    """The scene with every node of a kind in `lacking` made a TriangleMesh, and every
+    node of a kind in `native_if` whose predicate(node, options) is false (a twisted
+    linear_extrude: POV-Ray's prism cannot twist)."""
     state = {}
+    native_if = native_if or {}
+
+    def lacks(n, kind) -> bool:
+        if kind.name in lacking:
+            return True
+        test = native_if.get(kind.name)
+        return test is not None and not test(n, options or {})
 
     def evaluator():
         if "ev" not in state:
@@ -179,17 +194,28 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
     def triangles(n, i, template_of=None):
         from .expand.generators import gather_material
         ev = evaluator()
+        budget = (options or {}).get("max_triangles")
+        if budget is not None:        # refuse a mesh2 too big to build, before building it
+            state["mesh"].check_triangle_budget([n], ev.quality, budget)
         v, f = state["mesh"].mesh_arrays(ev.check(ev.primitive(n, i), n, "the mesh"))
         src = template_of or n
         return ir.TriangleMesh(span=n.span, material=gather_material(n.material, i) if n.material else None,
                                transforms=[_transform_at(t, i) for t in n.transforms],
                                hollow=n.hollow, no_shadow=n.no_shadow, name=n.name,
+                               clipped_by=n.clipped_by, bounded_by=n.bounded_by,
                                vertices=v, triangles=f, source=kinds.of(src).name)
 
     defs: dict = {}
 
     def lowered(n) -> list:
         """n lowered: a list, as an instance set of varying meshes becomes its members."""
+        if n.clipped_by or n.bounded_by:      # the clip objects are lowered too
+            clips = {k: [c for o in getattr(n, k) or () for c in lowered(o)] or None
+                     for k in ("clipped_by", "bounded_by")}
+            inner = lowered(replace(n, clipped_by=None, bounded_by=None))
+            if len(inner) == 1:
+                return [replace(inner[0], **clips)]
+            return [ir.CSG(span=n.span, op="union", children=inner, **clips)]
         if isinstance(n, ir.CSG):
             return [replace(n, children=[c for k in n.children for c in lowered(k)])]
         if isinstance(n, ir.Use):
@@ -200,7 +226,7 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
             return [replace(n, definition=defs[d.name])]
         if isinstance(n, ir.InstanceSet):
             t, kind = n.template, kinds.of(n.template)
-            if isinstance(t, ir.CSG) or kind is None or kind.name not in lacking:
+            if isinstance(t, ir.CSG) or kind is None or not lacks(t, kind):
                 inner = lowered(t) if isinstance(t, ir.CSG) else [t]
                 return [replace(n, template=inner[0])]
             if not any(np.ndim(getattr(t, f)) > r for f, r in kind.batch_fields):
@@ -210,13 +236,13 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
                            transforms=n.transforms, hollow=n.hollow, no_shadow=n.no_shadow,
                            name=n.name)]
         kind = kinds.of(n)
-        if kind is not None and kind.name in lacking:
+        if kind is not None and lacks(n, kind):
             return [triangles(n, None)]
         return [n]
 
     objects = [c for o in scene.objects for c in lowered(o)]
     for d in scene.definitions:       # definitions no object uses stay as they are
-        if d.name not in defs:
+        if d.name not in defs and d.dimension == 3:
             lowered(ir.Use(span=d.span, definition=d))
     return replace(scene, objects=objects,
                    definitions=[defs.get(d.name, d) for d in scene.definitions])
@@ -225,7 +251,7 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
 def _transform_at(t: ir.Transform, i):
     base = 2 if t.op == "matrix" else 1
     v = np.asarray(t.value)
-    return t if i is None or v.ndim == base else ir.Transform(t.op, v[i])
+    return t if i is None or v.ndim == base else ir.Transform(t.op, v[i], t.path)
 
 
 def _is_half_space(n) -> bool:

@@ -4,7 +4,7 @@ made by reading the sampled scenes.
 A feature's `issue` is None when gencompile's language has it today (README's tour and
 schemas/scene.schema.json), else where it is asked for: "11.N" / "12.N" (item N of issue 11,
 geometry, or 12, appearance, camera and language), "11" / "12" (in that issue's scope but in
-none of its items), "9.16" (a defect of issue 9 that makes the feature fail today), or
+none of its items), or
 "none" (asked for by no issue).
 """
 from __future__ import annotations
@@ -17,7 +17,7 @@ from dataclasses import dataclass
 @dataclass(frozen=True)
 class Feature:
     name: str
-    issue: str | None             # None, "11.N", "12.N", "11", "12", "9.16" or "none"
+    issue: str | None             # None, "11.N", "12.N", "11", "12" or "none"
     pattern: str                  # a regular expression
     inside: str | None = None     # only within `inside { ... }` blocks
     unless: str | None = None     # text matching this is removed first
@@ -50,17 +50,17 @@ ASPECT = r"\bright\s+-?(?:x\s*\*\s*)?\(?\s*image_width\s*/\s*image_height\s*\)?(
 
 POVRAY_FEATURES = [
     # --- geometry (issue 11)
-    Feature("shape: blob", "11.5", shape("blob")),
+    Feature("shape: blob", None, shape("blob")),
     Feature("shape: bicubic_patch", "11", shape("bicubic_patch")),
     Feature("shape: disc", "11.4", shape("disc")),
     Feature("shape: height_field (png)", None, r"\bheight_field\s*\{\s*png\b"),
     Feature("shape: height_field of other images or a function", "11.3",
             r"\bheight_field\s*\{\s*(?!png\b)"),
-    Feature("shape: isosurface", "11.5", shape("isosurface")),
+    Feature("shape: isosurface", None, shape("isosurface")),
     Feature("shape: julia_fractal", "11", shape("julia_fractal")),
-    Feature("shape: lathe", "11.1", shape("lathe")),
-    Feature("shape: sor", "11.1", shape("sor")),
-    Feature("shape: prism", "11.1", shape("prism")),
+    Feature("shape: lathe", None, shape("lathe")),
+    Feature("shape: sor", None, shape("sor")),
+    Feature("shape: prism", None, shape("prism")),
     Feature("shape: mesh/mesh2/triangle", "11.3", shape("mesh", "mesh2", "triangle",
                                                     "smooth_triangle")),
     Feature("shape: parametric", "11", shape("parametric")),
@@ -72,7 +72,7 @@ POVRAY_FEATURES = [
     Feature("shape: superellipsoid", "11", shape("superellipsoid")),
     Feature("shape: text", None, shape("text")),
     Feature("shape: ovus/lemon", "11", shape("ovus", "lemon")),
-    Feature("clipped_by/bounded_by", "11.4", words("clipped_by", "bounded_by")),
+    Feature("clipped_by/bounded_by", None, words("clipped_by", "bounded_by")),
     Feature("CSG inverse", "11", words("inverse")),
     # --- finishes (issue 12, item 1)
     Feature("finish: phong_size", "12.1", words("phong_size")),
@@ -91,7 +91,7 @@ POVRAY_FEATURES = [
     # --- patterns and maps (item 3)
     *[Feature(f"pattern: {p}", "12.3", words(p), inside=b)
       for p in OTHER_PATTERNS for b in PATTERN_BLOCKS],
-    *[Feature("pattern: gradient x/y/z (SDL gencompile writes is rejected today)", "9.16",
+    *[Feature("pattern: gradient x/y/z", None,
               r"\bgradient\s+[xyz]\b", inside=b) for b in PATTERN_BLOCKS],
     Feature("pattern: gradient <vector>", "12.3", r"\bgradient\s+(?![xyz]\b)", inside="pigment"),
     Feature("pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)", "12.3",
@@ -139,7 +139,8 @@ POVRAY_FEATURES = [
             inside="camera"),
     # `direction` only sets the field of view once look_at is given: written as `angle`
     Feature("camera: direction", None, words("direction"), inside="camera"),
-    Feature("camera: right from the image's aspect (image_width/image_height)", "12.7", ASPECT),
+    # the default camera applies the image's aspect (issue 9 item 15): expressible
+    Feature("camera: right from the image's aspect (image_width/image_height)", None, ASPECT),
     Feature("image_width/image_height in expressions", "12.7", words("image_width", "image_height"),
             unless=ASPECT),
     # --- object modifiers
@@ -169,9 +170,9 @@ def _call(*names) -> str:
 
 
 OPENSCAD_FEATURES = [
-    Feature("2D: polygon", "11.1", _call("polygon")),
-    Feature("2D: circle/square", "11.1", _call("circle", "square")),
-    Feature("2D: offset", "11.1", _call("offset")),
+    Feature("2D: polygon", None, _call("polygon")),
+    Feature("2D: circle/square", None, _call("circle", "square")),
+    Feature("2D: offset", None, _call("offset")),
     Feature("text", None, _call("text")),
     # the scan blanks strings, so it cannot tell an STL from a DXF by its name: an import
     # counts as an STL/OBJ/3MF one, and REVIEW adds the DXF ones
@@ -179,11 +180,11 @@ OPENSCAD_FEATURES = [
     Feature("import (DXF/SVG/OFF)", "11.3", _call("dxf_dim", "dxf_cross")),
     Feature("surface (height field)", "11.3", _call("surface")),
     Feature("polyhedron", None, _call("polyhedron")),
-    Feature("linear_extrude", "11.1", _call("linear_extrude")),
-    Feature("rotate_extrude", "11.1", _call("rotate_extrude")),
-    Feature("hull", "11.4", _call("hull")),
-    Feature("minkowski", "11.4", _call("minkowski")),
-    Feature("projection", "11.4", _call("projection")),
+    Feature("linear_extrude", None, _call("linear_extrude")),
+    Feature("rotate_extrude", None, _call("rotate_extrude")),
+    Feature("hull", None, _call("hull")),
+    Feature("minkowski", None, _call("minkowski")),
+    Feature("projection", None, _call("projection")),
     Feature("resize", "11.4", _call("resize")),
     Feature("user functions", "12.8", r"\bfunction\s+\w+\s*\("),
     Feature("list comprehensions", "12.9", r"\[\s*(?:for|let|each)\b"),
@@ -283,8 +284,8 @@ def library_status(text: str, includes: list, include_dir: str) -> dict:
 # Corrections from reading each sampled scene: features the scan finds that the scene does
 # not need ("drop"), features it misses ("add": name -> issue), and what was seen ("note").
 INVERSE = "CSG inverse"
-ASPECT_ONLY = ("`right x*image_width/image_height` renders like a translation without it at "
-               "4:3 but not at other sizes; issue 9 item 15 makes that the default")
+ASPECT_ONLY = ("`right x*image_width/image_height` is the default camera's right vector "
+               "(issue 9 item 15)")
 REVIEW: dict = {
     # ---- POV-Ray
     "povray/advanced/blocks/stackerday.pov": {"note": "stacks of blocks placed by rand() "
@@ -345,8 +346,9 @@ REVIEW: dict = {
         "projections of the result"},
     "openscad/Advanced/assert.scad": {"note": "size() is a user function around assert(); "
         "the asserts themselves have no geometry"},
-    "openscad/Advanced/offset.scad": {"note": "offset of 2D shapes, scaled linear_extrude; "
-        "the % (background) objects are not part of the export"},
+    "openscad/Advanced/offset.scad": {"drop": ["children()"], "note": "offset of 2D "
+        "shapes, scaled linear_extrude; the % (background) objects are not part of the "
+        "export; module outline() and its children() are used once and written out"},
     "openscad/Advanced/surface_image.scad": {"note": "projection(cut) slices of a "
         "surface() of a shipped PNG, extruded"},
     "openscad/Basics/CSG.scad": {"note": "cube/sphere union, intersection, difference; "
@@ -376,8 +378,10 @@ REVIEW: dict = {
         "note": "one polyhedron; its point and face lists are the polyhedron's arguments"},
     "openscad/Old/example016.scad": {"note": "a block minus four rotated copies of a part "
         "that subtracts an imported STL"},
-    "openscad/Old/example017.scad": {"note": "2D profiles, rotate_extrude and lists of "
-        "points"},
+    "openscad/Old/example017.scad": {"drop": ["lists: indexing, list literals, is_list"],
+        "note": "2D profiles and linear_extrude; its default mode (assembled) needs no "
+        "list values: polygon points are literal, `for (alpha = [0, 120, 240])` a repeat "
+        "over a list; the rotate_extrude'd bottle is a % background object"},
     "openscad/Old/example019.scad": {"note": "lookup() in a user function sets cylinder "
         "heights"},
     "openscad/Old/example022.scad": {"note": "roundedBox indexes a list of rotations and "

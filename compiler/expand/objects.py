@@ -12,11 +12,12 @@ import numpy as np
 from .. import ir, kinds
 from ..diagnostics import ExpandError, LimitError, did_you_mean
 from .generators import MAX_CSG_NESTING, Part, gather, gather_env, gather_material, reindexed
-from .values import Expression, NeedsLoop, Scope
+from .values import NeedsLoop
 
 CONTROL = ("if", "then", "else")
 MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
-             "no_shadow", "name", "repeat")
+             "no_shadow", "name", "repeat", "clipped_by", "bounded_by")
+CLIPS = ("clipped_by", "bounded_by")
 
 
 def kind_names() -> tuple:
@@ -65,6 +66,8 @@ class Objects:
         if kind in self.defs_src and kind not in kinds.KINDS:
             return self.call(kind, d, path, env)
         k = kinds.get(kind)
+        if not k.family:
+            self.check_dimension(k.name, k.dimension, path + (kind,))
         if not k.list_form:
             node = self._primitive(k, d[kind], path + (kind,), env)
             return self.modify([Part(node, env.n, None)], d, path, env)
@@ -74,7 +77,8 @@ class Objects:
         finally:
             self.csg_depth -= 1
         if all(p.origin is None for p in parts):
-            node = k.node(span=self.span(path), op=kind, children=[p.node for p in parts])
+            op = {"op": kind} if k.family else {}
+            node = k.node(span=self.span(path), children=[p.node for p in parts], **op)
             return self.modify([Part(node, env.n, None)], d, path, env)
         if kind != "union":   # only a union's members may be instance sets of other sizes
             raise NeedsLoop
@@ -102,7 +106,10 @@ class Objects:
         """Apply the modifiers of mapping `d` to each part, per instance of the batch."""
         own = self.transforms(d, path, env)
         mat = self.material(d["material"], path + ("material",), env) if "material" in d else None
+        clips = {k: self._clip_objects(d[k], path + (k,), env) for k in CLIPS if k in d}
         for p in parts:
+            if clips:
+                p.node = self._clipped(p.node, clips, path)
             node = p.node
             if own:
                 node.transforms = node.transforms + [
@@ -117,6 +124,25 @@ class Objects:
             parts[0].node.name = d["name"]
         return parts
 
+    def _clip_objects(self, v, path, env) -> list:
+        """The objects of a clipped_by / bounded_by (one object or a list), in the
+        object's own frame; inside a vectorised generator, member by member."""
+        if env.n is not None:
+            raise NeedsLoop
+        items = v if isinstance(v, list) else [v]
+        sub = (lambda i: path + (i,)) if isinstance(v, list) else (lambda i: path)
+        return [n for i, c in enumerate(items) for n in self.node(c, sub(i), env)]
+
+    def _clipped(self, node, clips: dict, path):
+        """`node` with the clips, in its current frame: a node already transformed or
+        clipped is first wrapped in a union of one, which takes them."""
+        if node.transforms or node.clipped_by or node.bounded_by or \
+                isinstance(node, ir.InstanceSet):
+            node = ir.CSG(span=self.span(path), op="union", children=[node])
+        node.clipped_by = clips.get("clipped_by")
+        node.bounded_by = clips.get("bounded_by")
+        return node
+
     def group(self, parts, d, path, env) -> list:
         """Parts of a construct (a call, an `if`) with `d`'s modifiers: one node takes
         them; at scalar level several nodes become a union that takes them; in a batch
@@ -128,6 +154,28 @@ class Objects:
             wrap = ir.CSG(span=self.span(path), op="union", children=[p.node for p in parts])
             return self.modify([Part(wrap, None, None)], d, path, env)
         return self.modify(parts, d, path, env)
+
+    def check_dimension(self, what: str, dimension: int, path):
+        """Refuse a 2D kind (or definition) outside a profile, and a 3D one inside it."""
+        here = getattr(self, "dimension", 3)
+        if dimension == here:
+            return
+        if dimension == 2:
+            raise ExpandError(f"'{what}' is a 2D shape: it is valid only as the profile of a "
+                              "sweep (linear_extrude, rotate_extrude) or inside 2D CSG or "
+                              "offset there, not as a solid", self.span(path, key=True))
+        raise ExpandError(f"'{what}' is a solid, but a profile is 2D: use 2D shapes (polygon, "
+                          "circle, square, offset, projection, slice) and 2D CSG of them here",
+                          self.span(path, key=True))
+
+    def in_dimension(self, dimension: int, expand):
+        """expand() with objects expected to be of `dimension` (2 inside a profile)."""
+        saved = getattr(self, "dimension", 3)
+        self.dimension = dimension
+        try:
+            return expand()
+        finally:
+            self.dimension = saved
 
     def _enter_csg(self, path):
         self.csg_depth += 1
@@ -189,18 +237,20 @@ class Objects:
             if not all(type(i) is int for face in v for i in face):
                 raise NeedsLoop          # a literal run's column: one polyhedron at a time
             return tuple(tuple(face) for face in v)
-        if t == "expression":
-            if env.n is not None:      # a grid of values per member: expand one by one
-                raise NeedsLoop
-            names = env.names if isinstance(env.names, Scope) else Scope(dict(env.names))
-            e = Expression(str(v), names, f.variables, self._expr_span(path, str(v)),
-                           self.limits.max_expr_chars)
-            e(**{name: 0.5 for name in f.variables})   # its errors now, at its line
-            return e
-        if t in ("child", "children"):
-            items = [v] if t == "child" else v
-            parts = [p for i, c in enumerate(items)
-                     for p in self.parts(c, path + ((i,) if t == "children" else ()), env)]
+        if t == "function":
+            from ..scalar_function import checked
+            return checked(str(v), self._expr_span(path, str(v)), env.names, f.variables)
+        if t == "variants":
+            return self._variants(f, v, path, env)
+        if t == "paths":
+            return tuple(tuple(int(k) for k in p) for p in v)
+        if t in ("child", "children", "profile"):
+            if t != "children" and env.n is not None:
+                raise NeedsLoop        # a sweep's profile is evaluated member by member
+            items = [v] if t != "children" else v
+            parts = self.in_dimension(2 if t == "profile" else 3, lambda: [
+                p for i, c in enumerate(items)
+                for p in self.parts(c, path + ((i,) if t == "children" else ()), env)])
             if any(p.origin is not None for p in parts):
                 raise NeedsLoop
             nodes = [p.node for p in parts]
@@ -222,6 +272,31 @@ class Objects:
                 os.path.join(os.path.dirname(os.path.abspath(self.doc.file)), name)):
             return sources.read_library(name, f.library, span)
         return sources.file(name, relative_to=self.doc.file, span=span)
+
+    def _variants(self, f: kinds.Field, items, path, env) -> list:
+        """A list of one-key mappings {tag: {sub-fields}} -> [(tag, values), ...]."""
+        tags = dict(f.variants)
+        out = []
+        for i, item in enumerate(items):
+            (tag, a), = item.items()
+            here = path + (i, tag)
+            values = {}
+            for sub in tags[tag]:
+                if sub.name in a:
+                    val = self.field(sub, a[sub.name], here + (sub.name,), env)
+                    if sub.rank is not None and np.ndim(val) > sub.rank:
+                        raise NeedsLoop      # one value per instance: member by member
+                elif sub.required:
+                    raise ExpandError(f"missing key '{sub.name}' in {tag}", self.span(here))
+                else:
+                    val = np.asarray(sub.default, dtype=float) if sub.rank is not None \
+                        else sub.default
+                if sub.positive and np.any(np.asarray(val) <= 0):
+                    raise ExpandError(f"the {sub.positive} must be positive",
+                                      self.span(here + (sub.name,)))
+                values[sub.name] = val
+            out.append((tag, values))
+        return out
 
     def _branch(self, d, path, cond) -> str | None:
         branch = "then" if cond != 0 else "else"

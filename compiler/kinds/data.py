@@ -88,7 +88,7 @@ def _height_field(v, fail):
 
 register(Kind("height_field", (
     Field("file", "file", default=None),
-    Field("function", "expression", default=None, variables=("x", "z")),
+    Field("function", "function", default=None, variables=("x", "z")),
     Field("resolution", "number", default=64, per_instance=False),
     Field("smooth", "bool", default=False),
 ), doc="POV-Ray's height field over the unit square: x and z in [0, 1], y the height in "
