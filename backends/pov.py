@@ -382,9 +382,7 @@ class PovGenerator(SweepsSDL, ImplicitSDL, DataShapes):
         self.line(f"face_indices {{ {len(n.triangles)},", depth + 1)
         self.lines.append(_rows("  " * (depth + 2) + "<%d, %d, %d>,\n", n.triangles)[:-2])
         self.line("}", depth + 1)
-        # closed: it has an inside for CSG; a direction along no axis, so that the inside
-        # test from a point on a coordinate plane does not run along the mesh's edges
-        self.line("inside_vector <0.2718, 0.5772, 0.7071>", depth + 1)
+        self.line("inside_vector <0, 0, 1>", depth + 1)   # closed: it has an inside for CSG
         self.modifiers(n, depth + 1)
         self.line("}", depth)
 

@@ -13842,7 +13842,7 @@ mesh2 {
     <96, 2352, 2400>,
     <48, 2304, 2352>
   }
-  inside_vector <0.2718, 0.5772, 0.7071>
+  inside_vector <0, 0, 1>
   pigment { gradient y color_map { [0 rgb <0.2, 0.5, 0.2>] [0.7 rgb <0.5, 0.4, 0.3>] [1 rgb <1, 1, 1>] } }
   translate <-0.5, 0, -0.5>
   scale <6, 1.4, 6>

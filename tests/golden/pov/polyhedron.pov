@@ -41,7 +41,7 @@ mesh2 {
     <3, 2, 1>,
     <4, 2, 3>
   }
-  inside_vector <0.2718, 0.5772, 0.7071>
+  inside_vector <0, 0, 1>
   pigment { rgb <0.9, 0.7, 0.2> }
   translate <-1.3, 0, 0>
 }
@@ -176,7 +176,7 @@ difference {
       <41, 40, 39>,
       <39, 40, 36>
     }
-    inside_vector <0.2718, 0.5772, 0.7071>
+    inside_vector <0, 0, 1>
     scale <2, 2, 2>
   }
   box { <-1.2, 0.1, -1.2>, <1.2, 1.2, 0.2> }
