@@ -10,8 +10,9 @@ import re
 
 import numpy as np
 
-from gencompile import ir, kinds
+from gencompile import ir, kinds, library
 from gencompile import materials as lib
+from gencompile.backends.pov_patterns import PovPatterns
 from gencompile.diagnostics import format_path
 from gencompile.backends.pov_sweeps import NATIVE_IF, SweepsSDL
 from gencompile.text import sdl_comment, source_name
@@ -28,10 +29,6 @@ DESCRIPTION = "POV-Ray 3.7 scene description language"
 _HOLE = "\x01"          # a per-instance value inside a template, replaced by %.8g
 _CHUNK = 65536          # instances formatted per pass
 _LINE = 90              # an object whose text is at most this wide is written on one line
-
-# Pattern names of the language that are not single POV-Ray keywords.
-_POV_PATTERN = {"gradient_x": "gradient x", "gradient_y": "gradient y", "gradient_z": "gradient z"}
-
 
 def _clean(a):
     a = np.asarray(a, dtype=float)
@@ -54,8 +51,9 @@ def emit(scene: ir.Scene, options: dict | None = None, result=None) -> str:
     return PovGenerator(scene, options or {}).generate()
 
 
-class PovGenerator(SweepsSDL, ImplicitSDL, DataShapes):
+class PovGenerator(SweepsSDL, ImplicitSDL, PovPatterns, DataShapes):
     HOLE = _HOLE
+    num = staticmethod(num)
 
     def __init__(self, scene: ir.Scene, options: dict):
         self.scene = scene
@@ -230,7 +228,18 @@ class PovGenerator(SweepsSDL, ImplicitSDL, DataShapes):
     # ------------------------------------------------------------ materials
 
     def material(self, m: ir.Material) -> str:
-        if m.library is not None:
+        if m.layers:
+            text = self.layered(m)
+        elif m.texture_map:
+            text = f"texture {{ {self.texture_body(m)} }}"
+        else:
+            text = self.plain_material(m)
+        if m.library is not None and m.library not in lib.TEXTURES:   # written by value
+            text = f"/* {m.library}, {library.include_of(m.library)} */ {text}"
+        return text
+
+    def plain_material(self, m: ir.Material) -> str:
+        if m.library is not None and m.library in lib.TEXTURES:
             self.includes.add(lib.TEXTURES[m.library]["include"])
             extra = []
             if "pigment" in m.overrides:
@@ -245,50 +254,32 @@ class PovGenerator(SweepsSDL, ImplicitSDL, DataShapes):
             parts.append(self.pigment(m.pigment))
         if m.finish is not None:
             parts.append(self.finish(m.finish))
+        elif m.library is not None and self.scene.default_finish is not None:
+            # a library texture has the finish it had when its file was included, before
+            # the scene's #default: POV-Ray's own default
+            parts.append(self.finish(ir.Finish()))
         if m.normal is not None:
             parts.append(self.normal(m.normal))
+        parts.extend(m.sdl_extra)
         return " ".join(parts)
-
-    def pigment(self, p: ir.Pigment) -> str:
-        if p.pattern is None:
-            return f"pigment {{ {self.color(p.color)} }}"
-        items = [_POV_PATTERN.get(p.pattern, p.pattern)]
-        if p.turbulence is not None:
-            items.append(f"turbulence {num(p.turbulence)}")
-        if p.pattern == "checker":  # takes its two colours directly, not a color_map
-            items.extend(self.color(c) for _, c in p.color_map)
-        else:
-            cmap = " ".join(f"[{num(pos)} {self.color(c)}]" for pos, c in p.color_map)
-            items.append(f"color_map {{ {cmap} }}")
-        items.extend(self.transform(t) for t in p.transforms)
-        return f"pigment {{ {' '.join(items)} }}"
 
     def finish(self, f: ir.Finish, default: bool = False) -> str:
         items = []
-        if f.library is not None:
-            self.includes.add(lib.FINISH_INCLUDE[f.library])
-            items.append(f.library)
-            base = lib.METAL_FINISHES[f.library]
-        else:
-            base = {}
-        needs_full = not default and self.scene.default_finish is not None and f.library is None
+        needs_full = not default and self.scene.default_finish is not None
         for k in ir.Finish.FIELDS:
             v = getattr(f, k)
             # where a scene-wide default finish is active, POV-Ray's own defaults are
             # written out, so that an explicit finish means exactly what it says
             if v is None and needs_full and k in lib.POV_DEFAULT_FINISH:
                 v = lib.POV_DEFAULT_FINISH[k]
-            if v is None or (np.ndim(v) == 0 and k in base and base[k] == v):
+            if v is None:
                 continue
             if k == "metallic":
                 items.append("metallic" if v else "metallic 0")
             else:   # one value, or a column of per-instance values inside instances()
                 items.append(f"{k} {self.scalar(v)}")
+        items.extend(f.sdl_extra)
         return f"finish {{ {' '.join(items)} }}"
-
-    def normal(self, n: ir.Normal) -> str:
-        items = [f"{n.pattern} {num(n.amount)}"] + [self.transform(t) for t in n.transforms]
-        return f"normal {{ {' '.join(items)} }}"
 
     def transform(self, t: ir.Transform) -> str:
         if t.op == "matrix":

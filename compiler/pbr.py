@@ -11,6 +11,12 @@ The table (also in the README):
 | otherwise finish `roughness` p          | roughness sqrt(p), clamped to [0.05, 1]        |
 | self-lit (ambient 1, diffuse 0)         | emissive = base colour, base colour black      |
 | no material                             | white, matte (POV-Ray has no default pigment colour; white reads best) |
+| layered textures                        | each layer's mean colour over the ones below, by its mean opacity |
+| a texture_map                           | the mean colour of its entries (an average's: weighted) |
+| an image_map                            | the image's mean colour (averaged in linear light) |
+| a normal pattern                        | dropped (the mesh's own normals), with the pattern warning |
+
+A pattern (pigment, texture_map, layers, normal) is approximated as above, with a warning.
 
 POV-Ray's metal finishes keep a diffuse part (F_MetalE: diffuse 0.7, brilliance 6,
 reflection 0.8); a PBR material blends a diffuse and a metal part by `metallic`, so that
@@ -85,6 +91,25 @@ def diffuse_weight(default_finish: ir.Finish | None = None) -> float:
     """The `diffuse` of the scene's default finish (POV-Ray's 0.6 unless `default` sets
     one): how much of a light's colour a surface of the scene typically reflects."""
     return float(_get(default_finish, POV_DEFAULT, "diffuse"))
+
+
+def approximated(m: ir.Material | None) -> str:
+    """What of a material a one-colour PBR material loses ('' when nothing), e.g.
+    "pattern bozo"; a library texture made only of a pattern counts too."""
+    if m is None:
+        return ""
+    if m.layers:
+        return "layered textures"
+    if m.texture_map:
+        return f"texture_map of pattern {m.map_pattern.pattern}"
+    lost = []
+    if m.pigment is not None and m.pigment.image is not None:
+        lost.append("image_map")
+    elif m.pigment is not None and m.pigment.pattern is not None:
+        lost.append(f"pattern {m.pigment.pattern}")
+    if m.normal is not None:
+        lost.append(f"normal {m.normal.pattern}")
+    return " and ".join(lost)
 
 
 def ambient_weight(default_finish: ir.Finish | None = None) -> float:

@@ -18,6 +18,7 @@ from ..limits import Limits
 from ..loader import Document
 from ..transform_bounds import check_scene_transforms
 from .appearance import Appearance
+from .patterns import Patterns
 from .generators import Generators
 from .objects import Objects
 from .runs import Runs
@@ -26,7 +27,7 @@ from .templates import Templates
 from .values import Values
 
 
-class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators, Runs):
+class Expander(Values, SceneParts, Appearance, Patterns, Objects, Templates, Generators, Runs):
     """Turns a validated Document into an ir.Scene."""
 
     def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits(),
