@@ -21,7 +21,7 @@ light_source {
 }
 
 // objects[0] (line 12)
-plane { <0, 1, 0>, 0 pigment { checker rgb <0.8, 0.8, 0.8> rgb <0.5, 0.5, 0.55> } }
+plane { <0, 1, 0>, 0 pigment { checker rgb <0.8, 0.8, 0.8>, rgb <0.5, 0.5, 0.55> } }
 
 // objects[1] (line 14)
 mesh2 {
