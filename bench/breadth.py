@@ -11,7 +11,8 @@ over OpenSCAD's (goal: <= 0.1, i.e. 10x faster), with the two volumes (goal: wit
 0.5%).
 
 Rows without an OpenSCAD original compare the volume with an exact value instead, and
-give the time alone (an isosurface: under 2 s at 1% error).
+give the time alone (an isosurface: under 2 s at 1% error); a row with neither gives
+the time alone (200 characters of text: under 1 s).
 
 Engineers adding shapes add rows to ROWS (paths relative to the repository).
 """
@@ -63,6 +64,9 @@ ROWS = [
         f"{HERE}/minkowski_frame.yaml", 32, ("--openscad-spheres",)),
     Row("isosurface torus (R 1, r 0.25) vs its exact volume", None, f"{HERE}/iso_torus.yaml",
         40, exact_volume=2 * math.pi ** 2 * 0.25 ** 2),
+    Row("LetterBlock: text, difference (Basics)", f"{CORPUS}/Basics/LetterBlock.scad",
+        f"{CORPUS}/Basics/LetterBlock.yaml", 64),
+    Row("text of 200 characters, extruded (goal: under 1 s)", None, "bench/text_200.yaml", 64),
 ]
 
 
@@ -96,6 +100,9 @@ def main(repeat: int = 3) -> None:
         g, gc = timed([GENCOMPILE, row.yaml, "-t", "stl", "--segments", str(n), *row.options,
                        "-o", ours], repeat)
         vg = volume_of(ours)
+        if row.scad is None and row.exact_volume is None:    # a time alone
+            print(f"   {row.label:56s} {n:4d} {g:7.2f} /{gc:6.2f}")
+            continue
         if row.scad is None:
             print(f"   {row.label:56s} {n:4d} {g:7.2f} /{gc:6.2f} {'':>15s} {'':>11s} "
                   f"{(vg / row.exact_volume - 1) * 100:+10.4f}% (vs exact)")

@@ -62,7 +62,9 @@ POVRAY_FEATURES = [
     Feature("shape: blob", None, shape("blob")),
     Feature("shape: bicubic_patch", "11", shape("bicubic_patch")),
     Feature("shape: disc", "11.4", shape("disc")),
-    Feature("shape: height_field", "11.3", shape("height_field")),
+    Feature("shape: height_field (png)", None, r"\bheight_field\s*\{\s*png\b"),
+    Feature("shape: height_field of other images or a function", "11.3",
+            r"\bheight_field\s*\{\s*(?!png\b)"),
     Feature("shape: isosurface", None, shape("isosurface")),
     Feature("shape: julia_fractal", "11", shape("julia_fractal")),
     Feature("shape: lathe", None, shape("lathe")),
@@ -77,7 +79,7 @@ POVRAY_FEATURES = [
     Feature("shape: quadric", "11", shape("quadric")),
     Feature("shape: sphere_sweep", "11", shape("sphere_sweep")),
     Feature("shape: superellipsoid", "11", shape("superellipsoid")),
-    Feature("shape: text", "11.2", shape("text")),
+    Feature("shape: text", None, shape("text")),
     Feature("shape: ovus/lemon", "11", shape("ovus", "lemon")),
     Feature("clipped_by/bounded_by", None, words("clipped_by", "bounded_by")),
     Feature("CSG inverse", "11", words("inverse")),
@@ -179,10 +181,13 @@ OPENSCAD_FEATURES = [
     Feature("2D: polygon", None, _call("polygon")),
     Feature("2D: circle/square", None, _call("circle", "square")),
     Feature("2D: offset", None, _call("offset")),
-    Feature("text", "11.2", _call("text")),
-    Feature("import (STL/DXF/...)", "11.3", _call("import", "dxf_dim", "dxf_cross")),
+    Feature("text", None, _call("text")),
+    # the scan blanks strings, so it cannot tell an STL from a DXF by its name: an import
+    # counts as an STL/OBJ/3MF one, and REVIEW adds the DXF ones
+    Feature("import (STL/OBJ/3MF)", None, _call("import")),
+    Feature("import (DXF/SVG/OFF)", "11.3", _call("dxf_dim", "dxf_cross")),
     Feature("surface (height field)", "11.3", _call("surface")),
-    Feature("polyhedron", "11.3", _call("polyhedron")),
+    Feature("polyhedron", None, _call("polyhedron")),
     Feature("linear_extrude", None, _call("linear_extrude")),
     Feature("rotate_extrude", None, _call("rotate_extrude")),
     Feature("hull", None, _call("hull")),
@@ -377,14 +382,16 @@ REVIEW: dict = {
         "axis) with axis vectors"},
     "openscad/Old/example003.scad": {"note": "a union of centred cubes minus three bars"},
     "openscad/Old/example004.scad": {"note": "a cube minus a sphere"},
-    "openscad/Old/example007.scad": {"note": "DXF import with dxf_dim, extrusions"},
+    "openscad/Old/example007.scad": {"add": {"import (DXF/SVG/OFF)": "11.3"},
+                                     "drop": ["import (STL/OBJ/3MF)"],
+                                     "note": "DXF import with dxf_dim, extrusions"},
     "openscad/Old/example009.scad": {"note": "DXF import, dxf_dim/dxf_cross, twisted "
         "linear_extrude"},
     "openscad/Old/example011.scad": {"drop": ["lists: indexing, list literals"],
         "note": "one polyhedron; its point and face lists are the polyhedron's arguments"},
     "openscad/Old/example016.scad": {"note": "a block minus four rotated copies of a part "
         "that subtracts an imported STL"},
-    "openscad/Old/example017.scad": {"drop": ["lists: indexing, list literals, is_list"],
+    "openscad/Old/example017.scad": {
         "note": "2D profiles and linear_extrude; its default mode (assembled) needs no "
         "list values: polygon points are literal, `for (alpha = [0, 120, 240])` a repeat "
         "over a list; the rotate_extrude'd bottle is a % background object"},

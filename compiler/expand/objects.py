@@ -5,6 +5,8 @@ a scalar object being a batch of one.
 """
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 from .. import ir, kinds
@@ -223,11 +225,20 @@ class Objects:
         if t == "vector2":
             return self.vector2(v, path, env)
         if t in ("points2", "points3"):
-            return self.points(v, path, env, 2 if t == "points2" else 3)
+            pts = self.points(v, path, env, 2 if t == "points2" else 3)
+            if not f.per_instance and pts.ndim > 2:     # one value for every instance
+                raise NeedsLoop
+            return pts
         if t == "bool":
             return bool(v)
         if t == "string":
             return str(v)
+        if t == "file":
+            return self.source_file(f, v, path)
+        if t == "faces":
+            if not all(type(i) is int for face in v for i in face):
+                raise NeedsLoop          # a literal run's column: one polyhedron at a time
+            return tuple(tuple(face) for face in v)
         if t == "function":
             from ..scalar_function import checked
             return checked(str(v), self._expr_span(path, str(v)), env.names, f.variables)
@@ -250,6 +261,19 @@ class Objects:
             return nodes[0] if len(nodes) == 1 else \
                 ir.CSG(span=self.span(path), op="union", children=nodes)
         raise AssertionError(t)
+
+    def source_file(self, f: kinds.Field, name, path):
+        """A file field: the file read once, through the scene's Sources (inside its folder
+        tree, size-limited, recorded as a dependency), as a SourceFile."""
+        span = self.span(path)
+        sources = self.doc.sources
+        if sources is None:
+            raise ExpandError(f"'{name}': a scene given as text cannot read files; load it "
+                              "from a file", span)
+        if f.library and "/" not in name and "\\" not in name and not os.path.exists(
+                os.path.join(os.path.dirname(os.path.abspath(self.doc.file)), name)):
+            return sources.read_library(name, f.library, span)
+        return sources.file(name, relative_to=self.doc.file, span=span)
 
     def _variants(self, f: kinds.Field, items, path, env) -> list:
         """A list of one-key mappings {tag: {sub-fields}} -> [(tag, values), ...]."""

@@ -41,6 +41,9 @@ FIELD_TYPES = {
     "bool": (None, {"type": "boolean"}),
     "string": (None, {"type": "string"}),
     "file": (None, {"type": "string", "minLength": 1}),
+    # a polyhedron's faces: lists of point indices
+    "faces": (None, {"type": "array", "minItems": 1, "items": {
+        "type": "array", "minItems": 3, "items": {"type": "integer", "minimum": 0}}}),
     "child": (None, {"$ref": "#/$defs/node"}),
     # one 2D object (a shape, 2D CSG, offset, projection): a sweep's profile
     "profile": (None, {"$ref": "#/$defs/node"}),
@@ -62,7 +65,8 @@ class Field:
 
     `positive`: the value must be > 0; the text names it in the error ("the radius must
     be positive"). `per_instance`: whether a generator may give each instance its own
-    value (only for types with a batch rank).
+    value (only for types with a batch rank). `library`: for a file, folders where a bare
+    file name not found in the scene's folder is looked for (POV-Ray's fonts).
     """
 
     name: str
@@ -74,6 +78,7 @@ class Field:
     variables: tuple = ("x", "y", "z")     # "function": the names it is a function of
     variants: tuple = ()                   # "variants": ((tag, (Field, ...)), ...)
     choices: tuple = ()       # a string field's allowed values (the schema's enum)
+    library: tuple = ()       # "file": folders a bare name not in the scene's folder is looked for in
 
     def __post_init__(self):
         if self.type not in FIELD_TYPES:
@@ -184,7 +189,7 @@ def _node_class(kind: Kind, class_name: str, extra=()) -> type:
     return cls
 
 
-MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps")
+MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps", "data")
 
 KINDS: dict = {}           # name -> Kind, in declaration order
 CLASSES: dict = {}         # IR class name -> class

@@ -297,6 +297,26 @@ CASES = {
     "circle_definition_as_solid": "define:\n  disc2d: {circle: {radius: 1}}\nobjects:\n"
                                   "  - linear_extrude: {height: 1, profile: {disc2d: }}\n"
                                   "  - disc2d:\n",
+    # --- shapes made from data (text, polyhedron, mesh, height_field) and their files
+    "polyhedron_not_closed": obj("  - polyhedron:\n      points: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]\n"
+                                 "      faces: [[0, 1, 2], [0, 3, 1], [0, 2, 3]]\n"),
+    "polyhedron_index_out_of_range": obj("  - polyhedron:\n      points: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n"
+                                         "      faces: [[0, 1, 2], [0, 2, 3]]\n"),
+    "polyhedron_faces_disagree": obj("  - polyhedron:\n      points: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]\n"
+                                     "      faces: [[0, 1, 2], [0, 1, 3], [0, 3, 2], [1, 2, 3]]\n"),
+    "text_font_outside_folder": obj('  - text: {text: "hi", font: ../../examples/text.yaml}\n'),
+    "text_font_not_a_font": obj('  - text: {text: "hi", font: text_font_not_a_font.yaml}\n'),
+    "text_font_unknown": obj('  - text: {text: "hi", font: arial.ttf}\n'),
+    "text_missing_glyph": obj('  - text: {text: "h\u263a", font: povlogo.ttf}\n'),
+    "text_beyond_the_bmp": obj('  - text: {text: "a\\U0001F600", font: timrom.ttf}\n'),
+    "text_bad_halign": obj('  - text: {text: "hi", font: timrom.ttf, halign: middle}\n'),
+    "mesh_file_missing": obj("  - mesh: {file: nothing_here.stl}\n"),
+    "mesh_not_a_mesh_format": obj("  - mesh: {file: mesh_not_a_mesh_format.yaml}\n"),
+    "mesh_file_outside_folder": obj("  - mesh: {file: /etc/hostname}\n"),
+    "height_field_file_and_function": obj("  - height_field: {file: height_field_file_and_function.yaml, function: x*z}\n"),
+    "height_field_function_vector": obj("  - height_field: {function: '[x, 0, z]'}\n"),
+    "height_field_function_unknown_name": obj("  - height_field: {function: 'x*y + w'}\n"),
+    "height_field_not_png": obj("  - height_field: {file: height_field_not_png.yaml}\n"),
 }
 
 
