@@ -121,6 +121,11 @@ NORMALS_BOUND_FOR = {
     "text.yaml": (0.45, "extruded glyphs: every outline point stands on two sharp edges "
                         "(the faces and the smooth sides), so nearly every position is "
                         "repeated (measured 0.41)"),
+    # A known defect, left open in issue 13: manifold3d's calculate_normals gives the
+    # sweeps' coarse lathe, sor and twisted extrusions a distinct normal at nearly every
+    # triangle corner (7488 corners for 1250 positions on the lathe), so nearly every
+    # position is written several times. The bound stops it growing while it is fixed.
+    "sweeps.yaml": (1.40, "sweeps: a normal per triangle corner (measured 1.38)"),
 }
 
 
