@@ -48,6 +48,11 @@ def display_arrays(man, sphere: np.ndarray | None = None) -> tuple:
     the normals are the sphere's exact ones instead.
     """
     mesh = man.calculate_normals(0, SHARP_ANGLE).to_mesh64()
+    if len(mesh.vert_properties) > 2 * man.num_vert():
+        # manifold3d splits every corner's normal of a mirrored solid (a transform with a
+        # negative determinant, as the sweeps' axis swap): a solid rebuilt from its own
+        # triangles has the mirror baked in and gets its smooth normals.
+        mesh = _rebuilt(man).calculate_normals(0, SHARP_ANGLE).to_mesh64()
     props = np.asarray(mesh.vert_properties, dtype=np.float64)
     v, n = props[:, :3], props[:, 3:6]
     f = np.asarray(mesh.tri_verts, dtype=np.int64)
@@ -57,6 +62,16 @@ def display_arrays(man, sphere: np.ndarray | None = None) -> tuple:
     with np.errstate(over="ignore", invalid="ignore"):   # coordinates past float32 are
         length = np.linalg.norm(n, axis=1, keepdims=True)  # refused after this, at the line
         return v, f, n / np.where(length > 0, length, 1)
+
+
+def _rebuilt(man):
+    """The same solid as a new Manifold of its triangles (no transform history)."""
+    import manifold3d as m3d
+
+    mesh = man.to_mesh64()
+    return m3d.Manifold(m3d.Mesh64(
+        vert_properties=np.array(mesh.vert_properties, dtype=np.float64)[:, :3].copy(),
+        tri_verts=np.array(mesh.tri_verts, dtype=np.uint64)))
 
 
 def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = False,

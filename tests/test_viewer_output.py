@@ -104,6 +104,15 @@ def test_csg_edges_are_sharp_and_curved_parts_smooth():
     assert np.sum(np.abs(q[:, 1]) < 1e-6) >= rim.sum() and np.any(np.abs(q[:, 1] - 1) < 1e-6)
 
 
+def test_a_mirrored_solid_keeps_smooth_normals():
+    # scale -1 mirrors the torus; manifold3d alone gives each triangle corner its own normal
+    doc, blob = glb_parts(compile_text(
+        "objects:\n  - torus: {major: 1, minor: 0.3}\n    scale: [1, 1, -1]\n", "glb"))
+    (curved,) = [p["attributes"] for p in doc["meshes"][0]["primitives"] if "NORMAL" in p["attributes"]]
+    p = accessor(doc, blob, curved["POSITION"])
+    assert len(p) == len(np.unique(p, axis=0))      # one vertex per position: smooth
+
+
 def test_obj_has_vertex_normals_on_every_face():
     out = compile_text("objects:\n  - sphere: {radius: 1}\n", "obj", {"stem": "s"})
     text = out["s.obj"].decode()
@@ -121,11 +130,6 @@ NORMALS_BOUND_FOR = {
     "text.yaml": (0.45, "extruded glyphs: every outline point stands on two sharp edges "
                         "(the faces and the smooth sides), so nearly every position is "
                         "repeated (measured 0.41)"),
-    # A known defect, left open in issue 13: manifold3d's calculate_normals gives the
-    # sweeps' coarse lathe, sor and twisted extrusions a distinct normal at nearly every
-    # triangle corner (7488 corners for 1250 positions on the lathe), so nearly every
-    # position is written several times. The bound stops it growing while it is fixed.
-    "sweeps.yaml": (1.40, "sweeps: a normal per triangle corner (measured 1.38)"),
 }
 
 
