@@ -15,6 +15,8 @@ from gencompile import materials as lib
 from gencompile.diagnostics import format_path
 from gencompile.text import sdl_comment, source_name
 
+from .pov_looks import PovLooks
+
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 NAME = "pov"
@@ -49,7 +51,7 @@ def emit(scene: ir.Scene, options: dict | None = None, result=None) -> str:
     return PovGenerator(scene, options or {}).generate()
 
 
-class PovGenerator:
+class PovGenerator(PovLooks):
     def __init__(self, scene: ir.Scene, options: dict):
         self.scene = scene
         self.options = options
@@ -92,10 +94,7 @@ class PovGenerator:
         body: list = []
         self.lines = body
         self.settings(s.settings)
-        if s.background is not None:
-            self.line(f"background {{ {self.color(s.background)} }}")
-        if s.fog is not None:
-            self.fog(s.fog)
+        self.environment(s)
         self.camera(s.camera)
         for light in s.lights:
             self.light(light)
@@ -129,88 +128,6 @@ class PovGenerator:
             raise BackendError(f"definition name '{d.name}' is not an SDL identifier", d.span)
         return f"Def_{d.name}"
 
-    # ------------------------------------------------------------ environment
-
-    def settings(self, st: ir.Settings):
-        items = []
-        if st.assumed_gamma is not None:
-            items.append(f"assumed_gamma {num(st.assumed_gamma)}")
-        if st.max_trace_level is not None:
-            items.append(f"max_trace_level {st.max_trace_level}")
-        if st.ambient_light is not None:
-            items.append(f"ambient_light {self.color(st.ambient_light)}")
-        if not items and st.radiosity is None:
-            return
-        self.line("global_settings {")
-        for it in items:
-            self.line(it, 1)
-        if st.radiosity is not None:
-            r = st.radiosity
-            comment = f"  // {r.preset}, as rad_def.inc" if r.preset else ""
-            self.line("radiosity {" + comment, 1)
-            for k in lib.RADIOSITY_KEYS:
-                if k in r.values:
-                    v = r.values[k]
-                    self.line(f"{k} {int(v) if k in ('count', 'nearest_count', 'recursion_limit') else num(v)}", 2)
-            self.line("}", 1)
-        self.line("}")
-
-    def fog(self, f: ir.Fog):
-        self.line("fog {")
-        if f.ground:
-            self.line("fog_type 2", 1)
-        self.line(f"distance {num(f.distance)}", 1)
-        self.line(self.color(f.color), 1)
-        if f.offset is not None:
-            self.line(f"fog_offset {num(f.offset)}", 1)
-        if f.alt is not None:
-            self.line(f"fog_alt {num(f.alt)}", 1)
-        if f.turbulence is not None:
-            self.line(f"turbulence {self.vec(f.turbulence)}", 1)
-        if f.up is not None:
-            self.line(f"up {self.vec(f.up)}", 1)
-        self.line("}")
-
-    def camera(self, c: ir.Camera):
-        self.line("camera {")
-        if c.kind != "perspective":
-            self.line(c.kind, 1)
-        self.line(f"location {self.vec(c.location)}", 1)
-        for k in ("sky", "up", "right"):
-            v = getattr(c, k)
-            if v is not None:
-                self.line(f"{k} {self.vec(v)}", 1)
-        if c.right is None:
-            # POV-Ray's default right (1.33, for 4:3 images) scaled to the image's aspect
-            # ratio: the same picture as the default at 4:3, the same proportions at others.
-            up = 1.0 if c.up is None else float(np.linalg.norm(c.up))
-            scale = "" if up == 1.0 else f"*{num(up)}"
-            self.line(f"right 1.33*x*(image_width/image_height)/(4/3){scale}", 1)
-        if c.angle is not None:
-            self.line(f"angle {num(c.angle)}", 1)
-        self.line(f"look_at {self.vec(c.look_at)}", 1)
-        for t in c.transforms:
-            self.line(self.transform(t), 1)
-        if c.normal is not None:
-            self.line(self.normal(c.normal), 1)
-        self.line("}")
-
-    def light(self, li: ir.Light):
-        self.line("light_source {")
-        self.line(f"{self.vec(li.location)}", 1)
-        self.line(self.color(li.color), 1)
-        if li.spotlight is not None:
-            sp = li.spotlight
-            self.line("spotlight", 1)
-            for k in ("radius", "falloff", "tightness"):
-                v = getattr(sp, k)
-                if v is not None:
-                    self.line(f"{k} {num(v)}", 1)
-            self.line(f"point_at {self.vec(sp.point_at)}", 1)
-        if li.shadowless:
-            self.line("shadowless", 1)
-        self.line("}")
-
     # ------------------------------------------------------------ materials
 
     def material(self, m: ir.Material) -> str:
@@ -223,7 +140,8 @@ class PovGenerator:
                 extra.append(self.finish(m.finish))
             if "normal" in m.overrides:
                 extra.append(self.normal(m.normal))
-            return f"texture {{ {' '.join([m.library] + extra)} }}"
+            tex = f"texture {{ {' '.join([m.library] + extra)} }}"
+            return tex if m.interior is None else f"{tex} {self.interior(m.interior)}"
         parts = []
         if m.pigment is not None:
             parts.append(self.pigment(m.pigment))
@@ -231,6 +149,8 @@ class PovGenerator:
             parts.append(self.finish(m.finish))
         if m.normal is not None:
             parts.append(self.normal(m.normal))
+        if m.interior is not None:
+            parts.append(self.interior(m.interior))
         return " ".join(parts)
 
     def pigment(self, p: ir.Pigment) -> str:
@@ -246,29 +166,6 @@ class PovGenerator:
             items.append(f"color_map {{ {cmap} }}")
         items.extend(self.transform(t) for t in p.transforms)
         return f"pigment {{ {' '.join(items)} }}"
-
-    def finish(self, f: ir.Finish, default: bool = False) -> str:
-        items = []
-        if f.library is not None:
-            self.includes.add(lib.FINISH_INCLUDE[f.library])
-            items.append(f.library)
-            base = lib.METAL_FINISHES[f.library]
-        else:
-            base = {}
-        needs_full = not default and self.scene.default_finish is not None and f.library is None
-        for k in ir.Finish.FIELDS:
-            v = getattr(f, k)
-            # where a scene-wide default finish is active, POV-Ray's own defaults are
-            # written out, so that an explicit finish means exactly what it says
-            if v is None and needs_full and k in lib.POV_DEFAULT_FINISH:
-                v = lib.POV_DEFAULT_FINISH[k]
-            if v is None or (np.ndim(v) == 0 and k in base and base[k] == v):
-                continue
-            if k == "metallic":
-                items.append("metallic" if v else "metallic 0")
-            else:   # one value, or a column of per-instance values inside instances()
-                items.append(f"{k} {self.scalar(v)}")
-        return f"finish {{ {' '.join(items)} }}"
 
     def normal(self, n: ir.Normal) -> str:
         items = [f"{n.pattern} {num(n.amount)}"] + [self.transform(t) for t in n.transforms]

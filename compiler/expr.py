@@ -379,6 +379,10 @@ class Evaluator:
             if v is None:
                 if n.id in self.functions:
                     raise self.err(f"'{n.id}' is a function: call it as {n.id}(...)", n)
+                if n.id in ("image_width", "image_height"):
+                    raise self.err(f"'{n.id}' is known only in the camera's right, up, "
+                                   "direction and angle (the SDL keeps it there, so the "
+                                   "picture fits any image size)", n)
                 known = list(self.names) + list(self.extra)
                 raise self.err(f"unknown name '{n.id}'{did_you_mean(n.id, known)}", n)
             return v

@@ -52,20 +52,49 @@ class Pigment:
 
 
 @dataclass
+class Reflection:
+    """POV-Ray's reflection block: `min` colour at facing angles up to `max` at grazing."""
+
+    min: Color
+    max: Color | None = None
+    fresnel: bool = False
+    falloff: float | None = None
+    exponent: float | None = None
+    metallic: float | None = None
+
+
+@dataclass
+class Irid:
+    """Iridescence (thin-film interference): amount, film thickness and its turbulence."""
+
+    amount: float
+    thickness: float | None = None
+    turbulence: float | None = None
+
+
+@dataclass
 class Finish:
-    ambient: float | None = None
-    diffuse: float | None = None
+    """A finish; ambient, diffuse and emission may be a number or a Color, reflection a
+    number or a Reflection block, metallic True/False or an amount."""
+
+    ambient: float | Color | None = None
+    diffuse: float | Color | None = None
     specular: float | None = None
     roughness: float | None = None
     brilliance: float | None = None
-    reflection: float | None = None
-    metallic: bool | None = None
+    reflection: float | Reflection | None = None
+    metallic: bool | float | None = None
     phong: float | None = None
-    emission: float | None = None
+    emission: float | Color | None = None
+    phong_size: float | None = None
+    crand: float | None = None
+    irid: Irid | None = None
+    conserve_energy: bool | None = None
     library: str | None = None            # e.g. F_MetalE; the fields hold its values
 
     FIELDS = ("ambient", "diffuse", "specular", "roughness", "brilliance", "reflection",
-              "metallic", "phong", "emission")
+              "metallic", "phong", "emission", "phong_size", "crand", "irid",
+              "conserve_energy")
 
 
 @dataclass
@@ -90,6 +119,42 @@ class Material:
     normal: Normal | None = None
     overrides: tuple = ()                 # which parts the user gave on top of `library`
     self_lit: bool = False
+    interior: "Interior | None" = None
+
+
+@dataclass
+class Media:
+    """A participating medium inside a hollow object (POV-Ray `media`); `density` is a
+    list of Pigments written as `density` blocks (their patterns are the pigments')."""
+
+    absorption: Color | None = None
+    emission: Color | None = None
+    scattering: tuple | None = None       # (type 1..5, Color, eccentricity | None, extinction | None)
+    density: list = field(default_factory=list)
+    method: int | None = None
+    intervals: int | None = None
+    samples: tuple | None = None          # (min, max)
+    confidence: float | None = None
+    variance: float | None = None
+    ratio: float | None = None
+    jitter: float | None = None
+    aa_level: int | None = None
+    aa_threshold: float | None = None
+    transforms: list = field(default_factory=list)
+
+
+@dataclass
+class Interior:
+    """What is inside an object: refraction, dispersion, fading, caustics, media."""
+
+    ior: float | None = None
+    caustics: float | None = None
+    dispersion: float | None = None
+    dispersion_samples: int | None = None
+    fade_distance: float | None = None
+    fade_power: float | None = None
+    fade_color: Color | None = None
+    media: list = field(default_factory=list)
 
 
 # ---------------------------------------------------------------- geometry
@@ -147,8 +212,17 @@ PRIMITIVES = tuple(k.node for k in _kinds.KINDS.values() if not k.family)
 
 
 @dataclass
+class FocalBlur:
+    aperture: float
+    focal_point: np.ndarray
+    blur_samples: tuple = (None, None)    # (min, max) or (count, None)
+    confidence: float | None = None
+    variance: float | None = None
+
+
+@dataclass
 class Camera:
-    kind: str = "perspective"             # perspective, orthographic, fisheye
+    kind: str = "perspective"             # perspective, orthographic, fisheye, ... (CAMERA_KINDS)
     location: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, -5.0]))
     look_at: np.ndarray = field(default_factory=lambda: np.zeros(3))
     angle: float | None = None
@@ -158,6 +232,16 @@ class Camera:
     transforms: list = field(default_factory=list)   # applied after look_at
     normal: Normal | None = None
     span: Span | None = None
+    direction: np.ndarray | None = None
+    cylinder_type: int | None = None      # 1..4 for kind "cylinder"
+    focal_blur: FocalBlur | None = None
+    look_at_given: bool = True            # False: POV-Ray's own +z (or `direction`) view
+    sdl: dict = field(default_factory=dict)   # right/up/direction/angle kept as SDL
+                                              # expressions (image_width, image_height)
+
+
+CAMERA_KINDS = ("perspective", "orthographic", "fisheye", "ultra_wide_angle", "omnimax",
+                "panoramic", "cylinder", "spherical")
 
 
 @dataclass
@@ -166,6 +250,21 @@ class Spotlight:
     radius: float | None = None
     falloff: float | None = None
     tightness: float | None = None
+    cylinder: bool = False                # POV-Ray's cylinder light: parallel spot rays
+
+
+@dataclass
+class AreaLight:
+    """A rectangle (or with `circular`, an ellipse) of size1 x size2 point lights."""
+
+    axis1: np.ndarray
+    axis2: np.ndarray
+    size1: int
+    size2: int
+    adaptive: int | None = None
+    jitter: bool = False
+    circular: bool = False
+    orient: bool = False
 
 
 @dataclass
@@ -175,6 +274,15 @@ class Light:
     spotlight: Spotlight | None = None
     shadowless: bool = False
     span: Span | None = None
+    area: AreaLight | None = None
+    fade_distance: float | None = None
+    fade_power: float | None = None
+    parallel: bool = False
+    point_at: np.ndarray | None = None    # a parallel light's direction (without a spotlight)
+    looks_like: Node | None = None
+    projected_through: Node | None = None
+    media_interaction: bool | None = None
+    media_attenuation: bool | None = None
 
 
 @dataclass
@@ -186,12 +294,51 @@ class Fog:
     alt: float | None = None
     turbulence: np.ndarray | None = None
     up: np.ndarray | None = None
+    octaves: int | None = None
+    omega: float | None = None
+    lambda_: float | None = None
+    turb_depth: float | None = None
+    transforms: list = field(default_factory=list)
+
+
+@dataclass
+class SkySphere:
+    """Pigment layers on the sphere at infinity, the first one innermost (POV-Ray order)."""
+
+    pigments: list
+    emission: Color | None = None
+    transforms: list = field(default_factory=list)
+
+
+@dataclass
+class Rainbow:
+    direction: np.ndarray
+    angle: float
+    width: float
+    distance: float
+    color_map: list                       # [(position, Color)]
+    jitter: float | None = None
+    up: np.ndarray | None = None
+    arc_angle: float | None = None
+    falloff_angle: float | None = None
+
+
+@dataclass
+class Photons:
+    """global_settings photons: spacing or count, and the rest of its keywords."""
+
+    spacing: float | None = None
+    count: int | None = None
+    values: dict = field(default_factory=dict)
 
 
 @dataclass
 class Radiosity:
     preset: str | None                    # e.g. Radiosity_Normal, or None for explicit values
     values: dict                          # POV-Ray radiosity keywords -> numbers
+    normal: bool | None = None            # radiosity sees normal perturbations
+    media: bool | None = None             # radiosity sees media
+    always_sample: bool | None = None
 
 
 @dataclass
@@ -200,6 +347,12 @@ class Settings:
     assumed_gamma: float | None = None
     ambient_light: Color | None = None
     radiosity: Radiosity | None = None
+    photons: Photons | None = None
+    charset: str | None = None
+    max_intersections: int | None = None
+    irid_wavelength: Color | None = None
+    number_of_waves: int | None = None
+    noise_generator: int | None = None
 
 
 @dataclass
@@ -212,6 +365,9 @@ class Scene:
     background: Color | None = None
     fog: Fog | None = None
     default_finish: Finish | None = None
+    fogs: list = field(default_factory=list)          # further fogs after `fog`, in order
+    sky_sphere: SkySphere | None = None
+    rainbows: list = field(default_factory=list)
     definitions: list = field(default_factory=list)   # Definitions in first-use order
     params: dict = field(default_factory=dict)
 

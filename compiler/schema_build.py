@@ -11,7 +11,7 @@ import json
 import os
 import sys
 
-from . import kinds
+from . import kinds, looks_schema
 
 DOCUMENT = {'$schema': 'https://json-schema.org/draft/2020-12/schema',
  '$id': 'https://gencompile.invalid/schemas/scene.schema.json',
@@ -294,6 +294,9 @@ NODE = {'title': 'object',
  'type': 'object',
  'description': "One object: exactly one kind key (a primitive, a CSG operation, 'if' or "
                 'the name of a definition) and optional modifiers.'}
+
+# Finishes, interiors, media, lights, cameras, environment and settings: gencompile.looks_schema.
+looks_schema.apply(DOCUMENT, DEFS_BEFORE_NODE, DEFS_AFTER_NODE)
 
 VECTOR2 = {"title": "2D vector ([x, y])", "type": "array", "items": {"$ref": "#/$defs/number"},
            "minItems": 2, "maxItems": 2}

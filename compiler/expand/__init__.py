@@ -18,13 +18,14 @@ from ..limits import Limits
 from ..loader import Document
 from .appearance import Appearance
 from .generators import Generators
+from .looks import Looks
 from .objects import Objects
 from .scene import SceneParts
 from .templates import Templates
 from .values import Values
 
 
-class Expander(Values, SceneParts, Appearance, Objects, Templates, Generators):
+class Expander(Values, SceneParts, Looks, Appearance, Objects, Templates, Generators):
     """Turns a validated Document into an ir.Scene."""
 
     def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits(),

@@ -53,6 +53,8 @@ class Appearance:
         if "normal" in v:
             m.normal = self._normal(v["normal"], path + ("normal",), env)
             over.append("normal")
+        if "interior" in v:
+            m.interior = self._interior(v["interior"], path + ("interior",), env)
         m.overrides = tuple(dict.fromkeys(over)) if m.library else ()
         return m
 
@@ -112,22 +114,6 @@ class Appearance:
             p.turbulence = self.scalar(v["turbulence"], path + ("turbulence",), env)
         p.transforms = self.transforms(v, path, env)
         return p
-
-    def _finish(self, v, path, env) -> ir.Finish:
-        if isinstance(v, str):
-            v = {"base": v}
-        f = ir.Finish()
-        if "base" in v:
-            name = v["base"]
-            if name not in lib.METAL_FINISHES:
-                raise ExpandError(f"unknown finish '{name}'{did_you_mean(name, lib.METAL_FINISHES)}",
-                                  self.span(path + ("base",) if "base" in v and len(v) > 1 else path))
-            f = ir.Finish(library=name, **lib.METAL_FINISHES[name])
-        for k in ir.Finish.FIELDS:
-            if k in v:
-                setattr(f, k, bool(v[k]) if k == "metallic" else
-                        self.per_instance(v[k], path + (k,), env))
-        return f
 
     def _normal(self, v, path, env) -> ir.Normal:
         pats = [k for k in v if k in lib.NORMAL_PATTERNS]

@@ -1,4 +1,5 @@
-"""The scene around the objects: params, camera, lights, settings, environment."""
+"""The scene around the objects: params, settings, environment (camera, lights, fogs
+and the rest of the looks: .looks)."""
 from __future__ import annotations
 
 import numpy as np
@@ -26,7 +27,11 @@ class SceneParts:
         envd = d.get("environment", {}) or {}
         background = self.color(envd["background"], ("environment", "background"), env) \
             if "background" in envd else None
-        fog = self._fog(envd["fog"], ("environment", "fog"), env) if "fog" in envd else None
+        fogs = self._fogs(envd["fog"], ("environment", "fog"), env) if "fog" in envd else [None]
+        sky = self._sky_sphere(envd["sky_sphere"], ("environment", "sky_sphere"), env) \
+            if "sky_sphere" in envd else None
+        rainbows = self._rainbows(envd["rainbow"], ("environment", "rainbow"), env) \
+            if "rainbow" in envd else []
         default_finish = None
         if "default" in d and "finish" in d["default"]:
             default_finish = self._finish(d["default"]["finish"], ("default", "finish"), env)
@@ -34,8 +39,9 @@ class SceneParts:
         for i, o in enumerate(d.get("objects", [])):
             objects.extend(self.node(o, ("objects", i), env))
         return ir.Scene(source_file=self.doc.file, camera=camera, lights=lights,
-                        settings=settings, objects=objects, background=background, fog=fog,
-                        default_finish=default_finish,
+                        settings=settings, objects=objects, background=background, fog=fogs[0],
+                        default_finish=default_finish, fogs=fogs[1:], sky_sphere=sky,
+                        rainbows=rainbows,
                         definitions=list(self.definitions.values()),
                         params=params)
 
@@ -65,43 +71,6 @@ class SceneParts:
             out[name] = val.a.tolist()
         return out
 
-    def _camera(self, c, path, env) -> ir.Camera:
-        cam = ir.Camera(span=self.span(path))
-        cam.kind = c.get("type", "perspective")
-        if "location" in c:
-            cam.location = self.vector(c["location"], path + ("location",), env)
-        if "look_at" in c:
-            cam.look_at = self.vector(c["look_at"], path + ("look_at",), env)
-        else:   # POV-Ray's camera looks along +z (direction <0, 0, 1>) without a look_at
-            cam.look_at = cam.location + np.array([0.0, 0.0, 1.0])
-        if np.allclose(cam.location, cam.look_at):
-            raise ExpandError("the camera's location and look_at are the same point",
-                              self.span(path + ("look_at",) if "look_at" in c else path))
-        if "angle" in c:
-            cam.angle = self.scalar(c["angle"], path + ("angle",), env)
-        for k in ("up", "right", "sky"):
-            if k in c:
-                setattr(cam, k, self.vector(c[k], path + (k,), env))
-        cam.transforms = self.transforms(c, path, env)
-        if "normal" in c:
-            cam.normal = self._normal(c["normal"], path + ("normal",), env)
-        return cam
-
-    def _light(self, li, path, env) -> ir.Light:
-        color = self.color(li["color"], path + ("color",), env) if "color" in li \
-            else ir.Color(np.ones(3), "White")
-        spot = None
-        if "spotlight" in li:
-            s = li["spotlight"]
-            sp = path + ("spotlight",)
-            spot = ir.Spotlight(point_at=self.vector(s["point_at"], sp + ("point_at",), env))
-            for k in ("radius", "falloff", "tightness"):
-                if k in s:
-                    setattr(spot, k, self.scalar(s[k], sp + (k,), env))
-        return ir.Light(location=self.vector(li["location"], path + ("location",), env),
-                        color=color, spotlight=spot, shadowless=bool(li.get("shadowless")),
-                        span=self.span(path))
-
     def _settings(self, s, path, env) -> ir.Settings:
         out = ir.Settings()
         if "max_trace_level" in s:
@@ -130,22 +99,5 @@ class SceneParts:
                 if k in r:
                     values[k] = self.scalar(r[k], rp + (k,), env)
             out.radiosity = ir.Radiosity(preset, values)
+        self._settings_looks(s, path, env, out)
         return out
-
-    def _fog(self, f, path, env) -> ir.Fog:
-        fog = ir.Fog(distance=self.scalar(f["distance"], path + ("distance",), env),
-                     color=self.color(f["color"], path + ("color",), env),
-                     ground=f.get("type") == "ground")
-        if fog.distance <= 0:
-            raise ExpandError("fog distance must be positive", self.span(path + ("distance",)))
-        for k in ("offset", "alt"):
-            if k in f:
-                setattr(fog, k, self.scalar(f[k], path + (k,), env))
-        for k in ("turbulence", "up"):
-            if k in f:
-                setattr(fog, k, self.vector(f[k], path + (k,), env))
-        if (fog.offset is not None or fog.alt is not None) and not fog.ground:
-            raise ExpandError("fog offset and alt apply to ground fog: add 'type: ground'",
-                              self.span(path))
-        return fog
-

@@ -175,6 +175,12 @@ class Values:
         return np.stack(np.broadcast_arrays(*pts), axis=-2)
 
     def color(self, v, path, env) -> ir.Color:
+        if isinstance(v, dict):   # {color, filter, transmit}
+            c = self.color(v["color"], path + ("color",), env)
+            for k in ("filter", "transmit"):
+                if k in v:
+                    setattr(c, k, self.scalar(v[k], path + (k,), env))
+            return c
         if isinstance(v, list):
             a = _literal_numbers(v) if len(v) >= 3 else None
             if a is not None:
