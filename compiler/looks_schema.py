@@ -35,7 +35,8 @@ COLOR_WITH_ALPHA = _obj({"color": C, "filter": N, "transmit": N}, ["color"],
 REFLECTION = {"title": "reflection (a number, a colour, or a block {min, max, fresnel, "
                        "falloff, exponent, metallic})",
               "anyOf": [{"type": "number"}, C,
-                        _obj({"min": C, "max": C, "fresnel": B, "falloff": N,
+                        _obj({"min": {"anyOf": [{"type": "number"}, C]},
+                              "max": {"anyOf": [{"type": "number"}, C]}, "fresnel": B, "falloff": N,
                               "exponent": N, "metallic": N})]}
 
 FINISH = {"title": "finish (a library name such as F_MetalE, or a mapping)",
