@@ -61,7 +61,7 @@ class PovLooks:
         self.line("}")
 
     def environment(self, s: ir.Scene):
-        """background, sky_sphere, fogs and rainbows, in that order."""
+        """background, sky_sphere, fogs, rainbows and atmospheric media, in that order."""
         if s.background is not None:
             self.line(f"background {{ {self.color(s.background)} }}")
         if s.sky_sphere is not None:
@@ -78,6 +78,8 @@ class PovLooks:
             self.fog(f)
         for r in s.rainbows:
             self.rainbow(r)
+        for m in s.media:
+            self.line(self.media(m))
 
     def fog(self, f: ir.Fog):
         self.line("fog {")

@@ -368,6 +368,7 @@ class Scene:
     fogs: list = field(default_factory=list)          # further fogs after `fog`, in order
     sky_sphere: SkySphere | None = None
     rainbows: list = field(default_factory=list)
+    media: list = field(default_factory=list)         # atmospheric media (ir.Media)
     definitions: list = field(default_factory=list)   # Definitions in first-use order
     params: dict = field(default_factory=dict)
 

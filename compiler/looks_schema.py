@@ -54,8 +54,10 @@ FINISH = {"title": "finish (a library name such as F_MetalE, or a mapping)",
                                                       "turbulence": N}, ["amount"])]},
                           "conserve_energy": B})]}
 
-MEDIA = _obj({"absorption": C, "emission": C,
-              "scattering": _obj({"type": {"enum": [1, 2, 3, 4, 5]}, "color": C,
+NC = {"anyOf": [{"type": "number"}, C]}
+
+MEDIA = _obj({"absorption": NC, "emission": NC,
+              "scattering": _obj({"type": {"enum": [1, 2, 3, 4, 5]}, "color": NC,
                                   "eccentricity": N, "extinction": N}, ["type", "color"]),
               "density": {"anyOf": [PIGMENT, {"type": "array", "items": PIGMENT,
                                               "minItems": 1}]},
@@ -126,6 +128,9 @@ RAINBOW = _obj({"direction": V, "angle": N, "width": N, "distance": N,
 ENVIRONMENT = _obj({"background": C,
                     "fog": {"anyOf": [FOG, {"type": "array", "items": FOG, "minItems": 1}]},
                     "sky_sphere": SKY_SPHERE,
+                    "media": {"anyOf": [{"$ref": "#/$defs/media"},
+                                        {"type": "array", "items": {"$ref": "#/$defs/media"},
+                                         "minItems": 1}]},
                     "rainbow": {"anyOf": [RAINBOW, {"type": "array", "items": RAINBOW,
                                                     "minItems": 1}]}})
 

@@ -124,7 +124,7 @@ class Looks:
         m = ir.Media()
         for k in ("absorption", "emission"):
             if k in v:
-                setattr(m, k, self.color(v[k], path + (k,), env))
+                setattr(m, k, self._gray(v[k], path + (k,), env))
         if "scattering" in v:
             s, sp = v["scattering"], path + ("scattering",)
             ecc = self.scalar(s["eccentricity"], sp + ("eccentricity",), env) \
@@ -135,7 +135,7 @@ class Looks:
                                   self.span(sp + ("eccentricity",)))
             ext = self.scalar(s["extinction"], sp + ("extinction",), env) \
                 if "extinction" in s else None
-            m.scattering = (s["type"], self.color(s["color"], sp + ("color",), env), ecc, ext)
+            m.scattering = (s["type"], self._gray(s["color"], sp + ("color",), env), ecc, ext)
         if m.absorption is None and m.emission is None and m.scattering is None:
             raise ExpandError("a media needs absorption, emission or scattering",
                               self.span(path))
@@ -353,6 +353,12 @@ class Looks:
                 out.emission = self.color(s["emission"], path + ("emission",), env)
             out.transforms = self.transforms(s, path, env)
         return out
+
+    def _atmosphere(self, m, path, env) -> list:
+        """Media filling the whole scene (outside every object)."""
+        if isinstance(m, list):
+            return [self._media(x, path + (i,), env) for i, x in enumerate(m)]
+        return [self._media(m, path, env)]
 
     def _rainbows(self, r, path, env) -> list:
         if isinstance(r, list):

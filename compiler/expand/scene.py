@@ -32,6 +32,8 @@ class SceneParts:
             if "sky_sphere" in envd else None
         rainbows = self._rainbows(envd["rainbow"], ("environment", "rainbow"), env) \
             if "rainbow" in envd else []
+        media = self._atmosphere(envd["media"], ("environment", "media"), env) \
+            if "media" in envd else []
         default_finish = None
         if "default" in d and "finish" in d["default"]:
             default_finish = self._finish(d["default"]["finish"], ("default", "finish"), env)
@@ -41,7 +43,7 @@ class SceneParts:
         return ir.Scene(source_file=self.doc.file, camera=camera, lights=lights,
                         settings=settings, objects=objects, background=background, fog=fogs[0],
                         default_finish=default_finish, fogs=fogs[1:], sky_sphere=sky,
-                        rainbows=rainbows,
+                        rainbows=rainbows, media=media,
                         definitions=list(self.definitions.values()),
                         params=params)
 
