@@ -23,7 +23,7 @@ from gencompile.mesh import matrix_to_frame, to_frame
 from gencompile.pbr import diffuse_weight, pbr
 from gencompile.text import source_name
 
-from . import _meshio
+from . import _meshio, gltf_looks
 
 NAME = "glb"
 EXTENSIONS = (".glb",)
@@ -194,6 +194,7 @@ def build(scene: ir.Scene, options: dict, result):
     _camera(scene, doc, roots, scale)
     _lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(parts))
     _surroundings(scene, doc)
+    gltf_looks.warn_lost(scene, result.warn)
     if w.extensions:
         doc["extensionsUsed"] = sorted(w.extensions)
     if w.required:   # without it, a viewer would show one instance
@@ -243,6 +244,7 @@ class _Writer:
             if q.specular == 0:   # POV-Ray draws no highlight: no dielectric reflection
                 entry["extensions"] = {"KHR_materials_specular": {"specularFactor": 0}}
                 self.extensions.add("KHR_materials_specular")
+            gltf_looks.material_extensions(entry, q, self.extensions)
             if double_sided:
                 entry["doubleSided"] = True
             self._materials[key] = len(self.doc["materials"])
@@ -415,7 +417,12 @@ def _lights(scene, doc, roots, scale, extensions, bounds):
                  "intensity": round(light_intensity(li, bounds, scale, diffuse), 6)}
         node = {"name": f"light{k}", "extensions": {"KHR_lights_punctual": {"light": k}}}
         loc = s @ li.location * scale
-        if li.spotlight is not None:
+        aim = gltf_looks.directional(li)
+        if aim is not None:   # a parallel light: glTF's directional light shines along -z
+            entry["type"] = "directional"
+            entry["intensity"] = round(peak * diffuse * math.pi, 6)   # lux: no distance
+            _node_transform(node, _look_at(loc, loc + s @ aim, np.array([0.0, 1, 0])))
+        elif li.spotlight is not None:
             sp = li.spotlight
             outer = math.radians(min(sp.falloff if sp.falloff is not None else 45, 90))
             inner = math.radians(sp.radius if sp.radius is not None else 30)

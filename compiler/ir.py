@@ -299,6 +299,7 @@ class Fog:
     lambda_: float | None = None
     turb_depth: float | None = None
     transforms: list = field(default_factory=list)
+    span: Span | None = None
 
 
 @dataclass
@@ -308,6 +309,7 @@ class SkySphere:
     pigments: list
     emission: Color | None = None
     transforms: list = field(default_factory=list)
+    span: Span | None = None
 
 
 @dataclass
@@ -321,6 +323,7 @@ class Rainbow:
     up: np.ndarray | None = None
     arc_angle: float | None = None
     falloff_angle: float | None = None
+    span: Span | None = None
 
 
 @dataclass

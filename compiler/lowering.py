@@ -179,5 +179,12 @@ def perspective_camera(c: ir.Camera, warn) -> ir.Camera:
         warn(f"glTF has no fisheye camera: written as the nearest perspective camera "
              f"({angle:g} degrees across)", c.span)
         return replace(c, kind="perspective", angle=angle)
+    # POV-Ray's defaults: omnimax 180 degrees, panoramic and cylinder 90, spherical 360
+    wide = c.angle if c.angle is not None else {"ultra_wide_angle": 180.0, "omnimax": 180.0,
+                                                "spherical": 360.0}.get(c.kind)
+    if wide is not None and wide > FISHEYE_MAX_ANGLE:
+        warn(f"the {c.kind} camera is written as the nearest perspective one "
+             f"({FISHEYE_MAX_ANGLE:g} degrees across)", c.span)
+        return replace(c, kind="perspective", angle=FISHEYE_MAX_ANGLE)
     warn(f"the {c.kind} camera is written as a perspective one", c.span)
     return replace(c, kind="perspective")

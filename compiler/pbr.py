@@ -9,7 +9,14 @@ The table (also in the README):
 | otherwise finish `reflection` r         | metallic r (a mirror-like dielectric reads as metal) |
 | finish `specular` 0 and `phong` 0       | roughness 1 and specular 0 (matte, no highlight: KHR_materials_specular) |
 | otherwise finish `roughness` p          | roughness sqrt(p), clamped to [0.05, 1]        |
+| a `phong` highlight only, `phong_size` n | roughness sqrt(2/(n+2)) (n = 40 by default)    |
+| `metallic` with an amount m             | metallic m                                     |
+| `reflection` block {min, max, ...}      | its max (the grazing value), as above; `fresnel` keeps it a dielectric |
 | self-lit (ambient 1, diffuse 0)         | emissive = base colour, base colour black      |
+| finish `emission` e (number or colour)  | emissive = base colour * e                     |
+| pigment `filter` f                      | KHR_materials_transmission f (tinted by the base colour) |
+| interior `ior`                          | KHR_materials_ior                              |
+| interior `fade_distance`, `fade_color`  | KHR_materials_volume attenuation distance and colour |
 | no material                             | white, matte (POV-Ray has no default pigment colour; white reads best) |
 """
 from __future__ import annotations
@@ -35,6 +42,9 @@ class PBR:
     roughness: float
     emissive: tuple        # r, g, b
     specular: float = 1.0  # the dielectric highlight's weight: 0 where POV-Ray has none
+    transmission: float = 0.0         # KHR_materials_transmission
+    ior: float | None = None          # KHR_materials_ior
+    attenuation: tuple | None = None  # KHR_materials_volume: (distance, (r, g, b))
 
 
 def _get(f: ir.Finish | None, default: ir.Finish, name):
@@ -52,25 +62,61 @@ def pbr(m: ir.Material | None, default_finish: ir.Finish | None = None) -> PBR:
         alpha = float(np.clip(1 - c.transmit, 0, 1))
     f = m.finish if m is not None and m.finish is not None else None
     fin = f if f is not None else base
-    metallic_kw = bool(_get(fin, POV_DEFAULT, "metallic"))
-    reflection = float(_get(fin, POV_DEFAULT, "reflection"))
-    if metallic_kw or (m is not None and m.library in METAL_LIBRARY):
+    metallic_kw = _get(fin, POV_DEFAULT, "metallic")
+    reflection = _get(fin, POV_DEFAULT, "reflection")
+    fresnel = isinstance(reflection, ir.Reflection) and reflection.fresnel
+    reflection = _amount(reflection)
+    if metallic_kw is True or (m is not None and m.library in METAL_LIBRARY):
         metallic = 1.0
+    elif not isinstance(metallic_kw, bool) and metallic_kw:
+        metallic = float(np.clip(metallic_kw, 0, 1))
     else:
-        metallic = float(np.clip(reflection, 0, 1))
-    specular = float(_get(fin, POV_DEFAULT, "specular")) + float(_get(fin, POV_DEFAULT, "phong"))
+        metallic = 0.0 if fresnel else float(np.clip(reflection, 0, 1))
+    spec = float(_get(fin, POV_DEFAULT, "specular"))
+    phong = float(_get(fin, POV_DEFAULT, "phong"))
     highlight = 1.0
-    if specular <= 0 and metallic < 0.5:
+    if spec + phong <= 0 and metallic < 0.5:
         roughness, highlight = 1.0, 0.0
+    elif spec <= 0 < phong:   # a Phong highlight: cos^n ~ a GGX lobe of alpha^2 = 2/(n+2)
+        n = _get(fin, POV_DEFAULT, "phong_size")
+        n = 40.0 if n is None else float(n)
+        roughness = float(np.clip(np.sqrt(2.0 / (n + 2.0)), 0.05, 1.0))
     else:
         roughness = float(np.clip(np.sqrt(float(_get(fin, POV_DEFAULT, "roughness"))), 0.05, 1.0))
+    ambient = None if f is None else f.ambient
+    ambient = _amount(ambient) if ambient is not None else None
     self_lit = (m is not None and m.self_lit) or (
-        f is not None and f.ambient is not None and f.ambient >= 1 and (f.diffuse or 0) == 0)
+        ambient is not None and ambient >= 1 and _amount(f.diffuse or 0) == 0)
     emissive = (0.0, 0.0, 0.0)
+    emission = None if f is None else f.emission
     if self_lit:
         emissive = tuple(float(x) for x in rgb)
         rgb = np.zeros(3)
-    return PBR(tuple(float(x) for x in rgb) + (alpha,), metallic, roughness, emissive, highlight)
+    elif emission is not None:
+        e = np.broadcast_to(emission.rgb, (3,)) if isinstance(emission, ir.Color) \
+            else np.full(3, float(emission))
+        emissive = tuple(float(x) for x in np.clip(rgb * e, 0, 1))
+    transmission, ior, attenuation = 0.0, None, None
+    if m is not None and m.pigment is not None and m.pigment.color is not None:
+        transmission = float(np.clip(np.max(m.pigment.color.filter), 0, 1))
+    interior = getattr(m, "interior", None) if m is not None else None
+    if interior is not None:
+        ior = interior.ior
+        if interior.fade_distance is not None:
+            col = (0.0, 0.0, 0.0) if interior.fade_color is None else \
+                tuple(float(x) for x in np.clip(np.broadcast_to(interior.fade_color.rgb, (3,)), 0, 1))
+            attenuation = (float(interior.fade_distance), col)
+    return PBR(tuple(float(x) for x in rgb) + (alpha,), metallic, roughness, emissive, highlight,
+               transmission, ior, attenuation)
+
+
+def _amount(v) -> float:
+    """One number for a finish value that may be a colour or a reflection block."""
+    if isinstance(v, ir.Reflection):
+        v = v.max if v.max is not None else v.min
+    if isinstance(v, ir.Color):
+        return float(np.mean(np.broadcast_to(v.rgb, (3,))))
+    return float(v)
 
 
 def diffuse_weight(default_finish: ir.Finish | None = None) -> float:

@@ -312,7 +312,7 @@ class Looks:
     def _fog(self, f, path, env) -> ir.Fog:
         fog = ir.Fog(distance=self.scalar(f["distance"], path + ("distance",), env),
                      color=self.color(f["color"], path + ("color",), env),
-                     ground=f.get("type") == "ground")
+                     ground=f.get("type") == "ground", span=self.span(path))
         if fog.distance <= 0:
             raise ExpandError("fog distance must be positive", self.span(path + ("distance",)))
         for k in ("offset", "alt", "omega", "turb_depth"):
@@ -347,7 +347,7 @@ class Looks:
             layers = [self._pigment(p, pp + (i,), env) for i, p in enumerate(pigs)]
         else:
             layers = [self._pigment(pigs, pp, env)]
-        out = ir.SkySphere(layers)
+        out = ir.SkySphere(layers, span=self.span(path))
         if body is s:
             if "emission" in s:
                 out.emission = self.color(s["emission"], path + ("emission",), env)
@@ -371,7 +371,7 @@ class Looks:
             raise ExpandError("a rainbow's width and distance must be positive", self.span(path))
         cmap = self._pigment({"pattern": "bozo", "color_map": r["color_map"]}, path, env).color_map
         out = ir.Rainbow(self.vector(r["direction"], path + ("direction",), env),
-                         color_map=cmap, **vals)
+                         color_map=cmap, span=self.span(path), **vals)
         for k in ("jitter", "arc_angle", "falloff_angle"):
             if k in r:
                 setattr(out, k, self.scalar(r[k], path + (k,), env))
