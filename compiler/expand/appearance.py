@@ -83,7 +83,7 @@ class Appearance:
                            self_lit=bool(t.get("self_lit")))
 
     def _pigment(self, v, path, env) -> ir.Pigment:
-        if not isinstance(v, dict):
+        if not isinstance(v, dict) or "filter" in v or "transmit" in v:   # a colour
             return ir.Pigment(color=self.color(v, path, env))
         p = ir.Pigment()
         if "color" in v:

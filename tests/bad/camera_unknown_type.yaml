@@ -1,0 +1,2 @@
+camera: {type: fish_eye, location: [0, 0, -5]}
+objects: []

@@ -1,0 +1,7 @@
+camera: {location: [0, 0, -5], look_at: [0, 0, 0]}
+lights:
+  - {location: [9, 9, -9]}
+objects:
+  - sphere: {radius: 1}
+    hollow: true
+    material: {interior: {media: {emission: 1, samples: [5, 2]}}}

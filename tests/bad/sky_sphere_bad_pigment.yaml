@@ -1,0 +1,3 @@
+environment:
+  sky_sphere: {pigment: {pattern: bozo}}
+objects: []
