@@ -59,8 +59,9 @@ NC = {"anyOf": [{"type": "number"}, C]}
 MEDIA = _obj({"absorption": NC, "emission": NC,
               "scattering": _obj({"type": {"enum": [1, 2, 3, 4, 5]}, "color": NC,
                                   "eccentricity": N, "extinction": N}, ["type", "color"]),
-              "density": {"anyOf": [PIGMENT, {"type": "array", "items": PIGMENT,
-                                              "minItems": 1}]},
+              "density": {"anyOf": [{"type": "number"}, PIGMENT,
+                                    {"type": "array", "minItems": 1,
+                                     "items": {"anyOf": [{"type": "number"}, PIGMENT]}}]},
               "method": {"enum": [1, 2, 3]}, "intervals": N,
               "samples": {"anyOf": [N, {"type": "array", "items": N, "minItems": 2,
                                         "maxItems": 2}]},
@@ -116,7 +117,8 @@ SKY_SPHERE = {"title": "sky_sphere (a pigment, a list of pigment layers, or a ma
                         _obj({"pigment": {"anyOf": [PIGMENT, {"type": "array",
                                                               "items": PIGMENT,
                                                               "minItems": 1}]},
-                              "emission": C, **TRANSFORMS}, ["pigment"])]}
+                              "emission": {"anyOf": [{"type": "number"}, C]},
+                              **TRANSFORMS}, ["pigment"])]}
 
 RAINBOW = _obj({"direction": V, "angle": N, "width": N, "distance": N,
                 "color_map": {"type": "array", "minItems": 1,

@@ -142,9 +142,11 @@ class Looks:
         dens = v.get("density", [])
         if not isinstance(dens, list) or (len(dens) in (3, 4, 5) and not isinstance(dens[0], (dict, list))):
             dens = [dens]
-        m.density = [self._pigment(d, path + ("density",) + ((i,) if len(dens) > 1 or
-                                                            isinstance(v["density"], list) else ()),
-                                   env) for i, d in enumerate(dens)]
+        listed = isinstance(v.get("density"), list) and dens is v["density"]
+        for i, d in enumerate(dens):
+            dp = path + ("density",) + ((i,) if listed else ())
+            m.density.append(ir.Pigment(color=self._gray(d, dp, env))
+                             if isinstance(d, (int, float)) else self._pigment(d, dp, env))
         m.method = v.get("method")
         if "intervals" in v:
             m.intervals = self._whole_count(v["intervals"], path + ("intervals",), env)
@@ -350,7 +352,7 @@ class Looks:
         out = ir.SkySphere(layers, span=self.span(path))
         if body is s:
             if "emission" in s:
-                out.emission = self.color(s["emission"], path + ("emission",), env)
+                out.emission = self._gray(s["emission"], path + ("emission",), env)
             out.transforms = self.transforms(s, path, env)
         return out
 
