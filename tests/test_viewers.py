@@ -42,6 +42,8 @@ NOT_COMPARABLE = {
     "ground_fog": "ground fog: glTF has no participating media; the fog hides the scene's far half",
     "disc": "a disc is infinitely thin: it has no solid mesh, so mesh targets leave it out "
             "with a warning (POV-Ray draws it)",
+    "finishes": "a sphere of glowing media (glTF has no media: the sphere that holds them "
+                "is fully transparent there) and a refracting glass sphere: IoU 0.82",
 }
 
 # Scenes whose silhouettes are compared but not their brightness, with the reason.

@@ -73,19 +73,19 @@ POVRAY_FEATURES = [
     Feature("clipped_by/bounded_by", "11.4", words("clipped_by", "bounded_by")),
     Feature("CSG inverse", "11", words("inverse")),
     # --- finishes (issue 12, item 1)
-    Feature("finish: phong_size", "12.1", words("phong_size")),
-    Feature("finish: metallic amount", "12.1", r"\bmetallic\s+[\d.]"),
-    Feature("finish: crand/irid/conserve_energy", "12.1", words("crand", "irid", "conserve_energy")),
-    Feature("finish: reflection block/fresnel", "12.1",
+    Feature("finish: phong_size", None, words("phong_size")),
+    Feature("finish: metallic amount", None, r"\bmetallic\s+[\d.]"),
+    Feature("finish: crand/irid/conserve_energy", None, words("crand", "irid", "conserve_energy")),
+    Feature("finish: reflection block/fresnel", None,
             r"\breflection\s*\{|\bfresnel\b|\breflection_exponent\b"),
-    Feature("finish: colour ambient/diffuse/emission", "12.1",
+    Feature("finish: colour ambient/diffuse/emission", None,
             r"\b(?:ambient|diffuse|emission)\s+(?:rgb\w*|colou?r|<|[A-Z])"),
     Feature("finish: albedo/backside diffuse", "12.1", r"\balbedo\b|\bdiffuse\s+[\d.]+\s*,"),
     Feature("finish: subsurface", "12.1", words("subsurface")),
     # --- transparency, interiors, media (item 2)
-    Feature("interior (ior, caustics, fade)", "12.2",
+    Feature("interior (ior, caustics, fade)", None,
             r"\binterior\s*\{|\bior\b|\bcaustics\b|\bdispersion\b"),
-    Feature("media", "12.2", shape("media")),
+    Feature("media", None, shape("media")),   # density patterns: the pigments'
     # --- patterns and maps (item 3)
     *[Feature(f"pattern: {p}", "12.3", words(p), inside=b)
       for p in OTHER_PATTERNS for b in PATTERN_BLOCKS],
@@ -107,37 +107,43 @@ POVRAY_FEATURES = [
                  "checker", "gradient", "quilted", "crackle", "hexagon", "brick", "radial",
                  "facets", "cells", "spiral1", "spiral2")), inside="normal"),
     # --- environment and global settings (item 5)
-    Feature("sky_sphere", "12.5", shape("sky_sphere")),
-    Feature("rainbow", "12.5", shape("rainbow")),
-    Feature("fog: octaves/omega/lambda", "12.5", r"\b(?:octaves|omega|lambda)\b", inside="fog"),
-    Feature("photons", "12.5", shape("photons")),
-    Feature("global_settings: charset/max_intersections/number_of_waves/irid/hf_gray_16/"
-            "noise_generator", "12.5",
+    Feature("sky_sphere", None, shape("sky_sphere")),
+    Feature("rainbow", None, shape("rainbow")),
+    Feature("fog: octaves/omega/lambda", None, r"\b(?:octaves|omega|lambda)\b", inside="fog"),
+    Feature("photons (global_settings)", None, shape("photons"), inside="global_settings"),
+    Feature("photons (per object: target, collect, ...)", "12.5", words("target", "collect",
+            "pass_through"), inside="photons"),
+    Feature("global_settings: charset/max_intersections/number_of_waves/irid/"
+            "noise_generator", None,
             words("charset", "max_intersections", "number_of_waves", "irid_wavelength",
-                  "hf_gray_16", "noise_generator"), inside="global_settings"),
-    Feature("radiosity: normal/media/always_sample/max_sample/save/load", "12.5",
-            words("normal", "media", "always_sample", "max_sample", "save_file",
-                  "load_file"), inside="radiosity"),
+                  "noise_generator"), inside="global_settings"),
+    Feature("global_settings: hf_gray_16", "12.5", words("hf_gray_16"), inside="global_settings"),
+    Feature("radiosity: normal/media/always_sample", None,
+            words("normal", "media", "always_sample"), inside="radiosity"),
+    Feature("radiosity: max_sample/save/load", "12.5",
+            words("max_sample", "save_file", "load_file"), inside="radiosity"),
     # 3.7 renders an older scene that sets no assumed_gamma at the machine's gamma (no
     # gamma handling); gencompile writes #version 3.7, where that means assumed_gamma 1.0
     # (assumed_gamma 2.2 only approximates the legacy look)
     Feature("#version before 3.7 without assumed_gamma", "12.5",
             r"^(?![\s\S]*\bassumed_gamma\b)[\s\S]*#version\s+3\.[0-6]\b"),
     # --- lights (item 6)
-    Feature("light: area_light", "12.6", words("area_light")),
-    Feature("light: cylinder/parallel/fade/looks_like/projected_through", "12.6",
+    Feature("light: area_light", None, words("area_light")),
+    Feature("light: cylinder/parallel/fade/looks_like/projected_through", None,
             words("cylinder", "parallel", "fade_distance", "fade_power", "looks_like",
                   "projected_through", "media_interaction", "media_attenuation"),
             inside="light_source"),
     # --- cameras (item 7)
-    Feature("camera: other projection", "12.7",
-            words("ultra_wide_angle", "omnimax", "panoramic", "cylinder", "spherical",
-                  "mesh_camera"), inside="camera"),
-    Feature("camera: focal blur", "12.7", words("aperture", "focal_point", "blur_samples"),
+    Feature("camera: other projection", None,
+            words("ultra_wide_angle", "omnimax", "panoramic", "cylinder", "spherical"),
+            inside="camera"),
+    Feature("camera: mesh_camera", "12.7", words("mesh_camera"), inside="camera"),
+    Feature("camera: focal blur", None, words("aperture", "focal_point", "blur_samples"),
             inside="camera"),
     # `direction` only sets the field of view once look_at is given: written as `angle`
     Feature("camera: direction", None, words("direction"), inside="camera"),
-    Feature("camera: right from the image's aspect (image_width/image_height)", "12.7", ASPECT),
+    Feature("camera: right from the image's aspect (image_width/image_height)", None, ASPECT),
+    # gencompile keeps them in the camera's right/up/direction/angle only
     Feature("image_width/image_height in expressions", "12.7", words("image_width", "image_height"),
             unless=ASPECT),
     # --- object modifiers
@@ -309,8 +315,9 @@ REVIEW: dict = {
         "note": "Turn_Me() #declares its argument anew (a macro used for its side effect on "
         "a name), which no template can do; the picture itself is three cones. "
         + ASPECT_ONLY},
-    "povray/lights/fillite.pov": {"note": "two shadowless lights and a checker plane are "
-        "expressible; the Shiny finish (finish.inc) is library data. " + ASPECT_ONLY},
+    "povray/lights/fillite.pov": {"drop": ["library data: finish.inc"], "note": "two "
+        "shadowless lights and a checker plane; finish.inc's Shiny (specular 1, roughness "
+        "0.001) is written by value, so the scene is translated (tests/corpus/)"},
     "povray/objects/blob1a.pov": {"note": "a blob of two cylinders and a negative sphere"},
     "povray/objects/csg/intee1.pov": {"drop": [INVERSE], "note": "inverse members of an "
         "intersection are a difference, but Cylinder_X/Y (shapes_old.inc) are infinite "
