@@ -196,6 +196,8 @@ class PovGenerator(PovLooks):
         flags = [f for f in ("hollow", "no_shadow") if getattr(n, f)]
         if flags:
             self.line(" ".join(flags), depth)
+        if n.photons is not None:
+            self.line(self.object_photons(n.photons), depth)
 
     def _open(self, keyword: str, head: str | None, depth: int):
         self.line(f"{head} {keyword} {{" if head else f"{keyword} {{", depth)

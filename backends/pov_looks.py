@@ -190,6 +190,8 @@ class PovLooks:
                 self.line(f"{k} {'on' if getattr(li, k) else 'off'}", 1)
         if li.shadowless:
             self.line("shadowless", 1)
+        if li.photons is not None:
+            self.line(self.object_photons(li.photons), 1)
         for k in ("looks_like", "projected_through"):
             obj = getattr(li, k)
             if obj is not None:
@@ -246,6 +248,15 @@ class PovLooks:
             if getattr(r, k) is not None:
                 parts.append(f"{k} {_num(getattr(r, k))}")
         return f"reflection {{ {' '.join(parts)} }}"
+
+    def object_photons(self, p: dict) -> str:
+        items = []
+        for k, v in p.items():
+            if k == "target" and v is not False:
+                items.append("target" if v is True else f"target {_num(v)}")
+            elif k != "target":
+                items.append(f"{k} {'on' if v else 'off'}")
+        return f"photons {{ {' '.join(items)} }}"
 
     def interior(self, i: ir.Interior) -> str:
         items = []

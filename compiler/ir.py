@@ -283,6 +283,7 @@ class Light:
     projected_through: Node | None = None
     media_interaction: bool | None = None
     media_attenuation: bool | None = None
+    photons: dict | None = None           # reflection, refraction, area_light switches
 
 
 @dataclass

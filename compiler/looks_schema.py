@@ -87,7 +87,8 @@ LIGHT = _obj({"location": V, "color": C, "shadowless": B,
               "parallel": B, "point_at": V,
               "looks_like": {"$ref": "#/$defs/node"},
               "projected_through": {"$ref": "#/$defs/node"},
-              "media_interaction": B, "media_attenuation": B},
+              "media_interaction": B, "media_attenuation": B,
+              "photons": _obj({"reflection": B, "refraction": B, "area_light": B})},
              ["location"])
 
 CAMERA_KINDS = ["perspective", "orthographic", "fisheye", "ultra_wide_angle", "omnimax",
@@ -144,8 +145,15 @@ PHOTONS = _obj({"spacing": N, "count": N, "gather": {"type": "array", "items": N
                 "radius": N})
 
 
-def apply(doc: dict, defs_before: dict, defs_after: dict) -> None:
+OBJECT_PHOTONS = _obj({"target": {"anyOf": [B, N]}, "refraction": B, "reflection": B,
+                       "collect": B, "pass_through": B, "split_union": B},
+                      title="photons of an object (target, refraction, reflection, collect, "
+                            "pass_through, split_union)")
+
+
+def apply(doc: dict, defs_before: dict, defs_after: dict, modifiers: dict) -> None:
     """Put the looks' schema into the generated document's parts (in place)."""
+    modifiers["photons"] = OBJECT_PHOTONS
     color = defs_before["color"]
     if COLOR_WITH_ALPHA not in color["anyOf"]:
         color["anyOf"].append(COLOR_WITH_ALPHA)

@@ -123,7 +123,7 @@ def meshes(scene: ir.Scene, lacking: set, quality=None) -> ir.Scene:
         return ir.TriangleMesh(span=n.span, material=gather_material(n.material, i) if n.material else None,
                                transforms=[_transform_at(t, i) for t in n.transforms],
                                hollow=n.hollow, no_shadow=n.no_shadow, name=n.name,
-                               vertices=v, triangles=f, source=kinds.of(src).name)
+                               photons=n.photons, vertices=v, triangles=f, source=kinds.of(src).name)
 
     defs: dict = {}
 

@@ -15,4 +15,5 @@ class Node:
     transforms: list = field(default_factory=list)
     hollow: bool = False
     no_shadow: bool = False
+    photons: dict | None = None           # per-object photons: target, refraction, ...
     name: str | None = None

@@ -286,6 +286,9 @@ MODIFIERS = {'translate': {'$ref': '#/$defs/vector'},
           'description': "The object's name in mesh outputs and reports: one line of text, "
                          'no control characters.'}}
 
+# Finishes, interiors, media, lights, cameras, environment and settings: gencompile.looks_schema.
+looks_schema.apply(DOCUMENT, DEFS_BEFORE_NODE, DEFS_AFTER_NODE, MODIFIERS)
+
 CALL = {'anyOf': [{'type': 'object'}, {'type': 'null'}],
  'description': 'a call of a definition, with its arguments',
  'title': 'call of a definition (a mapping of its arguments, or nothing)'}
@@ -294,9 +297,6 @@ NODE = {'title': 'object',
  'type': 'object',
  'description': "One object: exactly one kind key (a primitive, a CSG operation, 'if' or "
                 'the name of a definition) and optional modifiers.'}
-
-# Finishes, interiors, media, lights, cameras, environment and settings: gencompile.looks_schema.
-looks_schema.apply(DOCUMENT, DEFS_BEFORE_NODE, DEFS_AFTER_NODE)
 
 VECTOR2 = {"title": "2D vector ([x, y])", "type": "array", "items": {"$ref": "#/$defs/number"},
            "minItems": 2, "maxItems": 2}

@@ -279,6 +279,8 @@ class Looks:
         for k in ("media_interaction", "media_attenuation"):
             if k in li:
                 setattr(light, k, bool(li[k]))
+        if "photons" in li:
+            light.photons = dict(li["photons"])
         return light
 
     def _area_light(self, a, path, env) -> ir.AreaLight:
@@ -379,6 +381,16 @@ class Looks:
                 setattr(out, k, self.scalar(r[k], path + (k,), env))
         if "up" in r:
             out.up = self.vector(r["up"], path + ("up",), env)
+        return out
+
+    def _object_photons(self, p, path, env) -> dict:
+        """An object's photons block: {target: True or a spacing multiplier, flags...}."""
+        out = {}
+        for k, v in p.items():
+            out[k] = v if isinstance(v, bool) else self.scalar(v, path + (k,), env)
+        if isinstance(out.get("target"), float) and out["target"] <= 0:
+            raise ExpandError("a photon target's spacing multiplier must be positive",
+                              self.span(path + ("target",)))
         return out
 
     def _settings_looks(self, s, path, env, out: ir.Settings) -> None:

@@ -14,7 +14,7 @@ from .values import NeedsLoop
 
 CONTROL = ("if", "then", "else")
 MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
-             "no_shadow", "name", "repeat")
+             "no_shadow", "name", "repeat", "photons")
 
 
 def kind_names() -> tuple:
@@ -107,6 +107,8 @@ class Objects:
                 node.material = gather_material(mat, p.origin)
             node.hollow = node.hollow or bool(d.get("hollow"))
             node.no_shadow = node.no_shadow or bool(d.get("no_shadow"))
+            if "photons" in d and node.photons is None:
+                node.photons = self._object_photons(d["photons"], path + ("photons",), env)
         if "name" in d and len(parts) == 1 and parts[0].origin is None:
             parts[0].node.name = d["name"]
         return parts
