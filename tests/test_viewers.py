@@ -44,6 +44,8 @@ NOT_COMPARABLE = {
             "with a warning (POV-Ray draws it)",
     "finishes": "a sphere of glowing media (glTF has no media: the sphere that holds them "
                 "is fully transparent there) and a refracting glass sphere: IoU 0.82",
+    "sky_and_lights": "a sky_sphere, fog and a rainbow, which glTF has no place for: POV-Ray's "
+                      "sky fills every background pixel (IoU 0.10)",
 }
 
 # Scenes whose silhouettes are compared but not their brightness, with the reason.
