@@ -224,8 +224,9 @@ class PovLooks:
                     items.append("metallic" if v else "metallic 0")
                 else:
                     items.append(f"metallic {_num(v)}")
-            elif k == "conserve_energy":
-                items.append("conserve_energy" if v else "conserve_energy off")
+            elif k == "conserve_energy":   # POV-Ray's default is off, and it has no "off"
+                if v:
+                    items.append("conserve_energy")
             elif k == "irid":
                 extra = [f"{n} {_num(getattr(v, n))}" for n in ("thickness", "turbulence")
                          if getattr(v, n) is not None]

@@ -58,7 +58,10 @@ finishes = st.one_of(
         "base": st.sampled_from(FINISH_BASES), "ambient": amount, "diffuse": amount,
         "specular": amount, "roughness": st.sampled_from([0.01, 0.05]),
         "brilliance": st.sampled_from([1, 6]), "reflection": amount,
-        "metallic": st.booleans(), "phong": amount, "emission": amount}))
+        "metallic": st.one_of(st.booleans(), amount), "phong": amount, "emission": amount,
+        "phong_size": st.sampled_from([1, 40, 200]), "crand": st.sampled_from([0, 0.1]),
+        "conserve_energy": st.booleans(),
+        "irid": st.sampled_from([0.2, {"amount": 0.3, "thickness": 0.5}])}))
 normals = st.builds(lambda k, a, sc: {k: a, "scale": sc}, st.sampled_from(NORMALS), amount, pos)
 materials = st.one_of(
     st.sampled_from(["Chrome_Metal", "T_Chrome_5E", "T_Brass_3C", "Red", "Blue"]),
@@ -120,12 +123,14 @@ nodes = st.recursive(
 
 cameras = st.builds(
     lambda kind, loc, extra: {"type": kind, "location": loc, **extra},
-    st.sampled_from(["perspective", "orthographic", "fisheye"]),
+    st.sampled_from(["perspective", "orthographic", "fisheye", "ultra_wide_angle", "omnimax",
+                     "panoramic", "spherical"]),
     st.sampled_from([[0, 2, -8], [5, 5, -5], [-6, 3, 2]]),
     st.fixed_dictionaries({"look_at": st.just([0, 0, 0])}, optional={
         "angle": st.sampled_from([40, 90]), "sky": st.just([0, 1, 0.1]),
         "up": st.just([0, 1, 0]), "right": st.just([1.5, 0, 0]),
-        "rotate": st.just([0, 10, 0]), "normal": st.just({"bumps": 0.05, "scale": 0.5})}))
+        "rotate": st.just([0, 10, 0]), "normal": st.just({"bumps": 0.05, "scale": 0.5}),
+        "direction": st.just([0, 0, 1.5])}))
 lights = st.lists(st.one_of(
     st.just({"location": [10, 10, -10]}),
     st.builds(lambda c, sh: {"location": [-5, 8, -5], "color": c, "shadowless": sh},

@@ -78,7 +78,7 @@ def render_psnr(original_pov: str, translation_yaml: str, tmp_path) -> float:
     return psnr(theirs, ours)
 
 
-if POVRAY_PAIRS:   # none yet: no sampled POV-Ray scene is expressible today (README)
+if POVRAY_PAIRS:   # the POV-Ray scenes translated so far (README)
     @needs_povray
     @pytest.mark.parametrize("name", POVRAY_PAIRS)
     def test_povray_translation_renders_like_the_original(name, tmp_path):

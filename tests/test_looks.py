@@ -44,6 +44,8 @@ def test_every_finish_keyword_is_written_as_povray_has_it():
     assert "finish { emission rgb <0.5, 0.5, 0> }" in sphere_with("{finish: {emission: Yellow*0.5}}")
     assert "reflection { rgb <0.2, 0.2, 0.2> }" in sphere_with("{finish: {reflection: {min: 0.2}}}")
     assert "finish { metallic }" in sphere_with("{finish: {metallic: true}}")
+    # POV-Ray has no "conserve_energy off" (a parse error): false is its default, unwritten
+    assert "finish {  }" in sphere_with("{finish: {conserve_energy: false}}")
 
 
 def test_filter_and_transmit_in_colour_slots_and_interiors():
