@@ -226,8 +226,10 @@ class _Writer:
         self.required: set = set()
         self._materials: dict = {}
 
-    def material(self, m, double_sided: bool, rgb=None) -> int:
+    def material(self, m, double_sided: bool, rgb=None, thickness: float = 0.0) -> int:
         q = pbr(m, self.scene.default_finish)
+        if q.attenuation is not None:   # KHR_materials_volume: with the mesh's thickness
+            q = replace(q, attenuation=q.attenuation + (round(thickness, 6),))
         if rgb is not None:
             q = replace(q, base_color=tuple(float(x) for x in rgb) + q.base_color[3:])
         name = _meshio.material_name(m, len(self._materials)) if rgb is None else \
@@ -274,10 +276,11 @@ class _Writer:
         """The nodes of one part; returns the index of its root node."""
         v, f = to_frame(p.vertices, p.triangles, "gltf", self.scale)
         n = to_frame(p.normals, p.triangles, "gltf")[0]
+        thick = gltf_looks.thickness(v)
         geometry = self.geometry(v, f, n)
         if p.placements is None:
             return self.node({"name": p.name, "mesh": self.mesh(
-                p.name, geometry, self.material(p.material, double_sided))})
+                p.name, geometry, self.material(p.material, double_sided, thickness=thick))})
         mats = matrix_to_frame(p.placements, "gltf")
         mats[:, :3, 3] *= self.scale
         t, q, sc, ok = _trs_batch(mats)
@@ -287,13 +290,14 @@ class _Writer:
             groups = _colour_groups(p.instance_colors)
         if groups is None:        # many colours: per-instance colours on GPU instancing
             if ok.all():
-                return self._gpu_node(p.name, geometry, self.material(p.material, double_sided),
+                return self._gpu_node(p.name, geometry,
+                                      self.material(p.material, double_sided, thickness=thick),
                                       t, q, sc, p.instance_colors)
             groups = [(p.instance_colors[k], np.array([k])) for k in range(len(mats))]
         meshes = np.zeros(len(mats), dtype=np.int64)
         group_meshes = []
         for rgb, idx in groups:
-            mi = self.mesh(p.name, geometry, self.material(p.material, double_sided, rgb))
+            mi = self.mesh(p.name, geometry, self.material(p.material, double_sided, rgb, thick))
             meshes[idx] = mi
             group_meshes.append(mi)
         if len(mats) == 1 and ok[0]:

@@ -16,14 +16,20 @@ def material_extensions(entry: dict, q, extensions: set) -> None:
     if q.ior is not None:
         ext["KHR_materials_ior"] = {"ior": round(float(q.ior), 6)}
     if q.attenuation is not None and q.transmission > 0:
-        distance, color = q.attenuation
-        # the thickness is the viewer's to find by ray casting; 1 marks the mesh as a volume
-        ext["KHR_materials_volume"] = {"thicknessFactor": 1.0,
+        distance, color, thick = q.attenuation
+        ext["KHR_materials_volume"] = {"thicknessFactor": thick,
                                        "attenuationDistance": round(distance, 6),
                                        "attenuationColor": [round(c, 6) for c in color]}
     if not ext:
         entry.pop("extensions")
     extensions.update(ext)
+
+
+def thickness(vertices) -> float:
+    """KHR_materials_volume's thickness of a mesh (in its own units): the smallest side of
+    its bounding box, the distance light travels through a convex solid at most."""
+    v = np.asarray(vertices, dtype=float)
+    return float((v.max(axis=0) - v.min(axis=0)).min()) if len(v) else 0.0
 
 
 def directional(li: ir.Light):

@@ -220,7 +220,7 @@ class PovLooks:
             if v is None or (np.ndim(v) == 0 and k in base and _same(base[k], v)):
                 continue
             if k == "metallic":
-                if isinstance(v, bool) or v is True:
+                if isinstance(v, bool):
                     items.append("metallic" if v else "metallic 0")
                 else:
                     items.append(f"metallic {_num(v)}")

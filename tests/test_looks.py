@@ -48,6 +48,15 @@ def test_every_finish_keyword_is_written_as_povray_has_it():
     assert "finish {  }" in sphere_with("{finish: {conserve_energy: false}}")
 
 
+def test_finishes_may_differ_per_instance_of_a_generator():
+    sdl = sdl_of("objects:\n  - repeat: {k: {from: 1, to: 3}}\n    sphere: {center: [k, 0, 0], "
+                 "radius: 0.3}\n    material: {pigment: Red, finish: {phong: 1, phong_size: 10*k, "
+                 "ambient: \"[k/4, 0, 0]\", reflection: {min: 0, max: k/4}}}\n")
+    for k in (1, 2, 3):
+        assert (f"finish {{ ambient rgb <{k / 4:g}, 0, 0> reflection {{ rgb <0, 0, 0>, rgb "
+                f"<{k / 4:g}, {k / 4:g}, {k / 4:g}> }} phong 1 phong_size {10 * k} }}") in sdl
+
+
 def test_filter_and_transmit_in_colour_slots_and_interiors():
     sdl = sphere_with("{pigment: {color: Red, filter: 0.5, transmit: 0.25}, "
                       "interior: {ior: 1.33, caustics: 0.5, dispersion: 1.01, "
@@ -184,6 +193,7 @@ def test_gltf_materials_map_finishes_transmission_ior_and_volume():
     assert ext["KHR_materials_ior"] == {"ior": 1.5}
     assert ext["KHR_materials_volume"]["attenuationDistance"] == 1.5
     assert ext["KHR_materials_volume"]["attenuationColor"] == [0.2, 0.8, 0.5]
+    assert ext["KHR_materials_volume"]["thicknessFactor"] == pytest.approx(1.6, abs=0.01)   # its diameter
     assert glass["pbrMetallicRoughness"]["metallicFactor"] == 0   # a Fresnel reflection: dielectric
     assert {"KHR_materials_transmission", "KHR_materials_ior",
             "KHR_materials_volume"} <= set(doc["extensionsUsed"])

@@ -8,6 +8,7 @@ from .. import ir
 from .. import materials as lib
 from ..diagnostics import ExpandError, did_you_mean
 from ..expr_sdl import DEFAULT_IMAGE, to_sdl, uses_image_size
+from .values import NeedsLoop
 
 
 class Looks:
@@ -56,14 +57,23 @@ class Looks:
         return f
 
     def _number_or_color(self, v, path, env):
-        """A finish value that is a number (may differ per instance) or a colour."""
+        """A finish value that is a number (may differ per instance) or a colour (the
+        same for every instance)."""
         if isinstance(v, (list, dict)) or (isinstance(v, str) and v in lib.COLORS):
-            return self.color(v, path, env)
+            return self._one_color(self.color(v, path, env), path, env)
         if isinstance(v, str):
             r = self.value(v, path, env, colors=True)
             if r.vec:
-                return ir.Color(r.a)
+                return self._one_color(ir.Color(r.a), path, env)
         return self.per_instance(v, path, env)
+
+    def _one_color(self, c: ir.Color, path, env) -> ir.Color:
+        if np.ndim(c.rgb) > 1 or np.ndim(c.filter) or np.ndim(c.transmit):
+            if env.n is not None:
+                raise NeedsLoop   # expanded member by member instead
+            raise ExpandError("this colour cannot differ per instance of a generator",
+                              self.span(path))
+        return c
 
     def _reflection(self, v, path, env):
         if not isinstance(v, dict):
@@ -106,7 +116,8 @@ class Looks:
             out.dispersion_samples = self._whole_count(v["dispersion_samples"],
                                                  path + ("dispersion_samples",), env, 2)
         if "fade_color" in v:
-            out.fade_color = self.color(v["fade_color"], path + ("fade_color",), env)
+            out.fade_color = self._one_color(self.color(v["fade_color"], path + ("fade_color",),
+                                                        env), path + ("fade_color",), env)
         media = v.get("media", [])
         if isinstance(media, dict):
             out.media = [self._media(media, path + ("media",), env)]
