@@ -51,9 +51,11 @@ def test_the_scan_tells_features_apart():
     found = scan("fog { distance 2 octaves 5 } sphere {0,1 finish { phong 1 phong_size 40 }}")
     assert "fog: octaves/omega/lambda" in found
     assert "pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)" not in found
-    assert found["finish: phong_size"] == "12.1"
+    assert found["finish: phong_size"] is None      # gencompile has it
+    assert scan("sphere {0,1 finish { subsurface { translucency 0.5 } }}")[
+        "finish: subsurface"] == "12.1"
     found = scan("camera { right x*image_width/image_height } #declare A = image_width;")
-    assert found["camera: right from the image's aspect (image_width/image_height)"] == "12.7"
+    assert found["camera: right from the image's aspect (image_width/image_height)"] is None
     assert "image_width/image_height in expressions" in found
     assert "image_width/image_height in expressions" not in scan(
         "camera { right -x*image_width/image_height }")

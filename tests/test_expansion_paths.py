@@ -76,7 +76,8 @@ def leaves(nodes) -> list:
         else:
             fields = tuple((name, _round(_at(value, k, SCALAR_FIELDS.get(name, 1))))
                            for name, value in sorted(vars(n).items()) if name not in
-                           ("span", "material", "transforms", "name", "hollow", "no_shadow"))
+                           ("span", "material", "transforms", "name", "hollow", "no_shadow",
+                                "photons"))
             out.append((type(n).__name__, fields, _round(world), _material(own, k), flags, chain))
 
     for n in nodes:
