@@ -255,6 +255,9 @@ class PovLooks:
         for k, v in p.items():
             if k == "target" and v is not False:
                 items.append("target" if v is True else f"target {_num(v)}")
+            elif k == "area_light":   # a light's: a flag without on/off
+                if v:
+                    items.append("area_light")
             elif k != "target":
                 items.append(f"{k} {'on' if v else 'off'}")
         return f"photons {{ {' '.join(items)} }}"

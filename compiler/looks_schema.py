@@ -146,9 +146,9 @@ PHOTONS = _obj({"spacing": N, "count": N, "gather": {"type": "array", "items": N
 
 
 OBJECT_PHOTONS = _obj({"target": {"anyOf": [B, N]}, "refraction": B, "reflection": B,
-                       "collect": B, "pass_through": B, "split_union": B},
+                       "collect": B, "pass_through": B},
                       title="photons of an object (target, refraction, reflection, collect, "
-                            "pass_through, split_union)")
+                            "pass_through)")
 
 
 def apply(doc: dict, defs_before: dict, defs_after: dict, modifiers: dict) -> None:

@@ -170,6 +170,21 @@ def test_environment_sky_sphere_fogs_rainbow_and_settings():
             "  arc_angle 120\n  falloff_angle 30\n") in sdl
 
 
+@needs_povray
+def test_povray_parses_the_sdl_of_every_looks_keyword(tmp_path):
+    # One scene with every key of finishes, interiors, media, lights, cameras, the
+    # environment and settings: POV-Ray must parse it and render without a parse error
+    # (it rejected `conserve_energy off`, a light's `area_light on` and `split_union`).
+    import subprocess
+    pov = tmp_path / "every.pov"
+    gencompile.compile_to_file(os.path.join(ROOT, "tests", "looks", "every_keyword.yaml"), str(pov))
+    r = subprocess.run(["povray", f"+I{pov}", f"+O{tmp_path / 'every.png'}", "+W16", "+H12",
+                        "-D", "+WT1"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0 and "Parse Error" not in r.stderr, r.stderr[-2000:]
+    assert "Parse Warning" not in r.stderr.replace(
+        "Parse Warning: 'max_intersections' is no longer needed", "")
+
+
 # ---------------------------------------------------------------- glTF
 
 
