@@ -100,10 +100,12 @@ def printable_arrays(solid, options: dict, result: Result) -> tuple:
     return v[used], f
 
 
-def parts(scene, options, result: Result):
-    """The display parts; their warnings go to `result`."""
+def parts(scene, options, result: Result, instanced: bool = True):
+    """The display parts; their warnings go to `result`. `instanced`: the file shares a
+    template mesh among its instances (glTF), so the triangle budget counts it once
+    (OBJ writes each out)."""
     ev = display_parts(scene, quality(options), options.get("strict", False), progress(options),
-                       options.get("only"), options.get("max_triangles"))
+                       options.get("only"), options.get("max_triangles"), instanced)
     result.warnings.extend(ev.warnings)
     return ev.parts
 
@@ -146,7 +148,14 @@ def placed_bounds(parts) -> tuple | None:
 
 
 def _placed_boxes(p):
-    """(low, high) (N, 3) corners of the box around each placement of part p."""
+    """(low, high) (N, 3) corners of the box around each placement of part p (kept on
+    the part: the bounds and the camera test both ask)."""
+    if getattr(p, "_placed_boxes", None) is None:
+        p._placed_boxes = _boxes(p)
+    return p._placed_boxes
+
+
+def _boxes(p):
     lo, hi = p.vertices.min(axis=0), p.vertices.max(axis=0)
     c, h = (lo + hi) / 2, (hi - lo) / 2
     m = p.placements

@@ -31,7 +31,8 @@ def emit(scene, options: dict | None = None, result=None) -> dict:
         raise BackendError(f"the OBJ names its MTL file in an 'mtllib' line, which cannot hold "
                            f"'{stem}.mtl': choose an output file name without spaces, '#' or "
                            "control characters")
-    parts = _meshio.parts(scene, options, _meshio.result_of(result))
+    parts = _meshio.parts(scene, options, _meshio.result_of(result),
+                          instanced=False)   # instances written out
     materials: dict = {}
     obj = [f"# gencompile from {obj_comment(source_name(scene.source_file))}\n",
            f"mtllib {obj_token(stem)}.mtl\n"]

@@ -199,7 +199,8 @@ def test_gltf_materials_map_finishes_transmission_ior_and_volume():
     plastic = next(m for m in mats if m["pbrMetallicRoughness"]["baseColorFactor"][:3] == [0.85, 0.15, 0.1])
     assert plastic["pbrMetallicRoughness"]["roughnessFactor"] == pytest.approx(math.sqrt(2 / 62), abs=1e-6)
     metal = next(m for m in mats if m["pbrMetallicRoughness"]["baseColorFactor"][:3] == [0.9, 0.7, 0.3])
-    assert metal["pbrMetallicRoughness"]["metallicFactor"] == pytest.approx(0.8)
+    share = (1.6 / 3) / (1.6 / 3 + 0.3 * 3 / (3 + 2))   # reflection's max over it + d'
+    assert metal["pbrMetallicRoughness"]["metallicFactor"] == pytest.approx(0.8 * share, abs=1e-6)
     glow = next(m for m in mats if m["pbrMetallicRoughness"]["baseColorFactor"][:3] == [1, 0.85, 0.4])
     assert glow["emissiveFactor"] == pytest.approx([0.5, 0.2975, 0.04])
     glass = next(m for m in mats if "KHR_materials_transmission" in m.get("extensions", {}))
