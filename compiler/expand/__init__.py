@@ -16,6 +16,7 @@ from __future__ import annotations
 from ..expr import CONSTANTS
 from ..limits import Limits
 from ..loader import Document
+from ..transform_bounds import check_scene_transforms
 from .appearance import Appearance
 from .generators import Generators
 from .looks import Looks
@@ -55,4 +56,7 @@ def expand(doc: Document, overrides: dict | None = None, limits: Limits = Limits
 
     vectorise=False expands every generator member by member (the fallback path).
     """
-    return Expander(doc, overrides, limits, vectorise).scene()
+    expander = Expander(doc, overrides, limits, vectorise)
+    scene = expander.scene()
+    check_scene_transforms(scene, expander.span)
+    return scene

@@ -104,7 +104,8 @@ class Objects:
             node = p.node
             if own:
                 node.transforms = node.transforms + [
-                    ir.Transform(t.op, gather(t.value, p.origin, 2 if t.op == "matrix" else 1))
+                    ir.Transform(t.op, gather(t.value, p.origin, 2 if t.op == "matrix" else 1),
+                                 t.path)
                     for t in own]
             if mat is not None and node.material is None:   # an object's own material wins
                 node.material = gather_material(mat, p.origin)
