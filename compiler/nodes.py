@@ -17,3 +17,5 @@ class Node:
     no_shadow: bool = False
     photons: dict | None = None           # per-object photons: target, refraction, ...
     name: str | None = None
+    clipped_by: list | None = None        # objects whose common inside keeps this one's
+    bounded_by: list | None = None        # objects that bound it (POV-Ray: a speed hint)

@@ -77,7 +77,7 @@ def leaves(nodes) -> list:
             fields = tuple((name, _round(_at(value, k, SCALAR_FIELDS.get(name, 1))))
                            for name, value in sorted(vars(n).items()) if name not in
                            ("span", "material", "transforms", "name", "hollow", "no_shadow",
-                                "photons"))
+                            "clipped_by", "bounded_by", "photons"))
             out.append((type(n).__name__, fields, _round(world), _material(own, k), flags, chain))
 
     for n in nodes:

@@ -232,6 +232,22 @@ CASES = {
     "sky_sphere_bad_pigment": "environment:\n  sky_sphere: {pigment: {pattern: bozo}}\nobjects: []\n",
     "photons_spacing_and_count": "settings:\n  photons: {spacing: 0.1, count: 1000}\nobjects: []\n",
     "rainbow_zero_width": "environment:\n  rainbow: {direction: z, angle: 42, width: 0, distance: 100, color_map: [[0, Red], [1, Blue]]}\nobjects: []\n",
+    # --- hull, minkowski, clipped_by, isosurface, blob
+    "hull_empty": obj("  - hull: []\n"),
+    "clipped_by_not_object": obj("  - sphere: {radius: 1}\n    clipped_by: 3\n"),
+    "isosurface_unknown_name": obj("  - isosurface: {function: 'x*x + y*y + zz - 1'}\n"),
+    "isosurface_vector_function": obj("  - isosurface: {function: 'vlength([x, y, z]) - 1'}\n"),
+    "isosurface_rand": obj("  - isosurface: {function: 'x + rand(y)'}\n"),
+    "isosurface_python": obj("  - isosurface: {function: '__import__(\"os\").system(\"id\")'}\n"),
+    "isosurface_container_cylinder": obj("  - isosurface:\n      function: x\n"
+                                         "      contained_by: {cylinder: {base: 0, cap: 1, radius: 1}}\n"),
+    "isosurface_missing_function": obj("  - isosurface: {threshold: 1}\n"),
+    "blob_cylinder_same_ends": obj("  - blob:\n      components:\n"
+                                   "        - cylinder: {base: 1, cap: 1, radius: 1}\n"),
+    "blob_unknown_component": obj("  - blob:\n      components:\n"
+                                  "        - box: {corner1: 0, corner2: 1}\n"),
+    "blob_negative_radius": obj("  - blob:\n      components:\n"
+                                "        - sphere: {radius: -2, strength: 1}\n"),
 }
 
 
