@@ -1,112 +1,106 @@
-#!/usr/bin/env python3
-"""Breadth features (issue 11) against their goals, measured side by side in one run.
+"""Section 8: the breadth shapes (issue 11) against OpenSCAD, in one run.
 
-    .venv/bin/python bench/breadth.py [--repeat 3] [--only NAME]
+    .venv/bin/python bench/run.py --only breadth [--repeat 3]
 
-A table of rows (ROWS): each names a gencompile scene, how it is exported, and either a
-baseline (OpenSCAD exporting the same model at the same $fn: the time ratio and the
-volume difference) or an exact volume (the relative error) and a time budget. Times are
-wall clock, process start to file written, the best of --repeat runs. Nothing here is
-a pass/fail test: the numbers are for reading (README, "Speed").
+Each row is one of OpenSCAD's own examples (the copy in tests/corpus/, beside its
+gencompile translation): OpenSCAD 2021 exports it to STL at `$fn = N`, gencompile at
+`--segments N`, both timed from process start to the file written, as wall-clock and as
+CPU seconds (user + system of the process: the fairer figure on a shared machine), the
+best of --repeat runs (OpenSCAD's once, it is the slow one); the ratios are gencompile's
+over OpenSCAD's (goal: <= 0.1, i.e. 10x faster), with the two volumes (goal: within
+0.5%).
+
+Rows without an OpenSCAD original compare the volume with an exact value instead, and
+give the time alone (an isosurface: under 2 s at 1% error).
+
+Engineers adding shapes add rows to ROWS (paths relative to the repository).
 """
 from __future__ import annotations
 
-import argparse
 import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
 import time
-from dataclasses import dataclass, field
+from typing import NamedTuple
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CORPUS = os.path.join(ROOT, "tests", "corpus", "openscad")
-HERE = os.path.join(ROOT, "bench", "breadth")
+from mesh import GENCOMPILE, ROOT, volume_of
 
+CORPUS = "tests/corpus/openscad"
 
-@dataclass
-class Row:
-    name: str
-    yaml: str                      # the gencompile scene
-    segments: int
-    options: list = field(default_factory=list)
-    scad: str | None = None        # baseline: OpenSCAD on this file at $fn = segments
-    exact_volume: float | None = None
-    goal: str = ""                 # what the row must show
+class Row(NamedTuple):
+    label: str
+    scad: str | None          # OpenSCAD's original (the baseline), or None
+    yaml: str                 # the gencompile translation
+    segments: int             # $fn / --segments
+    options: tuple = ()       # more gencompile options
+    exact_volume: float | None = None   # without an original: the exact volume
 
 
+HERE = "bench/breadth"
 ROWS = [
-    Row("isosurface torus (R 1, r 0.25, a distance function) to STL at 1% volume error",
-        os.path.join(HERE, "iso_torus.yaml"), 40, exact_volume=2 * math.pi ** 2 * 0.25 ** 2,
-        goal="< 2 s, error < 1%"),
-    Row("OpenSCAD's Old/example006 (hull of spheres, minus 21 spheres) to STL",
-        os.path.join(CORPUS, "Old", "example006.yaml"), 16, ["--openscad-spheres"],
-        scad=os.path.join(CORPUS, "Old", "example006.scad"), goal="ratio <= 0.1, volume 0.5%"),
-    Row("OpenSCAD's Advanced/animation (the arm: hulls of two spheres) at its own $fn",
-        os.path.join(CORPUS, "Advanced", "animation.yaml"), 30, ["--openscad-spheres"],
-        scad=os.path.join(CORPUS, "Advanced", "animation.scad"), goal="ratio <= 0.1, volume 0.5%"),
-    Row("a plate with rounded edges: minkowski(cube, sphere) to STL",
-        os.path.join(HERE, "minkowski_plate.yaml"), 64, ["--openscad-spheres"],
-        scad=os.path.join(HERE, "minkowski_plate.scad"), goal="ratio <= 0.1, volume 0.5%"),
-    Row("a square frame (not convex) with rounded edges: minkowski(difference, sphere)",
-        os.path.join(HERE, "minkowski_frame.yaml"), 32, ["--openscad-spheres"],
-        scad=os.path.join(HERE, "minkowski_frame.scad"), goal="ratio <= 0.1, volume 0.5%"),
+    Row("linear_extrude (Basics)", f"{CORPUS}/Basics/linear_extrude.scad",
+        f"{CORPUS}/Basics/linear_extrude.yaml", 64),
+    Row("linear_extrude (Basics), $fn 256", f"{CORPUS}/Basics/linear_extrude.scad",
+        f"{CORPUS}/Basics/linear_extrude.yaml", 256),
+    Row("offset + linear_extrude (Advanced)", f"{CORPUS}/Advanced/offset.scad",
+        f"{CORPUS}/Advanced/offset.yaml", 64),
+    Row("example017: 2D CSG, linear_extrude", f"{CORPUS}/Old/example017.scad",
+        f"{CORPUS}/Old/example017.yaml", 64),
+    Row("example017, $fn 128", f"{CORPUS}/Old/example017.scad",
+        f"{CORPUS}/Old/example017.yaml", 128),
+    Row("twist, scale, offset, part turns (tests/scad/sweeps.scad)", "tests/scad/sweeps.scad",
+        "tests/scad/sweeps.yaml", 96),
+    Row("example006: hull of spheres minus 21 spheres", f"{CORPUS}/Old/example006.scad",
+        f"{CORPUS}/Old/example006.yaml", 16, ("--openscad-spheres",)),
+    Row("animation (Advanced): hulls of two spheres", f"{CORPUS}/Advanced/animation.scad",
+        f"{CORPUS}/Advanced/animation.yaml", 30, ("--openscad-spheres",)),
+    Row("minkowski(cube, sphere): a plate with rounded edges", f"{HERE}/minkowski_plate.scad",
+        f"{HERE}/minkowski_plate.yaml", 64, ("--openscad-spheres",)),
+    Row("minkowski of a non-convex frame and a sphere", f"{HERE}/minkowski_frame.scad",
+        f"{HERE}/minkowski_frame.yaml", 32, ("--openscad-spheres",)),
+    Row("isosurface torus (R 1, r 0.25) vs its exact volume", None, f"{HERE}/iso_torus.yaml",
+        40, exact_volume=2 * math.pi ** 2 * 0.25 ** 2),
 ]
 
 
-def timed(cmd) -> float:
-    t0 = time.perf_counter()
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"failed: {' '.join(cmd)}\n{r.stderr[-2000:]}")
-    return time.perf_counter() - t0
+def timed(cmd, repeat: int) -> tuple:
+    """(best wall seconds, best CPU seconds) of `repeat` runs of cmd in the repository."""
+    wall, cpu = float("inf"), float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        err = p.stderr.read()
+        _, status, usage = os.wait4(p.pid, 0)
+        if os.waitstatus_to_exitcode(status) != 0:
+            sys.exit(f"failed: {' '.join(cmd)}\n{err.decode(errors='replace')[-2000:]}")
+        wall = min(wall, time.perf_counter() - t0)
+        cpu = min(cpu, usage.ru_utime + usage.ru_stime)
+    return wall, cpu
 
 
-def best(cmd, repeat: int) -> float:
-    return min(timed(cmd) for _ in range(repeat))
-
-
-def volume(stl: str) -> float:
-    import trimesh
-    return float(trimesh.load(stl).volume)
-
-
-def measure(row: Row, repeat: int, work: str) -> dict:
-    ours = os.path.join(work, "ours.stl")
-    cmd = [sys.executable, "-m", "gencompile.cli", row.yaml, "-t", "stl", "--segments",
-           str(row.segments), *row.options, "-o", ours]
-    out = {"row": row, "ours": best(cmd, repeat)}
-    v = volume(ours)
-    if row.scad is not None:
-        theirs = os.path.join(work, "theirs.stl")
-        out["theirs"] = best(["openscad", "-D", f"$fn={row.segments}", "-o", theirs, row.scad],
-                             repeat)
-        out["error"] = v / volume(theirs) - 1
-    else:
-        out["error"] = v / row.exact_volume - 1
-    return out
-
-
-def main(argv=None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--only", help="run the rows whose name contains this")
-    a = ap.parse_args(argv)
-    print("| what | segments | gencompile | baseline | ratio | volume | goal |")
-    print("|---|---|---|---|---|---|---|")
-    with tempfile.TemporaryDirectory() as work:
-        for row in ROWS:
-            if a.only and a.only not in row.name:
-                continue
-            m = measure(row, a.repeat, work)
-            theirs = m.get("theirs")
-            base = f"{theirs:.2f} s (OpenSCAD)" if theirs else ""
-            ratio = f"{m['ours'] / theirs:.2f}" if theirs else ""
-            what = "vs OpenSCAD's" if theirs else "vs exact"
-            print(f"| {row.name} | {row.segments} | {m['ours']:.2f} s | {base} | {ratio} | "
-                  f"{m['error'] * 100:+.3f}% {what} | {row.goal} |", flush=True)
-
-
-if __name__ == "__main__":
-    main()
+def main(repeat: int = 3) -> None:
+    print("8. breadth shapes to STL: gencompile vs OpenSCAD 2021.01 at the same $fn/--segments")
+    if not shutil.which("openscad"):
+        print("   (OpenSCAD not installed: `make test-tools` installs it)")
+        return
+    tmp = tempfile.mkdtemp(prefix="gencompile-breadth-")
+    print(f"   {'what':56s} {'N':>4s} {'gencompile':>15s} {'OpenSCAD':>15s} "
+          f"{'ratio':>11s} {'volume diff':>11s}")
+    print(f"   {'':56s} {'':4s} {'wall / CPU s':>15s} {'wall / CPU s':>15s} {'wall / CPU':>11s}")
+    for row in ROWS:
+        theirs, ours = os.path.join(tmp, "theirs.stl"), os.path.join(tmp, "ours.stl")
+        n = row.segments
+        g, gc = timed([GENCOMPILE, row.yaml, "-t", "stl", "--segments", str(n), *row.options,
+                       "-o", ours], repeat)
+        vg = volume_of(ours)
+        if row.scad is None:
+            print(f"   {row.label:56s} {n:4d} {g:7.2f} /{gc:6.2f} {'':>15s} {'':>11s} "
+                  f"{(vg / row.exact_volume - 1) * 100:+10.4f}% (vs exact)")
+            continue
+        o, oc = timed(["openscad", "-D", f"$fn={n}", "-o", theirs, row.scad], 1)
+        vo = volume_of(theirs)
+        print(f"   {row.label:56s} {n:4d} {g:7.2f} /{gc:6.2f} {o:7.2f} /{oc:6.2f} "
+              f"{g / o:5.3f}/{gc / oc:5.3f} {(vg - vo) / vo * 100:+10.4f}%")

@@ -56,9 +56,9 @@ POVRAY_FEATURES = [
     Feature("shape: height_field", "11.3", shape("height_field")),
     Feature("shape: isosurface", None, shape("isosurface")),
     Feature("shape: julia_fractal", "11", shape("julia_fractal")),
-    Feature("shape: lathe", "11.1", shape("lathe")),
-    Feature("shape: sor", "11.1", shape("sor")),
-    Feature("shape: prism", "11.1", shape("prism")),
+    Feature("shape: lathe", None, shape("lathe")),
+    Feature("shape: sor", None, shape("sor")),
+    Feature("shape: prism", None, shape("prism")),
     Feature("shape: mesh/mesh2/triangle", "11.3", shape("mesh", "mesh2", "triangle",
                                                     "smooth_triangle")),
     Feature("shape: parametric", "11", shape("parametric")),
@@ -173,18 +173,18 @@ def _call(*names) -> str:
 
 
 OPENSCAD_FEATURES = [
-    Feature("2D: polygon", "11.1", _call("polygon")),
-    Feature("2D: circle/square", "11.1", _call("circle", "square")),
-    Feature("2D: offset", "11.1", _call("offset")),
+    Feature("2D: polygon", None, _call("polygon")),
+    Feature("2D: circle/square", None, _call("circle", "square")),
+    Feature("2D: offset", None, _call("offset")),
     Feature("text", "11.2", _call("text")),
     Feature("import (STL/DXF/...)", "11.3", _call("import", "dxf_dim", "dxf_cross")),
     Feature("surface (height field)", "11.3", _call("surface")),
     Feature("polyhedron", "11.3", _call("polyhedron")),
-    Feature("linear_extrude", "11.1", _call("linear_extrude")),
-    Feature("rotate_extrude", "11.1", _call("rotate_extrude")),
+    Feature("linear_extrude", None, _call("linear_extrude")),
+    Feature("rotate_extrude", None, _call("rotate_extrude")),
     Feature("hull", None, _call("hull")),
     Feature("minkowski", None, _call("minkowski")),
-    Feature("projection", "11.4", _call("projection")),
+    Feature("projection", None, _call("projection")),
     Feature("resize", "11.4", _call("resize")),
     Feature("user functions", "12.8", r"\bfunction\s+\w+\s*\("),
     Feature("list comprehensions", "12.9", r"\[\s*(?:for|let|each)\b"),
@@ -347,8 +347,9 @@ REVIEW: dict = {
         "projections of the result"},
     "openscad/Advanced/assert.scad": {"note": "size() is a user function around assert(); "
         "the asserts themselves have no geometry"},
-    "openscad/Advanced/offset.scad": {"note": "offset of 2D shapes, scaled linear_extrude; "
-        "the % (background) objects are not part of the export"},
+    "openscad/Advanced/offset.scad": {"drop": ["children()"], "note": "offset of 2D "
+        "shapes, scaled linear_extrude; the % (background) objects are not part of the "
+        "export; module outline() and its children() are used once and written out"},
     "openscad/Advanced/surface_image.scad": {"note": "projection(cut) slices of a "
         "surface() of a shipped PNG, extruded"},
     "openscad/Basics/CSG.scad": {"note": "cube/sphere union, intersection, difference; "
@@ -376,8 +377,10 @@ REVIEW: dict = {
         "note": "one polyhedron; its point and face lists are the polyhedron's arguments"},
     "openscad/Old/example016.scad": {"note": "a block minus four rotated copies of a part "
         "that subtracts an imported STL"},
-    "openscad/Old/example017.scad": {"note": "2D profiles, rotate_extrude and lists of "
-        "points"},
+    "openscad/Old/example017.scad": {"drop": ["lists: indexing, list literals, is_list"],
+        "note": "2D profiles and linear_extrude; its default mode (assembled) needs no "
+        "list values: polygon points are literal, `for (alpha = [0, 120, 240])` a repeat "
+        "over a list; the rotate_extrude'd bottle is a % background object"},
     "openscad/Old/example019.scad": {"note": "lookup() in a user function sets cylinder "
         "heights"},
     "openscad/Old/example022.scad": {"note": "roundedBox indexes a list of rotations and "
