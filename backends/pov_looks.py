@@ -203,21 +203,15 @@ class PovLooks:
     # ------------------------------------------------------------ finishes, interiors
 
     def finish(self, f: ir.Finish, default: bool = False) -> str:
-        items = []
-        if f.library is not None:
-            self.includes.add(lib.FINISH_INCLUDE[f.library])
-            items.append(f.library)
-            base = lib.METAL_FINISHES[f.library]
-        else:
-            base = {}
-        needs_full = not default and self.scene.default_finish is not None and f.library is None
+        items = []   # library finishes are written by value (their data: compiler/library)
+        needs_full = not default and self.scene.default_finish is not None
         for k in ir.Finish.FIELDS:
             v = getattr(f, k)
             # where a scene-wide default finish is active, POV-Ray's own defaults are
             # written out, so that an explicit finish means exactly what it says
             if v is None and needs_full and k in lib.POV_DEFAULT_FINISH:
                 v = lib.POV_DEFAULT_FINISH[k]
-            if v is None or (np.ndim(v) == 0 and k in base and _same(base[k], v)):
+            if v is None:
                 continue
             if k == "metallic":
                 if isinstance(v, bool):
@@ -237,6 +231,7 @@ class PovLooks:
                 items.append(f"{k} {self.color(v)}")
             else:   # one value, or a column of per-instance values inside instances()
                 items.append(f"{k} {self.scalar(v)}")
+        items.extend(f.sdl_extra)
         return f"finish {{ {' '.join(items)} }}"
 
     def reflection(self, r: ir.Reflection) -> str:
@@ -297,9 +292,3 @@ class PovLooks:
         items.extend(self.transform(t) for t in m.transforms)
         return f"media {{ {' '.join(items)} }}"
 
-
-def _same(a, b) -> bool:
-    try:
-        return bool(a == b)
-    except (TypeError, ValueError):
-        return False

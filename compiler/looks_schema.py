@@ -160,8 +160,6 @@ def apply(doc: dict, defs_before: dict, defs_after: dict, modifiers: dict) -> No
     defs_before["finish"] = FINISH
     defs_before["media"] = MEDIA
     defs_before["interior"] = INTERIOR
-    mat = defs_before["material"]["anyOf"][2]["properties"]
-    mat["interior"] = {"$ref": "#/$defs/interior"}
     defs_after["camera"] = CAMERA
     defs_after["light"] = LIGHT
     props = doc["properties"]
@@ -176,3 +174,8 @@ def apply(doc: dict, defs_before: dict, defs_after: dict, modifiers: dict) -> No
     rad = settings["radiosity"]["anyOf"][1]["properties"]
     for k in ("normal", "media", "always_sample"):
         rad[k] = B
+
+
+def apply_to_material(defs: dict) -> None:
+    """A material mapping's `interior` (after the patterns' material schema is in)."""
+    defs["material"]["anyOf"][2]["properties"]["interior"] = {"$ref": "#/$defs/interior"}

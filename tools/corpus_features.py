@@ -4,7 +4,7 @@ made by reading the sampled scenes.
 A feature's `issue` is None when gencompile's language has it today (README's tour and
 schemas/scene.schema.json), else where it is asked for: "11.N" / "12.N" (item N of issue 11,
 geometry, or 12, appearance, camera and language), "11" / "12" (in that issue's scope but in
-none of its items), "9.16" (a defect of issue 9 that makes the feature fail today), or
+none of its items), or
 "none" (asked for by no issue).
 """
 from __future__ import annotations
@@ -17,7 +17,7 @@ from dataclasses import dataclass
 @dataclass(frozen=True)
 class Feature:
     name: str
-    issue: str | None             # None, "11.N", "12.N", "11", "12", "9.16" or "none"
+    issue: str | None             # None, "11.N", "12.N", "11", "12" or "none"
     pattern: str                  # a regular expression
     inside: str | None = None     # only within `inside { ... }` blocks
     unless: str | None = None     # text matching this is removed first
@@ -27,6 +27,15 @@ class Feature:
             text = re.sub(self.unless, " ", text)
         bodies = [text] if self.inside is None else blocks(text, self.inside)
         return any(re.search(self.pattern, b) for b in bodies)
+
+
+def _registry_patterns() -> set:
+    """The patterns of gencompile's registry (compiler/patterns.py)."""
+    try:
+        from gencompile import patterns
+    except ImportError:          # run with the project's .venv/bin/python
+        raise SystemExit("corpus_sample: run it with the project's .venv/bin/python")
+    return set(patterns.PATTERNS)
 
 
 def words(*names) -> str:
@@ -87,21 +96,20 @@ POVRAY_FEATURES = [
             r"\binterior\s*\{|\bior\b|\bcaustics\b|\bdispersion\b"),
     Feature("media", None, shape("media")),   # density patterns: the pigments'
     # --- patterns and maps (item 3)
-    *[Feature(f"pattern: {p}", "12.3", words(p), inside=b)
-      for p in OTHER_PATTERNS for b in PATTERN_BLOCKS],
-    *[Feature("pattern: gradient x/y/z (SDL gencompile writes is rejected today)", "9.16",
-              r"\bgradient\s+[xyz]\b", inside=b) for b in PATTERN_BLOCKS],
-    Feature("pattern: gradient <vector>", "12.3", r"\bgradient\s+(?![xyz]\b)", inside="pigment"),
-    Feature("pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)", "12.3",
+    *[Feature(f"pattern: {p}", None if p in _registry_patterns() else "12.3", words(p),
+              inside=b) for p in OTHER_PATTERNS for b in PATTERN_BLOCKS],
+    Feature("pattern: gradient <vector>", None, r"\bgradient\s+(?![xyz]\b)", inside="pigment"),
+    Feature("pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)", None,
             words("octaves", "omega", "lambda", "frequency", "phase", "warp", "ramp_wave",
                   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave", "poly_wave"),
             unless=r"\bfog\s*\{[^{}]*\}"),                # a fog's own (counted as fog's)
-    Feature("maps (pigment_map, normal_map, texture_map, material_map, slope_map)", "12.3",
-            words("pigment_map", "normal_map", "texture_map", "material_map", "slope_map",
-                  "density_map")),
+    Feature("maps (pigment_map, normal_map, texture_map)", None,
+            words("pigment_map", "normal_map", "texture_map")),
+    Feature("maps (material_map, slope_map, density_map)", "12.3",
+            words("material_map", "slope_map", "density_map")),
     Feature("image_map/bump_map/uv_mapping", "12.3", words("image_map", "bump_map", "uv_mapping",
                                                        "uv_vectors")),
-    Feature("normal: turbulence/bump_size/other pattern", "12.3",
+    Feature("normal: turbulence/bump_size/other pattern", None,
             r"\bturbulence\b|\bbump_size\b|\b(?:%s)\b" % "|".join(
                 ("agate", "granite", "marble", "wood", "bozo", "spotted", "leopard", "onion",
                  "checker", "gradient", "quilted", "crackle", "hexagon", "brick", "radial",
@@ -151,8 +159,8 @@ POVRAY_FEATURES = [
             words("no_image", "no_reflection", "double_illuminate")),
     Feature("#default texture/pigment/normal", "12",
             r"(?:#|\b)default\s*\{\s*(?:texture|pigment|normal)"),
-    Feature("layered textures", "12.3", r"\btexture\s*\{%s\}\s*texture\s*\{" % NESTED),
-    Feature("texture patterns (checker texture ...)", "12.3", r"\b(?:checker|hexagon|brick)\s+texture\b"),
+    Feature("layered textures", None, r"\btexture\s*\{%s\}\s*texture\s*\{" % NESTED),
+    Feature("texture patterns (checker texture ...)", None, r"\b(?:checker|hexagon|brick)\s+texture\b"),
     # --- language (items 8-11)
     Feature("user functions", "12.8", r"\bfunction\s*[\{(]"),
     Feature("arrays", "12.9", r"\barray\s*\["),
@@ -251,8 +259,12 @@ def _gencompile_library() -> set:
         from gencompile import materials
     except ImportError:          # run with the project's .venv/bin/python
         raise SystemExit("corpus_sample: run it with the project's .venv/bin/python")
+    from gencompile import library
+    data = library.data()
     return set(materials.COLORS) | set(materials.TEXTURES) | set(materials.METAL_FINISHES) \
-        | set(materials.METAL_PIGMENTS) | set(materials.RADIOSITY_PRESETS)
+        | set(materials.METAL_PIGMENTS) | set(materials.RADIOSITY_PRESETS) \
+        | set(data["textures"]) | set(data["pigments"]) | set(data["finishes"]) \
+        | set(data["colors"]) | set(data["color_maps"])
 
 
 def library_status(text: str, includes: list, include_dir: str) -> dict:
@@ -284,8 +296,8 @@ def library_status(text: str, includes: list, include_dir: str) -> dict:
 # Corrections from reading each sampled scene: features the scan finds that the scene does
 # not need ("drop"), features it misses ("add": name -> issue), and what was seen ("note").
 INVERSE = "CSG inverse"
-ASPECT_ONLY = ("`right x*image_width/image_height` renders like a translation without it at "
-               "4:3 but not at other sizes; issue 9 item 15 makes that the default")
+ASPECT_ONLY = ("`right x*image_width/image_height` is the default camera's right vector "
+               "(issue 9 item 15)")
 REVIEW: dict = {
     # ---- POV-Ray
     "povray/advanced/blocks/stackerday.pov": {"note": "stacks of blocks placed by rand() "

@@ -6,6 +6,7 @@ from dataclasses import replace
 import numpy as np
 
 from .. import ir
+from .. import library
 from .. import materials as lib
 from ..diagnostics import ExpandError, did_you_mean
 from ..expr import CONSTANTS
@@ -21,40 +22,55 @@ class Appearance:
         if isinstance(v, str):
             if v in self.mats_src:
                 return self._scene_material(v, path, env)
+            if v in library.textures():
+                return self.library_material(v, path)
             if v in lib.TEXTURES:
                 return self._library_material(v)
             if v in lib.COLORS or not v.isidentifier():
                 return ir.Material(pigment=ir.Pigment(color=self.color(v, path, env)))
-            if v in lib.METAL_FINISHES:
+            if v in library.finishes():
                 return ir.Material(finish=self._finish(v, path, env))
-            known = list(self.mats_src) + list(lib.TEXTURES) + list(lib.COLORS)
+            known = list(self.mats_src) + list(library.textures()) + list(lib.TEXTURES) \
+                + list(lib.COLORS)
             raise ExpandError(f"unknown material '{v}'{did_you_mean(v, known)}", self.span(path))
         base = v.get("base")
         if base is not None:
             if base in self.mats_src:
                 m = self._scene_material(base, path + ("base",), env)
+            elif base in library.textures():
+                m = self.library_material(base, path + ("base",))
             elif base in lib.TEXTURES:
                 m = self._library_material(base)
             else:
-                known = list(self.mats_src) + list(lib.TEXTURES)
+                known = list(self.mats_src) + list(library.textures()) + list(lib.TEXTURES)
                 raise ExpandError(f"unknown base material '{base}'{did_you_mean(base, known)}",
                                   self.span(path + ("base",)))
             m = replace(m)          # a copy with every field; the parts below replace its own
         else:
             m = ir.Material()
         over = list(m.overrides)
+        if "layers" in v or "pattern" in v or "texture_map" in v:
+            self.texture_parts(m, v, path, env)
+            return m
+        if m.layers or m.texture_map:
+            part = next((k for k in ("pigment", "finish", "normal") if k in v), None)
+            if part is not None:
+                raise ExpandError(f"'{base}' is a layered or texture_map material: it takes "
+                                  f"no {part} on top", self.span(path + (part,), key=True))
         if "pigment" in v:
-            m.pigment = self._pigment(v["pigment"], path + ("pigment",), env)
+            m.pigment = self.pigment_of(v["pigment"], path + ("pigment",), env)
             over.append("pigment")
         if "finish" in v:
             m.finish = self._finish(v["finish"], path + ("finish",), env)
             over.append("finish")
             m.self_lit = bool(np.all(m.finish.ambient == 1) and np.all(m.finish.diffuse == 0))
         if "normal" in v:
-            m.normal = self._normal(v["normal"], path + ("normal",), env)
+            m.normal = self.normal_of(v["normal"], path + ("normal",), env)
             over.append("normal")
         if "interior" in v:
             m.interior = self._interior(v["interior"], path + ("interior",), env)
+        if "sdl" in v:            # library data only: an interior, as SDL
+            m.sdl_extra = tuple(v["sdl"])
         m.overrides = tuple(dict.fromkeys(over)) if m.library else ()
         return m
 
@@ -69,6 +85,20 @@ class Appearance:
         self._mat_cache[name] = m
         return m
 
+    def library_material(self, name: str, path) -> ir.Material:
+        """A texture of POV-Ray's include files, from the library data (compiler/library.py),
+        expanded like a scene material; it keeps its name."""
+        key = ("library", name)
+        if key not in self._mat_cache:
+            saved, self.in_library = getattr(self, "in_library", False), True
+            try:
+                m = self.material(library.textures()[name], path, Env(Scope(dict(CONSTANTS))))
+            finally:
+                self.in_library = saved
+            _mark_library(m, name)
+            self._mat_cache[key] = m
+        return self._mat_cache[key]
+
     def _library_material(self, name) -> ir.Material:
         t = lib.TEXTURES[name]
         pig = ir.Pigment(color=ir.Color(np.array(t["color"], dtype=float)))
@@ -82,44 +112,9 @@ class Appearance:
         return ir.Material(library=name, pigment=pig, finish=finish,
                            self_lit=bool(t.get("self_lit")))
 
-    def _pigment(self, v, path, env) -> ir.Pigment:
-        if not isinstance(v, dict) or "filter" in v or "transmit" in v:   # a colour
-            return ir.Pigment(color=self.color(v, path, env))
-        p = ir.Pigment()
-        if "color" in v:
-            p.color = self.color(v["color"], path + ("color",), env)
-        if "pattern" in v:
-            p.pattern = v["pattern"]
-            if "color_map" not in v:
-                raise ExpandError("a pattern pigment needs a color_map", self.span(path))
-            last = -np.inf
-            for i, (pos, col) in enumerate(v["color_map"]):
-                ep = path + ("color_map", i)
-                x = self.scalar(pos, ep + (0,), env)
-                if not 0 <= x <= 1 or x < last:
-                    raise ExpandError("color_map positions rise from 0 to 1", self.span(ep + (0,)))
-                last = x
-                p.color_map.append((x, self.color(col, ep + (1,), env)))
-            if p.pattern == "checker" and len(p.color_map) != 2:
-                raise ExpandError("a checker pattern takes exactly two colours",
-                                  self.span(path + ("color_map",)))
-            if p.color is None:
-                rgbs = np.array([np.broadcast_to(c.rgb, (3,)) for _, c in p.color_map])
-                p.color = ir.Color(rgbs.mean(axis=0))
-        elif "color_map" in v:
-            raise ExpandError("a color_map needs a pattern (e.g. pattern: bozo)", self.span(path))
-        if p.color is None:
-            raise ExpandError("a pigment needs a color or a pattern", self.span(path))
-        if "turbulence" in v:
-            p.turbulence = self.scalar(v["turbulence"], path + ("turbulence",), env)
-        p.transforms = self.transforms(v, path, env)
-        return p
 
-    def _normal(self, v, path, env) -> ir.Normal:
-        pats = [k for k in v if k in lib.NORMAL_PATTERNS]
-        if len(pats) != 1:
-            raise ExpandError("a normal has exactly one pattern: "
-                              + ", ".join(lib.NORMAL_PATTERNS), self.span(path))
-        k = pats[0]
-        return ir.Normal(k, self.scalar(v[k], path + (k,), env), self.transforms(v, path, env))
-
+def _mark_library(m: ir.Material, name: str) -> None:
+    """Mark a library material and every layer or map entry in it as the library's."""
+    m.library = name
+    for sub in m.layers + [e for _, e in m.texture_map]:
+        _mark_library(sub, name)

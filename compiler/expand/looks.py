@@ -2,13 +2,16 @@
 rainbows and global settings beyond the basics (mixed into the Expander)."""
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
-from .. import ir
+from .. import ir, library
 from .. import materials as lib
 from ..diagnostics import ExpandError, did_you_mean
+from ..expr import CONSTANTS
 from ..expr_sdl import DEFAULT_IMAGE, to_sdl, uses_image_size
-from .values import NeedsLoop
+from .values import Env, NeedsLoop, Scope
 
 
 class Looks:
@@ -20,12 +23,16 @@ class Looks:
         if isinstance(v, str):
             v = {"base": v}
         f = ir.Finish()
-        if "base" in v:
+        if "base" in v:   # a library finish (POV-Ray's include files, as data)
             name = v["base"]
-            if name not in lib.METAL_FINISHES:
-                raise ExpandError(f"unknown finish '{name}'{did_you_mean(name, lib.METAL_FINISHES)}",
+            known = library.finishes()
+            if name not in known:
+                raise ExpandError(f"unknown finish '{name}'{did_you_mean(name, known)}",
                                   self.span(path + ("base",) if len(v) > 1 else path))
-            f = ir.Finish(library=name, **lib.METAL_FINISHES[name])
+            f = replace(self._finish(known[name], path, Env(Scope(dict(CONSTANTS)))),
+                        library=name)
+        if "sdl" in v:            # library data only: keywords without a field, as SDL
+            f.sdl_extra = tuple(v["sdl"])
         for k in ("diffuse", "specular", "roughness", "brilliance", "phong", "phong_size",
                   "crand"):
             if k in v:
@@ -157,7 +164,7 @@ class Looks:
         for i, d in enumerate(dens):
             dp = path + ("density",) + ((i,) if listed else ())
             m.density.append(ir.Pigment(color=self._gray(d, dp, env))
-                             if isinstance(d, (int, float)) else self._pigment(d, dp, env))
+                             if isinstance(d, (int, float)) else self.pigment_of(d, dp, env))
         m.method = v.get("method")
         if "intervals" in v:
             m.intervals = self._whole_count(v["intervals"], path + ("intervals",), env)
@@ -229,7 +236,7 @@ class Looks:
             cam.focal_blur = self._focal_blur(c["focal_blur"], path + ("focal_blur",), env)
         cam.transforms = self.transforms(c, path, env)
         if "normal" in c:
-            cam.normal = self._normal(c["normal"], path + ("normal",), env)
+            cam.normal = self.normal_of(c["normal"], path + ("normal",), env)
         return cam
 
     def _focal_blur(self, f, path, env) -> ir.FocalBlur:
@@ -359,9 +366,9 @@ class Looks:
         pigs = body["pigment"]
         pp = path + ("pigment",) if body is s else path
         if isinstance(pigs, list) and not (len(pigs) in (3, 4, 5) and not isinstance(pigs[0], (dict, list))):
-            layers = [self._pigment(p, pp + (i,), env) for i, p in enumerate(pigs)]
+            layers = [self.pigment_of(p, pp + (i,), env) for i, p in enumerate(pigs)]
         else:
-            layers = [self._pigment(pigs, pp, env)]
+            layers = [self.pigment_of(pigs, pp, env)]
         out = ir.SkySphere(layers, span=self.span(path))
         if body is s:
             if "emission" in s:
@@ -384,7 +391,7 @@ class Looks:
         vals = {k: self.scalar(r[k], path + (k,), env) for k in ("angle", "width", "distance")}
         if vals["width"] <= 0 or vals["distance"] <= 0:
             raise ExpandError("a rainbow's width and distance must be positive", self.span(path))
-        cmap = self._pigment({"pattern": "bozo", "color_map": r["color_map"]}, path, env).color_map
+        cmap = self.pigment_of({"pattern": "bozo", "color_map": r["color_map"]}, path, env).color_map
         out = ir.Rainbow(self.vector(r["direction"], path + ("direction",), env),
                          color_map=cmap, span=self.span(path), **vals)
         for k in ("jitter", "arc_angle", "falloff_angle"):

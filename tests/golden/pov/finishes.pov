@@ -29,7 +29,7 @@ light_source {
 // objects[0] (line 18)
 plane {
   <0, 1, 0>, 0
-  pigment { checker rgb <0.75, 0.75, 0.75> rgb <0.35, 0.35, 0.4> scale <0.8, 0.8, 0.8> } finish { diffuse 0.8 reflection { rgb <0, 0, 0>, rgb <0.3, 0.3, 0.3> fresnel on } conserve_energy }
+  pigment { checker rgb <0.75, 0.75, 0.75>, rgb <0.35, 0.35, 0.4> scale <0.8, 0.8, 0.8> } finish { diffuse 0.8 reflection { rgb <0, 0, 0>, rgb <0.3, 0.3, 0.3> fresnel on } conserve_energy }
 }
 
 // objects[1] (line 22)

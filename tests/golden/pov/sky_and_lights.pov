@@ -8,7 +8,7 @@ global_settings {
 }
 sky_sphere {
   pigment { gradient y color_map { [0 rgb <0.85, 0.9, 1>] [0.3 rgb <0.35, 0.55, 0.9>] [1 rgb <0.1, 0.2, 0.6>] } }
-  pigment { bozo turbulence 0.4 color_map { [0 rgbft <1, 1, 1, 0, 0.1>] [0.5 rgbft <1, 1, 1, 0, 1>] [1 rgbft <1, 1, 1, 0, 1>] } scale <0.3, 0.06, 0.3> }
+  pigment { bozo color_map { [0 rgbft <1, 1, 1, 0, 0.1>] [0.5 rgbft <1, 1, 1, 0, 1>] [1 rgbft <1, 1, 1, 0, 1>] } turbulence 0.4 scale <0.3, 0.06, 0.3> }
 }
 fog {
   fog_type 2
