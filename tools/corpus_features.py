@@ -327,9 +327,8 @@ REVIEW: dict = {
         "note": "Turn_Me() #declares its argument anew (a macro used for its side effect on "
         "a name), which no template can do; the picture itself is three cones. "
         + ASPECT_ONLY},
-    "povray/lights/fillite.pov": {"drop": ["library data: finish.inc"], "note": "two "
-        "shadowless lights and a checker plane; finish.inc's Shiny (specular 1, roughness "
-        "0.001) is written by value, so the scene is translated (tests/corpus/)"},
+    "povray/lights/fillite.pov": {"note": "two shadowless lights and a checker plane; "
+        "finish.inc's Shiny (translated in tests/corpus/ by value)"},
     "povray/objects/blob1a.pov": {"note": "a blob of two cylinders and a negative sphere"},
     "povray/objects/csg/intee1.pov": {"drop": [INVERSE], "note": "inverse members of an "
         "intersection are a difference, but Cylinder_X/Y (shapes_old.inc) are infinite "
