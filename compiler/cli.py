@@ -17,7 +17,7 @@ from .limits import Limits
 # Every field of Limits, with the help text of its --max-* option.
 LIMIT_HELP = {
     "max_instances": "objects after expansion",
-    "max_calls": "template calls while expanding",
+    "max_calls": "template and function calls while expanding",
     "max_depth": "nesting of template calls",
     "max_expr_chars": "characters in one expression",
     "max_output_bytes": "bytes of output",
@@ -26,6 +26,7 @@ LIMIT_HELP = {
     "max_alias_values": "values repeated by YAML aliases",
     "max_loop_objects": "objects from generators that expand one instance at a time",
     "max_triangles": "triangles in a mesh output",
+    "max_function_depth": "nesting of user function calls",
 }
 
 COMMANDS = ("compile", "render", "batch", "preview", "schema", "targets")
@@ -89,6 +90,8 @@ def _parser() -> argparse.ArgumentParser:
                        help="override a param of the scene (repeatable)")
         if output:
             p.add_argument("--strict", action="store_true", help="treat warnings as errors")
+        p.add_argument("--include-path", action="append", default=[], metavar="DIR",
+                       help="a folder imports may also be read from (repeatable)")
         d = Limits()
         g = p.add_argument_group("limits (a scene hitting one is refused at its line)")
         for field, text in LIMIT_HELP.items():
@@ -141,6 +144,20 @@ def _parser() -> argparse.ArgumentParser:
                    help="render as N row bands in parallel and stitch them")
     r.add_argument("--scheduler", metavar="tcp://HOST:PORT",
                    help="render the bands on this Dask cluster (needs gencompile[cluster])")
+    an = r.add_argument_group("animation (POV-Ray's clock, frame_number, initial_clock, "
+                              "final_clock)")
+    an.add_argument("--frames", type=_number(int, 1, 100000),
+                    help="render N numbered frames (OUT01.png ...) in parallel, cached")
+    an.add_argument("--clock-from", type=_number(float, -1e300), default=0.0,
+                    help="the clock of the first frame")
+    an.add_argument("--clock-to", type=_number(float, -1e300), default=1.0,
+                    help="the clock of the last frame")
+    an.add_argument("--animation", metavar="FILE.gif|FILE.png",
+                    help="also assemble the frames into an animated GIF or PNG")
+    an.add_argument("--frame-delay", type=_number(int, 1, 60000), default=100, metavar="MS",
+                    help="milliseconds per frame in the --animation")
+    an.add_argument("--jobs", type=_number(int, 1, 1024),
+                    help="frames rendered at once (default: the cores)")
 
     b = sub.add_parser("batch", help="compile and render many scenes, in parallel, cached",
                        formatter_class=fmt)
@@ -190,7 +207,8 @@ def _params(pairs) -> dict:
 
 
 def _limits(a) -> Limits:
-    return Limits(**{field: getattr(a, field) for field in LIMIT_HELP})
+    return Limits(**{field: getattr(a, field) for field in LIMIT_HELP},
+                  include_paths=tuple(getattr(a, "include_path", None) or ()))
 
 
 def _default_output(scene: str, ext: str) -> str:
@@ -332,6 +350,22 @@ def run(argv) -> int:
             require_dask()
         if a.bands > a.height:
             raise GenCompileError(f"--bands {a.bands} is more than the image's {a.height} rows")
+        if a.frames is None and a.animation:
+            raise GenCompileError("--animation needs --frames N")
+        if a.frames is not None:
+            from .animation import render_frames
+            if dest == "-" or a.animation == "-":
+                raise GenCompileError("--frames writes many files: give -o FILE.png, not '-'")
+            if a.bands > 1 or a.scheduler or a.keep_sdl:
+                raise GenCompileError("--frames renders whole frames: it does not take "
+                                      "--bands, --scheduler or --keep-sdl")
+            names = render_frames(a.scene, dest, a.frames, a.clock_from, a.clock_to, a.width,
+                                  a.height, a.quality, params, a.jobs, a.animation,
+                                  a.frame_delay, limits)
+            print(f"{visible(names[0])} ... {visible(names[-1])}: {len(names)} frames "
+                  f"{a.width}x{a.height}" + (f", {visible(a.animation)}" if a.animation else ""),
+                  file=sys.stderr)
+            return 0
         sdl = gencompile.compile(a.scene, "pov", params, limits)
         if a.keep_sdl:
             _write(a.keep_sdl, sdl)

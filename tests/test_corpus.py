@@ -35,7 +35,10 @@ SEGMENTS = 64
 # 0.56% and 0.40% below the exact volume). example004, a cube minus a sphere, keeps 8% of
 # the cube, so the spheres' difference weighs 11 times more in its volume: it is compared
 # where both spheres are finer.
-SEGMENTS_FOR = {"Old/example004": 128, "Old/example006": 8, "Advanced/animation": 16}
+SEGMENTS_FOR = {"Old/example004": 128, "Old/example006": 8, "Advanced/animation": 16,
+                # 41 spheres: OpenSCAD 2021's CGAL union takes minutes at 64; at 24 the
+                # spheres' difference is 0.38% of the volume
+                "Functions/functions": 24}
 # OpenSCAD's spheres have no vertex at the poles, so the flat faces of a hull of spheres
 # lie (1 - cos(90/rings)) of a radius inside manifold3d's (0.9% of example006's volume at
 # 16 segments): such scenes are exported with OpenSCAD's sphere tessellation.

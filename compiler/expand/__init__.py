@@ -9,7 +9,8 @@ instead; both paths give the same scene (tests/test_expansion_paths.py).
 
 Modules by job: values (numbers, vectors, colours, transforms), scene (params, camera,
 lights, settings, environment), appearance (materials), objects (kinds, CSG, `if`,
-modifiers), templates (definitions and calls), generators (`repeat` and batches).
+modifiers), templates (definitions and calls), generators (`repeat` and batches),
+library (imports, user functions, `let`, the animation clock).
 """
 from __future__ import annotations
 
@@ -21,6 +22,7 @@ from .appearance import Appearance
 from .patterns import Patterns
 from .generators import Generators
 from .looks import Looks
+from .library import Library
 from .objects import Objects
 from .runs import Runs
 from .scene import SceneParts
@@ -29,7 +31,7 @@ from .values import Values
 
 
 class Expander(Values, SceneParts, Looks, Appearance, Patterns, Objects, Templates, Generators,
-               Runs):
+               Runs, Library):
     """Turns a validated Document into an ir.Scene."""
 
     def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits(),
@@ -42,14 +44,13 @@ class Expander(Values, SceneParts, Looks, Appearance, Patterns, Objects, Templat
         self.instances = 0
         self.calls = 0
         self.csg_depth = 0      # CSG nodes open around the one being expanded
-        self.defs_src = self.data.get("define", {}) or {}
-        self.mats_src = self.data.get("materials", {}) or {}
+        self.global_names: dict = dict(CONSTANTS)
+        self.load_library()     # defs_src, mats_src, param_src, functions: imports merged
         self.definitions: dict = {}     # name -> ir.Definition, in first-use order
         self._def_sizes: dict = {}      # name -> (objects it stands for, CSG nesting)
         self._mat_cache: dict = {}
         self._mat_stack: list = []
         self._seen: dict = {}
-        self.global_names: dict = dict(CONSTANTS)
 
 
 def expand(doc: Document, overrides: dict | None = None, limits: Limits = Limits(),
