@@ -25,7 +25,7 @@ from gencompile.mesh import FRAMES, matrix_to_frame, to_frame
 from gencompile.pbr import ambient_weight, diffuse_weight, pbr
 from gencompile.text import source_name
 
-from . import _meshio
+from . import _meshio, gltf_looks
 
 NAME = "glb"
 EXTENSIONS = (".glb",)
@@ -241,6 +241,7 @@ def build(scene: ir.Scene, options: dict, result):
     lit = [p for p in parts if not _self_lit(p.material, scene.default_finish)]
     _lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(lit or parts))
     _surroundings(scene, doc)
+    gltf_looks.warn_lost(scene, result.warn)
     if w.extensions:
         doc["extensionsUsed"] = sorted(w.extensions)
     if w.required:   # without it, a viewer would show one instance
@@ -272,8 +273,10 @@ class _Writer:
         self.required: set = set()
         self._materials: dict = {}
 
-    def material(self, m, double_sided: bool, rgb=None) -> int:
+    def material(self, m, double_sided: bool, rgb=None, thickness: float = 0.0) -> int:
         q = pbr(m, self.scene.default_finish)
+        if q.attenuation is not None:   # KHR_materials_volume: with the mesh's thickness
+            q = replace(q, attenuation=q.attenuation + (round(thickness, 6),))
         if rgb is not None:
             q = replace(q, base_color=tuple(float(x) for x in rgb) + q.base_color[3:])
         name = _meshio.material_name(m, len(self._materials)) if rgb is None else \
@@ -290,6 +293,7 @@ class _Writer:
             if q.specular == 0:   # POV-Ray draws no highlight: no dielectric reflection
                 entry["extensions"] = {"KHR_materials_specular": {"specularFactor": 0}}
                 self.extensions.add("KHR_materials_specular")
+            gltf_looks.material_extensions(entry, q, self.extensions)
             if double_sided:
                 entry["doubleSided"] = True
             self._materials[key] = len(self.doc["materials"])
@@ -339,10 +343,11 @@ class _Writer:
         """The nodes of one part; returns the index of its root node."""
         v, f = to_frame(p.vertices, p.triangles, "gltf", self.scale)
         n = to_frame(p.normals, p.triangles, "gltf")[0]
+        thick = gltf_looks.thickness(v)
         geometry = self.geometry(v, f, n)
         if p.placements is None:
             return self.node({"name": p.name, "mesh": self.mesh(
-                p.name, geometry, self.material(p.material, double_sided))})
+                p.name, geometry, self.material(p.material, double_sided, thickness=thick))})
         count = len(p.placements)
         t, q, sc, ok = _placements_trs(p.placements, self.scale)
         if p.instance_colors is None:
@@ -351,13 +356,14 @@ class _Writer:
             groups = _colour_groups(p.instance_colors)
         if groups is None:        # many colours: per-instance colours on GPU instancing
             if ok.all():
-                return self._gpu_node(p.name, geometry, self.material(p.material, double_sided),
+                return self._gpu_node(p.name, geometry,
+                                      self.material(p.material, double_sided, thickness=thick),
                                       t, q, sc, p.instance_colors)
             groups = [(p.instance_colors[k], np.array([k])) for k in range(count)]
         meshes = np.zeros(count, dtype=np.int64)
         group_meshes = []
         for rgb, idx in groups:
-            mi = self.mesh(p.name, geometry, self.material(p.material, double_sided, rgb))
+            mi = self.mesh(p.name, geometry, self.material(p.material, double_sided, rgb, thick))
             meshes[idx] = mi
             group_meshes.append(mi)
         if count == 1 and ok[0]:
@@ -520,7 +526,12 @@ def _lights(scene, doc, roots, scale, extensions, bounds):
                  "intensity": round(light_intensity(li, bounds, scale, diffuse), 6)}
         node = {"name": f"light{k}", "extensions": {"KHR_lights_punctual": {"light": k}}}
         loc = s @ li.location * scale
-        if li.spotlight is not None:
+        aim = gltf_looks.directional(li)
+        if aim is not None:   # a parallel light: glTF's directional light shines along -z
+            entry["type"] = "directional"
+            entry["intensity"] = round(peak * diffuse * math.pi, 6)   # lux: no distance
+            _node_transform(node, _look_at(loc, loc + s @ aim, np.array([0.0, 1, 0])))
+        elif li.spotlight is not None:
             sp = li.spotlight
             outer = math.radians(min(sp.falloff if sp.falloff is not None else 45, 90))
             inner = math.radians(sp.radius if sp.radius is not None else 30)

@@ -202,7 +202,7 @@ def meshes(scene: ir.Scene, lacking: set, quality=None, native_if=None,
         return ir.TriangleMesh(span=n.span, material=gather_material(n.material, i) if n.material else None,
                                transforms=[_transform_at(t, i) for t in n.transforms],
                                hollow=n.hollow, no_shadow=n.no_shadow, name=n.name,
-                               clipped_by=n.clipped_by, bounded_by=n.bounded_by,
+                               photons=n.photons, clipped_by=n.clipped_by, bounded_by=n.bounded_by,
                                vertices=v, triangles=f, source=kinds.of(src).name)
 
     defs: dict = {}
@@ -266,5 +266,12 @@ def perspective_camera(c: ir.Camera, warn) -> ir.Camera:
         warn(f"glTF has no fisheye camera: written as the nearest perspective camera "
              f"({angle:g} degrees across)", c.span)
         return replace(c, kind="perspective", angle=angle)
+    # POV-Ray's defaults: omnimax 180 degrees, panoramic and cylinder 90, spherical 360
+    wide = c.angle if c.angle is not None else {"ultra_wide_angle": 180.0, "omnimax": 180.0,
+                                                "spherical": 360.0}.get(c.kind)
+    if wide is not None and wide > FISHEYE_MAX_ANGLE:
+        warn(f"the {c.kind} camera is written as the nearest perspective one "
+             f"({FISHEYE_MAX_ANGLE:g} degrees across)", c.span)
+        return replace(c, kind="perspective", angle=FISHEYE_MAX_ANGLE)
     warn(f"the {c.kind} camera is written as a perspective one", c.span)
     return replace(c, kind="perspective")

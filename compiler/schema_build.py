@@ -11,7 +11,7 @@ import json
 import os
 import sys
 
-from . import kinds, patterns
+from . import kinds, looks_schema, patterns
 
 DOCUMENT = {'$schema': 'https://json-schema.org/draft/2020-12/schema',
  '$id': 'https://gencompile.invalid/schemas/scene.schema.json',
@@ -230,6 +230,9 @@ MODIFIERS = {'translate': {'$ref': '#/$defs/vector'},
           'description': "The object's name in mesh outputs and reports: one line of text, "
                          'no control characters.'}}
 
+# Finishes, interiors, media, lights, cameras, environment and settings: gencompile.looks_schema.
+looks_schema.apply(DOCUMENT, DEFS_BEFORE_NODE, DEFS_AFTER_NODE, MODIFIERS)
+
 CALL = {'anyOf': [{'type': 'object'}, {'type': 'null'}],
  'description': 'a call of a definition, with its arguments',
  'title': 'call of a definition (a mapping of its arguments, or nothing)'}
@@ -302,6 +305,7 @@ def scene_schema() -> dict:
     defs["node"] = node_schema()
     defs.update(DEFS_AFTER_NODE)
     defs.update(patterns.schema_defs())      # pigment, normal, material, warp, image_map
+    looks_schema.apply_to_material(defs)     # a material's interior
     defs.setdefault("vector2", VECTOR2)
     doc = dict(DOCUMENT)
     doc["properties"] = dict(DOCUMENT["properties"], **LIBRARY_PROPERTIES)

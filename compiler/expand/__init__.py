@@ -21,6 +21,7 @@ from ..transform_bounds import check_scene_transforms
 from .appearance import Appearance
 from .patterns import Patterns
 from .generators import Generators
+from .looks import Looks
 from .library import Library
 from .objects import Objects
 from .runs import Runs
@@ -29,8 +30,8 @@ from .templates import Templates
 from .values import Values
 
 
-class Expander(Values, SceneParts, Appearance, Patterns, Objects, Templates, Generators, Runs,
-               Library):
+class Expander(Values, SceneParts, Looks, Appearance, Patterns, Objects, Templates, Generators,
+               Runs, Library):
     """Turns a validated Document into an ir.Scene."""
 
     def __init__(self, doc: Document, overrides: dict | None = None, limits: Limits = Limits(),

@@ -67,6 +67,8 @@ class Appearance:
         if "normal" in v:
             m.normal = self.normal_of(v["normal"], path + ("normal",), env)
             over.append("normal")
+        if "interior" in v:
+            m.interior = self._interior(v["interior"], path + ("interior",), env)
         if "sdl" in v:            # library data only: an interior, as SDL
             m.sdl_extra = tuple(v["sdl"])
         m.overrides = tuple(dict.fromkeys(over)) if m.library else ()
@@ -110,26 +112,6 @@ class Appearance:
             else ir.Finish(**fin)
         return ir.Material(library=name, pigment=pig, finish=finish,
                            self_lit=bool(t.get("self_lit")))
-
-    def _finish(self, v, path, env) -> ir.Finish:
-        if isinstance(v, str):
-            v = {"base": v}
-        f = ir.Finish()
-        if "base" in v:
-            name = v["base"]
-            known = library.finishes()
-            if name not in known:
-                raise ExpandError(f"unknown finish '{name}'{did_you_mean(name, known)}",
-                                  self.span(path + ("base",) if "base" in v and len(v) > 1 else path))
-            f = replace(self._finish(known[name], path, Env(Scope(dict(CONSTANTS)))),
-                        library=name)
-        if "sdl" in v:            # library data only: keywords without a field, as SDL
-            f.sdl_extra = tuple(v["sdl"])
-        for k in ir.Finish.FIELDS:
-            if k in v:
-                setattr(f, k, bool(v[k]) if k == "metallic" else
-                        self.per_instance(v[k], path + (k,), env))
-        return f
 
 
 def _mark_library(m: ir.Material, name: str) -> None:

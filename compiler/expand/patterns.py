@@ -112,7 +112,7 @@ class Patterns:
                 self.in_library = saved
             p.library = v
             return p
-        if not isinstance(v, dict):
+        if not isinstance(v, dict) or "filter" in v or "transmit" in v:   # a colour
             return ir.Pigment(color=self.color(v, path, env))
         if "base" in v:
             return self._based_pigment(v, path, env)
