@@ -106,10 +106,8 @@ def test_mesh_targets_get_the_members_back(target):
     assert fast == slow
 
 
-def test_an_error_in_a_member_is_reported_where_it_is():
-    rows = spheres(50).splitlines(keepends=True)
-    rows[2 * 37] = rows[2 * 37].replace("radius: 0.4", "radius: -1")
-    text = HEADER + "objects:\n" + "".join(rows)
+def errors(text: str) -> list:
+    """The diagnostic of scene text, from the fast path and from the one-by-one path."""
     doc = gencompile.load_string(text, "runs.yaml")
     validate(doc)
     messages = []
@@ -117,6 +115,13 @@ def test_an_error_in_a_member_is_reported_where_it_is():
         with pytest.raises(GenCompileError) as e:
             expand(doc, vectorise=vectorise)
         messages.append(e.value.format(text))
+    return messages
+
+
+def test_an_error_in_a_member_is_reported_where_it_is():
+    rows = spheres(50).splitlines(keepends=True)
+    rows[2 * 37] = rows[2 * 37].replace("radius: 0.4", "radius: -1")
+    messages = errors(HEADER + "objects:\n" + "".join(rows))
     assert messages[0] == messages[1]
     assert f"runs.yaml:{3 + 2 * 37 + 1}:" in messages[0]
 
@@ -124,14 +129,7 @@ def test_an_error_in_a_member_is_reported_where_it_is():
 def test_a_transform_that_underflows_in_a_member_is_reported_at_that_member():
     rows = [f"  - sphere: {{radius: 1, center: [{i}, 0, 0]}}\n    scale: 0.5\n" for i in range(30)]
     rows[21] = rows[21].replace("scale: 0.5", "scale: 1.0e-301")
-    text = HEADER + "objects:\n" + "".join(rows)
-    doc = gencompile.load_string(text, "runs.yaml")
-    validate(doc)
-    messages = []
-    for vectorise in (True, False):
-        with pytest.raises(GenCompileError) as e:
-            expand(doc, vectorise=vectorise)
-        messages.append(e.value.format(text))
+    messages = errors(HEADER + "objects:\n" + "".join(rows))
     assert messages[0] == messages[1]
     assert f"runs.yaml:{3 + 2 * 21 + 2}:" in messages[0], messages[0]
 

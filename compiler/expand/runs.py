@@ -103,8 +103,7 @@ def runs(items, defined) -> list:
     `items`; `numbers` is an (members, holes) float array."""
     primitives = frozenset(k.name for k in kinds.KINDS.values()
                            if not k.list_form and k.name not in defined)
-    out = []
-    i, n = 0, len(items)
+    out, n = [], len(items)
     last, start, rows = None, 0, []
     for i in range(n + 1):
         numbers: list = []
