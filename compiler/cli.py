@@ -27,6 +27,8 @@ LIMIT_HELP = {
     "max_loop_objects": "objects from generators that expand one instance at a time",
     "max_triangles": "triangles in a mesh output",
     "max_function_depth": "nesting of user function calls",
+    "max_string_length": "characters in a string an expression makes",
+    "max_list_length": "items in a list an expression makes (range, comprehensions)",
 }
 
 COMMANDS = ("compile", "render", "batch", "preview", "schema", "targets")

@@ -12,11 +12,16 @@ Grammar (lowest precedence first)::
     unary   := ('-' | '+') unary | power
     power   := postfix ('^' unary)?
     postfix := atom ('[' expr ']' | '[' expr? ':' expr? ']' | '.' NAME)*
-    atom    := NUMBER | NAME | NAME '(' args ')' | '(' expr ')' | '[' (expr (',' expr)*)? ']'
+    atom    := NUMBER | STRING | NAME | NAME '(' args ')' | '(' expr ')' | list
+    list    := '[' (item (',' item)*)? ']' | '[' item clause+ ']'
+    item    := 'each' expr | expr
+    clause  := 'for' NAME 'in' expr | 'if' expr | 'let' NAME '=' expr (',' NAME '=' expr)*
 
-Values are numbers, 3-vectors, lists and mappings (`[a, b, c]` of three numbers is a
-vector, any other bracket a list; `a[i]` an item or a vector's component, `a[i:j]` a
-slice, `m.name` a mapping's field). A loop variable holds a whole generator range, so
+Values are numbers, 3-vectors, strings ("..." or '...'), lists and mappings (`[a, b, c]`
+of three numbers is a vector, any other bracket a list; `a[i]` an item, a vector's
+component or a string's character, `a[i:j]` a slice, `m.name` a mapping's field).
+`[body for x in list if cond let y = e]` is a list comprehension (OpenSCAD's
+`[for (x = list) if (cond) let (y = e) body]`), and `each` splices a list's items in. A loop variable holds a whole generator range, so
 one evaluation computes every instance at once. Nothing here ever calls Python's eval:
 text outside the grammar is an ExpressionError at its column.
 """
@@ -30,11 +35,13 @@ import numpy as np
 
 from .diagnostics import ExpressionError, Span, did_you_mean
 from .functions import BUILTINS, FUNCTION_NAMES, Function  # noqa: F401  (the table)
-from . import lists
-from .values import KINDS, Value, kind_name, lst, num, vec  # noqa: F401  (the tagged type)
+from . import lists, strings
+from .values import KINDS, Value, kind_name, lst, num, string, vec  # noqa: F401
 
 MAX_EXPR_CHARS = 4000
 MAX_EXPR_DEPTH = 64
+MAX_STRING_LENGTH = 1_000_000     # characters in a string a function makes (--max-string-length)
+MAX_LIST_LENGTH = 1_000_000       # items in a list range()/a comprehension makes (--max-list-length)
 
 
 AXES = {"x": vec([1, 0, 0]), "y": vec([0, 1, 0]), "z": vec([0, 0, 1])}
@@ -46,6 +53,26 @@ CONSTANTS = {"pi": num(math.pi), "tau": num(2 * math.pi), "e": num(math.e), **AX
 @dataclass(frozen=True)
 class Num:
     value: float
+    pos: int
+
+
+@dataclass(frozen=True)
+class Str:
+    value: str
+    pos: int
+
+
+@dataclass(frozen=True)
+class Each:
+    arg: object
+    pos: int
+
+
+@dataclass(frozen=True)
+class Comprehension:
+    """[body clause...]: clauses ("for", name, expr), ("if", expr), ("let", name, expr)."""
+    body: object
+    clauses: tuple
     pos: int
 
 
@@ -110,12 +137,39 @@ class Call:
 _TOKEN = re.compile(r"""
     (?P<ws>\s+)
   | (?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
+  | (?P<str>"(?:[^"\\\n]|\\.)*"|'(?:[^'\\\n]|\\.)*')
   | (?P<name>[A-Za-z_][A-Za-z_0-9]*)
-  | (?P<op><=|>=|==|!=|&&|\|\||[-+*/%^<>!(),\[\]:]|\.(?=[A-Za-z_]))
+  | (?P<op><=|>=|==|!=|&&|\|\||[-+*/%^<>!(),\[\]:=]|\.(?=[A-Za-z_]))
 """, re.X)
 
 _WORD_OPS = {"and": "&&", "or": "||", "not": "!"}
-_PY_KEYWORDS = {"lambda", "import", "for", "in", "else", "def", "class", "while",
+_ESCAPES = {"n": "\n", "t": "\t", "r": "\r", "\\": "\\", '"': '"', "'": "'"}
+_ASSIGNMENT = "assignment is not part of the expression language (use '==' to compare)"
+
+
+def _unquote(text: str, span, pos: int) -> str:
+    """The value of a string literal: \\n \\t \\r \\\\ \\" \\' and \\uXXXX escapes."""
+    out, i, body = [], 1, text
+    while i < len(body) - 1:
+        ch = body[i]
+        if ch != "\\":
+            out.append(ch)
+            i += 1
+            continue
+        nxt = body[i + 1]
+        if nxt in _ESCAPES:
+            out.append(_ESCAPES[nxt])
+            i += 2
+        elif nxt == "u" and re.fullmatch(r"[0-9A-Fa-f]{4}", body[i + 2:i + 6]):
+            out.append(chr(int(body[i + 2:i + 6], 16)))
+            i += 6
+        else:
+            raise _error(f"unknown escape '\\{nxt}' in a string (known: \\n \\t \\r \\\\ "
+                         "\\\" \\' \\uXXXX)", span, pos + i)
+    return "".join(out)
+
+
+_PY_KEYWORDS = {"lambda", "import", "else", "def", "class", "while",
                 "yield", "return", "exec", "eval", "is", "await", "async", "with", "del",
                 "global", "nonlocal", "from", "as", "try", "except", "raise", "pass"}
 
@@ -129,11 +183,10 @@ def _tokenize(text: str, span: Span | None):
             ch = text[i]
             what = {
                 ".": "attribute access ('.') is not part of the expression language",
-                "'": "strings are not part of the expression language",
-                '"': "strings are not part of the expression language",
+                "'": "this string has no closing quote (on its line)",
+                '"': "this string has no closing quote (on its line)",
                 "{": "braces are not part of the expression language",
                 "}": "braces are not part of the expression language",
-                "=": "assignment is not part of the expression language (use '==' to compare)",
                 "&": "use '&&' or 'and'",
                 "|": "use '||' or 'or'",
             }.get(ch, f"unexpected character {ch!r}")
@@ -146,6 +199,8 @@ def _tokenize(text: str, span: Span | None):
                     raise _error(f"'{val}' is not allowed in an expression", span, i)
                 if val in _WORD_OPS:
                     kind, val = "op", _WORD_OPS[val]
+            elif kind == "str":
+                val = _unquote(val, span, i)
             elif kind == "num":
                 end = m.end()
                 if end < len(text) and (text[end].isalpha() or text[end] == "_"):
@@ -213,8 +268,16 @@ class _Parser:
         if t[0] != "end":
             if t[1] == "(":
                 raise self.error("only named functions can be called", t[2])
-            raise self.error(f"unexpected '{t[1]}'", t[2])
+            raise self.unexpected(t)
         return tree
+
+    def unexpected(self, t):
+        if t[1] == "=" and t[0] == "op":
+            return self.error(_ASSIGNMENT, t[2])
+        if t[0] == "name" and t[1] in ("for", "in", "let", "each"):
+            return self.error(f"'{t[1]}' belongs in a list: [expr for x in list], "
+                              "[expr for x in list let y = ...], [each list, ...]", t[2])
+        return self.error(f"unexpected '{t[1]}'", t[2])
 
     def expr(self):
         return self.binary_level(0)
@@ -322,6 +385,10 @@ class _Parser:
         kind, val, pos = t
         if kind == "num":
             return Num(float(val), pos)
+        if kind == "str":
+            return Str(val, pos)
+        if kind == "name" and val in ("for", "in", "let", "each"):
+            raise self.unexpected(t)
         if kind == "name":
             if self.peek()[1] == "(" and self.peek()[0] == "op":
                 self.take()
@@ -346,16 +413,59 @@ class _Parser:
             self.enter(pos)
             items = []
             if not (self.peek()[0] == "op" and self.peek()[1] == "]"):
-                items.append(self.expr())
+                items.append(self.item())
+                if self.peek()[:2] == ("name", "for"):
+                    clauses = self.clauses()
+                    self.expect("]")
+                    self.depth -= 1
+                    return Comprehension(items[0], clauses, pos)
                 while self.peek()[1] == ",":
                     self.take()
-                    items.append(self.expr())
+                    items.append(self.item())
             self.expect("]")
             self.depth -= 1
             return VecLit(tuple(items), pos)
         if kind == "end":
             raise self.error("the expression ends too early", pos)
-        raise self.error(f"unexpected '{val}'", pos)
+        raise self.unexpected(t)
+
+    def item(self):
+        """One item of a bracket: an expression, or `each` and a list to splice in."""
+        t = self.peek()
+        if t[:2] == ("name", "each") and self.toks[self.i + 1][1] not in (",", "]", ")"):
+            self.take()
+            return Each(self.expr(), t[2])
+        return self.expr()
+
+    def clauses(self) -> tuple:
+        """A comprehension's clauses after its body: for, if and let, nested left to right."""
+        out = []
+        while self.peek()[0] == "name" and self.peek()[1] in ("for", "if", "let"):
+            word, pos = self.take()[1:]
+            if word == "for":
+                name = self.loop_name("for")
+                t = self.take()
+                if t[:2] != ("name", "in"):
+                    raise self.error(f"expected 'in' after 'for {name}'", t[2])
+                out.append(("for", name, self.expr(), pos))
+            elif word == "if":
+                out.append(("if", self.expr(), pos))
+            else:
+                while True:
+                    name = self.loop_name("let")
+                    self.expect("=")
+                    out.append(("let", name, self.expr(), pos))
+                    if not (self.peek()[1] == "," and self.toks[self.i + 1][0] == "name"
+                            and self.toks[self.i + 2][1] == "="):
+                        break
+                    self.take()
+        return tuple(out)
+
+    def loop_name(self, after) -> str:
+        t = self.take()
+        if t[0] != "name" or t[1] in ("for", "in", "if", "let", "each"):
+            raise self.error(f"expected a name after '{after}'", t[2])
+        return t[1]
 
 
 _cache: dict = {}
@@ -400,6 +510,11 @@ def _check_depth(tree, span):
                 stack.append((n.index, d + 1))
         elif isinstance(n, Slice):
             stack.extend((c, d + 1) for c in (n.base, n.lo, n.hi) if c is not None)
+        elif isinstance(n, Each):
+            stack.append((n.arg, d + 1))
+        elif isinstance(n, Comprehension):
+            stack.append((n.body, d + 1))
+            stack.extend((c[-2], d + 1) for c in n.clauses)
 
 
 # ---------------------------------------------------------------- evaluation
@@ -409,11 +524,14 @@ class Evaluator:
     """Evaluates parsed trees against a name table of Values."""
 
     def __init__(self, names: dict, span: Span | None = None, extra_names: dict | None = None,
-                 functions: dict | None = None):
+                 functions: dict | None = None, limits=None):
         self.names = names
         self.extra = extra_names or {}
         self.span = span
         self.functions = BUILTINS if functions is None else functions
+        self.limits = limits
+        self.max_string = getattr(limits, "max_string_length", MAX_STRING_LENGTH)
+        self.max_list = getattr(limits, "max_list_length", MAX_LIST_LENGTH)
 
     def err(self, msg, node):
         return _error(msg, self.span, node.pos)
@@ -423,6 +541,8 @@ class Evaluator:
         return v
 
     def _eval(self, n) -> Value:
+        if isinstance(n, Str):
+            return string(n.value)
         if isinstance(n, Num):
             if not math.isfinite(n.value):
                 raise self.err("this number is too large (numbers are at most about 1.8e308)", n)
@@ -442,10 +562,14 @@ class Evaluator:
                 raise self.err(f"unknown name '{n.id}'{did_you_mean(n.id, known)}", n)
             return v
         if isinstance(n, VecLit):
+            if any(isinstance(i, Each) for i in n.items):
+                return lists.bracket(self, lists.spliced(self, n.items))
             items = [self._eval(i) for i in n.items]
             if len(items) == 3 and all(i.kind == "number" for i in items):
                 return self.vector_of(items, n.items)
             return lst(items)
+        if isinstance(n, Comprehension):
+            return lists.comprehension(self, n)
         if isinstance(n, (Index, Slice, Field)):
             return lists.postfix(self, n)
         if isinstance(n, Unary):
@@ -466,11 +590,13 @@ class Evaluator:
     def sub(self, names) -> "Evaluator":
         """An evaluator of the same functions over other names (a user function's body,
         a branch of `if` on some members of the batch)."""
-        return Evaluator(names, self.span, self.extra, self.functions)
+        return Evaluator(names, self.span, self.extra, self.functions, self.limits)
 
     def _binary(self, n: Binary) -> Value:
         a, b = self._eval(n.left), self._eval(n.right)
         op = n.op
+        if a.kind == "string" or b.kind == "string":
+            return strings.compare(self, n, a, b)
         for v in (a, b):
             if v.kind not in ("number", "vector3"):
                 raise self.err(f"'{op}' works on numbers and vectors, not {kind_name(v)}", n)
@@ -550,7 +676,7 @@ class Evaluator:
                 raise self.err(f"{n.fn}() needs numbers or vectors, not {kind_name(a)}", node)
         with np.errstate(all="ignore"):
             r = f.impl(self, n, args)
-        if KINDS[r.kind] is None:
+        if KINDS[r.kind] is None or r.kind == "string":
             return r
         return self._finite(r, n, f"{n.fn}() has no finite value here")
 
@@ -564,11 +690,13 @@ def _mul(a: Value, b: Value):
 
 
 def evaluate(text: str, names: dict, span: Span | None = None, extra: dict | None = None,
-             max_chars: int = MAX_EXPR_CHARS, functions: dict | None = None) -> Value:
+             max_chars: int = MAX_EXPR_CHARS, functions: dict | None = None,
+             limits=None) -> Value:
     """Parse (cached) and evaluate `text` with `names` bound; raises ExpressionError.
 
     `functions` is the table of callable functions (BUILTINS by default; user functions
     join it: dict(BUILTINS, **mine)). Every result is finite: an overflow or an
-    undefined value is an error at the operation that made it.
+    undefined value is an error at the operation that made it. `limits` (a Limits) bounds
+    the strings and lists functions make.
     """
-    return Evaluator(names, span, extra, functions).eval(parse(text, span, max_chars))
+    return Evaluator(names, span, extra, functions, limits).eval(parse(text, span, max_chars))

@@ -64,13 +64,6 @@ def _elementwise(np_fn):
     return impl
 
 
-def _min_max(ev, n, args):
-    r = args[0].a
-    for a in args[1:]:
-        r = np.minimum(r, a.a) if n.fn == "min" else np.maximum(r, a.a)
-    return num(r)
-
-
 def _vnormalize(ev, n, args):
     length = np.linalg.norm(args[0].a, axis=-1)
     if np.any(length == 0):
@@ -82,24 +75,27 @@ def _if_lazy(ev, n, _):
     """if(c, a, b): only the branch a member takes is evaluated (so a recursive function
     ends at its base case, and 1/x is safe where x == 0 is the other branch)."""
     c = ev._eval(n.args[0])
+    if c.kind == "string":      # OpenSCAD's: a string is true unless it is empty
+        c = num(np.vectorize(len, otypes=[float])(c.a))
     if c.kind != "number":
-        raise ev.err("if() needs a number as its condition", n.args[0])
+        raise ev.err("if() needs a number (or a string) as its condition", n.args[0])
     cond = c.a != 0
     if cond.ndim == 0 or cond.all() or not cond.any():
         taken = bool(cond) if cond.ndim == 0 else bool(cond.all())
         r = ev._eval(n.args[1] if taken else n.args[2])
-        if cond.ndim and r.kind in ("number", "vector3") and not r.batched:
+        if cond.ndim and r.kind in ("number", "vector3", "string") and not r.batched:
             r = Value(r.kind, np.broadcast_to(r.a, cond.shape + r.a.shape).copy())
         return r
     out = None
     for branch, mask in ((n.args[1], cond), (n.args[2], ~cond)):
         idx = np.nonzero(mask)[0]
         r = ev.sub(_members(ev.names, idx))._eval(branch)
-        if r.kind not in ("number", "vector3"):
-            raise ev.err(f"if() over members that differ picks numbers or vectors, not "
-                         f"{kind_name(r)}", branch)
+        if r.kind not in ("number", "vector3", "string"):
+            raise ev.err(f"if() over members that differ picks numbers, vectors or strings, "
+                         f"not {kind_name(r)}", branch)
         if out is None:
-            out = Value(r.kind, np.empty(cond.shape + ((3,) if r.kind == "vector3" else ())))
+            out = Value(r.kind, np.empty(cond.shape + ((3,) if r.kind == "vector3" else ()),
+                                         dtype=object if r.kind == "string" else float))
         elif r.kind != out.kind:
             raise ev.err("if() needs both branches of the same kind", n)
         out.a[idx] = r.a
@@ -128,8 +124,6 @@ def _builtins() -> dict:
     table += [Function(name, 2, 2, "number", _elementwise(f)) for name, f in (
         ("atan2", np.arctan2), ("pow", np.power), ("mod", np.fmod))]
     table += [
-        Function("min", 2, 64, "number", _min_max),
-        Function("max", 2, 64, "number", _min_max),
         Function("clamp", 3, 3, "number",
                  lambda ev, n, a: num(np.clip(a[0].a, a[1].a, a[2].a))),
         Function("rand", 1, 2, "number",
@@ -148,6 +142,8 @@ def _builtins() -> dict:
         Function("vec", 3, 3, "any", lambda ev, n, a: ev.vector_of(a, n.args)),
     ]
     table += list_functions(Function)
+    from .strings import string_functions
+    table += string_functions(Function)
     return {f.name: f for f in table}
 
 

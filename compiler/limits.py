@@ -17,5 +17,7 @@ class Limits:
     max_values: int = 4_000_000         # values written in the scene file
     max_alias_values: int = 1_000_000   # values repeated by YAML aliases
     max_function_depth: int = 100       # nesting of user function calls (recursion depth)
+    max_string_length: int = 1_000_000  # characters in a string an expression makes
+    max_list_length: int = 1_000_000    # items in a list range(), a comprehension, concat make
     # Folders besides the scene's own tree that its files (imports) may be read from.
     include_paths: tuple = ()

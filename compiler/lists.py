@@ -1,5 +1,6 @@
 """Lists and mappings in expressions: items `a[i]` (also per instance, with a batched
-index), slices `a[i:j]`, fields `m.name`, and the list functions len, sum and lookup.
+index), slices `a[i:j]`, fields `m.name`, list comprehensions and `each`, and the list
+functions len, sum, lookup, range, concat, search, rands, norm, cross, min and max.
 
 A 3-vector is indexed like a list of its three components. Picking items per instance
 stacks them (numbers and vectors into one array; mappings and lists field by field), so
@@ -9,17 +10,25 @@ from __future__ import annotations
 
 import numpy as np
 
-from .diagnostics import did_you_mean
-from .values import Value, kind_name, lst, mapping, num
+from collections import ChainMap
+
+from .diagnostics import ExpressionError, did_you_mean
+from .values import Value, kind_name, lst, mapping, num, string
 
 
 def items_of(ev, v: Value, node) -> tuple:
-    """The items of a list, or the components of a vector; an error for anything else."""
+    """The items of a list, the components of a vector or the characters of a string; an
+    error for anything else."""
     if v.kind == "list":
         return v.a
     if v.kind == "vector3":
         return tuple(num(v.a[..., j]) for j in range(3))
-    raise ev.err(f"only lists and vectors have items, not {kind_name(v)}", node)
+    if v.kind == "string":
+        if v.batched:
+            raise ev.err("the characters of a string that differs per instance of a "
+                         "generator cannot be taken apart", node)
+        return tuple(string(c) for c in v.a[()])
+    raise ev.err(f"only lists, vectors and strings have items, not {kind_name(v)}", node)
 
 
 def _whole(ev, v: Value, node, what="an index") -> np.ndarray:
@@ -62,7 +71,20 @@ def postfix(ev, n) -> Value:
     lo, hi = int(lo), int(hi)
     if not 0 <= lo <= hi <= k:
         raise ev.err(f"the slice [{lo}:{hi}] is out of range (0 <= from <= to <= {k})", n)
+    if base.kind == "string":
+        return string(base.a[()][lo:hi])
     return lst(items[lo:hi])
+
+
+class RaggedPick(ExpressionError):
+    """Items picked per instance do not stack (lists of different lengths): the expander
+    then evaluates the batch member by member."""
+
+
+def _ragged(ev, msg, node):
+    e = RaggedPick(msg, ev.span.at_column(node.pos) if ev.span is not None else None)
+    e.offset = node.pos
+    return e
 
 
 def pick(ev, items, idx: np.ndarray, node) -> Value:
@@ -76,14 +98,15 @@ def pick(ev, items, idx: np.ndarray, node) -> Value:
     if kind == "mapping":
         keys = list(items[0].a)
         if any(list(v.a) != keys for v in items):
-            raise ev.err("picking mappings per instance needs the same fields in each", node)
+            raise _ragged(ev, "picking mappings per instance needs the same fields in each",
+                          node)
         return mapping({key: pick(ev, [v.a[key] for v in items], idx, node) for key in keys})
     if kind == "list":
         size = len(items[0].a)
         if any(len(v.a) != size for v in items):
-            raise ev.err("picking lists per instance needs lists of one length", node)
+            raise _ragged(ev, "picking lists per instance needs lists of one length", node)
         return lst(pick(ev, [v.a[j] for v in items], idx, node) for j in range(size))
-    if kind not in ("number", "vector3", "vector2"):
+    if kind not in ("number", "vector3", "vector2", "string"):
         raise ev.err(f"cannot pick {kind_name(items[0])} per instance", node)
     if not any(v.batched for v in items):
         return Value(kind, np.stack([v.a for v in items])[idx])
@@ -96,6 +119,8 @@ def _len(ev, n, args):
     v = args[0]
     if v.kind == "mapping":
         return num(len(v.a))
+    if v.kind == "string":
+        return num(np.vectorize(len, otypes=[float])(v.a))
     return num(len(items_of(ev, v, n.args[0])))
 
 
@@ -128,8 +153,170 @@ def _lookup(ev, n, args):
     return num(np.interp(x.a, keys[order], vals[order]))
 
 
+# ----------------------------------------------------------------- making lists
+
+def bracket(ev, items: list) -> Value:
+    """A bracket's value from its items: three numbers make a vector, anything else a list."""
+    if len(items) == 3 and all(i.kind == "number" for i in items):
+        return Value(True, np.stack(np.broadcast_arrays(*[i.a for i in items]), axis=-1))
+    return lst(items)
+
+
+def spliced(ev, nodes) -> list:
+    """The items of a bracket, with `each` items' own items spliced in."""
+    from .expr import Each
+    out = []
+    for node in nodes:
+        if isinstance(node, Each):
+            out.extend(items_of(ev, ev._eval(node.arg), node.arg))
+        else:
+            out.append(ev._eval(node))
+        _check_length(ev, len(out), node)
+    return out
+
+
+def _check_length(ev, k, node):
+    if k > ev.max_list:
+        raise ev.err(f"this list has more than {ev.max_list} items (raise the limit with "
+                     "--max-list-length)", node)
+
+
+def _with(names, new: dict):
+    """`names` with `new` on top (a loop variable, a let name), without copying them."""
+    if hasattr(names, "local") and hasattr(names, "base"):   # expand.values.Scope
+        return type(names)(names.base, {**names.local, **new})
+    return ChainMap(new, names)
+
+
+def comprehension(ev, n) -> Value:
+    """[body for x in list if cond let y = e ...]: the clauses nest left to right."""
+    from .expr import Each
+    out = []
+
+    def run(sub, k):
+        if k == len(n.clauses):
+            v = sub._eval(n.body.arg if isinstance(n.body, Each) else n.body)
+            if isinstance(n.body, Each):
+                out.extend(items_of(sub, v, n.body.arg))
+            else:
+                out.append(v)
+            _check_length(ev, len(out), n)
+            return
+        clause = n.clauses[k]
+        if clause[0] == "for":
+            _, name, expr, _pos = clause
+            for item in items_of(sub, sub._eval(expr), expr):
+                run(sub.sub(_with(sub.names, {name: item})), k + 1)
+        elif clause[0] == "if":
+            c = sub._eval(clause[1])
+            if c.kind == "string" and not c.batched:
+                keep = len(c.a[()]) > 0
+            elif c.kind == "number" and not c.batched:
+                keep = bool(c.a != 0)
+            else:
+                raise ev.err("a comprehension's 'if' needs a number (or a string) that is "
+                             "the same for every instance, not " + (
+                                 "one that differs per instance" if c.batched
+                                 else kind_name(c)), clause[1])
+            if keep:
+                run(sub, k + 1)
+        else:
+            _, name, expr, _pos = clause
+            run(sub.sub(_with(sub.names, {name: sub._eval(expr)})), k + 1)
+
+    run(ev, 0)
+    return bracket(ev, out)
+
+
+def _range(ev, n, args):
+    """range(from, to[, step]): from, from + step, ... up to `to` included, as repeat's
+    {from, to, step} counts (POV-Ray's #while (v <= to))."""
+    for a, node in zip(args, n.args):
+        if a.batched:
+            raise ev.err("range()'s bounds cannot differ per instance of a generator", node)
+    start, stop = float(args[0].a), float(args[1].a)
+    step = float(args[2].a) if len(args) > 2 else 1.0
+    if step == 0:
+        raise ev.err("range()'s step cannot be 0", n.args[2])
+    q = (stop - start) / step
+    count = 0 if q < -1e-9 else int(np.floor(q + 1e-9 * max(1.0, abs(q)))) + 1
+    _check_length(ev, count, n)
+    return lst(num(start + i * step) for i in range(count))
+
+
+def concat(ev, n, args):
+    """OpenSCAD's concat(a, b, ...): the items of each list (a vector's components), and
+    any other value as one item."""
+    out = []
+    for a in args:
+        if a.kind in ("list", "vector3"):
+            out.extend(items_of(ev, a, n))
+        else:
+            out.append(a)
+        _check_length(ev, len(out), n)
+    return bracket(ev, out)
+
+
+def _min_max(ev, n, args):
+    """min/max of numbers (per instance), or of one list of numbers (OpenSCAD's)."""
+    if len(args) == 1:
+        if args[0].kind not in ("list", "vector3"):
+            raise ev.err(f"{n.fn}() of one value needs a list of numbers, not "
+                         f"{kind_name(args[0])}", n.args[0])
+        args = list(items_of(ev, args[0], n.args[0]))
+        nodes = [n.args[0]] * len(args)
+        if not args:
+            raise ev.err(f"{n.fn}() of an empty list", n.args[0])
+    else:
+        nodes = n.args
+    for a, node in zip(args, nodes):
+        if a.kind != "number":
+            raise ev.err(f"{n.fn}() needs numbers, not {kind_name(a)}", node)
+    r = args[0].a
+    for a in args[1:]:
+        r = np.minimum(r, a.a) if n.fn == "min" else np.maximum(r, a.a)
+    return num(r)
+
+
+def _numbers(ev, v: Value, node, fn: str, sizes=None) -> np.ndarray:
+    """A vector, or a list of numbers, as an array (..., k)."""
+    if v.kind == "vector3":
+        a = v.a
+    elif v.kind == "list" and all(i.kind == "number" for i in v.a) and v.a:
+        a = np.stack(np.broadcast_arrays(*[i.a for i in v.a]), axis=-1)
+    else:
+        raise ev.err(f"{fn}() needs a vector or a list of numbers, not {kind_name(v)}", node)
+    if sizes and a.shape[-1] not in sizes:
+        raise ev.err(f"{fn}() needs {' or '.join(map(str, sizes))} numbers, not "
+                     f"{a.shape[-1]}", node)
+    return a
+
+
+def _norm(ev, n, args):
+    return num(np.linalg.norm(_numbers(ev, args[0], n.args[0], "norm"), axis=-1))
+
+
+def _cross(ev, n, args):
+    """OpenSCAD's cross: of two 3-vectors a vector, of two 2D vectors a number."""
+    a, b = (_numbers(ev, v, node, "cross", (2, 3)) for v, node in zip(args, n.args))
+    if a.shape[-1] != b.shape[-1]:
+        raise ev.err("cross() needs two vectors of one size", n)
+    a, b = np.broadcast_arrays(a, b)
+    if a.shape[-1] == 2:
+        return num(a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0])
+    return Value(True, np.cross(a, b))
+
+
 def list_functions(Function) -> list:
     """The list functions, as entries of the builtins table."""
+    from .search import rands, search
     return [Function("len", 1, 1, "values", _len),
             Function("sum", 1, 1, "values", _sum),
-            Function("lookup", 2, 2, "values", _lookup)]
+            Function("lookup", 2, 2, "values", _lookup),
+            Function("range", 2, 3, "number", _range),
+            Function("search", 2, 4, "values", search),
+            Function("rands", 3, 4, "number", rands),
+            Function("norm", 1, 1, "values", _norm),
+            Function("cross", 2, 2, "values", _cross),
+            Function("min", 1, 64, "values", _min_max),
+            Function("max", 1, 64, "values", _min_max)]

@@ -5,14 +5,15 @@ import numpy as np
 
 # The kinds of value, with the axes one value has (an instance batch adds one in front).
 KINDS = {"number": 0, "vector2": 1, "vector3": 1, "list": None, "mapping": None,
-         "string": None, "function": None}
+         "string": 0, "function": None}
 
 
 class Value:
     """A tagged value: a number, a 2D or 3D vector (numpy arrays, single or one per
     instance with a leading axis N), a list of Values (a tuple), a mapping of names to
-    Values (a dict), a string or a Function. A list or mapping is batched when any of
-    its items is: its items then carry the batch axis, not the list.
+    Values (a dict), a string (a numpy array of Python str, dtype object: 0-d, or one per
+    instance) or a Function. A list or mapping is batched when any of its items is: its
+    items then carry the batch axis, not the list.
 
     `Value(True, a)` / `Value(False, a)` are a 3-vector / a number (the common case).
     """
@@ -53,6 +54,15 @@ def num(x) -> Value:
 
 def vec(x) -> Value:
     return Value(True, np.asarray(x, dtype=float))
+
+
+def string(s) -> Value:
+    """A string Value: one str, or an array of them (one per instance)."""
+    if isinstance(s, str):
+        a = np.empty((), dtype=object)
+        a[()] = s
+        return Value("string", a)
+    return Value("string", np.asarray(s, dtype=object))
 
 
 def lst(items) -> Value:

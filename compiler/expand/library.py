@@ -137,7 +137,7 @@ class Library:
             if sys.getrecursionlimit() < need:
                 sys.setrecursionlimit(need)
             names = Scope(expander.global_names, dict(zip(params, args)))
-            sub = Evaluator(names, None, None, ev.functions)
+            sub = Evaluator(names, None, None, ev.functions, ev.limits)
             calls.depth += 1
             try:
                 for let_name, tree, text, where in lets:

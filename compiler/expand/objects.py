@@ -234,7 +234,8 @@ class Objects:
         if t == "bool":
             return bool(v)
         if t == "string":
-            return str(v)
+            return self.string(v["expr"], path + ("expr",), env) if isinstance(v, dict) \
+                else str(v)
         if t == "file":
             return self.source_file(f, v, path)
         if t == "faces":
@@ -247,6 +248,8 @@ class Objects:
         if t == "variants":
             return self._variants(f, v, path, env)
         if t == "paths":
+            if isinstance(v, str):
+                return self.index_lists(v, path, env)
             return tuple(tuple(int(k) for k in p) for p in v)
         if t in ("child", "children", "profile"):
             if t != "children" and env.n is not None:

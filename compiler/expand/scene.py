@@ -71,7 +71,8 @@ class SceneParts:
             if name in self.overrides:
                 text = self.overrides[name]
                 try:
-                    val = evaluate(text, names, None, functions=self.functions)
+                    val = evaluate(text, names, None, functions=self.functions,
+                                   limits=self.limits)
                 except Exception as e:  # an ExpressionError without a file position
                     raise ExpandError(f"--set {name}={text}: {getattr(e, 'message', e)}") from None
             elif isinstance(v, dict):   # {value, min, max, step}: the range is the preview's

@@ -9,6 +9,7 @@ from .. import ir
 from .. import materials as lib
 from ..diagnostics import ExpandError, ExpressionError, Span
 from ..expr import Value, evaluate
+from ..lists import RaggedPick
 from ..loader import Document
 from ..values import kind_name, lst, mapping
 
@@ -157,7 +158,11 @@ class Values:
         if isinstance(v, str):
             try:
                 return evaluate(v, env.names, None, COLOR_NAMES if colors else None,
-                                self.limits.max_expr_chars, self.functions)
+                                self.limits.max_expr_chars, self.functions, self.limits)
+            except RaggedPick:
+                if env.n is None:
+                    raise
+                raise NeedsLoop from None
             except ExpressionError as e:
                 if e.span is None:
                     e.span = self._expr_span(path, v).at_column(e.offset)
@@ -182,6 +187,35 @@ class Values:
             return Value(True, np.stack(np.broadcast_arrays(*parts), axis=-1))
         raise ExpandError(f"expected a number or an expression, found {type(v).__name__}",
                           self.span(path))
+
+    def string(self, v, path, env) -> str:
+        """A string field's {expr: ...}: an expression giving a string."""
+        r = self.value(v, path, env)
+        if r.kind != "string":
+            raise ExpandError("expected a string here, but the expression gives "
+                              + described(r), self.span(path))
+        if r.batched:
+            raise NeedsLoop         # a text per instance: member by member
+        return str(r.a[()])
+
+    def index_lists(self, v, path, env) -> tuple:
+        """Lists of whole numbers from 0 (a polygon's paths) given by an expression."""
+        r = self.value(v, path, env)
+        rows = r.a if r.kind == "list" else None
+        if r.batched:
+            raise NeedsLoop
+        if not rows or any(p.kind not in ("list", "vector3") for p in rows):
+            raise ExpandError("expected a list of lists of point indices here, but the "
+                              f"expression gives {described(r)}", self.span(path))
+        out = []
+        for p in rows:
+            a = np.asarray([float(c.a) for c in p.a] if p.kind == "list" else p.a)
+            if p.kind == "list" and any(c.kind != "number" for c in p.a) or \
+                    np.any(a != np.round(a)) or np.any(a < 0):
+                raise ExpandError("expected a list of lists of point indices (whole numbers "
+                                  "from 0) here", self.span(path))
+            out.append(tuple(int(k) for k in a))
+        return tuple(out)
 
     def number(self, v, path, env) -> np.ndarray:
         r = self.value(v, path, env)

@@ -39,7 +39,10 @@ FIELD_TYPES = {
     "points2": (2, {"type": "array", "items": {"$ref": "#/$defs/vector2"}, "minItems": 1}),
     "points3": (2, {"type": "array", "items": {"$ref": "#/$defs/vector"}, "minItems": 1}),
     "bool": (None, {"type": "boolean"}),
-    "string": (None, {"type": "string"}),
+    # a literal string, or {expr: EXPRESSION} giving one
+    "string": (None, {"anyOf": [{"type": "string"}, {
+        "type": "object", "properties": {"expr": {"type": "string", "minLength": 1}},
+        "required": ["expr"], "additionalProperties": False}]}),
     "file": (None, {"type": "string", "minLength": 1}),
     # a polyhedron's faces: lists of point indices
     "faces": (None, {"type": "array", "minItems": 1, "items": {
@@ -48,9 +51,9 @@ FIELD_TYPES = {
     # one 2D object (a shape, 2D CSG, offset, projection): a sweep's profile
     "profile": (None, {"$ref": "#/$defs/node"}),
     # OpenSCAD's polygon paths: lists of indices into `points`
-    "paths": (None, {"type": "array", "items": {"type": "array", "minItems": 3,
-                                                "items": {"type": "integer", "minimum": 0}},
-                     "minItems": 1}),
+    "paths": (None, {"anyOf": [{"type": "array", "minItems": 1, "items": {
+        "type": "array", "minItems": 3, "items": {"type": "integer", "minimum": 0}}},
+        {"type": "string", "minLength": 1}]}),
     "children": (None, {"$ref": "#/$defs/node_list"}),
     # an expression string of the field's `variables` (x, y, z), parsed once in expansion
     "function": (None, {"type": "string", "minLength": 1}),
