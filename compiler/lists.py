@@ -76,13 +76,14 @@ def postfix(ev, n) -> Value:
     return lst(items[lo:hi])
 
 
-class RaggedPick(ExpressionError):
-    """Items picked per instance do not stack (lists of different lengths): the expander
-    then evaluates the batch member by member."""
+class PerMember(ExpressionError):
+    """A value per instance that does not stack (lists of different lengths, a search per
+    instance): the expander then evaluates the batch member by member."""
 
 
-def _ragged(ev, msg, node):
-    e = RaggedPick(msg, ev.span.at_column(node.pos) if ev.span is not None else None)
+def per_member(ev, msg, node) -> PerMember:
+    """The error to raise for such a value (outside a generator it is reported)."""
+    e = PerMember(msg, ev.span.at_column(node.pos) if ev.span is not None else None)
     e.offset = node.pos
     return e
 
@@ -98,13 +99,13 @@ def pick(ev, items, idx: np.ndarray, node) -> Value:
     if kind == "mapping":
         keys = list(items[0].a)
         if any(list(v.a) != keys for v in items):
-            raise _ragged(ev, "picking mappings per instance needs the same fields in each",
-                          node)
+            raise per_member(ev, "picking mappings per instance needs the same fields in each",
+                             node)
         return mapping({key: pick(ev, [v.a[key] for v in items], idx, node) for key in keys})
     if kind == "list":
         size = len(items[0].a)
         if any(len(v.a) != size for v in items):
-            raise _ragged(ev, "picking lists per instance needs lists of one length", node)
+            raise per_member(ev, "picking lists per instance needs lists of one length", node)
         return lst(pick(ev, [v.a[j] for v in items], idx, node) for j in range(size))
     if kind not in ("number", "vector3", "vector2", "string"):
         raise ev.err(f"cannot pick {kind_name(items[0])} per instance", node)

@@ -10,8 +10,9 @@ def _canon(ev, v: Value, node):
     """An unbatched Value as a plain Python value, for equality as OpenSCAD has it (a
     vector equals the list of its three numbers)."""
     if v.batched:
-        raise ev.err("search() over values that differ per instance of a generator is not "
-                     "supported", node)
+        from .lists import per_member
+        raise per_member(ev, "search() over values that differ per instance of a generator "
+                         "is not supported here", node)
     if v.kind == "number":
         return float(v.a)
     if v.kind == "string":

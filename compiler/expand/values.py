@@ -9,7 +9,7 @@ from .. import ir
 from .. import materials as lib
 from ..diagnostics import ExpandError, ExpressionError, Span
 from ..expr import Value, evaluate
-from ..lists import RaggedPick
+from ..lists import PerMember
 from ..loader import Document
 from ..values import kind_name, lst, mapping
 
@@ -159,7 +159,7 @@ class Values:
             try:
                 return evaluate(v, env.names, None, COLOR_NAMES if colors else None,
                                 self.limits.max_expr_chars, self.functions, self.limits)
-            except RaggedPick:
+            except PerMember:
                 if env.n is None:
                     raise
                 raise NeedsLoop from None

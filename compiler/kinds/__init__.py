@@ -36,8 +36,11 @@ FIELD_TYPES = {
     "number": (0, {"$ref": "#/$defs/number"}),
     "vector2": (1, {"$ref": "#/$defs/vector2"}),
     "vector3": (1, {"$ref": "#/$defs/vector"}),
-    "points2": (2, {"type": "array", "items": {"$ref": "#/$defs/vector2"}, "minItems": 1}),
-    "points3": (2, {"type": "array", "items": {"$ref": "#/$defs/vector"}, "minItems": 1}),
+    # a list of points, or an expression giving one (a list comprehension)
+    "points2": (2, {"anyOf": [{"type": "array", "items": {"$ref": "#/$defs/vector2"},
+                               "minItems": 1}, {"type": "string", "minLength": 1}]}),
+    "points3": (2, {"anyOf": [{"type": "array", "items": {"$ref": "#/$defs/vector"},
+                               "minItems": 1}, {"type": "string", "minLength": 1}]}),
     "bool": (None, {"type": "boolean"}),
     # a literal string, or {expr: EXPRESSION} giving one
     "string": (None, {"anyOf": [{"type": "string"}, {
