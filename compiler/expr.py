@@ -28,12 +28,14 @@ text outside the grammar is an ExpressionError at its column.
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass
 
 import numpy as np
 
-from .diagnostics import ExpressionError, Span, did_you_mean
+from .diagnostics import ExpressionError, Span, did_you_mean  # noqa: F401
+from .expr_lex import _ASSIGNMENT, error_at, tokenize
+
+_error = error_at     # the name expr_sdl and scalar_function import
 from .functions import BUILTINS, FUNCTION_NAMES, Function  # noqa: F401  (the table)
 from . import lists, strings
 from .values import KINDS, Value, kind_name, lst, num, string, vec  # noqa: F401
@@ -132,108 +134,12 @@ class Call:
     pos: int
 
 
-# ---------------------------------------------------------------- tokenizer
-
-_TOKEN = re.compile(r"""
-    (?P<ws>\s+)
-  | (?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
-  | (?P<str>"(?:[^"\\\n]|\\.)*"|'(?:[^'\\\n]|\\.)*')
-  | (?P<name>[A-Za-z_][A-Za-z_0-9]*)
-  | (?P<op><=|>=|==|!=|&&|\|\||[-+*/%^<>!(),\[\]:=]|\.(?=[A-Za-z_]))
-""", re.X)
-
-_WORD_OPS = {"and": "&&", "or": "||", "not": "!"}
-_ESCAPES = {"n": "\n", "t": "\t", "r": "\r", "\\": "\\", '"': '"', "'": "'"}
-_ASSIGNMENT = "assignment is not part of the expression language (use '==' to compare)"
-
-
-def _unquote(text: str, span, pos: int) -> str:
-    """The value of a string literal: \\n \\t \\r \\\\ \\" \\' and \\uXXXX escapes."""
-    out, i, body = [], 1, text
-    while i < len(body) - 1:
-        ch = body[i]
-        if ch != "\\":
-            out.append(ch)
-            i += 1
-            continue
-        nxt = body[i + 1]
-        if nxt in _ESCAPES:
-            out.append(_ESCAPES[nxt])
-            i += 2
-        elif nxt == "u" and re.fullmatch(r"[0-9A-Fa-f]{4}", body[i + 2:i + 6]):
-            out.append(chr(int(body[i + 2:i + 6], 16)))
-            i += 6
-        else:
-            raise _error(f"unknown escape '\\{nxt}' in a string (known: \\n \\t \\r \\\\ "
-                         "\\\" \\' \\uXXXX)", span, pos + i)
-    return "".join(out)
-
-
-_PY_KEYWORDS = {"lambda", "import", "else", "def", "class", "while",
-                "yield", "return", "exec", "eval", "is", "await", "async", "with", "del",
-                "global", "nonlocal", "from", "as", "try", "except", "raise", "pass"}
-
-
-def _tokenize(text: str, span: Span | None):
-    toks = []
-    i = 0
-    while i < len(text):
-        m = _TOKEN.match(text, i)
-        if not m:
-            ch = text[i]
-            what = {
-                ".": "attribute access ('.') is not part of the expression language",
-                "'": "this string has no closing quote (on its line)",
-                '"': "this string has no closing quote (on its line)",
-                "{": "braces are not part of the expression language",
-                "}": "braces are not part of the expression language",
-                "&": "use '&&' or 'and'",
-                "|": "use '||' or 'or'",
-            }.get(ch, f"unexpected character {ch!r}")
-            raise _error(what, span, i)
-        kind = m.lastgroup
-        if kind != "ws":
-            val = m.group(kind)
-            if kind == "name":
-                if val.startswith("__") or val in _PY_KEYWORDS:
-                    raise _error(f"'{val}' is not allowed in an expression", span, i)
-                if val in _WORD_OPS:
-                    kind, val = "op", _WORD_OPS[val]
-            elif kind == "str":
-                val = _unquote(val, span, i)
-            elif kind == "num":
-                end = m.end()
-                if end < len(text) and (text[end].isalpha() or text[end] == "_"):
-                    raise _error(f"malformed number '{text[i:end + 1]}'", span, i)
-                if end < len(text) and text[end] == ".":
-                    raise _error("attribute access ('.') is not part of the "
-                                 "expression language", span, end)
-            toks.append((kind, val, i))
-        i = m.end()
-    toks.append(("end", None, len(text)))
-    return toks
-
-
-def _at(span: Span | None, offset: int) -> Span | None:
-    return span.at_column(offset) if span is not None else None
-
-
-def _error(msg: str, span: Span | None, offset: int) -> ExpressionError:
-    """An ExpressionError at `offset` characters into the expression.
-
-    Without a span, the offset is kept so the caller can place the error later: spans
-    are only worked out when something went wrong.
-    """
-    e = ExpressionError(msg, _at(span, offset))
-    e.offset = offset
-    return e
-
 
 class _Parser:
     def __init__(self, text, span):
         self.text = text
         self.span = span
-        self.toks = _tokenize(text, span)
+        self.toks = tokenize(text, span)
         self.i = 0
         self.depth = 0
 
@@ -246,7 +152,7 @@ class _Parser:
         return t
 
     def error(self, msg, pos):
-        return _error(msg, self.span, pos)
+        return error_at(msg, self.span, pos)
 
     def expect(self, op):
         t = self.take()
@@ -474,7 +380,7 @@ _cache: dict = {}
 def parse(text: str, span: Span | None = None, max_chars: int = MAX_EXPR_CHARS):
     """Parse an expression string into a tree (cached per text); errors point into `span`."""
     if len(text) > max_chars:
-        raise _error(f"expression of {len(text)} characters is longer than the "
+        raise error_at(f"expression of {len(text)} characters is longer than the "
                      f"limit of {max_chars} (raise it with --max-expr-chars)", span, 0)
     hit = _cache.get(text)
     if hit is not None:
@@ -496,7 +402,7 @@ def _check_depth(tree, span):
     while stack:
         n, d = stack.pop()
         if d > MAX_TREE_DEPTH:
-            raise _error(f"expression nested deeper than {MAX_TREE_DEPTH} levels "
+            raise error_at(f"expression nested deeper than {MAX_TREE_DEPTH} levels "
                          "(a chain of that many operators counts as nesting)", span, n.pos)
         if isinstance(n, Binary):
             stack.extend(((n.left, d + 1), (n.right, d + 1)))
@@ -534,7 +440,7 @@ class Evaluator:
         self.max_list = getattr(limits, "max_list_length", MAX_LIST_LENGTH)
 
     def err(self, msg, node):
-        return _error(msg, self.span, node.pos)
+        return error_at(msg, self.span, node.pos)
 
     def eval(self, node) -> Value:
         v = self._eval(node)

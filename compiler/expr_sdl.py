@@ -77,6 +77,7 @@ def to_sdl(text: str, names: dict, span: Span | None = None) -> str:
                 raise _error(f"'{n.fn}' cannot be written as SDL in an expression "
                              "that uses the image size", span, n.pos)
             return f"{n.fn}(" + ", ".join(sdl(a) for a in n.args) + ")"
-        raise AssertionError(type(n))
+        raise _error("this cannot be written as SDL in an expression that uses the image "
+                     "size (numbers, vectors, names and operators can)", span, n.pos)
     evaluate(text, names, span, DEFAULT_IMAGE)   # the same checks as any expression
     return sdl(parse(text, span))

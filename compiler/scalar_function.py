@@ -13,7 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .diagnostics import Span
-from .expr import BUILTINS, Binary, Call, Evaluator, Name, Num, Unary, VecLit, _error, parse
+from .expr import (BUILTINS, Binary, Call, Comprehension, Evaluator, Name, Num, Str, Unary,
+                   VecLit, _error, parse)
 from .values import num
 
 # builtin -> POV-Ray function spelling: a name, or a format over the arguments
@@ -78,6 +79,9 @@ def checked(text: str, span: Span | None, names, variables=("x", "y", "z")) -> S
             bound[n.id] = float(v.a)
         elif isinstance(n, VecLit):
             raise _error("a function of x, y, z has numbers only, not vectors", span, n.pos)
+        elif isinstance(n, (Str, Comprehension)):
+            raise _error("a function of x, y, z has numbers only, not "
+                         + ("strings" if isinstance(n, Str) else "lists"), span, n.pos)
         elif isinstance(n, Call):
             if n.fn in _NO_SDL:
                 raise _error(_NO_SDL[n.fn], span, n.pos)

@@ -91,10 +91,11 @@ def openscad_number(x: float) -> str:
 
 
 def openscad_str(v: Value, quote=False):
-    """An unbatched Value as OpenSCAD's str() writes it (strings inside lists quoted)."""
+    """An unbatched Value as OpenSCAD's str() writes it (strings inside lists in quotes,
+    their characters as they are)."""
     if v.kind == "string":
         s = str(v.a[()])
-        return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"' if quote else s
+        return '"' + s + '"' if quote else s
     if v.kind == "number":
         return openscad_number(float(v.a))
     if v.kind in ("vector3", "vector2"):
@@ -131,8 +132,11 @@ def _format(ev, n, args):
             raise ev.err("format()'s width and precision are whole numbers, the same for "
                          "every instance", node)
     w, p = int(width.a), int(prec.a)
-    if abs(w) > ev.max_string or p > 100:
-        raise ev.err("format()'s width or precision is too large", n)
+    if abs(w) > ev.max_string:
+        raise ev.err(f"format()'s width {abs(w)} is longer than the limit of {ev.max_string} "
+                     "(raise it with --max-string-length)", n.args[1])
+    if p > 100:
+        raise ev.err("format()'s precision is at most 100 digits", n.args[2])
     spec = ("0" if w < 0 else "") + (str(abs(w)) if w else "")
     spec += f".{p}f" if p >= 0 else "g"
 
