@@ -93,11 +93,11 @@ def rands(ev, n, args):
     from .functions import _hash01
     for a, node in zip(args, n.args):
         if a.batched:
-            raise ev.err("rands()' arguments cannot differ per instance of a generator", node)
+            raise ev.err("rands()'s arguments cannot differ per instance of a generator", node)
     lo, hi = float(args[0].a), float(args[1].a)
     k = float(args[2].a)
     if k != int(k) or k < 0:
-        raise ev.err("rands()' count is a whole number from 0", n.args[2])
+        raise ev.err("rands()'s count is a whole number from 0", n.args[2])
     if k > ev.max_list:
         raise ev.err(f"rands() of {int(k)} numbers is more than the limit of {ev.max_list} "
                      "(raise it with --max-list-length)", n.args[2])

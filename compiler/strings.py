@@ -1,5 +1,5 @@
 """Strings in expressions: comparisons and the string functions of POV-Ray (str as
-`format`, concat, chr, asc, strlen, substr, strupr, strlwr, val) and OpenSCAD (str, chr,
+`format`, vstr, concat, chr, asc, strlen, substr, strupr, strlwr, val) and OpenSCAD (str, chr,
 ord; len and indexing are in gencompile.lists).
 
 A string Value holds a numpy array of str (dtype object), 0-d or one per instance of a
@@ -125,7 +125,7 @@ def _str(ev, n, args):
 
 def _format(ev, n, args):
     """POV-Ray's str(x, width, precision): C's %*.*f; a negative width pads with zeros,
-    a negative precision writes as many digits as needed (at most 6)."""
+    a negative precision is C's default, 6 digits (as POV-Ray 3.7 writes it)."""
     x, width, prec = args
     for a, node in ((width, n.args[1]), (prec, n.args[2])):
         if a.batched or a.a != np.round(a.a):
@@ -138,11 +138,28 @@ def _format(ev, n, args):
     if p > 100:
         raise ev.err("format()'s precision is at most 100 digits", n.args[2])
     spec = ("0" if w < 0 else "") + (str(abs(w)) if w else "")
-    spec += f".{p}f" if p >= 0 else "g"
+    spec += f".{p}f" if p >= 0 else "f"
 
     def one(v):
         return ("%" + spec) % v
     return bounded(ev, n, _per_member(one, x.a))
+
+
+def _vstr(ev, n, args):
+    """POV-Ray's vstr(N, v, separator, width, precision): the first N components of v,
+    each as format() writes it, joined by the separator."""
+    dims, v, sep, width, prec = args
+    if dims.kind != "number" or dims.batched or dims.a not in (1, 2, 3):
+        raise ev.err("vstr()'s N is 1, 2 or 3 (the components of a vector)", n.args[0])
+    if v.kind not in ("vector3", "number"):
+        raise ev.err(f"vstr() writes a vector, not {kind_name(v)}", n.args[1])
+    sep = need_string(ev, sep, n.args[2], "vstr")
+    comps = v.a if v.kind == "vector3" else np.repeat(np.asarray(v.a)[..., None], 3, axis=-1)
+    parts = [_format(ev, n, [num(comps[..., j]), width, prec]).a for j in range(int(dims.a))]
+    joined = parts[0]
+    for p in parts[1:]:
+        joined = _per_member(lambda a, s, b: a + s + b, joined, sep, p)
+    return bounded(ev, n, joined)
 
 
 def _concat(ev, n, args):
@@ -224,6 +241,7 @@ def string_functions(Function) -> list:
     """The string functions, as entries of the builtins table."""
     return [Function("str", 0, 64, "values", _str),
             Function("format", 3, 3, "number", _format),
+            Function("vstr", 5, 5, "values", _vstr),
             Function("concat", 0, 64, "values", _concat),
             Function("chr", 1, 64, "values", _chr),
             Function("asc", 1, 1, "values", _code),

@@ -124,6 +124,33 @@ def test_values_are_openscads(tmp_path):
     assert ours == theirs
 
 
+POVRAY_CASES = ['format(-5, 0, 2)', 'format(3.14159, 8, 3)', 'format(3.5, -6, 1)',
+                'format(2.5, 0, -1)', 'format(1/3, 0, -1)', 'format(123456789, 0, -1)',
+                'format(2.5, 0, 0)', 'format(-3.25, -8, 2)', 'format(1e-7, 0, -1)',
+                'format(0.5, 0, 0)', 'format(1.5, 0, 0)', 'vstr(3, [1, 2.5, 3], ", ", 0, 1)',
+                'vstr(2, [1, 2.5, 3], "/", 4, 0)', 'substr("hello", 2, 3)', 'strupr("abc")',
+                'strlwr("AbC")', 'format(val("12.5abc"), 0, 3)', 'format(asc("B"), 0, 0)',
+                'chr(65)', 'concat("a", "b", "c")', 'format(strlen("hello"), 0, 0)']
+
+
+@requires(shutil.which("povray") is None, "POV-Ray is installed by `make setup`")
+def test_values_are_povrays(tmp_path):
+    # the POV-Ray string functions, written by the real POV-Ray 3.7's #debug and by us
+    def pov(expr):          # POV-Ray's spelling: str for format, <...> for vectors
+        import re
+        expr = re.sub(r"\[([^\[\]]*)\]", r"<\1>", expr)
+        return expr.replace("format(", "str(")
+    scene = tmp_path / "t.pov"
+    scene.write_text("#version 3.7;\n" + "".join(
+        f'#debug concat("v{k} = <", {pov(c)}, ">\\n")\n' for k, c in enumerate(POVRAY_CASES)),
+        encoding="utf-8")
+    r = subprocess.run(["povray", f"+I{scene}", "-D", "+W8", "+H8", f"+O{tmp_path / 't.png'}"],
+                       capture_output=True, text=True, cwd=tmp_path)
+    theirs = [line.split(" = <", 1)[1][:-1] for line in r.stderr.splitlines()
+              if line.startswith("v") and " = <" in line]
+    assert theirs and theirs == [text_of(c) for c in POVRAY_CASES]
+
+
 def test_rands_is_seeded_and_stable():
     a = ev("rands(0, 10, 5, 42)")
     assert [float(v.a) for v in a.a] == [10 * float(ev(f"rand({i}, 42)").a) for i in range(5)]

@@ -205,8 +205,10 @@ class Values:
         if r.batched:
             raise NeedsLoop
         if not rows or any(p.kind not in ("list", "vector3") for p in rows):
-            raise ExpandError("expected a list of lists of point indices here, but the "
-                              f"expression gives {described(r)}", self.span(path))
+            what = "a list of numbers" if rows and rows[0].kind == "number" else described(r)
+            raise ExpandError("expected a list of paths, each a list of point indices "
+                              f"([[0, 1, 2], ...]), but the expression gives {what}",
+                              self.span(path))
         out = []
         for p in rows:
             a = np.asarray([float(c.a) for c in p.a] if p.kind == "list" else p.a)
