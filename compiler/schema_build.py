@@ -210,6 +210,8 @@ CONTROL = {'if': {'$ref': '#/$defs/number'},
             'description': 'Loop variables, outermost first: the object is made once per '
                            'value.'}}
 
+NAME_MAX = 200          # characters in an object's name (also one an expression gives)
+NAME_FORBIDDEN = "\u0000-\u001f\u007f-\u009f\u2028\u2029"
 MODIFIERS = {'translate': {'$ref': '#/$defs/vector'},
  'rotate': {'$ref': '#/$defs/vector'},
  'scale': {'$ref': '#/$defs/vector'},
@@ -224,11 +226,13 @@ MODIFIERS = {'translate': {'$ref': '#/$defs/vector'},
  'bounded_by': {'anyOf': [{'$ref': '#/$defs/node'}, {'$ref': '#/$defs/node_list'}],
                 'description': "POV-Ray's bounding hint: objects that contain this one "
                                '(meshes: clipped by them, as clipped_by).'},
- 'name': {'type': 'string',
-          'pattern': '^[^\\u0000-\\u001f\\u007f-\\u009f\\u2028\\u2029]*$',
-          'maxLength': 200,
+ 'name': {'anyOf': [{'type': 'string',
+                    'pattern': '^[^\\u0000-\\u001f\\u007f-\\u009f\\u2028\\u2029]*$',
+                    'maxLength': NAME_MAX},
+                   {'type': 'object', 'properties': {'expr': {'type': 'string', 'minLength': 1}},
+                    'required': ['expr'], 'additionalProperties': False}],
           'description': "The object's name in mesh outputs and reports: one line of text, "
-                         'no control characters.'}}
+                         'no control characters; or {expr: EXPRESSION} giving one.'}}
 
 # Finishes, interiors, media, lights, cameras, environment and settings: gencompile.looks_schema.
 looks_schema.apply(DOCUMENT, DEFS_BEFORE_NODE, DEFS_AFTER_NODE, MODIFIERS)

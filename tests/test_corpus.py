@@ -47,7 +47,7 @@ OPTIONS_FOR = {"Old/example006": ["--openscad-spheres"],
 # 2D originals: gencompile exports solids, so their translations are 1 unit deep (a text's
 # depth, a linear_extrude of height 1) and the original is exported through a wrapper
 # that extrudes it the same way.
-FLAT = {"Functions/recursion", "Functions/list_comprehensions"}
+FLAT = {"Functions/recursion", "Functions/list_comprehensions", "Functions/polygon_areas"}
 # gencompile lays out text as POV-Ray does: centred, recursion's "6! = 720" stands 0.95
 # units (of 48) left of OpenSCAD's at its left end (its volume agrees to 0.02%).
 BBOX_TOLERANCE_FOR = {"Functions/recursion": 0.02}

@@ -217,6 +217,17 @@ def test_a_text_from_an_expression_and_per_instance(tmp_path):
     assert texts == ["6! = 720", "n1", "n2", "n3"]
 
 
+def test_object_names_from_expressions(tmp_path):
+    s = build("objects:\n  - repeat: {i: {from: 1, to: 3}}\n"
+              "    sphere: {center: i*x, radius: 0.4}\n"
+              "    name: {expr: 'concat(\"ball \", str(i))'}\n"
+              "  - box: {corner1: 0, corner2: 1}\n    name: {expr: 'strupr(\"lid\")'}\n")
+    assert [o.name for o in s.objects] == ["ball 1", "ball 2", "ball 3", "LID"]
+    with pytest.raises(GenCompileError, match="without control characters") as e:
+        build("objects:\n  - box: {corner1: 0, corner2: 1}\n    name: {expr: 'chr(10)'}\n")
+    assert (e.value.span.line, e.value.span.column) == (3, 18)
+
+
 def test_polygon_points_and_paths_from_expressions():
     s = build("params:\n  sq: '[[0, 0], [2, 0], [2, 2], [0, 2]]'\n"
               "objects:\n  - linear_extrude:\n      height: 1\n      profile:\n"

@@ -6,6 +6,7 @@ a scalar object being a batch of one.
 from __future__ import annotations
 
 import os
+import re
 
 import numpy as np
 
@@ -61,6 +62,8 @@ class Objects:
         kind = self._kind(d, path)
         if "repeat" in d:
             return self.generator(d, path, env)
+        if env.n is not None and isinstance(d.get("name"), dict):
+            raise NeedsLoop          # a name per instance: member by member
         if "let" in d:
             d, env = self.with_let(d, path, env)
         if kind == "if":
@@ -125,8 +128,23 @@ class Objects:
             if "photons" in d and node.photons is None:
                 node.photons = self._object_photons(d["photons"], path + ("photons",), env)
         if "name" in d and len(parts) == 1 and parts[0].origin is None:
-            parts[0].node.name = d["name"]
+            parts[0].node.name = self._name(d["name"], path + ("name",), env)
         return parts
+
+    def _name(self, v, path, env) -> str:
+        """An object's name: a literal, or {expr: ...} giving a string (checked as the
+        schema checks a literal one)."""
+        if not isinstance(v, dict):
+            return v
+        from ..schema_build import NAME_FORBIDDEN, NAME_MAX
+        name = self.string(v["expr"], path + ("expr",), env)
+        if re.search(f"[{NAME_FORBIDDEN}]", name):
+            raise ExpandError("a name is one line of text without control characters",
+                              self.span(path + ("expr",)))
+        if len(name) > NAME_MAX:
+            raise ExpandError(f"a name has at most {NAME_MAX} characters",
+                              self.span(path + ("expr",)))
+        return name
 
     def _clip_objects(self, v, path, env) -> list:
         """The objects of a clipped_by / bounded_by (one object or a list), in the
