@@ -21,8 +21,9 @@ Values are numbers, 3-vectors, strings ("..." or '...'), lists and mappings (`[a
 of three numbers is a vector, any other bracket a list; `a[i]` an item, a vector's
 component or a string's character, `a[i:j]` a slice, `m.name` a mapping's field).
 `[body for x in list if cond let y = e]` is a list comprehension (OpenSCAD's
-`[for (x = list) if (cond) let (y = e) body]`), and `each` splices a list's items in. A loop variable holds a whole generator range, so
-one evaluation computes every instance at once. Nothing here ever calls Python's eval:
+`[for (x = list) if (cond) let (y = e) body]`), and `each` splices a list's items in.
+Lists of numbers (2D points) add, subtract and scale as OpenSCAD's vectors do. A loop
+variable holds a whole generator range, so one evaluation computes every instance at once. Nothing here ever calls Python's eval:
 text outside the grammar is an ExpressionError at its column.
 """
 from __future__ import annotations
@@ -42,8 +43,8 @@ from .values import KINDS, Value, kind_name, lst, num, string, vec  # noqa: F401
 
 MAX_EXPR_CHARS = 4000
 MAX_EXPR_DEPTH = 64
-MAX_STRING_LENGTH = 1_000_000     # characters in a string a function makes (--max-string-length)
-MAX_LIST_LENGTH = 1_000_000       # items in a list range()/a comprehension makes (--max-list-length)
+MAX_STRING_LENGTH = 1_000_000     # characters in a string a function makes
+MAX_LIST_LENGTH = 1_000_000       # items in a list range(), a comprehension, ... makes
 
 
 AXES = {"x": vec([1, 0, 0]), "y": vec([0, 1, 0]), "z": vec([0, 0, 1])}
@@ -480,6 +481,8 @@ class Evaluator:
             return lists.postfix(self, n)
         if isinstance(n, Unary):
             a = self._eval(n.arg)
+            if a.kind == "list" and n.op == "-":
+                return lists.arithmetic(self, n, num(-1.0), a, "*", "-")
             if a.kind not in ("number", "vector3"):
                 raise self.err(f"'{n.op}' works on numbers and vectors, not {kind_name(a)}", n)
             if n.op == "-":
@@ -503,6 +506,8 @@ class Evaluator:
         op = n.op
         if a.kind == "string" or b.kind == "string":
             return strings.compare(self, n, a, b)
+        if (a.kind == "list" or b.kind == "list") and op in ("+", "-", "*", "/"):
+            return lists.arithmetic(self, n, a, b)
         for v in (a, b):
             if v.kind not in ("number", "vector3"):
                 raise self.err(f"'{op}' works on numbers and vectors, not {kind_name(v)}", n)

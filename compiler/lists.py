@@ -258,6 +258,50 @@ def concat(ev, n, args):
     return bracket(ev, out)
 
 
+def arithmetic(ev, n, a: Value, b: Value, op=None, shown=None) -> Value:
+    """OpenSCAD's vector arithmetic on lists of numbers (a 2D point [x, y] is one): `+` and
+    `-` item by item between lists of one length, `*` and `/` by a number, as a 3-vector
+    does. (A list times a list, OpenSCAD's dot product, is vdot's job here.)"""
+    op = op or n.op
+
+    def numbers(v):
+        if v.kind == "list" and not all(i.kind == "number" for i in v.a):
+            raise ev.err(f"'{shown or op}' on a list needs a list of numbers (a point), not "
+                         "a list of other things", n)
+        return v.a if v.kind == "list" else None
+    pa, pb = numbers(a), numbers(b)
+    if pa is not None and pb is not None:
+        if op not in ("+", "-"):
+            raise ev.err(f"'{op}' between two lists is not defined (vdot() is the dot "
+                         "product of vectors)", n)
+        if len(pa) != len(pb):
+            raise ev.err(f"cannot {'add' if op == '+' else 'subtract'} lists of {len(pa)} "
+                         f"and {len(pb)} numbers", n)
+        pairs = list(zip(pa, pb))
+    else:
+        other = b if pa is not None else a
+        if other.kind != "number":
+            raise ev.err(f"'{op}' between a list and {kind_name(other)}: a list of numbers "
+                         "adds a list of as many, and multiplies or divides by a number", n)
+        if op in ("+", "-"):
+            raise ev.err(f"cannot {'add' if op == '+' else 'subtract'} a number and a list",
+                         n)
+        if op == "/" and pa is None:
+            raise ev.err("cannot divide a number by a list", n)
+        if op == "/" and np.any(b.a == 0):
+            raise ev.err("division by zero", n)
+        pairs = [(i, b) for i in pa] if pa is not None else [(a, i) for i in pb]
+    f = {"+": np.add, "-": np.subtract, "*": np.multiply, "/": np.divide}[op]
+    out = []
+    for x, y in pairs:
+        with np.errstate(all="ignore"):
+            r = f(x.a, y.a)
+        if not np.all(np.isfinite(r)):
+            raise ev.err("the result is not a finite number (it overflows)", n)
+        out.append(num(r))
+    return lst(out)
+
+
 def _min_max(ev, n, args):
     """min/max of numbers (per instance), or of one list of numbers (OpenSCAD's)."""
     if len(args) == 1:

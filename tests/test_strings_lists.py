@@ -83,6 +83,8 @@ OPENSCAD_CASES = [
     '[i for i in range(0, 9) if i % 2 == 0]', '[a + b for i in range(0, 2) let a = i*10, b = a + 1]',
     '[each [1, 2], 3, each "ab"]', '[each range(0, 2) for i in range(0, 1)]',
     '[c for c in "abc"]', '[for_ for for_ in range(10, 0, -3)]',
+    '[1, 2] + [3, 4]', '2*[1, 2]', '[1, 2]*3', '[1, 2]/4', '-[1, 2]', '[1, 2] - [0.5, 4]',
+    '[[2*a, a/3] + [1, 1] for a in range(0, 90, 45)]',
 ]
 DATA = '[["a", 1], ["b", 2], ["c", 3], ["d", 4], ["a", 5], ["b", 6], ["c", 7], ["d", 8], ["e", 9]]'
 
@@ -177,6 +179,10 @@ def test_rands_is_seeded_and_stable():
     ('min([])', "min() of an empty list", 4),
     ('cross([1, 2], [1, 2, 3])', "two vectors of one size", 0),
     ('strlenn("a")', "did you mean 'strlen'", 0),
+    ('[1, 2] + 1', "cannot add a number and a list", 7),
+    ('[1, 2] * [1, 2]', "vdot() is the dot product", 7),
+    ('[1, 2] - [1, 2, 3, 4]', "lists of 2 and 4 numbers", 7),
+    ('[1, 2] / 0', "division by zero", 7),
     ('concatt("a")', "did you mean 'concat'", 0),
 ])
 def test_errors_name_the_column(text, message, column):

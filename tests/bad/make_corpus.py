@@ -267,6 +267,36 @@ CASES = {
     "list_field_unknown": "params: {parts: [{r: 1}]}\nobjects:\n  - repeat: {q: parts}\n"
                           "    sphere: {radius: q.radius}\n",
     "list_sum_mixed": "params: {a: [1, [1, 2, 3]]}\nobjects:\n  - sphere: {radius: 'sum(a)'}\n",
+    # --- strings, comprehensions and list functions
+    "string_plus_number": "params: {s: '\"a\" + 1'}\nobjects: []\n",
+    "string_unclosed": "params: {s: '\"abc'}\nobjects: []\n",
+    "string_unknown_escape": "params: {s: '\"a\\q\"'}\nobjects: []\n",
+    "string_compare_number": "params: {s: '\"a\" < 2'}\nobjects: []\n",
+    "string_for_number": obj("  - sphere: {radius: 'str(1)'}\n"),
+    "string_field_number": obj("  - text: {text: {expr: '1 + 2'}, font: timrom.ttf}\n"),
+    "string_field_unknown_key": obj("  - text: {text: {value: 'str(1)'}, font: timrom.ttf}\n"),
+    "string_substr_outside": "params: {s: 'substr(\"hello\", 4, 3)'}\nobjects: []\n",
+    "string_ord_two": "params: {s: 'ord(\"ab\")'}\nobjects: []\n",
+    "string_chr_zero": "params: {s: 'chr(0)'}\nobjects: []\n",
+    "string_index_range": "params: {s: '\"abc\"[3]'}\nobjects: []\n",
+    "string_function_typo": "params: {s: 'strln(\"abc\")'}\nobjects: []\n",
+    "string_too_long": "params: {s: 'format(1, 2000000, 0)'}\nobjects: []\n",
+    "comprehension_no_in": "params: {a: '[i for i range(0, 3)]'}\nobjects: []\n",
+    "comprehension_over_number": "params: {a: '[i for i in 3]'}\nobjects: []\n",
+    "comprehension_let_no_equals": "params: {a: '[j for i in range(0, 3) let j i]'}\nobjects: []\n",
+    "comprehension_openscad_spelling": "params: {a: '[for (i = [0:3]) i]'}\nobjects: []\n",
+    "comprehension_too_long": "params: {a: '[i for i in range(0, 2000000)]'}\nobjects: []\n",
+    "range_step_zero": "params: {a: 'range(0, 3, 0)'}\nobjects: []\n",
+    "search_in_number": "params: {a: 'search(1, 2)'}\nobjects: []\n",
+    "rands_negative_count": "params: {a: 'rands(0, 1, -2, 7)'}\nobjects: []\n",
+    "min_empty_list": "params: {a: 'min([])'}\nobjects: []\n",
+    "name_expr_control_char": obj("  - sphere: {radius: 1}\n    name: {expr: 'concat(\"a\", chr(7))'}\n"),
+    "name_expr_number": obj("  - sphere: {radius: 1}\n    name: {expr: '1 + 1'}\n"),
+    "polygon_paths_not_lists": "objects:\n  - linear_extrude:\n      height: 1\n      profile:\n"
+                               "        polygon: {points: [[0, 0], [1, 0], [0, 1]], paths: '[1, 2]'}\n",
+    "polygon_points_expression_numbers": "objects:\n  - linear_extrude:\n      height: 1\n"
+                                         "      profile:\n        polygon: {points: '[i for i in "
+                                         "range(0, 3)]'}\n",
     "repeat_over_number": "objects:\n  - repeat: {i: '2 + 1'}\n    sphere: {radius: i}\n",
     "repeat_mixed_items": "params: {a: [1, [1, 2, 3]]}\nobjects:\n  - repeat: {i: a}\n"
                           "    sphere: {radius: 1}\n",

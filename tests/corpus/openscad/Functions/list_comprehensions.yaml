@@ -2,16 +2,15 @@
 # OpenSCAD's examples/Functions/list_comprehensions.scad (CC0), translated: polygons whose
 # points are list comprehensions, `[for (i = [0:n-1], a = ...) p]` written
 # `[p for i in range(0, n - 1) let a = ...]` (range's end is included, as OpenSCAD's and
-# repeat's are). OpenSCAD's sin and cos take degrees (radians() here), and its 2D vector
-# arithmetic is written per coordinate; the module's inner function v(a) becomes a
-# function of the module's params too. The scene is 2D: gencompile exports solids, so it
+# repeat's are). OpenSCAD's sin and cos take degrees (radians() here); the module's inner
+# function v(a) becomes a function of the module's params too. The scene is 2D: gencompile exports solids, so it
 # is extruded 1 unit high, and the corpus test extrudes the original the same way.
 # Written in OpenSCAD's z-up frame, then the matrix swapping y and z into gencompile's.
 functions:
   v:            # rounded_ngon's v(a): the corner of the polygon nearest angle a
     params: [a, num, r, rounding]
     let: {d: 360/num, w: floor((a + d/2)/d)*d}
-    value: "[(r - rounding)*cos(radians(w)), (r - rounding)*sin(radians(w))]"
+    value: "(r - rounding)*[cos(radians(w)), sin(radians(w))]"
 define:
   ngon:
     params: {num: 3, r: 1}
@@ -20,8 +19,8 @@ define:
   rounded_ngon:
     params: {num: 3, r: 1, rounding: 0}
     polygon:
-      points: "[[v(a, num, r, rounding)[0] + rounding*cos(radians(a)),
-                 v(a, num, r, rounding)[1] + rounding*sin(radians(a))] for a in range(0, 360 - 1)]"
+      points: "[v(a, num, r, rounding) + rounding*[cos(radians(a)), sin(radians(a))]
+                for a in range(0, 360 - 1)]"
   star:
     params: {num: 3, radii: [1]}
     polygon:

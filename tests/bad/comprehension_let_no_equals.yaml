@@ -1,0 +1,2 @@
+params: {a: '[j for i in range(0, 3) let j i]'}
+objects: []

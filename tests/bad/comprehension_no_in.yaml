@@ -1,0 +1,2 @@
+params: {a: '[i for i range(0, 3)]'}
+objects: []

@@ -1,0 +1,2 @@
+params: {a: '[for (i = [0:3]) i]'}
+objects: []

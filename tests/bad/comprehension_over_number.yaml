@@ -1,0 +1,2 @@
+params: {a: '[i for i in 3]'}
+objects: []

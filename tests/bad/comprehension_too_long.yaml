@@ -1,0 +1,2 @@
+params: {a: '[i for i in range(0, 2000000)]'}
+objects: []

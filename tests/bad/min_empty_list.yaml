@@ -1,0 +1,2 @@
+params: {a: 'min([])'}
+objects: []

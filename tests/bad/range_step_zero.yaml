@@ -1,0 +1,2 @@
+params: {a: 'range(0, 3, 0)'}
+objects: []

@@ -1,0 +1,2 @@
+params: {a: 'search(1, 2)'}
+objects: []

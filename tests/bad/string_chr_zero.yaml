@@ -1,0 +1,2 @@
+params: {s: 'chr(0)'}
+objects: []

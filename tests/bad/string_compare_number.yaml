@@ -1,0 +1,2 @@
+params: {s: '"a" < 2'}
+objects: []

@@ -1,0 +1,2 @@
+params: {s: 'strln("abc")'}
+objects: []

@@ -1,0 +1,2 @@
+params: {s: '"abc"[3]'}
+objects: []

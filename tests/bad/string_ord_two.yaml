@@ -1,0 +1,2 @@
+params: {s: 'ord("ab")'}
+objects: []

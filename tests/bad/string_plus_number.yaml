@@ -1,0 +1,2 @@
+params: {s: '"a" + 1'}
+objects: []

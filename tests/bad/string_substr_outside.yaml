@@ -1,0 +1,2 @@
+params: {s: 'substr("hello", 4, 3)'}
+objects: []

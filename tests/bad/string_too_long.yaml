@@ -1,0 +1,2 @@
+params: {s: 'format(1, 2000000, 0)'}
+objects: []
