@@ -4,7 +4,9 @@ translations (tests/corpus/README.md says which, and why the others are not ther
 A POV-Ray original and its translation are rendered the same way by the real POV-Ray
 (160x120, single-threaded, anti-aliasing 0.3, jitter off) and must agree to PSNR >= 40 dB.
 An OpenSCAD original is exported to STL by OpenSCAD at `$fn = N` and its translation by
-gencompile at `--segments N`: volumes within 0.5%, bounding boxes within 1% of the size.
+gencompile at `--segments N`: volumes within 0.5%, bounding boxes within 1% of the size
+(a 2D original, in FLAT, through a wrapper that extrudes it 1 unit high, as its
+translation is).
 Only the copies committed under tests/corpus/ are used, so no package is needed beyond the
 tools `make test` installs.
 """
