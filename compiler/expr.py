@@ -431,7 +431,7 @@ class Evaluator:
     """Evaluates parsed trees against a name table of Values."""
 
     def __init__(self, names: dict, span: Span | None = None, extra_names: dict | None = None,
-                 functions: dict | None = None, limits=None):
+                 functions: dict | None = None, limits=None, budget=None):
         self.names = names
         self.extra = extra_names or {}
         self.span = span
@@ -439,6 +439,9 @@ class Evaluator:
         self.limits = limits
         self.max_string = getattr(limits, "max_string_length", MAX_STRING_LENGTH)
         self.max_list = getattr(limits, "max_list_length", MAX_LIST_LENGTH)
+        # list items and comprehension steps one expression may still make, shared with
+        # the evaluators of the user functions it calls (a nested loop is bounded too)
+        self.budget = [self.max_list] if budget is None else budget
 
     def err(self, msg, node):
         return error_at(msg, self.span, node.pos)
@@ -499,7 +502,8 @@ class Evaluator:
     def sub(self, names) -> "Evaluator":
         """An evaluator of the same functions over other names (a user function's body,
         a branch of `if` on some members of the batch)."""
-        return Evaluator(names, self.span, self.extra, self.functions, self.limits)
+        return Evaluator(names, self.span, self.extra, self.functions, self.limits,
+                         self.budget)
 
     def _binary(self, n: Binary) -> Value:
         a, b = self._eval(n.left), self._eval(n.right)

@@ -182,6 +182,16 @@ def _check_length(ev, k, node):
                      "--max-list-length)", node)
 
 
+def spend(ev, k: int, node):
+    """Count k list items or loop steps against the expression's budget: however the
+    loops nest (and through user functions), one expression makes at most
+    --max-list-length of them."""
+    ev.budget[0] -= k
+    if ev.budget[0] < 0:
+        raise ev.err(f"this expression makes more than {ev.max_list} list items and "
+                     "comprehension steps (raise the limit with --max-list-length)", node)
+
+
 def _with(names, new: dict):
     """`names` with `new` on top (a loop variable, a let name), without copying them."""
     if hasattr(names, "local") and hasattr(names, "base"):   # expand.values.Scope
@@ -207,6 +217,7 @@ def comprehension(ev, n) -> Value:
         if clause[0] == "for":
             _, name, expr, _pos = clause
             for item in items_of(sub, sub._eval(expr), expr):
+                spend(ev, 1, n)
                 run(sub.sub(_with(sub.names, {name: item})), k + 1)
         elif clause[0] == "if":
             c = sub._eval(clause[1])
@@ -242,6 +253,7 @@ def _range(ev, n, args):
     q = (stop - start) / step
     count = 0 if q < -1e-9 else int(np.floor(q + 1e-9 * max(1.0, abs(q)))) + 1
     _check_length(ev, count, n)
+    spend(ev, count, n)
     return lst(num(start + i * step) for i in range(count))
 
 
@@ -255,6 +267,7 @@ def concat(ev, n, args):
         else:
             out.append(a)
         _check_length(ev, len(out), n)
+    spend(ev, len(out), n)
     return bracket(ev, out)
 
 

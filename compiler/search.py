@@ -101,6 +101,8 @@ def rands(ev, n, args):
     if k > ev.max_list:
         raise ev.err(f"rands() of {int(k)} numbers is more than the limit of {ev.max_list} "
                      "(raise it with --max-list-length)", n.args[2])
+    from .lists import spend
+    spend(ev, int(k), n)
     seed = float(args[3].a) if len(args) > 3 else 0.0
     r = lo + (hi - lo) * _hash01(np.arange(int(k), dtype=float), seed)
     return lst(num(x) for x in r)

@@ -200,12 +200,19 @@ def test_strings_and_lists_are_bounded_by_the_limits():
         ev('concat("abcde", "fghijk")', limits=small)
     with pytest.raises(ExpressionError, match="more than 5 items.*--max-list-length"):
         ev('range(0, 5)', limits=small)
-    with pytest.raises(ExpressionError, match="more than 5 items"):
-        ev('[[i, j] for i in range(0, 2) for j in range(0, 1)]', limits=small)
+    with pytest.raises(ExpressionError, match="this list has more than 5 items"):
+        ev('concat([1, 2, 3], [4, 5, 6])', limits=small)
+    with pytest.raises(ExpressionError, match="this list has more than 5 items"):
+        ev('[each [1, 2, 3], each [4, 5, 6]]', limits=small)
     with pytest.raises(ExpressionError, match="more than the limit of 5"):
         ev('rands(0, 1, 6)', limits=small)
     with pytest.raises(ExpressionError, match="longer than the limit of 10"):
         ev('format(1, 11, 0)', limits=small)
+    # nested loops that make nothing are bounded too: steps count, however they nest
+    with pytest.raises(ExpressionError, match="more than 5 list items and comprehension steps"):
+        ev('[0 for i in [1, 2] for j in [1, 2] for k in [1, 2] if 0]', limits=small)
+    with pytest.raises(ExpressionError, match="more than 5 list items"):
+        ev('[range(0, 2) for i in [1, 2]]', limits=small)
 
 
 # ------------------------------------------------------------------ in scenes

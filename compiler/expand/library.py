@@ -137,7 +137,7 @@ class Library:
             if sys.getrecursionlimit() < need:
                 sys.setrecursionlimit(need)
             names = Scope(expander.global_names, dict(zip(params, args)))
-            sub = Evaluator(names, None, None, ev.functions, ev.limits)
+            sub = Evaluator(names, None, None, ev.functions, ev.limits, ev.budget)
             calls.depth += 1
             try:
                 for let_name, tree, text, where in lets:
