@@ -29,17 +29,18 @@ text outside the grammar is an ExpressionError at its column.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 from .diagnostics import ExpressionError, Span, did_you_mean  # noqa: F401
 from .expr_lex import _ASSIGNMENT, error_at, tokenize
-
-_error = error_at     # the name expr_sdl and scalar_function import
+from .expr_tree import (Binary, Call, Comprehension, Each, Field, Index, Name,  # noqa: F401
+                        Num, Slice, Str, Unary, VecLit)
 from .functions import BUILTINS, FUNCTION_NAMES, Function  # noqa: F401  (the table)
 from . import lists, strings
 from .values import KINDS, Value, kind_name, lst, num, string, vec  # noqa: F401
+
+_error = error_at     # the name expr_sdl and scalar_function import
 
 MAX_EXPR_CHARS = 4000
 MAX_EXPR_DEPTH = 64
@@ -49,91 +50,6 @@ MAX_LIST_LENGTH = 1_000_000       # items in a list range(), a comprehension, ..
 
 AXES = {"x": vec([1, 0, 0]), "y": vec([0, 1, 0]), "z": vec([0, 0, 1])}
 CONSTANTS = {"pi": num(math.pi), "tau": num(2 * math.pi), "e": num(math.e), **AXES}
-
-# ---------------------------------------------------------------- syntax tree
-
-
-@dataclass(frozen=True)
-class Num:
-    value: float
-    pos: int
-
-
-@dataclass(frozen=True)
-class Str:
-    value: str
-    pos: int
-
-
-@dataclass(frozen=True)
-class Each:
-    arg: object
-    pos: int
-
-
-@dataclass(frozen=True)
-class Comprehension:
-    """[body clause...]: clauses ("for", name, expr), ("if", expr), ("let", name, expr)."""
-    body: object
-    clauses: tuple
-    pos: int
-
-
-@dataclass(frozen=True)
-class Name:
-    id: str
-    pos: int
-
-
-@dataclass(frozen=True)
-class VecLit:
-    items: tuple
-    pos: int
-
-
-@dataclass(frozen=True)
-class Unary:
-    op: str
-    arg: object
-    pos: int
-
-
-@dataclass(frozen=True)
-class Binary:
-    op: str
-    left: object
-    right: object
-    pos: int
-
-
-@dataclass(frozen=True)
-class Index:
-    base: object
-    index: object
-    pos: int
-
-
-@dataclass(frozen=True)
-class Slice:
-    base: object
-    lo: object
-    hi: object
-    pos: int
-
-
-@dataclass(frozen=True)
-class Field:
-    base: object
-    name: str
-    pos: int
-
-
-@dataclass(frozen=True)
-class Call:
-    fn: str
-    args: tuple
-    pos: int
-
 
 
 class _Parser:

@@ -13,6 +13,7 @@ import numpy as np
 from collections import ChainMap
 
 from .diagnostics import ExpressionError, did_you_mean
+from .expr_tree import Each, Field, Index
 from .values import Value, kind_name, lst, mapping, num, string
 
 
@@ -41,8 +42,6 @@ def _whole(ev, v: Value, node, what="an index") -> np.ndarray:
 
 def postfix(ev, n) -> Value:
     """The value of `a[i]`, `a[i:j]` or `m.name` (nodes of gencompile.expr)."""
-    from .expr import Field, Index
-
     base = ev._eval(n.base)
     if isinstance(n, Field):
         if base.kind != "mapping":
@@ -165,7 +164,6 @@ def bracket(ev, items: list) -> Value:
 
 def spliced(ev, nodes) -> list:
     """The items of a bracket, with `each` items' own items spliced in."""
-    from .expr import Each
     out = []
     for node in nodes:
         if isinstance(node, Each):
@@ -201,7 +199,6 @@ def _with(names, new: dict):
 
 def comprehension(ev, n) -> Value:
     """[body for x in list if cond let y = e ...]: the clauses nest left to right."""
-    from .expr import Each
     out = []
 
     def run(sub, k):

@@ -25,6 +25,8 @@ class Value:
             kind = "vector3" if kind else "number"
         if kind not in KINDS:
             raise ValueError(f"unknown value kind {kind!r}")
+        if kind == "string" and isinstance(a, str):
+            a = string(a).a
         self.kind = kind
         self.a = a
 

@@ -43,12 +43,13 @@ def test_a_user_function_with_an_expression_body_works_per_instance():
 
 
 @pytest.mark.parametrize("text, message", [
-    ("s + 1", "'+' works on numbers and vectors, not a string"),
+    ("s + 1", "'+' works on numbers and vectors, not a string (concat() joins strings)"),
     ("-s", "'-' works on numbers and vectors, not a string"),
     ("sin(s)", "sin() needs a number, not a string"),
-    ("[s, 1, 2] + 1", "'+' works on numbers and vectors, not a list"),
+    ("[s, 1, 2] + 1", "'+' on a list needs a list of numbers (a point), not a list of "
+                      "other things"),
     ("vlength(s)", "vlength() needs a vector argument"),
-    ("if(s, 1, 2)", "if() needs a number as its condition"),
+    ("if([s], 1, 2)", "if() needs a number (or a string) as its condition"),
 ])
 def test_values_the_grammar_cannot_compute_with_are_clear_errors(text, message):
     names = dict(CONSTANTS, s=Value("string", "hello"))
