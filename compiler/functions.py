@@ -118,11 +118,14 @@ def _builtins() -> dict:
         ("sin", np.sin), ("cos", np.cos), ("tan", np.tan), ("asin", np.arcsin),
         ("acos", np.arccos), ("atan", np.arctan), ("sqrt", np.sqrt), ("exp", np.exp),
         ("log", np.log), ("ln", np.log), ("log10", np.log10), ("abs", np.abs),
-        ("floor", np.floor), ("ceil", np.ceil), ("int", np.trunc), ("round", np.round),
+        # POV-Ray's int() and div() are C's (int) casts: int(-0.5) is 0, not -0
+        ("floor", np.floor), ("ceil", np.ceil), ("int", lambda a: np.trunc(a) + 0.0),
+        ("round", np.round),
         ("sign", np.sign), ("radians", np.radians), ("degrees", np.degrees),
         ("sinh", np.sinh), ("cosh", np.cosh), ("tanh", np.tanh))]
     table += [Function(name, 2, 2, "number", _elementwise(f)) for name, f in (
-        ("atan2", np.arctan2), ("pow", np.power), ("mod", np.fmod))]
+        ("atan2", np.arctan2), ("pow", np.power), ("mod", np.fmod),
+        ("div", lambda a, b: np.trunc(a / b) + 0.0))]   # POV-Ray's: the whole part of a/b
     table += [
         Function("clamp", 3, 3, "number",
                  lambda ev, n, a: num(np.clip(a[0].a, a[1].a, a[2].a))),

@@ -132,7 +132,9 @@ POVRAY_CASES = ['format(-5, 0, 2)', 'format(3.14159, 8, 3)', 'format(3.5, -6, 1)
                 'format(0.5, 0, 0)', 'format(1.5, 0, 0)', 'vstr(3, [1, 2.5, 3], ", ", 0, 1)',
                 'vstr(2, [1, 2.5, 3], "/", 4, 0)', 'substr("hello", 2, 3)', 'strupr("abc")',
                 'strlwr("AbC")', 'format(val("12.5abc"), 0, 3)', 'format(asc("B"), 0, 0)',
-                'chr(65)', 'concat("a", "b", "c")', 'format(strlen("hello"), 0, 0)']
+                'chr(65)', 'concat("a", "b", "c")', 'format(strlen("hello"), 0, 0)',
+                'format(div(-1.56, 2), 0, 2)', 'format(int(-0.5), 0, 2)', 'format(div(7, 2), 0, 2)',
+                'format(mod(-1.56, 2), 0, 2)', 'format(ceil(-0.5), 0, 2)']
 
 
 @requires(shutil.which("povray") is None, "POV-Ray is installed by `make setup`")

@@ -1,0 +1,41 @@
+# yaml-language-server: $schema=../../../../../schemas/scene.schema.json
+# POV-Ray 3.7's scenes/animations/float3/float3.pov (CC-BY-SA 3.0, by the POV-Ray Team),
+# translated: five labels made by concat() and str(x, 0, 2) (gencompile's format(), as
+# OpenSCAD's str() has the name str), each with a sphere at the value it prints, for mod
+# and div of K = clock*12 - 6. The scene is an animation: `--set clock=0.3` (or `render
+# --frames`) gives its other frames, as +K does POV-Ray's.
+settings: {assumed_gamma: 1.0}
+params:
+  K: clock*12 - 6
+  L: mod(K, 2)
+  M: div(K, 2)
+  N: mod(K, 3)
+  Oh: div(K, 3)
+  Rad: 1/3
+  TFudge: [-6, 0, 0.2]
+define:
+  label:                                  # union { text{...} sphere{...} pigment{...} }
+    params: {caption: "''", value: 0, paint: [1, 0, 0], height: 0}   # colors.inc's Red ...
+    union:
+      - text: {text: {expr: caption}, font: cyrvetic.ttf, depth: 0.1}
+        translate: TFudge
+      - sphere: {center: "[value, -0.5, 0]", radius: Rad}
+    material: {pigment: paint}
+    translate: height*y
+camera:
+  location: [0, 0, -120]
+  direction: [0, 0, 12]
+  look_at: [0, 0, 0]
+lights:
+  - {location: [5000, 10000, -20000], color: White}
+objects:
+  - plane: {normal: z, distance: Rad}
+    hollow: true
+    material:
+      pigment: {pattern: checker, color_map: [[0, "[1, 1, 1]*1.2"], [1, [1, 1, 0.8]]]}
+    translate: [0, -0.2, 0]
+  - label: {caption: 'concat("K=clock*12-6=", format(K, 0, 2))', value: K, paint: [1, 0, 0], height: 4}
+  - label: {caption: 'concat("L=mod(K,2)=", format(L, 0, 2))', value: L, paint: [0, 1, 0], height: 2}
+  - label: {caption: 'concat("M=div(K,2)=", format(M, 0, 2))', value: M, paint: [0, 0, 1], height: 0}
+  - label: {caption: 'concat("N=mod(K,3)=", format(N, 0, 2))', value: N, paint: [0, 1, 1], height: -2}
+  - label: {caption: 'concat("O=div(K,3)=", format(Oh, 0, 2))', value: Oh, paint: [1, 0, 1], height: -4}
