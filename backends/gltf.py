@@ -304,24 +304,29 @@ class _Writer:
         """A mesh's primitives (attributes and indices in the buffer, shared by meshes).
 
         Faces shaded flat (all three vertex normals are the face's) go into a primitive
-        without normals and with its corners welded, which viewers shade flat, as glTF
-        asks of them; the rest into one with normals, as normalized bytes
-        (KHR_mesh_quantization). So normals cost 4 bytes per vertex of curved surfaces.
+        without normals, which viewers shade flat, as glTF asks of them; the rest into
+        one with normals, as normalized bytes (KHR_mesh_quantization). The two share one
+        POSITION accessor, each position written once (the flat faces' corners welded to
+        the curved faces' vertices where they meet, as along an extruded glyph's
+        outline), so normals cost 4 bytes per vertex and no repeated positions but
+        where a crease splits a curved surface's normals.
         """
         flat = _flat_faces(v, f, n)
-        primitives = []
-        if not flat.all():
-            used, ff = np.unique(f[~flat], return_inverse=True)
-            primitives.append(self._primitive(v[used], ff.reshape(-1, 3), n[used]))
-        if flat.any():
-            vv, ff = _weld(v.astype(np.float32), f[flat])
-            primitives.append(self._primitive(vv, ff, None))
-        return primitives
+        if flat.all():
+            vv, ff = _weld(v.astype(np.float32), f)
+            return [self._primitive(vv, ff, None)]
+        used, fc = np.unique(f[~flat], return_inverse=True)
+        if not flat.any():
+            return [self._primitive(v[used], fc.reshape(-1, 3), n[used])]
+        vv, nn, ff = _shared_vertices(v, n, used, f[flat])
+        curved = self._primitive(vv, fc.reshape(-1, 3), nn)
+        return [curved, self._primitive(None, ff, None, curved["attributes"]["POSITION"])]
 
-    def _primitive(self, v, f, n) -> dict:
+    def _primitive(self, v, f, n, position: int | None = None) -> dict:
         buf = self.buf
-        attrs = {"POSITION": buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT,
-                                     minmax=True)}
+        if position is None:
+            position = buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT, minmax=True)
+        attrs = {"POSITION": position}
         if n is not None:
             attrs["NORMAL"] = buf.add(_byte_normals(n), _ARRAY_BUFFER, "VEC3", _BYTE, stride=4)
             self.extensions.add("KHR_mesh_quantization")
@@ -420,6 +425,25 @@ def _flat_faces(v: np.ndarray, f: np.ndarray, n: np.ndarray) -> np.ndarray:
     fn = fn / np.where(length > 0, length, 1)
     cos = np.einsum("tkc,tc->tk", n[f], fn)
     return (length[:, 0] > 0) & np.all(cos > FLAT_COS, axis=1)
+
+
+def _shared_vertices(v, n, used, flat_faces):
+    """(positions float32, normals, flat faces re-indexed) of one vertex array for a
+    mesh's curved and flat faces: the curved faces' vertices `used` (in order, so their
+    re-indexed faces stay valid), then the flat corners' positions that no curved vertex
+    has, once each. Flat corners take the first vertex of their position."""
+    vc = v[used].astype(np.float32)
+    corners = v[flat_faces.ravel()].astype(np.float32)
+    uniq, first, inverse = np.unique(np.concatenate([vc, corners]), axis=0,
+                                     return_index=True, return_inverse=True)
+    inverse = inverse.ravel()
+    new = np.nonzero(first >= len(vc))[0]              # positions of flat faces only
+    index = first.copy()
+    index[new] = len(vc) + np.arange(len(new))
+    source = flat_faces.ravel()[first[new] - len(vc)]   # a vertex of each, for its normal
+    positions = np.concatenate([vc, uniq[new]])
+    normals = np.concatenate([n[used], n[source]])
+    return positions, normals, index[inverse[len(vc):]].reshape(-1, 3)
 
 
 def _weld(v: np.ndarray, f: np.ndarray):

@@ -44,7 +44,8 @@ def normals_cost(path: str) -> tuple:
     doc, blob = json.loads(data[20:20 + n]), data[28 + n:]
     views, seen, repeated = set(), set(), 0
     for m in doc.get("meshes", []):
-        positions = tuple(p["attributes"]["POSITION"] for p in m["primitives"])
+        positions = tuple(dict.fromkeys(   # a shared accessor is written once
+            p["attributes"]["POSITION"] for p in m["primitives"]))
         views |= {doc["accessors"][p["attributes"]["NORMAL"]]["bufferView"]
                   for p in m["primitives"] if "NORMAL" in p["attributes"]}
         if positions not in seen:
@@ -110,6 +111,6 @@ def main(repeat: int = 1) -> None:
     print(f"4. what normals add to each example's glb (normals, and positions repeated "
           f"along creases): at most {100 * worst[0]:.1f}% ({worst[2]}, {worst[3]:,} bytes; "
           f"normals {100 * worst[1]:.1f}% of the file) (goal <= 40%)")
-    for added, share, name, size in sorted(costs, reverse=True)[:5]:
+    for added, share, name, size in sorted(costs, reverse=True):
         print(f"   {name:22s} +{100 * added:5.1f}% (normals {100 * share:4.1f}% of "
               f"{size:>11,} bytes)")

@@ -51,7 +51,8 @@ def normals_cost(glb: bytes) -> tuple:
     doc, blob = glb_parts(glb)
     normal_views, geometries, repeated = set(), set(), 0
     for m in doc.get("meshes", []):
-        positions = tuple(p["attributes"]["POSITION"] for p in m["primitives"])
+        positions = tuple(dict.fromkeys(   # a shared accessor is written once
+            p["attributes"]["POSITION"] for p in m["primitives"]))
         normal_views |= {doc["accessors"][p["attributes"]["NORMAL"]]["bufferView"]
                          for p in m["primitives"] if "NORMAL" in p["attributes"]}
         if positions not in geometries:
@@ -104,6 +105,26 @@ def test_csg_edges_are_sharp_and_curved_parts_smooth():
     assert np.sum(np.abs(q[:, 1]) < 1e-6) >= rim.sum() and np.any(np.abs(q[:, 1] - 1) < 1e-6)
 
 
+def test_flat_and_curved_faces_share_one_position_accessor():
+    # a cylinder: its wall is smooth, its caps flat; the rims are written once, not once
+    # per primitive, and the caps' faces still close the solid
+    data = compile_text("objects:\n  - cylinder: {base: [0, 0, 0], cap: [0, 2, 0], radius: 1}\n",
+                        "glb")
+    doc, blob = glb_parts(data)
+    curved, flat = doc["meshes"][0]["primitives"]
+    assert "NORMAL" in curved["attributes"] and "NORMAL" not in flat["attributes"]
+    assert curved["attributes"]["POSITION"] == flat["attributes"]["POSITION"]
+    p = accessor(doc, blob, curved["attributes"]["POSITION"])
+    assert len(p) == len(np.unique(p, axis=0))
+    caps = accessor(doc, blob, flat["indices"])
+    assert np.unique(caps).size == len(p)       # every position is on a cap's rim
+    mesh = trimesh.load(trimesh.util.wrap_as_stream(data), file_type="glb", force="mesh")
+    mesh.merge_vertices(merge_norm=True)
+    k = len(p) // 2                               # segments
+    area = k / 2 * math.sin(2 * math.pi / k)      # the polygon inscribed in the unit circle
+    assert mesh.is_watertight and mesh.volume == pytest.approx(2 * area, rel=1e-6)
+
+
 def test_a_mirrored_solid_keeps_smooth_normals():
     # scale -1 mirrors the torus; manifold3d alone gives each triangle corner its own normal
     doc, blob = glb_parts(compile_text(
@@ -125,21 +146,12 @@ def test_obj_has_vertex_normals_on_every_face():
     assert np.abs(np.linalg.norm(mesh.vertex_normals, axis=1) - 1).max() < 1e-5
 
 
-# Examples made mostly of creases, with the bound they keep instead and why.
-NORMALS_BOUND_FOR = {
-    "text.yaml": (0.45, "extruded glyphs: every outline point stands on two sharp edges "
-                        "(the faces and the smooth sides), so nearly every position is "
-                        "repeated (measured 0.41)"),
-}
-
-
 def test_normals_add_at_most_two_fifths_to_any_examples_glb():
     ratios = {}
     for ex in EXAMPLES:
         added, without = normals_cost(gencompile.compile(os.path.join(ROOT, ex), "glb"))
         ratios[os.path.basename(ex)] = added / without
-    over = {k: round(v, 3) for k, v in ratios.items()
-            if v > NORMALS_BOUND_FOR.get(k, (0.40,))[0]}
+    over = {k: round(v, 3) for k, v in ratios.items() if v > 0.40}
     assert not over, {k: round(v, 3) for k, v in sorted(ratios.items())}
 
 
