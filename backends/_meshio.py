@@ -101,15 +101,16 @@ def printable_arrays(solid, options: dict, result: Result) -> tuple:
     return v[used], f
 
 
-def parts(scene, options, result: Result, instanced: bool = True):
+def parts(scene, options, result: Result, instanced: bool = True, textures: bool = False):
     """The display parts; their warnings go to `result`. `instanced`: the file shares a
     template mesh among its instances (glTF), so the triangle budget counts it once
-    (OBJ writes each out)."""
+    (OBJ writes each out). `textures`: the file shows the image_maps display gives a
+    texture_frame as textures."""
     ev = display_parts(scene, quality(options), options.get("strict", False), progress(options),
                        options.get("only"), options.get("max_triangles"), instanced)
     result.warnings.extend(ev.warnings)
     for p in ev.parts:
-        lost = approximated(p.material)
+        lost = approximated(p.material, textures and p.texture_frame is not None)
         if lost:
             result.warn(f"'{p.name}': {lost}: a mesh material has one colour, so it gets "
                         "the mean colour of its map (POV-Ray's SDL keeps the pattern)", p.span)

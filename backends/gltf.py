@@ -8,7 +8,8 @@ EXT_mesh_gpu_instancing node), its colours per instance kept (COLOUR_MESHES_MAX)
 Materials map to PBR by the table in gencompile.pbr, double-sided where the camera is
 inside the mesh; the camera becomes a perspective camera with the same vertical field
 of view; lights use KHR_lights_punctual, in candela by light_intensity's rule;
-background and ambient light go into the scene's extras.
+background and ambient light go into the scene's extras; an image_map is a texture
+(gltf_textures).
 """
 from __future__ import annotations
 
@@ -21,11 +22,12 @@ from dataclasses import replace
 import numpy as np
 
 from gencompile import ir
+from gencompile.display import texture_image
 from gencompile.mesh import FRAMES, matrix_to_frame, to_frame
 from gencompile.pbr import ambient_weight, diffuse_weight, pbr
 from gencompile.text import source_name
 
-from . import _meshio, gltf_looks
+from . import _meshio, gltf_looks, gltf_textures
 
 NAME = "glb"
 EXTENSIONS = (".glb",)
@@ -107,6 +109,18 @@ class _Buffer:
             acc["max"] = [float(x) for x in array.max(axis=0)]
         self.accessors.append(acc)
         return len(self.accessors) - 1
+
+
+    def add_bytes(self, data: bytes) -> int:
+        """A buffer view of raw bytes (an image), without an accessor."""
+        pad = -self.size % 4
+        if pad:
+            self.chunks.append(b"\0" * pad)
+            self.size += pad
+        self.views.append({"buffer": 0, "byteOffset": self.size, "byteLength": len(data)})
+        self.chunks.append(data)
+        self.size += len(data)
+        return len(self.views) - 1
 
 
 def _node_transform(node: dict, m: np.ndarray) -> bool:
@@ -219,7 +233,7 @@ def _look_at(eye, target, up):
 def build(scene: ir.Scene, options: dict, result):
     """(glTF JSON document, binary buffer); the camera is a perspective one (lowering)."""
     scale = float(options.get("scale", 1.0))
-    parts = _meshio.parts(scene, options, result)
+    parts = _meshio.parts(scene, options, result, textures=True)
     w = _Writer(scene, options)
     doc, buf = w.doc, w.buf
     roots = doc["scenes"][0]["nodes"]
@@ -272,22 +286,28 @@ class _Writer:
         self.extensions: set = set()
         self.required: set = set()
         self._materials: dict = {}
+        self.textures = gltf_textures.Textures(self.doc, self.buf)
 
-    def material(self, m, double_sided: bool, rgb=None, thickness: float = 0.0) -> int:
-        q = pbr(m, self.scene.default_finish)
+    def material(self, m, double_sided: bool, rgb=None, thickness: float = 0.0,
+                 texture: int | None = None) -> int:
+        """The index of the glTF material of scene material `m` (made at its first use);
+        with `texture`, its image_map's texture gives the colour."""
+        q = pbr(_white(m) if texture is not None else m, self.scene.default_finish)
         if q.attenuation is not None:   # KHR_materials_volume: with the mesh's thickness
             q = replace(q, attenuation=q.attenuation + (round(thickness, 6),))
         if rgb is not None:
             q = replace(q, base_color=tuple(float(x) for x in rgb) + q.base_color[3:])
         name = _meshio.material_name(m, len(self._materials)) if rgb is None else \
             "rgb(" + ",".join(f"{x:.3g}" for x in rgb) + ")"
-        key = (name, q, double_sided)
+        key = (name, q, double_sided, texture)
         if key not in self._materials:
             entry = {"name": name, "pbrMetallicRoughness": {
                 "baseColorFactor": [round(x, 6) for x in q.base_color],
                 "metallicFactor": round(q.metallic, 6), "roughnessFactor": round(q.roughness, 6)}}
             if any(q.emissive):
                 entry["emissiveFactor"] = [round(x, 6) for x in q.emissive]
+            if texture is not None:
+                gltf_textures.material_texture(entry, texture, q, texture_image(m).path)
             if q.base_color[3] < 1:
                 entry["alphaMode"] = "BLEND"
             if q.specular == 0:   # POV-Ray draws no highlight: no dielectric reflection
@@ -300,7 +320,7 @@ class _Writer:
             self.doc["materials"].append(entry)
         return self._materials[key]
 
-    def geometry(self, v, f, n) -> list:
+    def geometry(self, v, f, n, uv=None) -> list:
         """A mesh's primitives (attributes and indices in the buffer, shared by meshes).
 
         Faces shaded flat (all three vertex normals are the face's) go into a primitive
@@ -312,21 +332,31 @@ class _Writer:
         where a crease splits a curved surface's normals.
         """
         flat = _flat_faces(v, f, n)
+        # a vertex is its position and texture coordinates: welded by both
+        rows = v.astype(np.float32) if uv is None else \
+            np.hstack([v.astype(np.float32), uv.astype(np.float32)])
         if flat.all():
-            vv, ff = _weld(v.astype(np.float32), f)
+            vv, ff = _weld(rows, f)
             return [self._primitive(vv, ff, None)]
         used, fc = np.unique(f[~flat], return_inverse=True)
         if not flat.any():
-            return [self._primitive(v[used], fc.reshape(-1, 3), n[used])]
-        vv, nn, ff = _shared_vertices(v, n, used, f[flat])
+            return [self._primitive(rows[used], fc.reshape(-1, 3), n[used])]
+        vv, nn, ff = _shared_vertices(rows, n, used, f[flat])
         curved = self._primitive(vv, fc.reshape(-1, 3), nn)
-        return [curved, self._primitive(None, ff, None, curved["attributes"]["POSITION"])]
+        return [curved, self._primitive(None, ff, None, curved["attributes"])]
 
-    def _primitive(self, v, f, n, position: int | None = None) -> dict:
+    def _primitive(self, rows, f, n, shared: dict | None = None) -> dict:
+        """A primitive of vertex `rows` (positions, then any texture coordinates),
+        triangles `f` and normals `n` (None: shaded flat); with `shared`, another
+        primitive's POSITION and TEXCOORD_0 instead of `rows`."""
         buf = self.buf
-        if position is None:
-            position = buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT, minmax=True)
-        attrs = {"POSITION": position}
+        if shared is not None:
+            attrs = {k: shared[k] for k in ("POSITION", "TEXCOORD_0") if k in shared}
+        else:
+            attrs = {"POSITION": buf.add(rows[:, :3], _ARRAY_BUFFER, "VEC3", _FLOAT,
+                                         minmax=True)}
+            if rows.shape[1] > 3:
+                attrs["TEXCOORD_0"] = buf.add(rows[:, 3:5], _ARRAY_BUFFER, "VEC2", _FLOAT)
         if n is not None:
             attrs["NORMAL"] = buf.add(_byte_normals(n), _ARRAY_BUFFER, "VEC3", _BYTE, stride=4)
             self.extensions.add("KHR_mesh_quantization")
@@ -346,13 +376,19 @@ class _Writer:
 
     def part(self, p, double_sided: bool) -> int:
         """The nodes of one part; returns the index of its root node."""
-        v, f = to_frame(p.vertices, p.triangles, "gltf", self.scale)
-        n = to_frame(p.normals, p.triangles, "gltf")[0]
+        v, f, n, uv = p.vertices, p.triangles, p.normals, None
+        tex = self.textures.texture(p.material) if p.texture_frame is not None else None
+        if tex is not None:
+            v, f, n, uv = gltf_textures.image_uvs(v, f, n, p.texture_frame,
+                                                  texture_image(p.material).map_type)
+        v, f = to_frame(v, f, "gltf", self.scale)
+        n = to_frame(n, f, "gltf")[0]
         thick = gltf_looks.thickness(v)
-        geometry = self.geometry(v, f, n)
+        geometry = self.geometry(v, f, n, uv)
         if p.placements is None:
             return self.node({"name": p.name, "mesh": self.mesh(
-                p.name, geometry, self.material(p.material, double_sided, thickness=thick))})
+                p.name, geometry, self.material(p.material, double_sided, thickness=thick,
+                                                texture=tex))})
         count = len(p.placements)
         t, q, sc, ok = _placements_trs(p.placements, self.scale)
         if p.instance_colors is None:
@@ -362,13 +398,15 @@ class _Writer:
         if groups is None:        # many colours: per-instance colours on GPU instancing
             if ok.all():
                 return self._gpu_node(p.name, geometry,
-                                      self.material(p.material, double_sided, thickness=thick),
+                                      self.material(p.material, double_sided, thickness=thick,
+                                                    texture=tex),
                                       t, q, sc, p.instance_colors)
             groups = [(p.instance_colors[k], np.array([k])) for k in range(count)]
         meshes = np.zeros(count, dtype=np.int64)
         group_meshes = []
         for rgb, idx in groups:
-            mi = self.mesh(p.name, geometry, self.material(p.material, double_sided, rgb, thick))
+            mi = self.mesh(p.name, geometry,
+                           self.material(p.material, double_sided, rgb, thick, tex))
             meshes[idx] = mi
             group_meshes.append(mi)
         if count == 1 and ok[0]:
@@ -396,7 +434,7 @@ class _Writer:
             ff = f[:, ::-1] if np.linalg.det(m[:3, :3]) < 0 else f
             node = self.doc["nodes"][first + int(j)]
             material = self.doc["meshes"][int(meshes[rest[j]])]["primitives"][0]["material"]
-            node["mesh"] = self.mesh(node["name"], self.geometry(vv, ff, nn), material)
+            node["mesh"] = self.mesh(node["name"], self.geometry(vv, ff, nn, uv), material)
         return root
 
     def _gpu_node(self, name, geometry, material, t, q, s, colors, mesh=None) -> int:
@@ -418,6 +456,13 @@ class _Writer:
                           "extensions": {"EXT_mesh_gpu_instancing": {"attributes": attrs}}})
 
 
+def _white(m: ir.Material) -> ir.Material:
+    """Material `m` with a white pigment of the same filter and transmit (the factor a
+    texture's colours are multiplied by)."""
+    c = m.pigment.color
+    return replace(m, pigment=replace(m.pigment, color=replace(c, rgb=np.ones(3))))
+
+
 def _flat_faces(v: np.ndarray, f: np.ndarray, n: np.ndarray) -> np.ndarray:
     """Which triangles have all three vertex normals equal to their own (FLAT_COS)."""
     fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
@@ -428,10 +473,11 @@ def _flat_faces(v: np.ndarray, f: np.ndarray, n: np.ndarray) -> np.ndarray:
 
 
 def _shared_vertices(v, n, used, flat_faces):
-    """(positions float32, normals, flat faces re-indexed) of one vertex array for a
-    mesh's curved and flat faces: the curved faces' vertices `used` (in order, so their
-    re-indexed faces stay valid), then the flat corners' positions that no curved vertex
-    has, once each. Flat corners take the first vertex of their position."""
+    """(vertex rows float32, normals, flat faces re-indexed) of one vertex array for a
+    mesh's curved and flat faces, `v` the rows (positions, then any texture
+    coordinates): the curved faces' vertices `used` (in order, so their re-indexed faces
+    stay valid), then the flat corners' rows that no curved vertex has, once each. Flat
+    corners take the first vertex of their row."""
     vc = v[used].astype(np.float32)
     corners = v[flat_faces.ravel()].astype(np.float32)
     uniq, first, inverse = np.unique(np.concatenate([vc, corners]), axis=0,
@@ -447,7 +493,8 @@ def _shared_vertices(v, n, used, flat_faces):
 
 
 def _weld(v: np.ndarray, f: np.ndarray):
-    """(distinct positions among those `f` uses, `f` re-indexed to them)."""
+    """(distinct rows of `v` (positions, any texture coordinates) among those `f` uses,
+    `f` re-indexed to them)."""
     uniq, inverse = np.unique(v[f.ravel()], axis=0, return_inverse=True)
     return uniq, inverse.reshape(-1, 3)
 

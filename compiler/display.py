@@ -4,7 +4,9 @@ Unions stay their members, each with its own material, except a `merge` whose me
 have no materials of their own: that is one surface, as POV-Ray draws it. An instance
 set stays one template mesh with N placements (and N colours when its colour varies);
 intersection and difference are evaluated as booleans. Vertex normals are smooth on
-curved surfaces and split along sharp edges.
+curved surfaces and split along sharp edges. A part whose pigment is an image_map
+that viewers can show as a texture (planar, spherical or cylindrical, not `once`) has
+the matrix from its vertices to the image's own space (texture_frame).
 """
 from __future__ import annotations
 
@@ -15,7 +17,8 @@ import numpy as np
 from . import ir
 from .diagnostics import LimitError
 from .mesh import (Evaluation, Evaluator, Quality, _batched_fields, _each_object,
-                   _object_name, _resolve_material, estimated_triangles, node_matrix, selected)
+                   _object_name, _resolve_material, estimated_triangles, node_matrices,
+                   node_matrix, selected)
 
 # Edges whose faces meet at more than this angle (degrees) keep one normal per side:
 # a box's 90 degrees and the Sierpinski pyramid's 60 degrees stay sharp, while the
@@ -36,6 +39,8 @@ class Part:
     normals: np.ndarray | None = None          # (V, 3) unit vertex normals, as vertices
     instance_colors: np.ndarray | None = None  # (N, 3) rgb per placement, when it varies
     group: str | None = None   # the top-level object's name, when it yields several parts
+    # (4, 4) from the part's vertex coordinates to its image_map's space (see the module)
+    texture_frame: np.ndarray | None = None
 
 
 
@@ -138,8 +143,39 @@ def _over_budget(total, max_triangles, span):
                      "with --max-triangles)", span)
 
 
-def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, parts):
+# The image_map projections a viewer's texture shows as POV-Ray does (backends/gltf_textures).
+TEXTURED_MAP_TYPES = ("planar", "spherical", "cylindrical")
+
+
+def texture_image(m: ir.Material | None):
+    """The ImageMap a viewer shows as a texture for material `m`, or None."""
+    p = m.pigment if m is not None and not m.layers and not m.texture_map else None
+    im = p.image if p is not None else None
+    if im is None or im.map_type not in TEXTURED_MAP_TYPES or im.once:
+        return None
+    if any(np.ndim(t.value) > (2 if t.op == "matrix" else 1) for t in p.transforms):
+        return None   # per-instance pigment transforms
+    return im
+
+
+def _image_space(m: ir.Material | None, material_world: np.ndarray, vertex_world):
+    """(4, 4) from coordinates of frame `vertex_world` to the image space of material
+    `m` (attached in frame `material_world`, so it moves with that node), or None; both
+    frames may be (N, 4, 4) stacks."""
+    if texture_image(m) is None:
+        return None
+    world_to_image = np.linalg.inv(ir.compose(m.pigment.transforms)) @ \
+        np.linalg.inv(material_world)
+    return world_to_image @ vertex_world
+
+
+def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, parts,
+             inherited_world=None):
+    """Append node `n`'s parts; `inherited_world` is the frame the inherited material
+    was attached in (its pattern space, before its node's own transforms)."""
     mat = _resolve_material(n, inherited)
+    mat_world = inherited_world if n.material is None else \
+        parent @ node_matrix(n) if texture_image(n.material) is not None else None
     one_surface = n.op == "merge" and not any(_has_material(c) for c in n.children) \
         if isinstance(n, ir.CSG) else False
     clipped = bool(n.clipped_by or n.bounded_by)   # shown as the one clipped solid
@@ -147,13 +183,23 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
             and not clipped:
         m = parent @ node_matrix(n)
         for j, c in enumerate(n.children):
-            _display(ev, c, m, mat, c.name or f"{name}.{j}", parts)
+            _display(ev, c, m, mat, c.name or f"{name}.{j}", parts, mat_world)
         return
     if isinstance(n, ir.InstanceSet) and not clipped:
         m = parent @ node_matrix(n)
         t = n.template
         tmat = _resolve_material(t, mat)
         base, mats = ev.template_and_placements(n)
+        frame = tworld = None
+        if texture_image(tmat) is not None:   # each instance's material frame, as in SDL
+            tworld = np.einsum("ij,njk->nik", m, node_matrices(t, n.count)) \
+                if t.material is not None else np.broadcast_to(mat_world, (n.count, 4, 4))
+        if base is not None and tworld is not None:
+            frames = _image_space(tmat, tworld, m @ mats)
+            if np.allclose(frames, frames[0], atol=1e-9):
+                frame = frames[0]
+            else:             # each instance sees its own part of the image: one by one
+                base = None
         if base is not None and not _finish_varies(tmat):
             sphere = None
             if isinstance(t, ir.Sphere):
@@ -168,7 +214,8 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
                 colors, tmat = _instance_colors(tmat, n.count)
             if not (mats.flags.writeable and np.array_equal(m, np.eye(4))):
                 mats = m @ mats             # (a set at the origin keeps its own array)
-            parts.append(Part(n.name or name, v, f, tmat, mats, n.span, nrm, colors))
+            parts.append(Part(n.name or name, v, f, tmat, mats, n.span, nrm, colors,
+                              texture_frame=frame))
             return
         limit = getattr(ev, "display_max_triangles", None)
         if limit is not None:   # written out one by one after all: its full count
@@ -180,8 +227,10 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
             if s is not None:
                 v, f, nrm = display_arrays(s, _sphere_frame(t, k))
                 if len(f):
-                    parts.append(Part(f"{name}[{k}]", v, f, _material_at(tmat, k), m[None],
-                                      n.span, nrm))
+                    mk = _material_at(tmat, k)
+                    parts.append(Part(f"{name}[{k}]", v, f, mk, m[None], n.span, nrm,
+                                      texture_frame=None if tworld is None else
+                                      _image_space(mk, tworld[k], m)))
         return
     s = ev.solid(n)
     if s is None:
@@ -189,7 +238,8 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
     v, f, nrm = display_arrays(s, _sphere_frame(n))
     if len(f):
         place = parent[None] if not np.allclose(parent, np.eye(4)) else None
-        parts.append(Part(n.name or name, v, f, mat, place, n.span, nrm))
+        parts.append(Part(n.name or name, v, f, mat, place, n.span, nrm,
+                          texture_frame=_image_space(mat, mat_world, parent)))
 
 
 def _sphere_frame(n: ir.Node, k: int | None = None):

@@ -20,7 +20,7 @@ The table (also in the README):
 | no material                             | white, matte (POV-Ray has no default pigment colour; white reads best) |
 | layered textures                        | each layer's mean colour over the ones below, by its mean opacity |
 | a texture_map                           | the mean colour of its entries (an average's: weighted) |
-| an image_map                            | the image's mean colour (averaged in linear light) |
+| an image_map                            | the image's mean colour (averaged in linear light); glTF: a texture (backends/gltf_textures.py) |
 | a normal pattern                        | dropped (the mesh's own normals), with the pattern warning |
 
 A pattern (pigment, texture_map, layers, normal) is approximated as above, with a warning.
@@ -140,9 +140,10 @@ def diffuse_weight(default_finish: ir.Finish | None = None) -> float:
     return float(_get(default_finish, POV_DEFAULT, "diffuse"))
 
 
-def approximated(m: ir.Material | None) -> str:
+def approximated(m: ir.Material | None, textured: bool = False) -> str:
     """What of a material a one-colour PBR material loses ('' when nothing), e.g.
-    "pattern bozo"; a library texture made only of a pattern counts too."""
+    "pattern bozo"; a library texture made only of a pattern counts too. `textured`:
+    its image_map is written as a texture, not lost."""
     if m is None:
         return ""
     if m.layers:
@@ -151,7 +152,8 @@ def approximated(m: ir.Material | None) -> str:
         return f"texture_map of pattern {m.map_pattern.pattern}"
     lost = []
     if m.pigment is not None and m.pigment.image is not None:
-        lost.append("image_map")
+        if not textured:
+            lost.append("image_map")
     elif m.pigment is not None and m.pigment.pattern is not None:
         lost.append(f"pattern {m.pigment.pattern}")
     if m.normal is not None:
