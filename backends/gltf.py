@@ -27,7 +27,7 @@ from gencompile.mesh import FRAMES, matrix_to_frame, to_frame
 from gencompile.pbr import ambient_weight, diffuse_weight, pbr
 from gencompile.text import source_name
 
-from . import _meshio, gltf_looks, gltf_textures
+from . import _meshio, gltf_animation, gltf_looks, gltf_textures
 
 NAME = "glb"
 EXTENSIONS = (".glb",)
@@ -238,20 +238,31 @@ def build(scene: ir.Scene, options: dict, result):
     doc, buf = w.doc, w.buf
     roots = doc["scenes"][0]["nodes"]
     camera = np.asarray(scene.camera.location, dtype=float)
+    keyframes = _keyframes(options)
+    moving = gltf_animation.plan(scene, keyframes, result.warn) if keyframes else {}
     group_node = None
+    root_of = {}   # top-level object index -> its root node
     for p in parts:
-        node = w.part(p, _meshio.contains_point(p, camera))
+        inside = _meshio.contains_point(p, camera)
+        if p.top in moving:   # its node takes its transforms
+            p = gltf_animation.unmoved(p, moving[p.top][0])
+        node = w.part(p, inside)
         if p.group is None:
             group_node = None
             roots.append(node)
+            root_of[p.top] = node
             continue
         if group_node is None or doc["nodes"][group_node]["name"] != p.group:
             group_node = len(doc["nodes"])
             doc["nodes"].append({"name": p.group, "children": []})
             roots.append(group_node)
+            root_of[p.top] = group_node
         doc["nodes"][group_node]["children"].append(node)
 
     _camera(scene, doc, roots, scale)
+    if keyframes:
+        gltf_animation.animate(w, scene, keyframes, moving, root_of,
+                               lambda s: _camera_matrix(s, scale), result.warn)
     lit = [p for p in parts if not _self_lit(p.material, scene.default_finish)]
     _lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(lit or parts))
     _surroundings(scene, doc)
@@ -270,6 +281,16 @@ def build(scene: ir.Scene, options: dict, result):
         for k in ("buffers", "bufferViews", "accessors"):
             doc.pop(k)
     return doc, b"".join(buf.chunks)
+
+
+def _keyframes(options: dict) -> list:
+    """The [(clock, scene)] of `animate_frames`, lowered as the scene is (or [])."""
+    if not options.get("keyframes"):
+        return []
+    from gencompile import lowering
+    from gencompile.result import Result
+    return [(c, lowering.lower(s, SUPPORTS, Result(), options))
+            for c, s in options["keyframes"]]
 
 
 class _Writer:
@@ -536,10 +557,20 @@ def _colour_groups(colors: np.ndarray):
     return [(q[first[j]] / 1e6, np.nonzero(inverse == j)[0]) for j in range(len(uniq))]
 
 
+def _camera_matrix(scene, scale) -> np.ndarray:
+    """The camera node's 4x4 matrix (glTF frame and units)."""
+    c = scene.camera
+    up = c.sky if c.sky is not None else (c.up if c.up is not None else np.array([0.0, 1, 0]))
+    s = np.diag([1.0, 1.0, -1.0])
+    world = _look_at(s @ c.location * scale, s @ c.look_at * scale, s @ up)
+    post = matrix_to_frame(ir.compose(c.transforms), "gltf")
+    post[:3, 3] *= scale
+    return post @ world
+
+
 def _camera(scene, doc, roots, scale):
     """The perspective camera (gencompile.lowering made any other kind perspective)."""
     c = scene.camera
-    up = c.sky if c.sky is not None else (c.up if c.up is not None else np.array([0.0, 1, 0]))
     # Without `right`, the SDL fits the image's aspect ratio (POV-Ray's 1.33 at 4:3), so
     # the glTF camera leaves aspectRatio to the viewport; an `angle` (POV-Ray's
     # horizontal view) is turned into yfov at the default 640x480.
@@ -551,12 +582,8 @@ def _camera(scene, doc, roots, scale):
     else:
         hfov = math.degrees(2 * math.atan(right_len / 2))   # POV-Ray's direction length 1
     yfov = 2 * math.atan(math.tan(math.radians(hfov) / 2) / aspect)
-    s = np.diag([1.0, 1.0, -1.0])
-    world = _look_at(s @ c.location * scale, s @ c.look_at * scale, s @ up)
-    post = matrix_to_frame(ir.compose(c.transforms), "gltf")
-    post[:3, 3] *= scale
     node = {"name": "camera", "camera": 0}
-    _node_transform(node, post @ world)
+    _node_transform(node, _camera_matrix(scene, scale))
     perspective = {"yfov": yfov, "znear": 0.01 * scale}
     if c.right is not None:
         perspective["aspectRatio"] = aspect

@@ -53,8 +53,8 @@ def compile_result(source, target: str = "pov", params: dict | None = None,
     Its `output` is text (pov), bytes (glb, gltf, stl, 3mf) or a dict of file name to
     bytes (obj); `warnings` the warnings found; `report` the printability report (stl,
     3mf with option report). `options` for mesh targets: quality
-    (gencompile.mesh.Quality), units, scale, strict, progress, only, report. `options`
-    is only read.
+    (gencompile.mesh.Quality), units, scale, strict, progress, only, report; for glb
+    and gltf also animate_frames, clock_from, clock_to. `options` is only read.
     """
     from . import backends
     from .result import Result
@@ -66,8 +66,17 @@ def compile_result(source, target: str = "pov", params: dict | None = None,
     from .loader import Document
 
     doc = source if isinstance(source, Document) else load(source, limits)
-    scene = build(doc, params, limits)
     options = dict(options or {})
+    if options.get("animate_frames"):   # glTF: an animation of what moves with the clock
+        if target not in ("glb", "gltf"):
+            raise GenCompileError("--animate-frames is for the glb and gltf targets")
+        from .animation import keyframe_scenes
+        options["keyframes"] = keyframe_scenes(
+            doc, params, limits, options["animate_frames"], options.get("clock_from", 0.0),
+            options.get("clock_to", 1.0), build)
+        scene = options["keyframes"][0][1]
+    else:
+        scene = build(doc, params, limits)
     options.setdefault("max_output_bytes", limits.max_output_bytes)
     options.setdefault("max_triangles", limits.max_triangles)
     result = Result(strict=bool(options.get("strict")))

@@ -35,6 +35,19 @@ def frame_params(params: dict, k: int, clock: float, clock_from: float, clock_to
                 initial_clock=repr(float(clock_from)), final_clock=repr(float(clock_to)))
 
 
+def keyframe_scenes(doc, params: dict | None, limits, frames: int, clock_from: float,
+                    clock_to: float, build) -> list:
+    """[(clock, scene)]: the Document built at the clocks of N frames (the glTF
+    animation's keyframes, `compile --animate-frames N`)."""
+    from .diagnostics import GenCompileError
+
+    if frames < 2 or clock_to == clock_from:
+        raise GenCompileError("--animate-frames needs at least 2 keyframes and a "
+                              "--clock-to other than --clock-from")
+    return [(c, build(doc, frame_params(params or {}, k, c, clock_from, clock_to), limits))
+            for k, c in clock_values(frames, clock_from, clock_to)]
+
+
 def render_frames(scene: str, output: str, frames: int, clock_from: float = 0.0,
                   clock_to: float = 1.0, width: int = 320, height: int = 240,
                   quality: str = "normal", params: dict | None = None, jobs: int | None = None,

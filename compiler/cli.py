@@ -134,6 +134,14 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("--report", metavar="FILE.json",
                    help="stl/3mf: write the printability report as JSON ('-': standard "
                         "output; it is also printed on standard error)")
+    g = c.add_argument_group("glTF animation (glb, gltf)")
+    g.add_argument("--animate-frames", type=_number(int, 2, 100000), metavar="N",
+                   help="animate the transforms that move with the clock: N keyframes from "
+                        "--clock-from to --clock-to, keyframe k at clock_k - clock-from s")
+    g.add_argument("--clock-from", type=_number(float, -1e300), default=0.0,
+                   help="the clock of the first keyframe")
+    g.add_argument("--clock-to", type=_number(float, -1e300), default=1.0,
+                   help="the clock of the last keyframe")
 
     r = sub.add_parser("render", help="compile a scene and render it with POV-Ray",
                        formatter_class=fmt)
@@ -227,7 +235,9 @@ def _target_options(a, dest: str) -> dict:
             "scale": a.scale, "strict": a.strict, "progress": sys.stderr.isatty(),
             "stem": os.path.splitext(os.path.basename(dest))[0] if dest != "-" else "scene",
             "only": a.objects.split(",") if a.objects else None,
-            "report": a.report is not None or a.target in ("stl", "3mf")}
+            "report": a.report is not None or a.target in ("stl", "3mf"),
+            "animate_frames": a.animate_frames, "clock_from": a.clock_from,
+            "clock_to": a.clock_to}
 
 
 def _batch_exit_code(results) -> int:

@@ -41,6 +41,7 @@ class Part:
     group: str | None = None   # the top-level object's name, when it yields several parts
     # (4, 4) from the part's vertex coordinates to its image_map's space (see the module)
     texture_frame: np.ndarray | None = None
+    top: int | None = None     # the index of the top-level object it comes from
 
 
 
@@ -98,6 +99,8 @@ def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = 
         else:
             for p in parts:
                 p.group = name
+        for p in parts:
+            p.top = k
         out.parts.extend(parts)
     if not instanced:   # every instance written out: the full count
         return _each_object(scene, quality, strict, progress, only, one, max_triangles)
