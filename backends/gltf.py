@@ -8,14 +8,13 @@ EXT_mesh_gpu_instancing node), its colours per instance kept (COLOUR_MESHES_MAX)
 Materials map to PBR by the table in gencompile.pbr, double-sided where the camera is
 inside the mesh; the camera becomes a perspective camera with the same vertical field
 of view; lights use KHR_lights_punctual, in candela by light_intensity's rule;
-background and ambient light go into the scene's extras; an image_map is a texture
-(gltf_textures).
+background and ambient light go into the scene's extras (gltf_view); an image_map is
+a texture (gltf_textures); --animate-frames adds the clock's animation (gltf_animation).
 """
 from __future__ import annotations
 
 import base64
 import json
-import math
 import struct
 from dataclasses import replace
 
@@ -23,11 +22,12 @@ import numpy as np
 
 from gencompile import ir
 from gencompile.display import texture_image
-from gencompile.mesh import FRAMES, matrix_to_frame, to_frame
-from gencompile.pbr import ambient_weight, diffuse_weight, pbr
+from gencompile.mesh import to_frame
+from gencompile.pbr import pbr
 from gencompile.text import source_name
 
-from . import _meshio, gltf_animation, gltf_looks, gltf_textures
+from . import _meshio, gltf_animation, gltf_frames, gltf_looks, gltf_textures, gltf_view
+from .gltf_view import light_intensity  # noqa: F401  (the rule, for callers)
 
 NAME = "glb"
 EXTENSIONS = (".glb",)
@@ -123,77 +123,6 @@ class _Buffer:
         return len(self.views) - 1
 
 
-def _node_transform(node: dict, m: np.ndarray) -> bool:
-    """Put 4x4 `m` on a glTF node as TRS; False when it is not decomposable."""
-    if np.allclose(m, np.eye(4)):
-        return True
-    t, q, s, ok = (a[0] for a in _trs_batch(m[None]))
-    if not ok:
-        return False
-    if not np.allclose(t, 0):
-        node["translation"] = [float(x) for x in t]
-    if not np.allclose(q, [0, 0, 0, 1]):
-        node["rotation"] = [float(x) for x in q]
-    if not np.allclose(s, 1):
-        node["scale"] = [float(x) for x in s]
-    return True
-
-
-def _placement_matrix(m: np.ndarray, scale: float) -> np.ndarray:
-    """A placement (scene frame) as a 4x4 matrix in glTF's frame and units."""
-    m = matrix_to_frame(m, "gltf")
-    m[..., :3, 3] *= scale
-    return m
-
-
-def _placements_trs(placements: np.ndarray, scale: float):
-    """_trs_batch of (N, 4, 4) placements in glTF's frame and units. Those that only
-    scale and move (a sphere set's) keep their scales, and their translations have z
-    negated, without the (N, 4, 4) matrices being converted."""
-    plain = _scale_and_move(placements)
-    t = placements[:, :3, 3] * (np.diag(FRAMES["gltf"]) * scale)
-    s = np.stack([placements[:, 0, 0], placements[:, 1, 1], placements[:, 2, 2]], axis=1)
-    q = np.zeros((len(placements), 4))
-    q[:, 3] = 1
-    ok = np.ones(len(placements), dtype=bool)
-    if not plain.all():
-        rest = ~plain
-        _, q[rest], s[rest], ok[rest] = _trs_batch(_placement_matrix(placements[rest], scale))
-    return t, q, s, ok
-
-
-def _scale_and_move(mats: np.ndarray) -> np.ndarray:
-    """Which (N, 4, 4) matrices have a 3x3 part that is diagonal and positive."""
-    plain = (mats[:, 0, 0] > 0) & (mats[:, 1, 1] > 0) & (mats[:, 2, 2] > 0)
-    for i, j in ((0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)):
-        plain &= mats[:, i, j] == 0
-    return plain
-
-
-def _trs_batch(mats: np.ndarray):
-    """(translations, quaternions xyzw, scales, decomposable mask) of (N, 4, 4) matrices
-    (polar decomposition of the columns); a matrix that shears is not decomposable."""
-    t = mats[:, :3, 3]
-    a = mats[:, :3, :3]
-    s = np.linalg.norm(a, axis=1)                      # column norms, (N, 3)
-    ok = np.all(s > 1e-12, axis=1)
-    r = a / np.where(s > 1e-12, s, 1)[:, None, :]
-    flip = np.linalg.det(r) < 0
-    s[flip, 0] *= -1
-    r[flip, :, 0] *= -1
-    ok &= np.all(np.abs(np.matmul(r.transpose(0, 2, 1), r) - np.eye(3)) < 1e-6, axis=(1, 2))
-    w = np.sqrt(np.maximum(0, 1 + r[:, 0, 0] + r[:, 1, 1] + r[:, 2, 2])) / 2
-    x = np.copysign(np.sqrt(np.maximum(0, 1 + r[:, 0, 0] - r[:, 1, 1] - r[:, 2, 2])) / 2,
-                    r[:, 2, 1] - r[:, 1, 2])
-    y = np.copysign(np.sqrt(np.maximum(0, 1 - r[:, 0, 0] + r[:, 1, 1] - r[:, 2, 2])) / 2,
-                    r[:, 0, 2] - r[:, 2, 0])
-    z = np.copysign(np.sqrt(np.maximum(0, 1 - r[:, 0, 0] - r[:, 1, 1] + r[:, 2, 2])) / 2,
-                    r[:, 1, 0] - r[:, 0, 1])
-    q = np.stack([x, y, z, w], axis=1)
-    q /= np.linalg.norm(q, axis=1, keepdims=True)
-    return t, q, s, ok
-
-
 def _instance_nodes(name, indices, meshes: np.ndarray, t, q, s, ok) -> list:
     """One glTF node per instance, `name[indices[k]]`, with mesh `meshes[k]` and only
     the TRS parts that differ from identity."""
@@ -214,20 +143,6 @@ def _instance_nodes(name, indices, meshes: np.ndarray, t, q, s, ok) -> list:
                 node["scale"] = sl[k]
         nodes.append(node)
     return nodes
-
-
-def _look_at(eye, target, up):
-    """A camera-to-world rotation (right-handed): -z looks at target, +y towards up."""
-    f = target - eye
-    f = f / np.linalg.norm(f)
-    x = np.cross(f, up)
-    if np.linalg.norm(x) < 1e-9:
-        x = np.cross(f, [1.0, 0, 0]) if abs(f[0]) < 0.9 else np.cross(f, [0, 0, 1.0])
-    x = x / np.linalg.norm(x)
-    y = np.cross(x, f)
-    m = np.eye(4)
-    m[:3, 0], m[:3, 1], m[:3, 2], m[:3, 3] = x, y, -f, eye
-    return m
 
 
 def build(scene: ir.Scene, options: dict, result):
@@ -259,13 +174,13 @@ def build(scene: ir.Scene, options: dict, result):
             root_of[p.top] = group_node
         doc["nodes"][group_node]["children"].append(node)
 
-    _camera(scene, doc, roots, scale)
+    gltf_view.camera(scene, doc, roots, scale)
     if keyframes:
         gltf_animation.animate(w, scene, keyframes, moving, root_of,
-                               lambda s: _camera_matrix(s, scale), result.warn)
+                               lambda s: gltf_view.camera_matrix(s, scale), result.warn)
     lit = [p for p in parts if not _self_lit(p.material, scene.default_finish)]
-    _lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(lit or parts))
-    _surroundings(scene, doc)
+    gltf_view.lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(lit or parts))
+    gltf_view.surroundings(scene, doc)
     gltf_looks.warn_lost(scene, result.warn)
     if w.extensions:
         doc["extensionsUsed"] = sorted(w.extensions)
@@ -411,7 +326,7 @@ class _Writer:
                 p.name, geometry, self.material(p.material, double_sided, thickness=thick,
                                                 texture=tex))})
         count = len(p.placements)
-        t, q, sc, ok = _placements_trs(p.placements, self.scale)
+        t, q, sc, ok = gltf_frames.placements_trs(p.placements, self.scale)
         if p.instance_colors is None:
             groups = [(None, np.arange(count))]
         else:
@@ -432,7 +347,8 @@ class _Writer:
             group_meshes.append(mi)
         if count == 1 and ok[0]:
             entry = {"name": p.name, "mesh": int(meshes[0])}
-            _node_transform(entry, _placement_matrix(p.placements[0], self.scale))
+            gltf_frames.node_transform(
+                entry, gltf_frames.placement_matrix(p.placements[0], self.scale))
             return self.node(entry)
         parent = {"name": p.name, "children": []}
         root = self.node(parent)
@@ -448,7 +364,7 @@ class _Writer:
                                                  sc[rest], ok[rest]))
         parent["children"] += list(range(first, len(self.doc["nodes"])))
         for j in np.nonzero(~ok[rest])[0]:   # a shear: bake it into this instance's vertices
-            m = _placement_matrix(p.placements[rest[j]], self.scale)
+            m = gltf_frames.placement_matrix(p.placements[rest[j]], self.scale)
             vv = v @ m[:3, :3].T + m[:3, 3]
             nn = n @ np.linalg.inv(m[:3, :3])
             nn /= np.maximum(np.linalg.norm(nn, axis=1, keepdims=True), 1e-300)
@@ -556,111 +472,3 @@ def _colour_groups(colors: np.ndarray):
         return None
     return [(q[first[j]] / 1e6, np.nonzero(inverse == j)[0]) for j in range(len(uniq))]
 
-
-def _camera_matrix(scene, scale) -> np.ndarray:
-    """The camera node's 4x4 matrix (glTF frame and units)."""
-    c = scene.camera
-    up = c.sky if c.sky is not None else (c.up if c.up is not None else np.array([0.0, 1, 0]))
-    s = np.diag([1.0, 1.0, -1.0])
-    world = _look_at(s @ c.location * scale, s @ c.look_at * scale, s @ up)
-    post = matrix_to_frame(ir.compose(c.transforms), "gltf")
-    post[:3, 3] *= scale
-    return post @ world
-
-
-def _camera(scene, doc, roots, scale):
-    """The perspective camera (gencompile.lowering made any other kind perspective)."""
-    c = scene.camera
-    # Without `right`, the SDL fits the image's aspect ratio (POV-Ray's 1.33 at 4:3), so
-    # the glTF camera leaves aspectRatio to the viewport; an `angle` (POV-Ray's
-    # horizontal view) is turned into yfov at the default 640x480.
-    up_len = float(np.linalg.norm(c.up)) if c.up is not None else 1.0
-    right_len = float(np.linalg.norm(c.right)) if c.right is not None else 1.33 * up_len
-    aspect = right_len / up_len
-    if c.angle is not None:
-        hfov = c.angle
-    else:
-        hfov = math.degrees(2 * math.atan(right_len / 2))   # POV-Ray's direction length 1
-    yfov = 2 * math.atan(math.tan(math.radians(hfov) / 2) / aspect)
-    node = {"name": "camera", "camera": 0}
-    _node_transform(node, _camera_matrix(scene, scale))
-    perspective = {"yfov": yfov, "znear": 0.01 * scale}
-    if c.right is not None:
-        perspective["aspectRatio"] = aspect
-    doc["cameras"] = [{"type": "perspective", "name": "camera", "perspective": perspective}]
-    roots.append(len(doc["nodes"]))
-    doc["nodes"].append(node)
-
-
-def light_intensity(light: ir.Light, bounds, scale: float = 1.0,
-                    diffuse: float = 0.6) -> float:
-    """A POV-Ray light's KHR_lights_punctual intensity in candela (see the README).
-
-    POV-Ray's lights do not fade with distance: a surface facing a light of colour c
-    reflects pigment * c * diffuse whatever the distance. A punctual light's
-    illuminance falls off as I/d^2, and viewers shade a Lambertian surface of albedo
-    `pigment` with illuminance/pi, so the light gets I = c * diffuse * pi * d^2, with d
-    the distance from the light to the centre of the box around the scene's meshes (in
-    output units) and `diffuse` the scene's default finish's: the objects there are
-    lit as brightly as in POV-Ray, nearer ones more, farther ones less.
-    """
-    peak = float(np.max(np.clip(np.broadcast_to(light.color.rgb, (3,)), 0, None)))
-    if bounds is None:
-        return peak
-    centre = (bounds[0] + bounds[1]) / 2
-    d = float(np.linalg.norm(np.asarray(light.location, dtype=float) - centre)) * scale
-    return peak * diffuse * math.pi * max(d, 1e-3 * scale) ** 2
-
-
-def _lights(scene, doc, roots, scale, extensions, bounds):
-    lights = []
-    s = np.diag([1.0, 1.0, -1.0])
-    diffuse = diffuse_weight(scene.default_finish)
-    for k, li in enumerate(scene.lights):
-        rgb = np.clip(np.broadcast_to(li.color.rgb, (3,)), 0, None)
-        peak = float(rgb.max())
-        entry = {"name": f"light{k}", "type": "point",
-                 "color": [float(x) for x in (rgb / peak if peak > 0 else rgb)],
-                 "intensity": round(light_intensity(li, bounds, scale, diffuse), 6)}
-        node = {"name": f"light{k}", "extensions": {"KHR_lights_punctual": {"light": k}}}
-        loc = s @ li.location * scale
-        aim = gltf_looks.directional(li)
-        if aim is not None:   # a parallel light: glTF's directional light shines along -z
-            entry["type"] = "directional"
-            entry["intensity"] = round(peak * diffuse * math.pi, 6)   # lux: no distance
-            _node_transform(node, _look_at(loc, loc + s @ aim, np.array([0.0, 1, 0])))
-        elif li.spotlight is not None:
-            sp = li.spotlight
-            outer = math.radians(min(sp.falloff if sp.falloff is not None else 45, 90))
-            inner = math.radians(sp.radius if sp.radius is not None else 30)
-            inner = min(inner, outer * 0.999)
-            entry["type"] = "spot"
-            entry["spot"] = {"innerConeAngle": inner, "outerConeAngle": outer}
-            _node_transform(node, _look_at(loc, s @ sp.point_at * scale, np.array([0.0, 1, 0])))
-        else:
-            node["translation"] = [float(x) for x in loc]
-        lights.append(entry)
-        roots.append(len(doc["nodes"]))
-        doc["nodes"].append(node)
-    if lights:
-        extensions.add("KHR_lights_punctual")
-        doc["extensions"] = {"KHR_lights_punctual": {"lights": lights}}
-
-
-def _surroundings(scene, doc):
-    """The background and ambient light, which glTF has no place for, kept as the
-    scene's `extras` for tools that want them (viewers ignore them). `ambient` is the
-    uniform light POV-Ray's ambient term adds: the default finish's ambient times the
-    ambient light (0.1 x white unless set), which a viewer's environment of that radiance
-    reproduces."""
-    extras = {}
-    if scene.background is not None:
-        extras["background"] = [round(float(x), 6) for x in
-                                np.broadcast_to(scene.background.rgb, (3,))]
-    ambient = scene.settings.ambient_light if scene.settings is not None else None
-    if ambient is not None:
-        extras["ambient_light"] = [round(float(x), 6) for x in np.broadcast_to(ambient.rgb, (3,))]
-    light = np.broadcast_to(ambient.rgb, (3,)) if ambient is not None else np.ones(3)
-    extras["ambient"] = [round(float(x), 6) for x in
-                         np.clip(light, 0, None) * ambient_weight(scene.default_finish)]
-    doc["scenes"][0]["extras"] = extras

@@ -19,6 +19,8 @@ import numpy as np
 
 from gencompile.mesh import node_matrix
 
+from .gltf_frames import node_transform, placement_matrix, trs_batch
+
 _FLOAT = 5126
 _SKIPPED = ("span", "path")   # where a value was written: the same at every clock
 
@@ -27,8 +29,6 @@ def plan(scene, keyframes: list, warn) -> dict:
     """{top-level object index: (N, 4, 4) its own transforms M(clock_k), scene frame}
     for the objects that move with the clock by their transforms alone; a warning for
     those that change otherwise."""
-    from .gltf import _trs_batch
-
     scenes = [s for _, s in keyframes]
     if any(len(s.objects) != len(scene.objects) for s in scenes):
         warn("the clock changes how many objects the scene has: the glTF animation "
@@ -45,7 +45,7 @@ def plan(scene, keyframes: list, warn) -> dict:
                  "animation leaves it as it is at clock-from", obj.span)
             continue
         mats = np.stack([node_matrix(o) for o in others])
-        if not _trs_batch(mats)[3].all():
+        if not trs_batch(mats)[3].all():
             warn(f"'{name}' shears at some clock, which a glTF animation channel cannot: "
                  "it stays as it is at clock-from", obj.span)
             continue
@@ -72,8 +72,6 @@ def animate(w, scene, keyframes: list, moving: dict, roots: dict, camera_matrix,
     """The animation of `w` (gltf._Writer): each moving object's root node (`roots`:
     top-level index -> node, its part written `unmoved`) takes M(clock_k) times its
     own TRS, and the camera's node follows the camera (`camera_matrix(scene)`)."""
-    from .gltf import _node_transform, _placement_matrix, _trs_batch
-
     clocks = np.array([c for c, _ in keyframes], dtype=float)
     scenes = [s for _, s in keyframes]
     tracks = []   # (node, path, (N, k) values)
@@ -82,15 +80,15 @@ def animate(w, scene, keyframes: list, moving: dict, roots: dict, camera_matrix,
             continue
         node = w.doc["nodes"][roots[k]]
         own = _node_matrix(node)
-        placed = np.stack([_placement_matrix(m, w.scale) @ own for m in mats])
+        placed = np.stack([placement_matrix(m, w.scale) @ own for m in mats])
         for key in ("translation", "rotation", "scale"):
             node.pop(key, None)
-        _node_transform(node, placed[0])              # as it is at clock-from
-        tracks += _tracks(roots[k], placed, _trs_batch)
+        node_transform(node, placed[0])              # as it is at clock-from
+        tracks += _tracks(roots[k], placed)
     cams = np.stack([camera_matrix(s) for s in scenes])
     if not np.allclose(cams, cams[0], atol=1e-9):
         index = next(i for i, n in enumerate(w.doc["nodes"]) if "camera" in n)
-        tracks += _tracks(index, cams, _trs_batch)
+        tracks += _tracks(index, cams)
     if any(s.camera.angle != scene.camera.angle for s in scenes):
         warn("glTF cannot animate a camera's view angle: it stays as it is at clock-from",
              scene.camera.span)
@@ -115,7 +113,7 @@ def _node_matrix(node: dict) -> np.ndarray:
     return m
 
 
-def _tracks(node: int, mats: np.ndarray, trs_batch) -> list:
+def _tracks(node: int, mats: np.ndarray) -> list:
     """[(node, path, values)] for the TRS parts of (N, 4, 4) `mats` that change."""
     t, q, s, _ = trs_batch(mats)
     for k in range(1, len(q)):   # the shorter way round: q and -q are the same rotation

@@ -10,7 +10,7 @@ import pytest
 
 import gencompile
 from gencompile.animation import frame_params
-from gencompile.backends import gltf
+from gencompile.backends import gltf_view
 from gencompile.mesh import matrix_to_frame, node_matrix
 
 from conftest import ROOT, requires
@@ -104,7 +104,7 @@ def test_three_js_mixer_puts_nodes_where_the_povray_frame_has_them(scene, tmp_pa
         # keyframes, sampled between them
         camera = np.array(nodes["camera"][j]).reshape(4, 4).T
         keyframe = float(t * (FRAMES - 1)).is_integer()
-        assert np.allclose(camera, gltf._camera_matrix(frame_scene(scene, t), 1.0),
+        assert np.allclose(camera, gltf_view.camera_matrix(frame_scene(scene, t), 1.0),
                            atol=1e-5 if keyframe else 1e-3), t
         # the static glb of that frame has the same solid where the animated one has it
         doc, blob = glb_parts(gencompile.compile(scene, "glb", params={"clock": str(t)}))

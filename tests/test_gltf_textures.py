@@ -88,7 +88,8 @@ def accessor_vec2(doc, blob, index) -> np.ndarray:
 @pytest.mark.parametrize("pigment", ["{image_map: {file: tex.png, map_type: torus}}",
                                      "{image_map: {file: tex.png, once: true}}"])
 def test_other_image_maps_keep_the_mean_colour_with_the_warning(scene, pigment):
-    scene.write_text("objects:\n  - sphere: {radius: 1}\n    material: {pigment: " + pigment + "}\n")
+    scene.write_text("objects:\n  - sphere: {radius: 1}\n    material: {pigment: "
+                     + pigment + "}\n")
     r = gencompile.compile_result(str(scene), "glb")
     assert any("image_map" in w.message for w in r.warnings)
     doc, _ = glb_parts(r.output)
@@ -142,7 +143,8 @@ def test_textured_glb_and_gltf_validate(scene, tmp_path):
 
 def _viewers_ready() -> bool:
     return shutil.which("povray") is not None and shutil.which("chromium") is not None and \
-        all(os.path.isdir(os.path.join(ROOT, "node_modules", m)) for m in ("three", "playwright-core"))
+        all(os.path.isdir(os.path.join(ROOT, "node_modules", m))
+            for m in ("three", "playwright-core"))
 
 
 @requires(not _viewers_ready(), "POV-Ray, Chromium, three.js and playwright-core are "
