@@ -146,42 +146,20 @@ def _instance_nodes(name, indices, meshes: np.ndarray, t, q, s, ok) -> list:
 
 
 def build(scene: ir.Scene, options: dict, result):
-    """(glTF JSON document, binary buffer); the camera is a perspective one (lowering)."""
-    scale = float(options.get("scale", 1.0))
-    parts = _meshio.parts(scene, options, result, textures=True)
-    w = _Writer(scene, options)
-    doc, buf = w.doc, w.buf
-    roots = doc["scenes"][0]["nodes"]
-    camera = np.asarray(scene.camera.location, dtype=float)
+    """(glTF JSON document, binary buffer); the camera is a perspective one (lowering).
+    With `keyframes` (compile_result's, of animate_frames), the scene is built at each
+    and what moves between them becomes the animation (gltf_animation)."""
     keyframes = _keyframes(options)
-    moving = gltf_animation.plan(scene, keyframes, result.warn) if keyframes else {}
-    group_node = None
-    root_of = {}   # top-level object index -> its root node
-    for p in parts:
-        inside = _meshio.contains_point(p, camera)
-        if p.top in moving:   # its node takes its transforms
-            p = gltf_animation.unmoved(p, moving[p.top][0])
-        node = w.part(p, inside)
-        if p.group is None:
-            group_node = None
-            roots.append(node)
-            root_of[p.top] = node
-            continue
-        if group_node is None or doc["nodes"][group_node]["name"] != p.group:
-            group_node = len(doc["nodes"])
-            doc["nodes"].append({"name": p.group, "children": []})
-            roots.append(group_node)
-            root_of[p.top] = group_node
-        doc["nodes"][group_node]["children"].append(node)
-
-    gltf_view.camera(scene, doc, roots, scale)
+    moving = gltf_animation.moving(scene, keyframes, result.warn) if keyframes else {}
+    w, root_of = _scene_nodes(scene, options, result, {k: m[0] for k, (m, _) in moving.items()})
     if keyframes:
-        gltf_animation.animate(w, scene, keyframes, moving, root_of,
-                               lambda s: gltf_view.camera_matrix(s, scale), result.warn)
-    lit = [p for p in parts if not _self_lit(p.material, scene.default_finish)]
-    gltf_view.lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(lit or parts))
-    gltf_view.surroundings(scene, doc)
-    gltf_looks.warn_lost(scene, result.warn)
+        from gencompile.result import Result
+        frames = [(w, root_of)] + [
+            _scene_nodes(s, options, Result(), {k: m[j] for k, (m, _) in moving.items()})
+            for j, (_, s) in enumerate(keyframes) if j]
+        gltf_animation.animate(w, frames, [c for c, _ in keyframes], scene, moving,
+                               result.warn)
+    doc, buf = w.doc, w.buf
     if w.extensions:
         doc["extensionsUsed"] = sorted(w.extensions)
     if w.required:   # without it, a viewer would show one instance
@@ -196,6 +174,46 @@ def build(scene: ir.Scene, options: dict, result):
         for k in ("buffers", "bufferViews", "accessors"):
             doc.pop(k)
     return doc, b"".join(buf.chunks)
+
+
+def _scene_nodes(scene: ir.Scene, options: dict, result, moved: dict):
+    """(the _Writer of the scene's nodes, meshes, camera and lights, {top-level object
+    index: its root node}); the objects in `moved` ({index: their own transforms}) are
+    written in their own frame, their root nodes placed by those transforms."""
+    scale = float(options.get("scale", 1.0))
+    parts = _meshio.parts(scene, options, result, textures=True)
+    w = _Writer(scene, options)
+    doc = w.doc
+    roots = doc["scenes"][0]["nodes"]
+    camera = np.asarray(scene.camera.location, dtype=float)
+    group_node = None
+    root_of = {}   # top-level object index -> its root node
+    for p in parts:
+        inside = _meshio.contains_point(p, camera)
+        if p.top in moved:
+            p = gltf_animation.unmoved(p, moved[p.top])
+        node = w.part(p, inside)
+        if p.group is None:
+            group_node = None
+            roots.append(node)
+            root_of[p.top] = node
+            continue
+        if group_node is None or doc["nodes"][group_node]["name"] != p.group:
+            group_node = len(doc["nodes"])
+            doc["nodes"].append({"name": p.group, "children": []})
+            roots.append(group_node)
+            root_of[p.top] = group_node
+        doc["nodes"][group_node]["children"].append(node)
+    for k, m in moved.items():
+        if k in root_of:
+            gltf_animation.place(doc["nodes"][root_of[k]],
+                                 gltf_frames.placement_matrix(m, scale))
+    gltf_view.camera(scene, doc, roots, scale)
+    lit = [p for p in parts if not _self_lit(p.material, scene.default_finish)]
+    gltf_view.lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(lit or parts))
+    gltf_view.surroundings(scene, doc)
+    gltf_looks.warn_lost(scene, result.warn)
+    return w, root_of
 
 
 def _keyframes(options: dict) -> list:

@@ -1,61 +1,58 @@
 """A glTF animation of what moves with POV-Ray's clock (`--animate-frames N`).
 
 The scene is built at N clocks from clock-from to clock-to (gencompile.animation
-.keyframe_scenes); the file's meshes are those of the first. A top-level object whose
-IR differs between the keyframes only in its own transforms M(clock) gets channels on
-its root node (translation, rotation as quaternions, scale: those that change), the node
-at keyframe k being M(clock_k) M(clock_from)^-1 times its own TRS; the camera's node is
-animated the same way when the camera moves. Samplers are LINEAR, keyframe k at time
-clock_k - clock_from seconds. Everything else stays static; an object that changes in
-more than its transforms (its shape, its material, its members) stays as it is at
-clock-from, with a warning, as do lights that move and a camera whose view angle changes.
+.keyframe_scenes) and written at each, the first being the file. A top-level object
+whose own transforms M(clock) change is written in its own frame, its root node placed
+by M(clock_k) (`moving`, `unmoved`, `place`). Then, object by object, the keyframes'
+nodes are compared with the first's: where only nodes' translation, rotation and scale
+differ (an object's transforms, an instance's centre or size, a member's transforms),
+those nodes get channels (LINEAR; rotations as quaternions), keyframe k at time
+clock_k - clock-from seconds. So do the camera's node and the lights' nodes. Nodes that
+do not move stay static; an object that changes in more (its shape, its material, how
+many members it has) stays as it is at clock-from, with a warning, as do a camera's
+view angle and the lights' intensities.
 """
 from __future__ import annotations
 
 import dataclasses
+import hashlib
+import json
 from dataclasses import replace
 
 import numpy as np
 
 from gencompile.mesh import node_matrix
 
-from .gltf_frames import node_transform, placement_matrix, trs_batch
+from .gltf_frames import node_transform, trs_batch
 
 _FLOAT = 5126
 _SKIPPED = ("span", "path")   # where a value was written: the same at every clock
+_TRS = ("translation", "rotation", "scale")
 
 
-def plan(scene, keyframes: list, warn) -> dict:
-    """{top-level object index: (N, 4, 4) its own transforms M(clock_k), scene frame}
-    for the objects that move with the clock by their transforms alone; a warning for
-    those that change otherwise."""
+def moving(scene, keyframes: list, warn) -> dict:
+    """{top-level object index: ((N, 4, 4) its own transforms at the keyframes (scene
+    frame), whether nothing else of it changes)} for the objects whose own transforms
+    change with the clock."""
     scenes = [s for _, s in keyframes]
     if any(len(s.objects) != len(scene.objects) for s in scenes):
-        warn("the clock changes how many objects the scene has: the glTF animation "
-             "leaves every object as it is at clock-from", None)
         return {}
     out = {}
     for k, obj in enumerate(scene.objects):
-        others = [s.objects[k] for s in scenes]
-        if all(same(o, obj) for o in others):
+        if all(same(s.objects[k].transforms, obj.transforms) for s in scenes):
             continue
-        name = obj.name or f"object{k}"
-        if not all(same(o, obj, transforms=False) for o in others):
-            warn(f"'{name}' changes with the clock in more than its transforms: the glTF "
-                 "animation leaves it as it is at clock-from", obj.span)
-            continue
-        mats = np.stack([node_matrix(o) for o in others])
+        mats = np.stack([node_matrix(s.objects[k]) for s in scenes])
         if not trs_batch(mats)[3].all():
-            warn(f"'{name}' shears at some clock, which a glTF animation channel cannot: "
-                 "it stays as it is at clock-from", obj.span)
+            warn(f"'{obj.name or f'object{k}'}' shears at some clock, which a glTF "
+                 "animation channel cannot: it stays as it is at clock-from", obj.span)
             continue
-        out[k] = mats
+        out[k] = mats, all(same(s.objects[k], obj, transforms=False) for s in scenes)
     return out
 
 
 def unmoved(part, start: np.ndarray):
-    """Display part `part` of an object whose own transforms are `start` (4, 4) at
-    clock-from, in the object's own frame: its node then takes the transforms."""
+    """Display part `part` of an object whose own transforms are `start` (4, 4), in the
+    object's own frame (its root node is then `place`d by them)."""
     inv = np.linalg.inv(start)
     if part.placements is not None:
         return replace(part, placements=np.matmul(inv, part.placements))
@@ -67,38 +64,103 @@ def unmoved(part, start: np.ndarray):
     return replace(part, vertices=v, normals=n, triangles=f, texture_frame=frame)
 
 
-def animate(w, scene, keyframes: list, moving: dict, roots: dict, camera_matrix,
-            warn) -> None:
-    """The animation of `w` (gltf._Writer): each moving object's root node (`roots`:
-    top-level index -> node, its part written `unmoved`) takes M(clock_k) times its
-    own TRS, and the camera's node follows the camera (`camera_matrix(scene)`)."""
-    clocks = np.array([c for c, _ in keyframes], dtype=float)
-    scenes = [s for _, s in keyframes]
-    tracks = []   # (node, path, (N, k) values)
-    for k, mats in moving.items():
-        if k not in roots:   # it has no mesh (all cut away)
+def place(node: dict, m: np.ndarray) -> None:
+    """Put glTF-frame matrix `m` before a node's own TRS."""
+    own = _node_matrix(node)
+    for key in _TRS:
+        node.pop(key, None)
+    node_transform(node, m @ own)
+
+
+def animate(w, frames: list, clocks: list, scene, moved: dict, warn) -> None:
+    """Add to `w` (gltf._Writer, also frames[0]) the animation of [(writer, root_of)]
+    of every keyframe; `moved` is `moving`'s."""
+    views = [_View(fw) for fw, _ in frames]
+    base = views[0]
+    nodes = {}   # node index in the file -> its TRS matrix at each keyframe
+    for k, obj in enumerate(scene.objects):
+        roots = [r.get(k) for _, r in frames]
+        if roots[0] is None:
             continue
-        node = w.doc["nodes"][roots[k]]
-        own = _node_matrix(node)
-        placed = np.stack([placement_matrix(m, w.scale) @ own for m in mats])
-        for key in ("translation", "rotation", "scale"):
-            node.pop(key, None)
-        node_transform(node, placed[0])              # as it is at clock-from
-        tracks += _tracks(roots[k], placed)
-    cams = np.stack([camera_matrix(s) for s in scenes])
-    if not np.allclose(cams, cams[0], atol=1e-9):
-        index = next(i for i, n in enumerate(w.doc["nodes"]) if "camera" in n)
-        tracks += _tracks(index, cams)
-    if any(s.camera.angle != scene.camera.angle for s in scenes):
+        if k in moved and moved[k][1]:   # rigid: its root node alone moves
+            nodes[roots[0]] = [v.trs(r) for v, r in zip(views, roots)]
+            continue
+        keys = [v.key(r) if r is not None else None for v, r in zip(views, roots)]
+        if all(key == keys[0] for key in keys):
+            order = [v.order(r) for v, r in zip(views, roots)]
+            for j, index in enumerate(order[0]):
+                nodes[index] = [v.trs(o[j]) for v, o in zip(views, order)]
+        else:
+            warn(f"'{base.doc['nodes'][roots[0]]['name']}' changes with the clock in more "
+                 "than where its parts are (its shape, its material, its members): the "
+                 "glTF animation leaves it as it is at clock-from", obj.span)
+    for kind in ("camera", "light"):
+        found = [v.others(kind) for v in views]
+        if all(len(f) == len(found[0]) for f in found):
+            for j, index in enumerate(found[0]):
+                nodes[index] = [v.trs(f[j]) for v, f in zip(views, found)]
+    if any(v.doc.get("cameras") != base.doc.get("cameras") for v in views):
         warn("glTF cannot animate a camera's view angle: it stays as it is at clock-from",
              scene.camera.span)
-    if any(len(s.lights) != len(scene.lights) or
-           not all(same(a.location, b.location) for a, b in zip(s.lights, scene.lights))
-           for s in scenes):
-        warn("the lights move with the clock: the glTF animation leaves them as they are "
-             "at clock-from", None)
+    tracks = []
+    for index, mats in sorted(nodes.items()):
+        mats = np.stack(mats)
+        if not np.allclose(mats, mats[0], atol=1e-9):
+            tracks += _tracks(index, mats)
     if tracks:
-        _write(w, np.abs(clocks - clocks[0]), tracks)
+        _write(w, np.abs(np.asarray(clocks, dtype=float) - clocks[0]), tracks)
+
+
+class _View:
+    """One keyframe's document as comparable values: a node's key is everything about
+    it and its children but their TRS (meshes by their accessors' bytes)."""
+
+    def __init__(self, w):
+        self.doc, self.buf = w.doc, w.buf
+        self.blob = b"".join(w.buf.chunks)
+
+    def key(self, index: int) -> str:
+        return json.dumps(self._node(index), sort_keys=True)
+
+    def order(self, index: int) -> list:
+        """The node and its descendants, depth first."""
+        out = [index]
+        for c in self.doc["nodes"][index].get("children", []):
+            out += self.order(c)
+        return out
+
+    def trs(self, index: int) -> np.ndarray:
+        return _node_matrix(self.doc["nodes"][index])
+
+    def others(self, kind: str) -> list:
+        """The camera's node, or the lights' nodes, in order."""
+        return [i for i, n in enumerate(self.doc["nodes"])
+                if (kind == "camera" and "camera" in n) or
+                (kind == "light" and "KHR_lights_punctual" in n.get("extensions", {}))]
+
+    def _node(self, index: int) -> dict:
+        n = {k: v for k, v in self.doc["nodes"][index].items() if k not in _TRS}
+        if "children" in n:
+            n["children"] = [self._node(c) for c in n["children"]]
+        if "mesh" in n:
+            n["mesh"] = self._mesh(n["mesh"])
+        ext = n.get("extensions", {}).get("EXT_mesh_gpu_instancing")
+        if ext:
+            n["extensions"] = {"EXT_mesh_gpu_instancing": {
+                a: self._accessor(i) for a, i in ext["attributes"].items()}}
+        return n
+
+    def _mesh(self, index: int) -> list:
+        return [{"attributes": {a: self._accessor(i) for a, i in p["attributes"].items()},
+                 "indices": self._accessor(p["indices"]),
+                 "material": self.doc["materials"][p["material"]]}
+                for p in self.doc["meshes"][index]["primitives"]]
+
+    def _accessor(self, index: int) -> list:
+        a = dict(self.buf.accessors[index])
+        view = self.buf.views[a.pop("bufferView")]
+        data = self.blob[view["byteOffset"]:view["byteOffset"] + view["byteLength"]]
+        return [a, hashlib.sha256(data).hexdigest()]
 
 
 def _node_matrix(node: dict) -> np.ndarray:
@@ -120,7 +182,7 @@ def _tracks(node: int, mats: np.ndarray) -> list:
         if np.dot(q[k], q[k - 1]) < 0:
             q[k] = -q[k]
     out = []
-    for path, values in (("translation", t), ("rotation", q), ("scale", s)):
+    for path, values in zip(_TRS, (t, q, s)):
         if not np.allclose(values, values[0], atol=1e-9):
             out.append((node, path, values))
     return out

@@ -33,8 +33,11 @@ objects:
     name: mover
   - cylinder: {base: [0, -1, 2], cap: [0, 1, 2], radius: 0.3}
     name: still
-  - sphere: {center: [0, clock, 0], radius: 0.2}
+  - sphere: {center: [0, 2, 0], radius: "0.2 + clock"}
+    material: Red
     name: grower
+  - repeat: {i: {from: 0, to: 2}}
+    sphere: {center: "[i, 2*clock, 3]", radius: 0.2}
 """
 FRAMES = 5
 NODE_READY = shutil.which("node") is not None and \
@@ -65,14 +68,15 @@ def expected_world(path, clock, index):
 def test_channels_only_for_what_moves_and_a_warning_for_the_rest(scene):
     r = animated(scene)
     (warning,) = [w.message for w in r.warnings]
-    assert "'grower' changes with the clock in more than its transforms" in warning
+    assert "'grower' changes with the clock in more than where its parts are" in warning
     doc, _ = glb_parts(r.output)
     (anim,) = doc["animations"]
     names = {doc["nodes"][c["target"]["node"]]["name"]: [] for c in anim["channels"]}
     for c in anim["channels"]:
         names[doc["nodes"][c["target"]["node"]]["name"]].append(c["target"]["path"])
     assert names == {"spinner": ["rotation"], "mover": ["translation", "scale"],
-                     "camera": ["translation", "rotation"]}
+                     "camera": ["translation", "rotation"], "object4[0]": ["translation"],
+                     "object4[1]": ["translation"], "object4[2]": ["translation"]}
     assert {s["interpolation"] for s in anim["samplers"]} == {"LINEAR"}
     times = doc["accessors"][anim["samplers"][0]["input"]]
     assert (times["count"], times["min"], times["max"]) == (FRAMES, [0], [1])
@@ -95,7 +99,9 @@ def test_three_js_mixer_puts_nodes_where_the_povray_frame_has_them(scene, tmp_pa
                           str(glb), *map(str, times)], capture_output=True, text=True,
                          cwd=ROOT, timeout=120)
     assert out.returncode == 0, out.stderr[-2000:]
-    nodes = json.loads(out.stdout)["nodes"]
+    doc, _ = glb_parts(glb.read_bytes())
+    by_index = json.loads(out.stdout)["nodes"]
+    nodes = {n["name"]: by_index[str(i)] for i, n in enumerate(doc["nodes"])}
     for j, t in enumerate(times):
         for index, name in ((0, "spinner"), (1, "mover"), (2, "still")):
             world = np.array(nodes[name][j]).reshape(4, 4).T   # three.js: column-major
@@ -106,8 +112,12 @@ def test_three_js_mixer_puts_nodes_where_the_povray_frame_has_them(scene, tmp_pa
         keyframe = float(t * (FRAMES - 1)).is_integer()
         assert np.allclose(camera, gltf_view.camera_matrix(frame_scene(scene, t), 1.0),
                            atol=1e-5 if keyframe else 1e-3), t
-        # the static glb of that frame has the same solid where the animated one has it
+        # the static glb of that frame has the same solids where the animated one has them
         doc, blob = glb_parts(gencompile.compile(scene, "glb", params={"clock": str(t)}))
+        for k in range(3):   # instances placed by their centres
+            (node,) = [n for n in doc["nodes"] if n["name"] == f"object4[{k}]"]
+            world = np.array(nodes[f"object4[{k}]"][j]).reshape(4, 4).T
+            assert np.allclose(world[:3, 3], node["translation"], atol=1e-6)
         box_at_t = _positions(doc, blob, "spinner")
         doc, blob = glb_parts(glb.read_bytes())
         local = _positions(doc, blob, "spinner")

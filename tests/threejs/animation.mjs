@@ -1,6 +1,7 @@
 // The world matrices three.js's AnimationMixer gives a glb's nodes at given times.
 // usage: node animation.mjs FILE.glb T1 T2 ...; prints {"times": [...], "nodes":
-//   {name: [16 numbers, column-major, per time]}} (three.js in Node: no rendering).
+//   {glTF node index: [16 numbers, column-major, per time]}} (three.js in Node: no
+//   rendering; three.js renames nodes, so they are known by the loader's associations).
 import { readFileSync } from "node:fs";
 import { AnimationMixer, LoopOnce } from "three";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
@@ -21,7 +22,8 @@ for (const t of times.map(Number)) {
   mixer.setTime(t);
   gltf.scene.updateMatrixWorld(true);
   gltf.scene.traverse((o) => {
-    if (o.name) (nodes[o.name] ||= []).push(Array.from(o.matrixWorld.elements));
+    const index = gltf.parser.associations.get(o)?.nodes;
+    if (index !== undefined) (nodes[index] ||= []).push(Array.from(o.matrixWorld.elements));
   });
 }
 console.log(JSON.stringify({ times: times.map(Number), clips: gltf.animations.length, nodes }));
