@@ -19,6 +19,7 @@ from test_viewer_output import glb_parts
 SCENE = """camera: {location: [2*clock, 3, -8], look_at: [0, 0, 0]}
 lights:
   - {location: [-10, 20, -30], color: White}
+  - {location: [4*clock, 5, -5], color: White*0.3}
 objects:
   - box: {corner1: [-0.5, -0.5, -0.5], corner2: [0.5, 0.5, 0.5]}
     rotate: [0, 360*clock, 0]
@@ -75,7 +76,8 @@ def test_channels_only_for_what_moves_and_a_warning_for_the_rest(scene):
     for c in anim["channels"]:
         names[doc["nodes"][c["target"]["node"]]["name"]].append(c["target"]["path"])
     assert names == {"spinner": ["rotation"], "mover": ["translation", "scale"],
-                     "camera": ["translation", "rotation"], "object4[0]": ["translation"],
+                     "camera": ["translation", "rotation"], "light1": ["translation"],
+                     "object4[0]": ["translation"],
                      "object4[1]": ["translation"], "object4[2]": ["translation"]}
     assert {s["interpolation"] for s in anim["samplers"]} == {"LINEAR"}
     times = doc["accessors"][anim["samplers"][0]["input"]]
@@ -118,6 +120,8 @@ def test_three_js_mixer_puts_nodes_where_the_povray_frame_has_them(scene, tmp_pa
             (node,) = [n for n in doc["nodes"] if n["name"] == f"object4[{k}]"]
             world = np.array(nodes[f"object4[{k}]"][j]).reshape(4, 4).T
             assert np.allclose(world[:3, 3], node["translation"], atol=1e-6)
+        (light,) = [n for n in doc["nodes"] if n["name"] == "light1"]
+        assert np.allclose(np.array(nodes["light1"][j])[12:15], light["translation"])
         box_at_t = _positions(doc, blob, "spinner")
         doc, blob = glb_parts(glb.read_bytes())
         local = _positions(doc, blob, "spinner")
