@@ -246,7 +246,8 @@ class _Writer:
                  texture: int | None = None) -> int:
         """The index of the glTF material of scene material `m` (made at its first use);
         with `texture`, its image_map's texture gives the colour."""
-        q = pbr(_white(m) if texture is not None else m, self.scene.default_finish)
+        q = pbr(gltf_textures.white(m) if texture is not None else m,
+                self.scene.default_finish)
         if q.attenuation is not None:   # KHR_materials_volume: with the mesh's thickness
             q = replace(q, attenuation=q.attenuation + (round(thickness, 6),))
         if rgb is not None:
@@ -409,13 +410,6 @@ class _Writer:
             mesh = self.mesh(name, geometry, material)
         return self.node({"name": name, "mesh": mesh,
                           "extensions": {"EXT_mesh_gpu_instancing": {"attributes": attrs}}})
-
-
-def _white(m: ir.Material) -> ir.Material:
-    """Material `m` with a white pigment of the same filter and transmit (the factor a
-    texture's colours are multiplied by)."""
-    c = m.pigment.color
-    return replace(m, pigment=replace(m.pigment, color=replace(c, rgb=np.ones(3))))
 
 
 def _flat_faces(v: np.ndarray, f: np.ndarray, n: np.ndarray) -> np.ndarray:

@@ -16,9 +16,12 @@ nearest-pixel as POV-Ray without `interpolate`, bilinear with it.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 from PIL import Image
 
+from gencompile import ir
 from gencompile.display import texture_image
 
 _NEAREST, _LINEAR, _LINEAR_MIPMAP_LINEAR = 9728, 9729, 9987
@@ -98,6 +101,13 @@ class Textures:
                                                       "mimeType": "image/png"})
             self._images[path] = len(self.doc["images"]) - 1
         return self._images[path]
+
+
+def white(m: ir.Material) -> ir.Material:
+    """Material `m` with a white pigment of the same filter and transmit (the factor a
+    texture's colours are multiplied by)."""
+    c = m.pigment.color
+    return replace(m, pigment=replace(m.pigment, color=replace(c, rgb=np.ones(3))))
 
 
 def material_texture(entry: dict, texture: int, q, path: str) -> None:

@@ -20,7 +20,7 @@ The table (also in the README):
 | no material                             | white, matte (POV-Ray has no default pigment colour; white reads best) |
 | layered textures                        | each layer's mean colour over the ones below, by its mean opacity |
 | a texture_map                           | the mean colour of its entries (an average's: weighted) |
-| an image_map                            | the image's mean colour (averaged in linear light); glTF: a texture (backends/gltf_textures.py) |
+| an image_map                            | the image's mean colour (averaged in linear light); glTF, OBJ: a texture (backends/gltf_textures.py) |
 | a normal pattern                        | dropped (the mesh's own normals), with the pattern warning |
 
 A pattern (pigment, texture_map, layers, normal) is approximated as above, with a warning.

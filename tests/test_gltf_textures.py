@@ -1,6 +1,6 @@
 """image_map pigments as glTF textures: TEXCOORD_0 by POV-Ray's planar, spherical and
 cylindrical projections, the PNG embedded, three.js showing the picture where POV-Ray
-does; other map types keep the mean colour and the warning."""
+does; other map types keep the mean colour and the warning. OBJ: `vt` and `map_Kd`."""
 import json
 import os
 import shutil
@@ -167,3 +167,21 @@ def test_three_js_shows_the_image_where_povray_does(scene, tmp_path):
     diff = np.abs(a - b).max(axis=2)[both]
     # the image's colours where POV-Ray has them (the mean colour instead: 117 and 76%)
     assert diff.mean() < 12 and (diff > 48).mean() < 0.05, (diff.mean(), (diff > 48).mean())
+
+
+def test_obj_has_texture_coordinates_and_the_image_beside_it(scene, tmp_path):
+    out = tmp_path / "o" / "s.obj"
+    out.parent.mkdir()
+    r = gencompile.compile_to_file(str(scene), str(out), "obj")
+    assert not any("image_map" in w.message for w in r.warnings)
+    mtl = (tmp_path / "o" / "s.mtl").read_text()
+    (image,) = set(line.split()[1] for line in mtl.splitlines() if line.startswith("map_Kd"))
+    assert (tmp_path / "o" / image).read_bytes() == (tmp_path / "tex.png").read_bytes()
+    assert "map_Ke" in mtl                                   # the self-lit sphere
+    import trimesh
+    meshes = trimesh.load(str(out), process=False, group_material=False)
+    box = min(meshes.geometry.values(), key=lambda g: g.bounds[0][0])   # the leftmost
+    assert box.visual.kind == "texture"
+    v, uv = np.asarray(box.vertices), np.asarray(box.visual.uv)
+    assert np.allclose(uv[:, 0], (v[:, 0] + 2.5) / 2, atol=1e-6)   # planar, as in glTF
+    assert np.allclose(uv[:, 1], (v[:, 1] + 1) / 2, atol=1e-6)     # OBJ's v runs up

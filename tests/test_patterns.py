@@ -212,7 +212,8 @@ sphere {{ <1.2, 0, 0>, 0.9 pigment {{ image_map {{ png "{tmp_path}/tex.png" map_
 
 def test_image_map_files_stay_in_the_scene_folder_and_mesh_targets_get_the_mean(tmp_path):
     _checker_png(tmp_path / "tex.png")
-    _, r = _compile(IMAGE_SCENE, tmp_path, target="obj")   # (glTF: a texture)
+    # a torus map (glTF and OBJ make the others textures: tests/test_gltf_textures.py)
+    _, r = _compile(IMAGE_SCENE.replace("spherical", "torus"), tmp_path, target="gltf")
     assert any("image_map" in w.message for w in r.warnings)
     assert any(d[0].endswith("tex.png") for d in r.dependencies)
     for bad, message in (("../tex.png", "outside the scene's folder"),
