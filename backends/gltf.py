@@ -151,11 +151,13 @@ def build(scene: ir.Scene, options: dict, result):
     and what moves between them becomes the animation (gltf_animation)."""
     keyframes = _keyframes(options)
     moving = gltf_animation.moving(scene, keyframes, result.warn) if keyframes else {}
-    w, root_of = _scene_nodes(scene, options, result, {k: m[0] for k, (m, _) in moving.items()})
+    w, root_of = _scene_nodes(scene, options, result,
+                              {k: m[0] for k, (m, _) in moving.items() if m is not None})
     if keyframes:
         from gencompile.result import Result
         frames = [(w, root_of)] + [
-            _scene_nodes(s, options, Result(), {k: m[j] for k, (m, _) in moving.items()})
+            _scene_nodes(s, options, Result(),
+                         {k: m[j] for k, (m, _) in moving.items() if m is not None})
             for j, (_, s) in enumerate(keyframes) if j]
         gltf_animation.animate(w, frames, [c for c, _ in keyframes], scene, moving,
                                result.warn)

@@ -33,7 +33,7 @@ _TRS = ("translation", "rotation", "scale")
 def moving(scene, keyframes: list, warn) -> dict:
     """{top-level object index: ((N, 4, 4) its own transforms at the keyframes (scene
     frame), whether nothing else of it changes)} for the objects whose own transforms
-    change with the clock."""
+    change with the clock; (None, False) for one that shears (static, with a warning)."""
     scenes = [s for _, s in keyframes]
     if any(len(s.objects) != len(scene.objects) for s in scenes):
         return {}
@@ -45,6 +45,7 @@ def moving(scene, keyframes: list, warn) -> dict:
         if not trs_batch(mats)[3].all():
             warn(f"'{obj.name or f'object{k}'}' shears at some clock, which a glTF "
                  "animation channel cannot: it stays as it is at clock-from", obj.span)
+            out[k] = None, False
             continue
         out[k] = mats, all(same(s.objects[k], obj, transforms=False) for s in scenes)
     return out
@@ -81,6 +82,8 @@ def animate(w, frames: list, clocks: list, scene, moved: dict, warn) -> None:
     for k, obj in enumerate(scene.objects):
         roots = [r.get(k) for _, r in frames]
         if roots[0] is None:
+            continue
+        if k in moved and moved[k][0] is None:   # it shears: static, as warned
             continue
         if k in moved and moved[k][1]:   # rigid: its root node alone moves
             nodes[roots[0]] = [v.trs(r) for v, r in zip(views, roots)]

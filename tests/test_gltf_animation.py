@@ -173,3 +173,14 @@ def test_cli_option_and_its_errors(scene, tmp_path):
         bad = tmp_path / "bad.out"
         r = subprocess.run(run + args + ["-o", str(bad)], capture_output=True, text=True)
         assert r.returncode == 2 and message in r.stderr and not bad.exists(), r.stderr
+
+
+def test_a_shear_of_the_clock_stays_static_with_one_warning(tmp_path):
+    path = tmp_path / "shear.yaml"
+    path.write_text("objects:\n  - box: {corner1: [0, 0, 0], corner2: [1, 1, 1]}\n"
+                    '    matrix: [1, 0, 0, "clock", 1, 0, 0, 0, 1, 0, 0, 0]\n')
+    r = animated(str(path), 3)
+    assert [w.message for w in r.warnings] == [
+        "'object0' shears at some clock, which a glTF animation channel cannot: it stays "
+        "as it is at clock-from"]
+    assert "animations" not in glb_parts(r.output)[0]
