@@ -8,24 +8,26 @@ EXT_mesh_gpu_instancing node), its colours per instance kept (COLOUR_MESHES_MAX)
 Materials map to PBR by the table in gencompile.pbr, double-sided where the camera is
 inside the mesh; the camera becomes a perspective camera with the same vertical field
 of view; lights use KHR_lights_punctual, in candela by light_intensity's rule;
-background and ambient light go into the scene's extras.
+background and ambient light go into the scene's extras (gltf_view); an image_map is
+a texture (gltf_textures); --animate-frames adds the clock's animation (gltf_animation).
 """
 from __future__ import annotations
 
 import base64
 import json
-import math
 import struct
 from dataclasses import replace
 
 import numpy as np
 
 from gencompile import ir
-from gencompile.mesh import FRAMES, matrix_to_frame, to_frame
-from gencompile.pbr import ambient_weight, diffuse_weight, pbr
+from gencompile.display import texture_image
+from gencompile.mesh import to_frame
+from gencompile.pbr import pbr
 from gencompile.text import source_name
 
-from . import _meshio, gltf_looks
+from . import _meshio, gltf_animation, gltf_frames, gltf_looks, gltf_textures, gltf_view
+from .gltf_view import light_intensity  # noqa: F401  (the rule, for callers)
 
 NAME = "glb"
 EXTENSIONS = (".glb",)
@@ -109,75 +111,16 @@ class _Buffer:
         return len(self.accessors) - 1
 
 
-def _node_transform(node: dict, m: np.ndarray) -> bool:
-    """Put 4x4 `m` on a glTF node as TRS; False when it is not decomposable."""
-    if np.allclose(m, np.eye(4)):
-        return True
-    t, q, s, ok = (a[0] for a in _trs_batch(m[None]))
-    if not ok:
-        return False
-    if not np.allclose(t, 0):
-        node["translation"] = [float(x) for x in t]
-    if not np.allclose(q, [0, 0, 0, 1]):
-        node["rotation"] = [float(x) for x in q]
-    if not np.allclose(s, 1):
-        node["scale"] = [float(x) for x in s]
-    return True
-
-
-def _placement_matrix(m: np.ndarray, scale: float) -> np.ndarray:
-    """A placement (scene frame) as a 4x4 matrix in glTF's frame and units."""
-    m = matrix_to_frame(m, "gltf")
-    m[..., :3, 3] *= scale
-    return m
-
-
-def _placements_trs(placements: np.ndarray, scale: float):
-    """_trs_batch of (N, 4, 4) placements in glTF's frame and units. Those that only
-    scale and move (a sphere set's) keep their scales, and their translations have z
-    negated, without the (N, 4, 4) matrices being converted."""
-    plain = _scale_and_move(placements)
-    t = placements[:, :3, 3] * (np.diag(FRAMES["gltf"]) * scale)
-    s = np.stack([placements[:, 0, 0], placements[:, 1, 1], placements[:, 2, 2]], axis=1)
-    q = np.zeros((len(placements), 4))
-    q[:, 3] = 1
-    ok = np.ones(len(placements), dtype=bool)
-    if not plain.all():
-        rest = ~plain
-        _, q[rest], s[rest], ok[rest] = _trs_batch(_placement_matrix(placements[rest], scale))
-    return t, q, s, ok
-
-
-def _scale_and_move(mats: np.ndarray) -> np.ndarray:
-    """Which (N, 4, 4) matrices have a 3x3 part that is diagonal and positive."""
-    plain = (mats[:, 0, 0] > 0) & (mats[:, 1, 1] > 0) & (mats[:, 2, 2] > 0)
-    for i, j in ((0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)):
-        plain &= mats[:, i, j] == 0
-    return plain
-
-
-def _trs_batch(mats: np.ndarray):
-    """(translations, quaternions xyzw, scales, decomposable mask) of (N, 4, 4) matrices
-    (polar decomposition of the columns); a matrix that shears is not decomposable."""
-    t = mats[:, :3, 3]
-    a = mats[:, :3, :3]
-    s = np.linalg.norm(a, axis=1)                      # column norms, (N, 3)
-    ok = np.all(s > 1e-12, axis=1)
-    r = a / np.where(s > 1e-12, s, 1)[:, None, :]
-    flip = np.linalg.det(r) < 0
-    s[flip, 0] *= -1
-    r[flip, :, 0] *= -1
-    ok &= np.all(np.abs(np.matmul(r.transpose(0, 2, 1), r) - np.eye(3)) < 1e-6, axis=(1, 2))
-    w = np.sqrt(np.maximum(0, 1 + r[:, 0, 0] + r[:, 1, 1] + r[:, 2, 2])) / 2
-    x = np.copysign(np.sqrt(np.maximum(0, 1 + r[:, 0, 0] - r[:, 1, 1] - r[:, 2, 2])) / 2,
-                    r[:, 2, 1] - r[:, 1, 2])
-    y = np.copysign(np.sqrt(np.maximum(0, 1 - r[:, 0, 0] + r[:, 1, 1] - r[:, 2, 2])) / 2,
-                    r[:, 0, 2] - r[:, 2, 0])
-    z = np.copysign(np.sqrt(np.maximum(0, 1 - r[:, 0, 0] - r[:, 1, 1] + r[:, 2, 2])) / 2,
-                    r[:, 1, 0] - r[:, 0, 1])
-    q = np.stack([x, y, z, w], axis=1)
-    q /= np.linalg.norm(q, axis=1, keepdims=True)
-    return t, q, s, ok
+    def add_bytes(self, data: bytes) -> int:
+        """A buffer view of raw bytes (an image), without an accessor."""
+        pad = -self.size % 4
+        if pad:
+            self.chunks.append(b"\0" * pad)
+            self.size += pad
+        self.views.append({"buffer": 0, "byteOffset": self.size, "byteLength": len(data)})
+        self.chunks.append(data)
+        self.size += len(data)
+        return len(self.views) - 1
 
 
 def _instance_nodes(name, indices, meshes: np.ndarray, t, q, s, ok) -> list:
@@ -202,46 +145,23 @@ def _instance_nodes(name, indices, meshes: np.ndarray, t, q, s, ok) -> list:
     return nodes
 
 
-def _look_at(eye, target, up):
-    """A camera-to-world rotation (right-handed): -z looks at target, +y towards up."""
-    f = target - eye
-    f = f / np.linalg.norm(f)
-    x = np.cross(f, up)
-    if np.linalg.norm(x) < 1e-9:
-        x = np.cross(f, [1.0, 0, 0]) if abs(f[0]) < 0.9 else np.cross(f, [0, 0, 1.0])
-    x = x / np.linalg.norm(x)
-    y = np.cross(x, f)
-    m = np.eye(4)
-    m[:3, 0], m[:3, 1], m[:3, 2], m[:3, 3] = x, y, -f, eye
-    return m
-
-
 def build(scene: ir.Scene, options: dict, result):
-    """(glTF JSON document, binary buffer); the camera is a perspective one (lowering)."""
-    scale = float(options.get("scale", 1.0))
-    parts = _meshio.parts(scene, options, result)
-    w = _Writer(scene, options)
+    """(glTF JSON document, binary buffer); the camera is a perspective one (lowering).
+    With `keyframes` (compile_result's, of animate_frames), the scene is built at each
+    and what moves between them becomes the animation (gltf_animation)."""
+    keyframes = _keyframes(options)
+    moving = gltf_animation.moving(scene, keyframes, result.warn) if keyframes else {}
+    w, root_of = _scene_nodes(scene, options, result,
+                              {k: m[0] for k, (m, _) in moving.items() if m is not None})
+    if keyframes:
+        from gencompile.result import Result
+        frames = [(w, root_of)] + [
+            _scene_nodes(s, options, Result(),
+                         {k: m[j] for k, (m, _) in moving.items() if m is not None})
+            for j, (_, s) in enumerate(keyframes) if j]
+        gltf_animation.animate(w, frames, [c for c, _ in keyframes], scene, moving,
+                               result.warn)
     doc, buf = w.doc, w.buf
-    roots = doc["scenes"][0]["nodes"]
-    camera = np.asarray(scene.camera.location, dtype=float)
-    group_node = None
-    for p in parts:
-        node = w.part(p, _meshio.contains_point(p, camera))
-        if p.group is None:
-            group_node = None
-            roots.append(node)
-            continue
-        if group_node is None or doc["nodes"][group_node]["name"] != p.group:
-            group_node = len(doc["nodes"])
-            doc["nodes"].append({"name": p.group, "children": []})
-            roots.append(group_node)
-        doc["nodes"][group_node]["children"].append(node)
-
-    _camera(scene, doc, roots, scale)
-    lit = [p for p in parts if not _self_lit(p.material, scene.default_finish)]
-    _lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(lit or parts))
-    _surroundings(scene, doc)
-    gltf_looks.warn_lost(scene, result.warn)
     if w.extensions:
         doc["extensionsUsed"] = sorted(w.extensions)
     if w.required:   # without it, a viewer would show one instance
@@ -258,6 +178,56 @@ def build(scene: ir.Scene, options: dict, result):
     return doc, b"".join(buf.chunks)
 
 
+def _scene_nodes(scene: ir.Scene, options: dict, result, moved: dict):
+    """(the _Writer of the scene's nodes, meshes, camera and lights, {top-level object
+    index: its root node}); the objects in `moved` ({index: their own transforms}) are
+    written in their own frame, their root nodes placed by those transforms."""
+    scale = float(options.get("scale", 1.0))
+    parts = _meshio.parts(scene, options, result, textures=True)
+    w = _Writer(scene, options)
+    doc = w.doc
+    roots = doc["scenes"][0]["nodes"]
+    camera = np.asarray(scene.camera.location, dtype=float)
+    group_node = None
+    root_of = {}   # top-level object index -> its root node
+    for p in parts:
+        inside = _meshio.contains_point(p, camera)
+        if p.top in moved:
+            p = gltf_animation.unmoved(p, moved[p.top])
+        node = w.part(p, inside)
+        if p.group is None:
+            group_node = None
+            roots.append(node)
+            root_of[p.top] = node
+            continue
+        if group_node is None or doc["nodes"][group_node]["name"] != p.group:
+            group_node = len(doc["nodes"])
+            doc["nodes"].append({"name": p.group, "children": []})
+            roots.append(group_node)
+            root_of[p.top] = group_node
+        doc["nodes"][group_node]["children"].append(node)
+    for k, m in moved.items():
+        if k in root_of:
+            gltf_animation.place(doc["nodes"][root_of[k]],
+                                 gltf_frames.placement_matrix(m, scale))
+    gltf_view.camera(scene, doc, roots, scale)
+    lit = [p for p in parts if not _self_lit(p.material, scene.default_finish)]
+    gltf_view.lights(scene, doc, roots, scale, w.extensions, _meshio.placed_bounds(lit or parts))
+    gltf_view.surroundings(scene, doc)
+    gltf_looks.warn_lost(scene, result.warn)
+    return w, root_of
+
+
+def _keyframes(options: dict) -> list:
+    """The [(clock, scene)] of `animate_frames`, lowered as the scene is (or [])."""
+    if not options.get("keyframes"):
+        return []
+    from gencompile import lowering
+    from gencompile.result import Result
+    return [(c, lowering.lower(s, SUPPORTS, Result(), options))
+            for c, s in options["keyframes"]]
+
+
 class _Writer:
     """Accumulates one document's nodes, meshes, materials and buffer."""
 
@@ -272,22 +242,29 @@ class _Writer:
         self.extensions: set = set()
         self.required: set = set()
         self._materials: dict = {}
+        self.textures = gltf_textures.Textures(self.doc, self.buf)
 
-    def material(self, m, double_sided: bool, rgb=None, thickness: float = 0.0) -> int:
-        q = pbr(m, self.scene.default_finish)
+    def material(self, m, double_sided: bool, rgb=None, thickness: float = 0.0,
+                 texture: int | None = None) -> int:
+        """The index of the glTF material of scene material `m` (made at its first use);
+        with `texture`, its image_map's texture gives the colour."""
+        q = pbr(gltf_textures.white(m) if texture is not None else m,
+                self.scene.default_finish)
         if q.attenuation is not None:   # KHR_materials_volume: with the mesh's thickness
             q = replace(q, attenuation=q.attenuation + (round(thickness, 6),))
         if rgb is not None:
             q = replace(q, base_color=tuple(float(x) for x in rgb) + q.base_color[3:])
         name = _meshio.material_name(m, len(self._materials)) if rgb is None else \
             "rgb(" + ",".join(f"{x:.3g}" for x in rgb) + ")"
-        key = (name, q, double_sided)
+        key = (name, q, double_sided, texture)
         if key not in self._materials:
             entry = {"name": name, "pbrMetallicRoughness": {
                 "baseColorFactor": [round(x, 6) for x in q.base_color],
                 "metallicFactor": round(q.metallic, 6), "roughnessFactor": round(q.roughness, 6)}}
             if any(q.emissive):
                 entry["emissiveFactor"] = [round(x, 6) for x in q.emissive]
+            if texture is not None:
+                gltf_textures.material_texture(entry, texture, q, texture_image(m).path)
             if q.base_color[3] < 1:
                 entry["alphaMode"] = "BLEND"
             if q.specular == 0:   # POV-Ray draws no highlight: no dielectric reflection
@@ -300,28 +277,43 @@ class _Writer:
             self.doc["materials"].append(entry)
         return self._materials[key]
 
-    def geometry(self, v, f, n) -> list:
+    def geometry(self, v, f, n, uv=None) -> list:
         """A mesh's primitives (attributes and indices in the buffer, shared by meshes).
 
         Faces shaded flat (all three vertex normals are the face's) go into a primitive
-        without normals and with its corners welded, which viewers shade flat, as glTF
-        asks of them; the rest into one with normals, as normalized bytes
-        (KHR_mesh_quantization). So normals cost 4 bytes per vertex of curved surfaces.
+        without normals, which viewers shade flat, as glTF asks of them; the rest into
+        one with normals, as normalized bytes (KHR_mesh_quantization). The two share one
+        POSITION accessor, each position written once (the flat faces' corners welded to
+        the curved faces' vertices where they meet, as along an extruded glyph's
+        outline), so normals cost 4 bytes per vertex and no repeated positions but
+        where a crease splits a curved surface's normals.
         """
         flat = _flat_faces(v, f, n)
-        primitives = []
-        if not flat.all():
-            used, ff = np.unique(f[~flat], return_inverse=True)
-            primitives.append(self._primitive(v[used], ff.reshape(-1, 3), n[used]))
-        if flat.any():
-            vv, ff = _weld(v.astype(np.float32), f[flat])
-            primitives.append(self._primitive(vv, ff, None))
-        return primitives
+        # a vertex is its position and texture coordinates: welded by both
+        rows = v.astype(np.float32) if uv is None else \
+            np.hstack([v.astype(np.float32), uv.astype(np.float32)])
+        if flat.all():
+            vv, ff = _weld(rows, f)
+            return [self._primitive(vv, ff, None)]
+        used, fc = np.unique(f[~flat], return_inverse=True)
+        if not flat.any():
+            return [self._primitive(rows[used], fc.reshape(-1, 3), n[used])]
+        vv, nn, ff = _shared_vertices(rows, n, used, f[flat])
+        curved = self._primitive(vv, fc.reshape(-1, 3), nn)
+        return [curved, self._primitive(None, ff, None, curved["attributes"])]
 
-    def _primitive(self, v, f, n) -> dict:
+    def _primitive(self, rows, f, n, shared: dict | None = None) -> dict:
+        """A primitive of vertex `rows` (positions, then any texture coordinates),
+        triangles `f` and normals `n` (None: shaded flat); with `shared`, another
+        primitive's POSITION and TEXCOORD_0 instead of `rows`."""
         buf = self.buf
-        attrs = {"POSITION": buf.add(v.astype(np.float32), _ARRAY_BUFFER, "VEC3", _FLOAT,
-                                     minmax=True)}
+        if shared is not None:
+            attrs = {k: shared[k] for k in ("POSITION", "TEXCOORD_0") if k in shared}
+        else:
+            attrs = {"POSITION": buf.add(rows[:, :3], _ARRAY_BUFFER, "VEC3", _FLOAT,
+                                         minmax=True)}
+            if rows.shape[1] > 3:
+                attrs["TEXCOORD_0"] = buf.add(rows[:, 3:5], _ARRAY_BUFFER, "VEC2", _FLOAT)
         if n is not None:
             attrs["NORMAL"] = buf.add(_byte_normals(n), _ARRAY_BUFFER, "VEC3", _BYTE, stride=4)
             self.extensions.add("KHR_mesh_quantization")
@@ -341,15 +333,21 @@ class _Writer:
 
     def part(self, p, double_sided: bool) -> int:
         """The nodes of one part; returns the index of its root node."""
-        v, f = to_frame(p.vertices, p.triangles, "gltf", self.scale)
-        n = to_frame(p.normals, p.triangles, "gltf")[0]
+        v, f, n, uv = p.vertices, p.triangles, p.normals, None
+        tex = self.textures.texture(p.material) if p.texture_frame is not None else None
+        if tex is not None:
+            v, f, n, uv = gltf_textures.image_uvs(v, f, n, p.texture_frame,
+                                                  texture_image(p.material).map_type)
+        v, f = to_frame(v, f, "gltf", self.scale)
+        n = to_frame(n, f, "gltf")[0]
         thick = gltf_looks.thickness(v)
-        geometry = self.geometry(v, f, n)
+        geometry = self.geometry(v, f, n, uv)
         if p.placements is None:
             return self.node({"name": p.name, "mesh": self.mesh(
-                p.name, geometry, self.material(p.material, double_sided, thickness=thick))})
+                p.name, geometry, self.material(p.material, double_sided, thickness=thick,
+                                                texture=tex))})
         count = len(p.placements)
-        t, q, sc, ok = _placements_trs(p.placements, self.scale)
+        t, q, sc, ok = gltf_frames.placements_trs(p.placements, self.scale)
         if p.instance_colors is None:
             groups = [(None, np.arange(count))]
         else:
@@ -357,18 +355,21 @@ class _Writer:
         if groups is None:        # many colours: per-instance colours on GPU instancing
             if ok.all():
                 return self._gpu_node(p.name, geometry,
-                                      self.material(p.material, double_sided, thickness=thick),
+                                      self.material(p.material, double_sided, thickness=thick,
+                                                    texture=tex),
                                       t, q, sc, p.instance_colors)
             groups = [(p.instance_colors[k], np.array([k])) for k in range(count)]
         meshes = np.zeros(count, dtype=np.int64)
         group_meshes = []
         for rgb, idx in groups:
-            mi = self.mesh(p.name, geometry, self.material(p.material, double_sided, rgb, thick))
+            mi = self.mesh(p.name, geometry,
+                           self.material(p.material, double_sided, rgb, thick, tex))
             meshes[idx] = mi
             group_meshes.append(mi)
         if count == 1 and ok[0]:
             entry = {"name": p.name, "mesh": int(meshes[0])}
-            _node_transform(entry, _placement_matrix(p.placements[0], self.scale))
+            gltf_frames.node_transform(
+                entry, gltf_frames.placement_matrix(p.placements[0], self.scale))
             return self.node(entry)
         parent = {"name": p.name, "children": []}
         root = self.node(parent)
@@ -384,14 +385,14 @@ class _Writer:
                                                  sc[rest], ok[rest]))
         parent["children"] += list(range(first, len(self.doc["nodes"])))
         for j in np.nonzero(~ok[rest])[0]:   # a shear: bake it into this instance's vertices
-            m = _placement_matrix(p.placements[rest[j]], self.scale)
+            m = gltf_frames.placement_matrix(p.placements[rest[j]], self.scale)
             vv = v @ m[:3, :3].T + m[:3, 3]
             nn = n @ np.linalg.inv(m[:3, :3])
             nn /= np.maximum(np.linalg.norm(nn, axis=1, keepdims=True), 1e-300)
             ff = f[:, ::-1] if np.linalg.det(m[:3, :3]) < 0 else f
             node = self.doc["nodes"][first + int(j)]
             material = self.doc["meshes"][int(meshes[rest[j]])]["primitives"][0]["material"]
-            node["mesh"] = self.mesh(node["name"], self.geometry(vv, ff, nn), material)
+            node["mesh"] = self.mesh(node["name"], self.geometry(vv, ff, nn, uv), material)
         return root
 
     def _gpu_node(self, name, geometry, material, t, q, s, colors, mesh=None) -> int:
@@ -422,8 +423,29 @@ def _flat_faces(v: np.ndarray, f: np.ndarray, n: np.ndarray) -> np.ndarray:
     return (length[:, 0] > 0) & np.all(cos > FLAT_COS, axis=1)
 
 
+def _shared_vertices(v, n, used, flat_faces):
+    """(vertex rows float32, normals, flat faces re-indexed) of one vertex array for a
+    mesh's curved and flat faces, `v` the rows (positions, then any texture
+    coordinates): the curved faces' vertices `used` (in order, so their re-indexed faces
+    stay valid), then the flat corners' rows that no curved vertex has, once each. Flat
+    corners take the first vertex of their row."""
+    vc = v[used].astype(np.float32)
+    corners = v[flat_faces.ravel()].astype(np.float32)
+    uniq, first, inverse = np.unique(np.concatenate([vc, corners]), axis=0,
+                                     return_index=True, return_inverse=True)
+    inverse = inverse.ravel()
+    new = np.nonzero(first >= len(vc))[0]              # positions of flat faces only
+    index = first.copy()
+    index[new] = len(vc) + np.arange(len(new))
+    source = flat_faces.ravel()[first[new] - len(vc)]   # a vertex of each, for its normal
+    positions = np.concatenate([vc, uniq[new]])
+    normals = np.concatenate([n[used], n[source]])
+    return positions, normals, index[inverse[len(vc):]].reshape(-1, 3)
+
+
 def _weld(v: np.ndarray, f: np.ndarray):
-    """(distinct positions among those `f` uses, `f` re-indexed to them)."""
+    """(distinct rows of `v` (positions, any texture coordinates) among those `f` uses,
+    `f` re-indexed to them)."""
     uniq, inverse = np.unique(v[f.ravel()], axis=0, return_inverse=True)
     return uniq, inverse.reshape(-1, 3)
 
@@ -464,105 +486,3 @@ def _colour_groups(colors: np.ndarray):
         return None
     return [(q[first[j]] / 1e6, np.nonzero(inverse == j)[0]) for j in range(len(uniq))]
 
-
-def _camera(scene, doc, roots, scale):
-    """The perspective camera (gencompile.lowering made any other kind perspective)."""
-    c = scene.camera
-    up = c.sky if c.sky is not None else (c.up if c.up is not None else np.array([0.0, 1, 0]))
-    # Without `right`, the SDL fits the image's aspect ratio (POV-Ray's 1.33 at 4:3), so
-    # the glTF camera leaves aspectRatio to the viewport; an `angle` (POV-Ray's
-    # horizontal view) is turned into yfov at the default 640x480.
-    up_len = float(np.linalg.norm(c.up)) if c.up is not None else 1.0
-    right_len = float(np.linalg.norm(c.right)) if c.right is not None else 1.33 * up_len
-    aspect = right_len / up_len
-    if c.angle is not None:
-        hfov = c.angle
-    else:
-        hfov = math.degrees(2 * math.atan(right_len / 2))   # POV-Ray's direction length 1
-    yfov = 2 * math.atan(math.tan(math.radians(hfov) / 2) / aspect)
-    s = np.diag([1.0, 1.0, -1.0])
-    world = _look_at(s @ c.location * scale, s @ c.look_at * scale, s @ up)
-    post = matrix_to_frame(ir.compose(c.transforms), "gltf")
-    post[:3, 3] *= scale
-    node = {"name": "camera", "camera": 0}
-    _node_transform(node, post @ world)
-    perspective = {"yfov": yfov, "znear": 0.01 * scale}
-    if c.right is not None:
-        perspective["aspectRatio"] = aspect
-    doc["cameras"] = [{"type": "perspective", "name": "camera", "perspective": perspective}]
-    roots.append(len(doc["nodes"]))
-    doc["nodes"].append(node)
-
-
-def light_intensity(light: ir.Light, bounds, scale: float = 1.0,
-                    diffuse: float = 0.6) -> float:
-    """A POV-Ray light's KHR_lights_punctual intensity in candela (see the README).
-
-    POV-Ray's lights do not fade with distance: a surface facing a light of colour c
-    reflects pigment * c * diffuse whatever the distance. A punctual light's
-    illuminance falls off as I/d^2, and viewers shade a Lambertian surface of albedo
-    `pigment` with illuminance/pi, so the light gets I = c * diffuse * pi * d^2, with d
-    the distance from the light to the centre of the box around the scene's meshes (in
-    output units) and `diffuse` the scene's default finish's: the objects there are
-    lit as brightly as in POV-Ray, nearer ones more, farther ones less.
-    """
-    peak = float(np.max(np.clip(np.broadcast_to(light.color.rgb, (3,)), 0, None)))
-    if bounds is None:
-        return peak
-    centre = (bounds[0] + bounds[1]) / 2
-    d = float(np.linalg.norm(np.asarray(light.location, dtype=float) - centre)) * scale
-    return peak * diffuse * math.pi * max(d, 1e-3 * scale) ** 2
-
-
-def _lights(scene, doc, roots, scale, extensions, bounds):
-    lights = []
-    s = np.diag([1.0, 1.0, -1.0])
-    diffuse = diffuse_weight(scene.default_finish)
-    for k, li in enumerate(scene.lights):
-        rgb = np.clip(np.broadcast_to(li.color.rgb, (3,)), 0, None)
-        peak = float(rgb.max())
-        entry = {"name": f"light{k}", "type": "point",
-                 "color": [float(x) for x in (rgb / peak if peak > 0 else rgb)],
-                 "intensity": round(light_intensity(li, bounds, scale, diffuse), 6)}
-        node = {"name": f"light{k}", "extensions": {"KHR_lights_punctual": {"light": k}}}
-        loc = s @ li.location * scale
-        aim = gltf_looks.directional(li)
-        if aim is not None:   # a parallel light: glTF's directional light shines along -z
-            entry["type"] = "directional"
-            entry["intensity"] = round(peak * diffuse * math.pi, 6)   # lux: no distance
-            _node_transform(node, _look_at(loc, loc + s @ aim, np.array([0.0, 1, 0])))
-        elif li.spotlight is not None:
-            sp = li.spotlight
-            outer = math.radians(min(sp.falloff if sp.falloff is not None else 45, 90))
-            inner = math.radians(sp.radius if sp.radius is not None else 30)
-            inner = min(inner, outer * 0.999)
-            entry["type"] = "spot"
-            entry["spot"] = {"innerConeAngle": inner, "outerConeAngle": outer}
-            _node_transform(node, _look_at(loc, s @ sp.point_at * scale, np.array([0.0, 1, 0])))
-        else:
-            node["translation"] = [float(x) for x in loc]
-        lights.append(entry)
-        roots.append(len(doc["nodes"]))
-        doc["nodes"].append(node)
-    if lights:
-        extensions.add("KHR_lights_punctual")
-        doc["extensions"] = {"KHR_lights_punctual": {"lights": lights}}
-
-
-def _surroundings(scene, doc):
-    """The background and ambient light, which glTF has no place for, kept as the
-    scene's `extras` for tools that want them (viewers ignore them). `ambient` is the
-    uniform light POV-Ray's ambient term adds: the default finish's ambient times the
-    ambient light (0.1 x white unless set), which a viewer's environment of that radiance
-    reproduces."""
-    extras = {}
-    if scene.background is not None:
-        extras["background"] = [round(float(x), 6) for x in
-                                np.broadcast_to(scene.background.rgb, (3,))]
-    ambient = scene.settings.ambient_light if scene.settings is not None else None
-    if ambient is not None:
-        extras["ambient_light"] = [round(float(x), 6) for x in np.broadcast_to(ambient.rgb, (3,))]
-    light = np.broadcast_to(ambient.rgb, (3,)) if ambient is not None else np.ones(3)
-    extras["ambient"] = [round(float(x), 6) for x in
-                         np.clip(light, 0, None) * ambient_weight(scene.default_finish)]
-    doc["scenes"][0]["extras"] = extras
