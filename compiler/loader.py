@@ -32,6 +32,7 @@ MAX_DEPTH = 200
 MAX_VALUES = 4_000_000        # values written in the file (raised with --max-values)
 MAX_ALIAS_VALUES = 1_000_000  # values that aliases repeat (raised with --max-alias-values)
 _PLAIN_CACHE = 65536  # distinct plain scalars remembered while loading
+_LITERAL_MIN_CHARS = 4096   # smaller files go straight to the parser (literal_text: long lists)
 
 _resolver = yaml.resolver.Resolver()
 _constructor = yaml.constructor.SafeConstructor()
@@ -55,6 +56,7 @@ class Document:
     root_pos: int = 0
     root_block: int = 0
     sources: object = None      # the gencompile.sources.Sources it was read through, if any
+    lazy: object = None         # literal_text.LazyItems: items placed on request (sub -2)
 
     @property
     def lines(self) -> list:
@@ -88,6 +90,9 @@ class Document:
             else:
                 break
             packed, block = self.pos[j], self.sub[j]
+            if block == _LAZY and i < last:
+                s = self.lazy.document(self, j).span((0,) + path[i + 1:], key)
+                return Span(self.file, s.line, s.column, path)
         return Span(self.file, (packed >> 32) + 1, (packed & 0xFFFFFFFF) + 1, path)
 
     def item_positions(self, path):
@@ -96,7 +101,10 @@ class Document:
         import numpy as np
 
         node, block = self.data, self.root_block
-        for step in tuple(path):
+        path = tuple(path)
+        for i, step in enumerate(path):
+            if block == _LAZY:
+                return self.lazy.document(self, j).item_positions((0,) + path[i:])
             if block <= 0:
                 return None
             if type(node) is list and isinstance(step, int) and 0 <= step < len(node):
@@ -152,8 +160,15 @@ class Document:
                 p = path + (step,)
                 if not keys:
                     out[p] = _unpack(self.pos[j])
+                if self.sub[j] == _LAZY:
+                    inner = self.lazy.document(self, j)._table(keys)
+                    out.update((p + q[1:], v) for q, v in inner.items() if len(q) > 1)
+                    continue
                 todo.append((p, node[step], self.pos[j], self.sub[j]))
         return out
+
+
+_LAZY = -2   # `sub` of an item whose own entries are parsed on request (Document.lazy)
 
 
 def _unpack(packed: int) -> tuple:
@@ -237,6 +252,11 @@ def load_text(text: str, file: str = "<string>", max_values: int = MAX_VALUES,
         err.source_text = text    # the diagnostic quotes its line without reading it again
         raise err
     if _CParser is not None and "\ufeff" not in text:   # libyaml skips a BOM anywhere
+        if len(text) >= _LITERAL_MIN_CHARS:
+            from . import literal_text
+            doc = literal_text.load_literal(text, file, limits) if literal_text.ENABLED else None
+            if doc is not None:
+                return doc
         try:
             return _build(_CParser(text), text, file, limits, libyaml=True)
         except (yaml.YAMLError, UnicodeError, _AskPyYAML):
@@ -429,6 +449,7 @@ def _build(parser, text: str, file: str, limits: tuple = (MAX_VALUES, MAX_ALIAS_
         raise LoadError("the file is empty: a scene is a YAML mapping with 'objects'",
                         Span(file, 1, 1))
     doc.data = root
+    doc.written = written
     return doc
 
 

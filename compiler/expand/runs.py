@@ -98,11 +98,14 @@ def _template(v, it):
     return v
 
 
-def runs(items, defined) -> list:
+def runs(items, defined, known=None) -> list:
     """[(start, stop, numbers)] of the runs of at least MIN_RUN literal siblings in
-    `items`; `numbers` is an (members, holes) float array."""
+    `items`; `numbers` is an (members, holes) float array. `known`: the loader's
+    literal_text.LiteralList of `items`, when it built them from their text."""
     primitives = frozenset(k.name for k in kinds.KINDS.values()
                            if not k.list_form and k.name not in defined)
+    if known is not None:
+        return _known_runs(items, primitives, known)
     out, n = [], len(items)
     last, start, rows = None, 0, []
     for i in range(n + 1):
@@ -122,13 +125,46 @@ def runs(items, defined) -> list:
     return out
 
 
+def _known_runs(items, primitives, known) -> list:
+    """`runs` from the loader's skeletons: items of one skeleton have one shape, so each
+    skeleton's shape is worked out once, on its first item, and the numbers come from
+    the text's number columns."""
+    shape_ids: dict = {}
+    of_group = np.array([shape_ids.setdefault(_signature(items[int(i)], primitives, []),
+                                              len(shape_ids)) for i in known.firsts])
+    none = shape_ids.get(None, -1)
+    shapes = of_group[known.group]
+    n = len(items)
+    change = np.flatnonzero(np.diff(shapes)) + 1
+    bounds = np.concatenate(([0], change, [n]))
+    out = []
+    for start, stop in zip(bounds[:-1].tolist(), bounds[1:].tolist()):
+        if stop - start < MIN_RUN or shapes[start] == none:
+            continue
+        a, b = known.offsets[start], known.offsets[stop]
+        table = known.numbers[a:b].reshape(stop - start, -1) if b > a else \
+            np.zeros((stop - start, 0))
+        if np.all(np.isfinite(table)):
+            out.append((start, stop, table))
+    return out
+
+
+def _known_list(doc, items):
+    for known in getattr(doc, "literal_lists", ()):
+        if known.items is items and len(known.group) == len(items):
+            return known
+    return None
+
+
 class Runs:
     """Literal runs (mixed into the Expander)."""
 
     def items_parts(self, items, path, env, expand_one) -> list:
         """Parts of a list of sibling objects at `path`, runs of literal objects as
         instance sets; `expand_one(i)` expands item i alone."""
-        found = runs(items, self.defs_src) if self.vectorise and env.n is None else []
+        found = []
+        if self.vectorise and env.n is None:
+            found = runs(items, self.defs_src, _known_list(self.doc_of(path), items))
         out, i = [], 0
         for start, stop, table in found:
             while i < start:

@@ -1,0 +1,374 @@
+"""A text-level fast path for long literal `objects:` lists (files written object by object).
+
+A point cloud or another program's export is a long list of items that differ only in
+their numbers. Building each through libyaml's event stream costs a Python event per
+value. Here the top-level `objects:` list is cut into items by indentation, every number
+token is masked (the item's "skeleton"), and each distinct skeleton is parsed ONCE by the
+real loader. The items' data is then built in C by `json.loads` from the skeleton's JSON
+with the items' own number tokens put back, and their positions are left lazy: the
+Document re-parses one item (with its line offset) when a diagnostic asks where
+something inside it stands.
+
+The number pattern matches only tokens PyYAML's resolver reads as int or float and that
+JSON reads as the same number (no sign `+`, no leading zeros, a float has digits on both
+sides of its dot, an exponent has a sign), standing alone between YAML separators. The
+representative parse must show exactly one int/float value at the start of every match
+(same type, same value) and no other: then every item of its skeleton, which differs
+only in such tokens, has the same structure. Anything else (comments, quotes, anchors,
+aliases, tags, block scalars, tabs, non-ASCII text, a load error, a skeleton that does
+not line up, too many distinct skeletons) leaves the whole file to the normal path.
+`ENABLED = False` (or GENCOMPILE_SLOW_LOAD=1 in the environment) turns this path off.
+"""
+from __future__ import annotations
+
+import json
+import os
+import re
+from array import array
+
+import numpy as np
+
+ENABLED = os.environ.get("GENCOMPILE_SLOW_LOAD", "") in ("", "0")
+MIN_ITEMS = 64            # shorter lists gain nothing
+MAX_SKELETONS = 256       # distinct item shapes parsed one by one before giving up
+MAX_ITEM_DEPTH = 150      # nesting inside an item (the loader refuses 200 in all)
+
+_FLOAT_MARK, _INT_MARK = "\x01", "\x02"     # what a number becomes in a skeleton
+_OUTSIDE = re.compile(r"[^\x20-\x7e\n]|[&*!#'\"|>%@`?\\]")   # leaves the subset
+_OBJECTS = re.compile(r"^objects:[ ]*\n", re.M)
+_LAZY = -2   # Document.sub of an item whose insides are placed on request
+
+
+def enabled() -> bool:
+    return ENABLED
+
+
+def load_literal(text: str, file: str, limits: tuple):
+    """The Document of `text` through the fast path, or None when the normal path must
+    read it (it then gives every diagnostic)."""
+    from .diagnostics import LoadError
+    from .loader import _AskPyYAML
+    import yaml
+    try:
+        return _load(text, file, limits)
+    except (LoadError, _AskPyYAML, yaml.YAMLError, _Unfit, RecursionError, ValueError):
+        return None
+
+
+class _Unfit(Exception):
+    """The text is outside what this path reads."""
+
+
+def _region(text: str):
+    """(start, end, indent) of the top-level `objects:` block list's items, or None."""
+    m = _OBJECTS.search(text)
+    if m is None:
+        return None
+    start = m.end()
+    while True:                       # blank lines before the first item
+        nl = text.find("\n", start)
+        if nl < 0 or text[start:nl].strip(" "):
+            break
+        start = nl + 1
+    line_end = text.find("\n", start)
+    first = text[start:line_end if line_end >= 0 else len(text)]
+    indent = len(first) - len(first.lstrip(" "))
+    if not first[indent:].startswith("- "):
+        return None
+    pad = " " * indent
+    end_re = re.compile(r"\n(?!%s- | %s|[ ]*\n|[ ]*\Z)" % (pad, pad))
+    e = end_re.search(text, start)
+    end = len(text) if e is None else e.start() + 1
+    if end < len(text) and text[end] == " ":
+        return None                   # a line less indented than the items, not at 0
+    return start, end, indent
+
+
+def _classes() -> dict:
+    table = {}
+    for name, chars in (("number", b"0123456789.eE+-"), ("digit", b"0123456789"),
+                        ("dot", b"."), ("exp", b"eE"), ("before", b" [{,\n"),
+                        ("after", b" ,]}\n")):
+        t = np.zeros(256, bool)
+        t[list(chars)] = True
+        table[name] = t
+    return table
+
+
+_CLASS = _classes()
+_STRICT = re.compile(rb"-?(?:0|[1-9][0-9]*)\.[0-9]+[eE][-+][0-9]+")
+
+
+def _tokens(raw: bytes, starts: list | None = None):
+    """(skeleton text, number tokens) of ASCII text: each number token (a run of
+    `0-9.eE+-` holding a digit, between YAML separators) becomes one mark byte (float:
+    it holds a dot; int: not) in the skeleton, and is listed as bytes in `tokens`."""
+    b = np.frombuffer(raw, np.uint8)
+    size = len(b)
+    isnum = _CLASS["number"][b]
+    edge = np.empty(size + 1, bool)
+    edge[0], edge[-1] = isnum[0], isnum[-1]
+    np.not_equal(isnum[1:], isnum[:-1], out=edge[1:-1])
+    bounds = np.flatnonzero(edge)
+    s, e = bounds[0::2], bounds[1::2]          # runs [s, e) of number characters
+    del edge, bounds
+    if len(s) == 0:
+        return raw, []
+    ok = _CLASS["before"][b[np.maximum(s - 1, 0)]] | (s == 0)
+    ok &= _CLASS["after"][b[np.minimum(e, size - 1)]] | (e == size)
+    # Each segment [s_k, s_k+1) is run k, then characters that are not number characters.
+    lead = s if s[0] == 0 else np.concatenate(([0], s))
+    cut = 0 if s[0] == 0 else 1
+
+    def per_run(name):
+        return np.maximum.reduceat(_CLASS[name][b], lead)[cut:]
+    ok &= per_run("digit")
+    s, e, dots, exps = s[ok], e[ok], per_run("dot")[ok], per_run("exp")[ok]
+    if len(s) == 0:
+        return raw, []
+    marks = np.zeros(size + 1, np.int8)
+    marks[s] = 1
+    marks[e] -= 1
+    inside = np.cumsum(marks, dtype=np.int8)[:-1].view(bool)
+    del marks
+    tokens = np.where(inside, b, 32).tobytes().split()
+    if starts is not None:
+        starts.extend(s.tolist())
+    for k in np.flatnonzero(exps):             # exponents: only the form YAML reads
+        if not _STRICT.fullmatch(tokens[k]):
+            raise _Unfit
+    masked = b.copy()
+    masked[s] = np.where(dots > 0, ord(_FLOAT_MARK), ord(_INT_MARK))
+    keep = ~inside
+    keep[s] = True
+    return masked[keep].tobytes(), tokens
+
+
+def _load(text: str, file: str, limits: tuple):
+    from .loader import _CParser, _build
+
+    found = _region(text)
+    if found is None:
+        raise _Unfit
+    start, end, indent = found
+    region = text[start:end]
+    if _OUTSIDE.search(region):
+        raise _Unfit
+    raw = region.encode("ascii")
+    head = b"\n" + b" " * indent + b"- "
+    masked, tokens = _tokens(raw)
+    skeletons = masked[indent + 2:].split(head)
+    del masked
+    n = len(skeletons)
+    if n < MIN_ITEMS:
+        raise _Unfit
+    ids: dict = {}
+    group = np.fromiter((ids.setdefault(k, len(ids)) for k in skeletons), np.int64, n)
+    del skeletons
+    if len(ids) > MAX_SKELETONS:
+        raise _Unfit
+    holes = np.array([k.count(_FLOAT_MARK.encode()) + k.count(_INT_MARK.encode())
+                      for k in ids], np.int64)
+    if int(holes[group].sum()) != len(tokens):
+        raise _Unfit
+
+    # Where items start: the newlines followed by the list's `- ` at its indent.
+    b = np.frombuffer(raw, np.uint8)
+    newlines = np.flatnonzero(b == 10)
+    after = newlines[newlines + len(head) <= len(b)]
+    heads = np.ones(len(after), bool)
+    for k, c in enumerate(head[1:], 1):
+        heads &= b[after + k] == c
+    starts = np.empty(n, np.int64)
+    starts[0] = 0
+    if int(heads.sum()) != n - 1:
+        raise _Unfit
+    starts[1:] = after[heads] + 1
+    objects_line = text.count("\n", 0, start) - 1
+    item_lines = np.empty(n, np.int64)
+    item_lines[0] = objects_line + 1 + text.count("\n", start, start)
+    item_lines[1:] = objects_line + 1 + np.flatnonzero(heads) + 1
+    ends = np.empty(n, np.int64)
+    ends[:-1] = starts[1:]
+    ends[-1] = len(raw)
+    starts += start
+    ends += start
+    firsts = np.full(len(ids), n, np.int64)
+    np.minimum.at(firsts, group, np.arange(n))
+    del b, newlines, after, heads
+
+    # The document without the list (its lines left blank, so every line keeps its number).
+    main = _build(_CParser(text[:start] + "\n" * region.count("\n") + text[end:]), text,
+                  file, limits, libyaml=True)
+    data = main.data
+    if type(data) is not dict or "objects" not in data or data["objects"] is not None:
+        raise _Unfit
+    j = main.root_block + 2 * list(data).index("objects") + 1
+    if main.root_block <= 0 or main.pos[j - 1] != objects_line << 32:
+        raise _Unfit
+
+    reps = [_representative(text, file, int(starts[i]), int(ends[i])) for i in firsts]
+    counts = np.bincount(group, minlength=len(reps))
+    written = main.written + sum(int(c) * r.written for c, r in zip(counts, reps))
+    if written > limits[0]:
+        raise _Unfit                  # the normal path says where the limit is crossed
+
+    items = _items(reps, group, tokens)
+    tokens_as_floats = np.array(tokens).astype(np.float64) if tokens else np.zeros(0)
+    del tokens
+    rel = np.array([r.value_pos for r in reps], np.int64)[group]
+    packed = ((item_lines + (rel >> 32)) << 32) | (rel & 0xFFFFFFFF)
+    block = len(main.pos)
+    main.pos.frombytes(packed.tobytes())
+    main.sub.frombytes(np.array([_LAZY if r.container else 0 for r in reps],
+                                np.int64)[group].tobytes())
+    main.pos[j] = (int(item_lines[0]) << 32) | indent     # a block list starts at its `-`
+    main.sub[j] = block
+    data["objects"] = items
+    main.written = written
+    main.lazy = LazyItems(block, starts, ends, item_lines)
+    main.literal_lists = [LiteralList(items, group, firsts, tokens_as_floats, holes[group])]
+    return main
+
+
+class _Rep:
+    """One skeleton's representative: its JSON pieces and where its value stands."""
+
+    def __init__(self, pieces, tail, value_pos, container, written):
+        self.pieces, self.tail, self.value_pos = pieces, tail, value_pos
+        self.container, self.written = container, written
+
+
+def _representative(text: str, file: str, start: int, end: int) -> _Rep:
+    from .loader import _CParser, _build
+
+    item_text = text[start:end]
+    doc = _build(_CParser(item_text), item_text, file, libyaml=True)
+    (value,) = doc.data
+    numbers = []
+    _numbers(doc, value, int(doc.pos[doc.root_block]), int(doc.sub[doc.root_block]), numbers, 0)
+    lines = _line_starts(item_text)
+    at = []
+    _, tokens = _tokens(item_text.encode("ascii"), at)
+    if [lines[p >> 32] + (p & 0xFFFFFFFF) for p, _ in numbers] != at:
+        raise _Unfit
+    for (_, v), tok in zip(numbers, tokens):
+        expect = json.loads(tok)      # strict: no `+`, no leading zero, digits by the dot
+        if type(v) is not type(expect) or v != expect:
+            raise _Unfit
+    pieces, tail = [], [""]
+    _json_pieces(value, pieces, tail)
+    return _Rep(pieces, tail[0], int(doc.pos[doc.root_block]), type(value) in (list, dict),
+                doc.written - 1)
+
+
+def _line_starts(s: str) -> list:
+    out = [0]
+    i = s.find("\n")
+    while i >= 0:
+        out.append(i + 1)
+        i = s.find("\n", i + 1)
+    return out
+
+
+def _numbers(doc, value, packed: int, block: int, out: list, depth: int) -> None:
+    """(position, value) of every int/float value inside `value`, in document order."""
+    if depth > MAX_ITEM_DEPTH:
+        raise _Unfit
+    t = type(value)
+    if t is int or t is float:
+        out.append((packed, value))
+    elif t is list:
+        for i, v in enumerate(value):
+            _numbers(doc, v, doc.pos[block + i], doc.sub[block + i], out, depth + 1)
+    elif t is dict:
+        for k, (key, v) in enumerate(value.items()):
+            _numbers(doc, v, doc.pos[block + 2 * k + 1], doc.sub[block + 2 * k + 1], out,
+                     depth + 1)
+    elif block < 0:
+        raise _Unfit                  # an alias
+
+
+def _json_pieces(value, pieces: list, current: list) -> None:
+    """The JSON text of `value` cut at each number: pieces[k] is the text before number
+    k; `current[0]` the text written since the last number."""
+    t = type(value)
+    if t is int or t is float:
+        pieces.append(current[0])
+        current[0] = ""
+    elif t is list:
+        current[0] += "["
+        for i, v in enumerate(value):
+            if i:
+                current[0] += ","
+            _json_pieces(v, pieces, current)
+        current[0] += "]"
+    elif t is dict:
+        current[0] += "{"
+        for i, (k, v) in enumerate(value.items()):
+            current[0] += ("," if i else "") + json.dumps(k) + ":"
+            _json_pieces(v, pieces, current)
+        current[0] += "}"
+    elif value is None or t is bool or t is str:
+        current[0] += json.dumps(value)
+    else:
+        raise _Unfit
+
+
+def _items(reps: list, group: np.ndarray, tokens: list) -> list:
+    """The items' data: each skeleton's JSON with the items' number tokens put back,
+    read by json.loads in one call."""
+    # A skeleton's sequence: piece0, (number), piece1, (number), ..., tail + ","
+    seqs = [[x for p in r.pieces for x in (p.encode(), None)] + [r.tail.encode() + b","]
+            for r in reps]
+    counts = np.array([len(s) for s in seqs], np.int64)      # 2m + 1 per skeleton
+    flat = np.empty(int(counts.sum()), object)
+    offsets = np.zeros(len(seqs), np.int64)
+    np.cumsum(counts[:-1], out=offsets[1:])
+    for s, o in zip(seqs, offsets):
+        flat[o:o + len(s)] = s
+    per_item = counts[group]
+    total = int(per_item.sum())
+    item_start = np.zeros(len(group), np.int64)
+    np.cumsum(per_item[:-1], out=item_start[1:])
+    within = np.arange(total, dtype=np.int64) - np.repeat(item_start, per_item)
+    out = flat[within + np.repeat(offsets[group], per_item)]
+    is_token = (within & 1).astype(bool)        # a skeleton's tail stands at 2m: even
+    del within
+    out[is_token] = tokens
+    return json.loads(b"[" + b"".join(out.tolist())[:-1] + b"]")
+
+
+class LiteralList:
+    """What the fast path knows of a list it built: for each item its skeleton (`group`),
+    each skeleton's first item, and every item's numbers in document order as floats
+    (`numbers`, `holes[i]` of them for item i). The expansion's literal runs read them
+    instead of walking every item."""
+
+    def __init__(self, items, group, firsts, numbers, holes):
+        self.items, self.group, self.firsts = items, group, firsts
+        self.numbers = numbers
+        self.offsets = np.zeros(len(group) + 1, np.int64)
+        np.cumsum(holes, out=self.offsets[1:])
+
+
+class LazyItems:
+    """Where a fast-path list's items stand in the text; each one's insides are parsed
+    (and placed) only when a position inside it is asked for."""
+
+    def __init__(self, block: int, starts, ends, lines):
+        self.block, self.starts, self.ends, self.lines = block, starts, ends, lines
+        self.docs: dict = {}
+
+    def document(self, doc, entry: int):
+        """The Document of the item at `entry` of `doc.pos` ([item], placed in the file)."""
+        i = entry - self.block
+        if i not in self.docs:
+            from .loader import load_text
+            item_text = doc.text[int(self.starts[i]):int(self.ends[i])]
+            d = load_text(item_text, doc.file)
+            shift = int(self.lines[i]) << 32
+            d.pos = array("q", (p + shift for p in d.pos))
+            d.root_pos += shift
+            self.docs[i] = d
+        return self.docs[i]
