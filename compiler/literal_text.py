@@ -9,14 +9,16 @@ with the items' own number tokens put back, and their positions are left lazy: t
 Document re-parses one item (with its line offset) when a diagnostic asks where
 something inside it stands.
 
-The number pattern matches only tokens PyYAML's resolver reads as int or float and that
-JSON reads as the same number (no sign `+`, no leading zeros, a float has digits on both
-sides of its dot, an exponent has a sign), standing alone between YAML separators. The
-representative parse must show exactly one int/float value at the start of every match
-(same type, same value) and no other: then every item of its skeleton, which differs
-only in such tokens, has the same structure. Anything else (comments, quotes, anchors,
-aliases, tags, block scalars, tabs, non-ASCII text, a load error, a skeleton that does
-not line up, too many distinct skeletons) leaves the whole file to the normal path.
+A number token is a run of `0-9.eE+-` holding a digit, standing between YAML separators
+(` [{,` or a line's start before it, ` ,]}` or its end after it). The representative
+parse must show an int or float value at the start of each of its tokens, of the type and
+value JSON reads from the token, and no other number: then every item of its skeleton,
+which differs only in such tokens, has the same structure. JSON's grammar is the guard for
+the other items' tokens: it refuses `+1`, `1.`, `.5`, `010`, `1_000`, `1:30` (which YAML 1.1
+reads otherwise), and a token with an exponent must have YAML's form (`1.0e+5`; `1e5` is a
+string). Anything else (comments, quotes, anchors, aliases, tags, block scalars, tabs,
+non-ASCII text, a load error, more than MAX_SKELETONS skeletons) leaves the whole file to
+the normal path, which then gives every diagnostic.
 `ENABLED = False` (or GENCOMPILE_SLOW_LOAD=1 in the environment) turns this path off.
 """
 from __future__ import annotations
@@ -37,10 +39,6 @@ _FLOAT_MARK, _INT_MARK = "\x01", "\x02"     # what a number becomes in a skeleto
 _OUTSIDE = re.compile(r"[^\x20-\x7e\n]|[&*!#'\"|>%@`?\\]")   # leaves the subset
 _OBJECTS = re.compile(r"^objects:[ ]*\n", re.M)
 _LAZY = -2   # Document.sub of an item whose insides are placed on request
-
-
-def enabled() -> bool:
-    return ENABLED
 
 
 def load_literal(text: str, file: str, limits: tuple):
@@ -184,10 +182,10 @@ def _load(text: str, file: str, limits: tuple):
     if int(heads.sum()) != n - 1:
         raise _Unfit
     starts[1:] = after[heads] + 1
-    objects_line = text.count("\n", 0, start) - 1
+    objects_line = text.count("\n", 0, _OBJECTS.search(text).start())
     item_lines = np.empty(n, np.int64)
-    item_lines[0] = objects_line + 1 + text.count("\n", start, start)
-    item_lines[1:] = objects_line + 1 + np.flatnonzero(heads) + 1
+    item_lines[0] = text.count("\n", 0, start)
+    item_lines[1:] = item_lines[0] + np.flatnonzero(heads) + 1
     ends = np.empty(n, np.int64)
     ends[:-1] = starts[1:]
     ends[-1] = len(raw)
@@ -198,8 +196,9 @@ def _load(text: str, file: str, limits: tuple):
     del b, newlines, after, heads
 
     # The document without the list (its lines left blank, so every line keeps its number).
-    main = _build(_CParser(text[:start] + "\n" * region.count("\n") + text[end:]), text,
-                  file, limits, libyaml=True)
+    rest = text[:start] + "\n" * region.count("\n") + text[end:]
+    main = _build(_CParser(rest), rest, file, limits, libyaml=True)
+    main.text = text
     data = main.data
     if type(data) is not dict or "objects" not in data or data["objects"] is not None:
         raise _Unfit

@@ -32,7 +32,7 @@ MAX_DEPTH = 200
 MAX_VALUES = 4_000_000        # values written in the file (raised with --max-values)
 MAX_ALIAS_VALUES = 1_000_000  # values that aliases repeat (raised with --max-alias-values)
 _PLAIN_CACHE = 65536  # distinct plain scalars remembered while loading
-_LITERAL_MIN_CHARS = 4096   # smaller files go straight to the parser (literal_text: long lists)
+_LITERAL_MIN_CHARS = 2048   # smaller files go straight to the parser (literal_text: long lists)
 
 _resolver = yaml.resolver.Resolver()
 _constructor = yaml.constructor.SafeConstructor()
