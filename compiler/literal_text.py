@@ -36,7 +36,6 @@ MAX_SKELETONS = 256       # distinct item shapes parsed one by one before giving
 MAX_ITEM_DEPTH = 150      # nesting inside an item (the loader refuses 200 in all)
 
 _FLOAT_MARK, _INT_MARK = "\x01", "\x02"     # what a number becomes in a skeleton
-_OUTSIDE = re.compile(r"[^\x20-\x7e\n]|[&*!#'\"|>%@`?\\]")   # leaves the subset
 _OBJECTS = re.compile(r"^objects:[ ]*\n", re.M)
 _LAZY = -2   # Document.sub of an item whose insides are placed on request
 
@@ -82,18 +81,20 @@ def _region(text: str):
     return start, end, indent
 
 
-def _classes() -> dict:
-    table = {}
-    for name, chars in (("number", b"0123456789.eE+-"), ("digit", b"0123456789"),
-                        ("dot", b"."), ("exp", b"eE"), ("before", b" [{,\n"),
-                        ("after", b" ,]}\n")):
-        t = np.zeros(256, bool)
-        t[list(chars)] = True
-        table[name] = t
-    return table
+def _flags() -> tuple:
+    flags = np.zeros(256, np.uint8)
+    for bit, chars in ((1, b"0123456789.eE+-"), (2, b"0123456789"), (4, b"."), (8, b"eE"),
+                       (16, b"&*!#'\"|>%@`?\\" + bytes(range(32)) + bytes(range(127, 256)))):
+        flags[list(chars)] |= bit
+    flags[10] = 0                     # a newline is in
+    before, after = np.zeros(256, bool), np.zeros(256, bool)
+    before[list(b" [{,\n")] = True
+    after[list(b" ,]}\n")] = True
+    return flags, before, after
 
 
-_CLASS = _classes()
+_FLAGS, _BEFORE, _AFTER = _flags()
+_NUMBER, _DIGIT, _DOT, _EXP, _OUT = 1, 2, 4, 8, 16   # _OUT: outside the subset
 _STRICT = re.compile(rb"-?(?:0|[1-9][0-9]*)\.[0-9]+[eE][-+][0-9]+")
 
 
@@ -103,43 +104,46 @@ def _tokens(raw: bytes, starts: list | None = None):
     it holds a dot; int: not) in the skeleton, and is listed as bytes in `tokens`."""
     b = np.frombuffer(raw, np.uint8)
     size = len(b)
-    isnum = _CLASS["number"][b]
+    flags = _FLAGS[b]
+    if np.bitwise_or.reduce(flags & _OUT):
+        raise _Unfit
+    isnum = (flags & _NUMBER).view(bool)
     edge = np.empty(size + 1, bool)
     edge[0], edge[-1] = isnum[0], isnum[-1]
     np.not_equal(isnum[1:], isnum[:-1], out=edge[1:-1])
     bounds = np.flatnonzero(edge)
+    del edge, isnum
     s, e = bounds[0::2], bounds[1::2]          # runs [s, e) of number characters
-    del edge, bounds
     if len(s) == 0:
         return raw, []
-    ok = _CLASS["before"][b[np.maximum(s - 1, 0)]] | (s == 0)
-    ok &= _CLASS["after"][b[np.minimum(e, size - 1)]] | (e == size)
     # Each segment [s_k, s_k+1) is run k, then characters that are not number characters.
     lead = s if s[0] == 0 else np.concatenate(([0], s))
-    cut = 0 if s[0] == 0 else 1
-
-    def per_run(name):
-        return np.maximum.reduceat(_CLASS[name][b], lead)[cut:]
-    ok &= per_run("digit")
-    s, e, dots, exps = s[ok], e[ok], per_run("dot")[ok], per_run("exp")[ok]
+    kind = np.bitwise_or.reduceat(flags, lead)[0 if s[0] == 0 else 1:]
+    del flags
+    ok = (kind & _DIGIT) > 0
+    ok &= _BEFORE[b[np.maximum(s - 1, 0)]] | (s == 0)
+    ok &= _AFTER[b[np.minimum(e, size - 1)]] | (e == size)
+    s, e, kind = s[ok], e[ok], kind[ok]
     if len(s) == 0:
         return raw, []
     marks = np.zeros(size + 1, np.int8)
     marks[s] = 1
-    marks[e] -= 1
+    marks[e] = -1
     inside = np.cumsum(marks, dtype=np.int8)[:-1].view(bool)
     del marks
     tokens = np.where(inside, b, 32).tobytes().split()
     if starts is not None:
         starts.extend(s.tolist())
-    for k in np.flatnonzero(exps):             # exponents: only the form YAML reads
+    for k in np.flatnonzero(kind & _EXP):       # exponents: only the form YAML reads
         if not _STRICT.fullmatch(tokens[k]):
             raise _Unfit
-    masked = b.copy()
-    masked[s] = np.where(dots > 0, ord(_FLOAT_MARK), ord(_INT_MARK))
     keep = ~inside
     keep[s] = True
-    return masked[keep].tobytes(), tokens
+    masked = b[keep]
+    dropped = e - s - 1                         # bytes of each token that go
+    at = s - (np.cumsum(dropped) - dropped)     # its first byte's place in the skeleton
+    masked[at] = np.where(kind & _DOT, ord(_FLOAT_MARK), ord(_INT_MARK))
+    return masked.tobytes(), tokens
 
 
 def _load(text: str, file: str, limits: tuple):
@@ -150,9 +154,7 @@ def _load(text: str, file: str, limits: tuple):
         raise _Unfit
     start, end, indent = found
     region = text[start:end]
-    if _OUTSIDE.search(region):
-        raise _Unfit
-    raw = region.encode("ascii")
+    raw = region.encode("ascii")     # non-ASCII text: a UnicodeError, the normal path
     head = b"\n" + b" " * indent + b"- "
     masked, tokens = _tokens(raw)
     skeletons = masked[indent + 2:].split(head)
@@ -160,11 +162,11 @@ def _load(text: str, file: str, limits: tuple):
     n = len(skeletons)
     if n < MIN_ITEMS:
         raise _Unfit
-    ids: dict = {}
-    group = np.fromiter((ids.setdefault(k, len(ids)) for k in skeletons), np.int64, n)
-    del skeletons
+    ids = {k: i for i, k in enumerate(dict.fromkeys(skeletons))}     # in document order
     if len(ids) > MAX_SKELETONS:
         raise _Unfit
+    group = np.fromiter(map(ids.__getitem__, skeletons), np.int64, n)
+    del skeletons
     holes = np.array([k.count(_FLOAT_MARK.encode()) + k.count(_INT_MARK.encode())
                       for k in ids], np.int64)
     if int(holes[group].sum()) != len(tokens):
