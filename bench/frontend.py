@@ -60,17 +60,19 @@ def write_cloud(path: str, n: int) -> None:
             f.write(f"  - sphere: {{radius: 0.05, center: [{x:.3f}, {y:.3f}, {z:.3f}]}}\n")
 
 
-def measured(cmd, expect=0, cwd=ROOT, merge=False):
+def measured(cmd, expect=0, cwd=ROOT, merge=False, env=None):
     """(wall s, peak RSS MiB, stderr, CPU s) of one child process, checking its exit code.
 
     With `merge`, the text returned is stdout and stderr together.
     """
     t0 = time.perf_counter()
     if merge:
-        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                             env=env)
         err = p.stdout.read()
     else:
-        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                             env=env)
         err = p.stderr.read()
     _, status, usage = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
@@ -82,11 +84,19 @@ def measured(cmd, expect=0, cwd=ROOT, merge=False):
         usage.ru_utime + usage.ru_stime
 
 
-def best(cmd, repeat, expect=0):
-    """(best wall s, peak RSS MiB, stderr, best CPU s) over `repeat` runs."""
-    runs = [measured(cmd, expect) for _ in range(repeat)]
+def best(cmd, repeat, expect=0, env=None):
+    """(best wall s, peak RSS MiB, stderr, best CPU s) over `repeat` runs; the median
+    wall and CPU seconds are printed by `row`, kept in `best.medians`."""
+    runs = [measured(cmd, expect, env=env) for _ in range(repeat)]
+    best.medians = (sorted(r[0] for r in runs)[len(runs) // 2],
+                    sorted(r[3] for r in runs)[len(runs) // 2])
     return (min(r[0] for r in runs), max(r[1] for r in runs), runs[0][2],
             min(r[3] for r in runs))
+
+
+# The loader's text-level fast path for literal lists (gencompile.literal_text) switched
+# off: the same compile through the YAML parser, for comparison in the same run.
+PARSER_PATH = dict(os.environ, GENCOMPILE_SLOW_LOAD="1")
 
 
 def povray_parse(scene, repeat):
@@ -116,10 +126,18 @@ def main(repeat: int = 3, big: int = 1_000_000) -> None:
     def row(label, scene, reps, goal, *extra):
         out = os.path.splitext(scene)[0] + ".pov"
         wall, rss, _, cpu = best(compile_cmd(scene, out, *extra), reps)
+        mwall, mcpu = best.medians
         pwall, pcpu = povray_parse(out, reps)
-        print(f"   {label}: compile {wall:6.2f} s [{cpu:6.2f}], {rss:5.0f} MiB | POV-Ray parse "
-              f"{pwall:5.2f} s [{pcpu:5.2f}] | ratio {wall / pwall:5.2f} [{cpu / pcpu:5.2f}] "
-              f"({goal})")
+        print(f"   {label}: compile {wall:6.2f} s [{cpu:6.2f}] (median {mwall:.2f} [{mcpu:.2f}]), "
+              f"{rss:5.0f} MiB | POV-Ray parse {pwall:5.2f} s [{pcpu:5.2f}] | ratio "
+              f"{wall / pwall:5.2f} [{cpu / pcpu:5.2f}] ({goal})")
+        slow = os.path.splitext(scene)[0] + "_parser.pov"
+        swall, srss, _, scpu = best(compile_cmd(scene, slow, *extra), reps, env=PARSER_PATH)
+        same = open(out, "rb").read() == open(slow, "rb").read()
+        print(f"     the same through the YAML parser (GENCOMPILE_SLOW_LOAD=1): {swall:6.2f} s "
+              f"[{scpu:6.2f}], {srss:5.0f} MiB, {'the same' if same else 'DIFFERENT'} SDL")
+        if not same:
+            sys.exit(f"the fast path and the parser path wrote different SDL for {scene}")
 
     coloured = os.path.join(tmp, "coloured_50k.yaml")
     write_coloured(coloured, 50_000)

@@ -9,12 +9,14 @@ misread.
 """
 import random
 
+import numpy as np
 import pytest
 
 import gencompile
-from gencompile import backends, literal_text, loader
+from gencompile import backends, ir, literal_text, loader
 from gencompile.diagnostics import GenCompileError, LoadError
 from gencompile.expand import expand
+from gencompile.expand.runs import MIN_RUN
 from gencompile.result import Result
 from gencompile.schema import validate
 
@@ -154,6 +156,23 @@ NUMBERS = ["1.0e+5", "1.5E-3", "0", "-0", "-0.0", "12.5", "999999999999999999999
            "1.0e+400", "-1.0e-400", "0.1e+1"]
 
 
+def test_runs_inside_items_placed_on_request():
+    children = "".join(f"      - sphere: {{radius: 0.2, center: [{{i}}, {k}, 0]}}\n"
+                       for k in range(MIN_RUN))
+    text = HEADER + "objects:\n" + "".join(
+        "  - union:\n" + children.replace("{i}", str(i)) + f"    translate: [0, 0, {i}]\n"
+        for i in range(64))
+    doc = load(text, True)
+    assert doc.lazy is not None
+    fast = doc.item_positions(("objects", 5, "union"))
+    slow = load(text, False).item_positions(("objects", 5, "union"))
+    assert fast is not None and all(np.array_equal(a, b) for a, b in zip(fast, slow))
+    validate(doc)
+    assert any(isinstance(n, ir.InstanceSet) and n.literal is not None
+               for o in expand(doc).objects for n in getattr(o, "children", []))
+    assert compiled(text, True, "pov") == compiled(text, False, "pov")
+
+
 def test_a_diagnostic_in_the_last_item_is_the_same():
     rows = [f"  - sphere: {{radius: 0.4, center: [{i}, 0, 0]}}\n    material: "
             f"{{pigment: [0.{i % 10}, 0.5, 0.5]}}\n" for i in range(500)]
@@ -173,6 +192,15 @@ def test_a_diagnostic_in_the_last_item_is_the_same():
     ("radius: 0.4", "radius: '0.4'"),
     ("radius: 0.4", "radius: !!float 0.4"),
     ("center: [3, 0, 0]}", "center: [3, 0, 0]}\n   bad: 1"),   # less indented than the item
+    ("center: [3, 0, 0]}", "center: [3, 0, 0]}\n  bad: 1"),    # a key at the list's indent
+    ("center: [3, 0, 0]}", "center: [3, 0, 0]}\n---\n"),      # a second document
+    ("center: [5,", "center: [5,\t"),
+    ("center: [5, 0, 0]}\n", "center: [5, 0, 0]}\r\n"),
+    ("radius: 0.4, center: [7,", "name: caf\u00e9, radius: 0.4, center: [7,"),
+    ("  - sphere: {radius: 0.4, center: [9, 0, 0]}\n", "  - text: |\n      9\n"),
+    ("  - sphere: {radius: 0.4, center: [9, 0, 0]}\n", "  -\n    sphere: {radius: 1}\n"),
+    ("radius: 0.4, center: [11", "{1: 2}: 3, radius: 0.4, center: [11"),
+    ("radius: 0.4, center: [12", "radius: 0.4, 12: x, center: [12"),
 ])
 def test_texts_outside_the_fast_path_give_the_parsers_outcome(change):
     rows = "".join(f"  - sphere: {{radius: 0.4, center: [{i}, 0, 0]}}\n" for i in range(100))
