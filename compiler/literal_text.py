@@ -35,7 +35,7 @@ MIN_ITEMS = 64            # shorter lists gain nothing
 MAX_SKELETONS = 256       # distinct item shapes parsed one by one before giving up
 MAX_ITEM_DEPTH = 150      # nesting inside an item (the loader refuses 200 in all)
 
-_FLOAT_MARK, _INT_MARK = "\x01", "\x02"     # what a number becomes in a skeleton
+_MARK = 1   # the byte a number token becomes in a skeleton
 _OBJECTS = re.compile(r"^objects:[ ]*\n", re.M)
 _LAZY = -2   # Document.sub of an item whose insides are placed on request
 
@@ -83,7 +83,7 @@ def _region(text: str):
 
 def _flags() -> tuple:
     flags = np.zeros(256, np.uint8)
-    for bit, chars in ((1, b"0123456789.eE+-"), (2, b"0123456789"), (4, b"."), (8, b"eE"),
+    for bit, chars in ((1, b"0123456789.eE+-"), (2, b"0123456789"), (8, b"eE"),
                        (16, b"&*!#'\"|>%@`?\\" + bytes(range(32)) + bytes(range(127, 256)))):
         flags[list(chars)] |= bit
     flags[10] = 0                     # a newline is in
@@ -94,14 +94,15 @@ def _flags() -> tuple:
 
 
 _FLAGS, _BEFORE, _AFTER = _flags()
-_NUMBER, _DIGIT, _DOT, _EXP, _OUT = 1, 2, 4, 8, 16   # _OUT: outside the subset
+_NUMBER, _DIGIT, _EXP, _OUT = 1, 2, 8, 16   # _OUT: outside the subset
 _STRICT = re.compile(rb"-?(?:0|[1-9][0-9]*)\.[0-9]+[eE][-+][0-9]+")
 
 
 def _tokens(raw: bytes, starts: list | None = None):
     """(skeleton text, number tokens) of ASCII text: each number token (a run of
-    `0-9.eE+-` holding a digit, between YAML separators) becomes one mark byte (float:
-    it holds a dot; int: not) in the skeleton, and is listed as bytes in `tokens`."""
+    `0-9.eE+-` holding a digit, between YAML separators) becomes one byte _MARK in the
+    skeleton, and is listed as bytes in `tokens`. An int and a float may share a
+    skeleton: JSON, like YAML, reads a token with a dot as a float, without as an int."""
     b = np.frombuffer(raw, np.uint8)
     size = len(b)
     flags = _FLAGS[b]
@@ -141,8 +142,7 @@ def _tokens(raw: bytes, starts: list | None = None):
     keep[s] = True
     masked = b[keep]
     dropped = e - s - 1                         # bytes of each token that go
-    at = s - (np.cumsum(dropped) - dropped)     # its first byte's place in the skeleton
-    masked[at] = np.where(kind & _DOT, ord(_FLOAT_MARK), ord(_INT_MARK))
+    masked[s - (np.cumsum(dropped) - dropped)] = _MARK
     return masked.tobytes(), tokens
 
 
@@ -159,6 +159,8 @@ def _load(text: str, file: str, limits: tuple):
     masked, tokens = _tokens(raw)
     skeletons = masked[indent + 2:].split(head)
     del masked
+    if skeletons[-1].endswith(b"\n"):      # the other items' newlines went with the split
+        skeletons[-1] = skeletons[-1][:-1]
     n = len(skeletons)
     if n < MIN_ITEMS:
         raise _Unfit
@@ -167,8 +169,7 @@ def _load(text: str, file: str, limits: tuple):
         raise _Unfit
     group = np.fromiter(map(ids.__getitem__, skeletons), np.int64, n)
     del skeletons
-    holes = np.array([k.count(_FLOAT_MARK.encode()) + k.count(_INT_MARK.encode())
-                      for k in ids], np.int64)
+    holes = np.array([k.count(_MARK) for k in ids], np.int64)
     if int(holes[group].sum()) != len(tokens):
         raise _Unfit
 

@@ -121,9 +121,12 @@ def test_generated_scenes_same_document_and_same_bytes(seed):
 @pytest.mark.parametrize("target", ["pov", "obj"])
 def test_literal_runs_read_the_number_columns(target):
     text = HEADER + "objects:\n" + "".join(
-        f"- sphere: {{radius: 1, center: [{i}, {(-1) ** i * i / 8}, 0]}}\n" for i in range(100))
+        f"- sphere: {{radius: 1, center: [{i}, {(-1) ** i * i / 8 if i % 3 else i}, 0]}}\n"
+        for i in range(100))     # ints and floats in one column: one skeleton, one run
     doc = load(text, True)
     assert doc.literal_lists, "the fast path was not taken"
+    assert len(doc.literal_lists[0].firsts) == 1
+    assert outcome(text, True) == outcome(text, False)
     assert compiled(text, True, target) == compiled(text, False, target)
 
 
