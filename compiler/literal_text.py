@@ -156,6 +156,8 @@ def _load(text: str, file: str, limits: tuple):
     region = text[start:end]
     raw = region.encode("ascii")     # non-ASCII text: a UnicodeError, the normal path
     head = b"\n" + b" " * indent + b"- "
+    if raw.count(head) + 1 < MIN_ITEMS:
+        raise _Unfit
     masked, tokens = _tokens(raw)
     skeletons = masked[indent + 2:].split(head)
     del masked
