@@ -156,8 +156,13 @@ def _load(text: str, file: str, limits: tuple):
     region = text[start:end]
     raw = region.encode("ascii")     # non-ASCII text: a UnicodeError, the normal path
     head = b"\n" + b" " * indent + b"- "
-    if raw.count(head) + 1 < MIN_ITEMS:
+    count = raw.count(head) + 1
+    if count < MIN_ITEMS:
         raise _Unfit
+    first = raw[:raw.find(head) + 1]
+    guess = sum(first.count(c) for c in (b": ", b",", b"[", b"{", b"- "))  # its values, about
+    if count * guess > 0.8 * limits[0]:
+        raise _Unfit                  # near or over the value limit: the scan finds where
     masked, tokens = _tokens(raw)
     skeletons = masked[indent + 2:].split(head)
     del masked

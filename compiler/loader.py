@@ -246,17 +246,18 @@ def load_text(text: str, file: str = "<string>", max_values: int = MAX_VALUES,
     big plain file and an alias bomb each meet their own limit.
     """
     limits = (max_values, max_alias_values)
+    if _CParser is not None and len(text) >= _LITERAL_MIN_CHARS and "\ufeff" not in text:
+        from . import literal_text   # it counts the values exactly, and leaves a file over
+        if literal_text.ENABLED:     # the limit to the scan below
+            doc = literal_text.load_literal(text, file, limits)
+            if doc is not None:
+                return doc
     crossed = values_limit_crossed(text, max_values)
     if crossed is not None:       # a big file refused before it is parsed
         err = _too_many_values(max_values, Span(file, *crossed))
         err.source_text = text    # the diagnostic quotes its line without reading it again
         raise err
     if _CParser is not None and "\ufeff" not in text:   # libyaml skips a BOM anywhere
-        if len(text) >= _LITERAL_MIN_CHARS:
-            from . import literal_text
-            doc = literal_text.load_literal(text, file, limits) if literal_text.ENABLED else None
-            if doc is not None:
-                return doc
         try:
             return _build(_CParser(text), text, file, limits, libyaml=True)
         except (yaml.YAMLError, UnicodeError, _AskPyYAML):

@@ -217,7 +217,8 @@ def test_the_value_limit_is_counted_as_the_parser_counts():
     total = len(load(text, False).spans) + len(load(text, False).key_spans)
     for limit in (total - 50, total - 1, total, total + 1):
         assert outcome(text, True, max_values=limit) == outcome(text, False, max_values=limit)
-    assert load(text, True, max_values=total).written == total
+    fast = load(text, True)
+    assert fast.lazy is not None and fast.written == load(text, False).written == total
 
 
 def test_a_scene_file_compiles_to_the_same_bytes(tmp_path, monkeypatch):
