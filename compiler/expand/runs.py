@@ -9,6 +9,8 @@ each number that differs becomes a column. The result is an InstanceSet marked w
 which the lowering pass gives every other backend as the members one by one
 (tests/test_literal_runs.py compares the bytes). A run that cannot be expanded over arrays,
 or that holds an error, is expanded member by member, so diagnostics are unchanged.
+A list the loader built from its text (gencompile.literal_text) comes with each item's
+skeleton and numbers: the shapes are then worked out once per skeleton.
 """
 from __future__ import annotations
 
