@@ -153,16 +153,17 @@ def _load(text: str, file: str, limits: tuple):
     if found is None:
         raise _Unfit
     start, end, indent = found
-    region = text[start:end]
-    raw = region.encode("ascii")     # non-ASCII text: a UnicodeError, the normal path
-    head = b"\n" + b" " * indent + b"- "
-    count = raw.count(head) + 1
+    head_text = "\n" + " " * indent + "- "
+    count = text.count(head_text, start, end) + 1
     if count < MIN_ITEMS:
         raise _Unfit
-    first = raw[:raw.find(head) + 1]
-    guess = sum(first.count(c) for c in (b": ", b",", b"[", b"{", b"- "))  # its values, about
+    first = text[start:text.find(head_text, start, end) + 1]
+    guess = sum(first.count(c) for c in (": ", ",", "[", "{", "- "))   # its values, about
     if count * guess > 0.8 * limits[0]:
         raise _Unfit                  # near or over the value limit: the scan finds where
+    region = text[start:end]
+    raw = region.encode("ascii")     # non-ASCII text: a UnicodeError, the normal path
+    head = head_text.encode()
     masked, tokens = _tokens(raw)
     skeletons = masked[indent + 2:].split(head)
     del masked

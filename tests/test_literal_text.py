@@ -103,9 +103,11 @@ def test_the_fast_path_builds_the_same_document():
     fast = load(text, True)
     assert fast.lazy is not None, "the fast path was not taken"
     assert outcome(text, True) == outcome(text, False)
-    assert [s.span((("objects", i, "material", "pigment", 2))) for s in [fast]
-            for i in (0, 150, 299)] == \
-        [load(text, False).span(("objects", i, "material", "pigment", 2)) for i in (0, 150, 299)]
+    slow = load(text, False)
+    for i in (0, 150, 299):
+        path = ("objects", i, "material", "pigment", 2)
+        assert fast.span(path) == slow.span(path)
+        assert fast.span(path[:3], key=True) == slow.span(path[:3], key=True)
 
 
 @pytest.mark.parametrize("seed", range(12))
