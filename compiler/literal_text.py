@@ -94,6 +94,7 @@ def _flags() -> tuple:
 
 
 _FLAGS, _BEFORE, _AFTER = _flags()
+_FLAG_BYTES = _FLAGS.tobytes()   # a bytes.translate table: each byte's flags
 _NUMBER, _DIGIT, _EXP, _OUT = 1, 2, 8, 16   # _OUT: outside the subset
 _STRICT = re.compile(rb"-?(?:0|[1-9][0-9]*)\.[0-9]+[eE][-+][0-9]+")
 
@@ -105,7 +106,7 @@ def _tokens(raw: bytes, starts: list | None = None):
     skeleton: JSON, like YAML, reads a token with a dot as a float, without as an int."""
     b = np.frombuffer(raw, np.uint8)
     size = len(b)
-    flags = _FLAGS[b]
+    flags = np.frombuffer(raw.translate(_FLAG_BYTES), np.uint8)
     if np.bitwise_or.reduce(flags & _OUT):
         raise _Unfit
     isnum = (flags & _NUMBER).view(bool)
