@@ -45,8 +45,8 @@ class Document:
     Positions live in two parallel arrays: `pos` holds a packed (line, column) per entry
     and `sub` where a container's own entries start (0: a scalar, -1: an alias, whose
     insides are placed at the alias, -2: an item of a list read by `literal_text`,
-    whose insides are parsed when asked for: `lazy`). A list's entries are its items; a mapping's are
-    key, value, key, value, ... in the order written.
+    whose insides are parsed when asked for: `lazy`). A list's entries are its items;
+    a mapping's are key, value, key, value, ... in the order written.
     """
 
     file: str
