@@ -33,6 +33,8 @@ class PovLooks:
                 items.append(f"{k} {getattr(st, k)}")
         if st.irid_wavelength is not None:
             items.append(f"irid_wavelength {self.color(st.irid_wavelength)}")
+        if st.hf_gray_16 is not None:   # POV-Ray 3.7 reads it from its command line only
+            items.append("hf_gray_16" + ("" if st.hf_gray_16 else " off"))
         if not items and st.radiosity is None and st.photons is None:
             return
         self.line("global_settings {")

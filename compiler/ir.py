@@ -391,6 +391,7 @@ class Settings:
     irid_wavelength: Color | None = None
     number_of_waves: int | None = None
     noise_generator: int | None = None
+    hf_gray_16: bool | None = None
 
 
 @dataclass
@@ -409,6 +410,9 @@ class Scene:
     media: list = field(default_factory=list)         # atmospheric media (ir.Media)
     definitions: list = field(default_factory=list)   # Definitions in first-use order
     params: dict = field(default_factory=dict)
+    default_pigment: Pigment | None = None            # #default { pigment ... }
+    default_normal: Normal | None = None              # #default { normal ... }
+    version: float | None = None                      # #version (3.7 unless given)
 
 
 def transform_matrix(t: Transform) -> np.ndarray:

@@ -171,6 +171,15 @@ def apply(doc: dict, defs_before: dict, defs_after: dict, modifiers: dict) -> No
     settings["irid_wavelength"] = C
     settings["number_of_waves"] = N
     settings["noise_generator"] = {"enum": [1, 2, 3]}
+    settings["hf_gray_16"] = B
+    parts = {"pigment": PIGMENT, "finish": {"$ref": "#/$defs/finish"},
+             "normal": {"$ref": "#/$defs/normal"}}
+    props["default"] = _obj(dict(parts, texture=_obj(dict(parts))),
+                            description="POV-Ray's #default: the texture of objects that "
+                            "give none, merged into the materials that leave parts open")
+    props["version"] = {"type": "number", "minimum": 3.0, "maximum": 3.7,
+                        "description": "POV-Ray's #version line (3.7 unless given); below "
+                        "3.7 without assumed_gamma, POV-Ray turns gamma correction off"}
     rad = settings["radiosity"]["anyOf"][1]["properties"]
     for k in ("normal", "media", "always_sample"):
         rad[k] = B

@@ -10,6 +10,8 @@ module): a backend gets a scene it can write entirely.
 - `literal_members`: a literal run (siblings written out one by one, expanded over
   arrays: gencompile.expand.runs) becomes its members again, for a backend that does not
   declare `literal_runs`, or whose run is of a kind it lowers to a mesh.
+- `defaults`: the scene's `default` texture (#default) is put into the materials
+  (gencompile.scene_defaults) for a backend that does not declare `defaults`.
 - `meshes`: a kind the backend has no native object for (not in its `kinds`, or named
   in option `lower_to_mesh`) becomes a TriangleMesh made by the kind's mesh builder
   (POV-Ray: mesh2); manifold3d is imported only when a scene has such a node.
@@ -42,6 +44,9 @@ def lower(scene: ir.Scene, supports: dict, result, options: dict | None = None) 
             scene = meshes(scene, lacking, options.get("quality"), native_if, options)
     if supports.get("finite_only"):
         scene = finite(scene, result.warn)
+    if not supports.get("defaults"):     # no #default of its own: into the materials
+        from .scene_defaults import apply_defaults
+        scene = apply_defaults(scene)
     cameras = supports.get("cameras")
     if cameras is not None and scene.camera.kind not in cameras:
         scene = replace(scene, camera=perspective_camera(scene.camera, result.warn))

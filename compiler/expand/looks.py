@@ -437,6 +437,8 @@ class Looks:
                 setattr(out, k, self._whole_count(s[k], path + (k,), env))
         if "noise_generator" in s:
             out.noise_generator = s["noise_generator"]
+        if "hf_gray_16" in s:
+            out.hf_gray_16 = bool(s["hf_gray_16"])
         if "irid_wavelength" in s:
             out.irid_wavelength = self.color(s["irid_wavelength"], path + ("irid_wavelength",), env)
         r = s.get("radiosity")

@@ -45,18 +45,36 @@ class SceneParts:
             if "rainbow" in envd else []
         media = self._atmosphere(envd["media"], ("environment", "media"), env) \
             if "media" in envd else []
-        default_finish = None
-        if "default" in d and "finish" in d["default"]:
-            default_finish = self._finish(d["default"]["finish"], ("default", "finish"), env)
+        defaults = self._defaults(d.get("default") or {}, ("default",), env)
         items = d.get("objects", [])
         objects = [p.node for p in self.items_parts(
             items, ("objects",), env, lambda i: self.parts(items[i], ("objects", i), env))]
         return ir.Scene(source_file=self.doc.file, camera=camera, lights=lights,
                         settings=settings, objects=objects, background=background, fog=fogs[0],
-                        default_finish=default_finish, fogs=fogs[1:], sky_sphere=sky,
+                        default_finish=defaults["finish"], fogs=fogs[1:], sky_sphere=sky,
                         rainbows=rainbows, media=media,
                         definitions=list(self.definitions.values()),
-                        params=params)
+                        params=params, default_pigment=defaults["pigment"],
+                        default_normal=defaults["normal"], version=d.get("version"))
+
+    def _defaults(self, dd: dict, path, env) -> dict:
+        """`default`: POV-Ray's #default texture, its parts given alone or as `texture`."""
+        out = {"pigment": None, "finish": None, "normal": None}
+        tex = dd.get("texture") or {}
+        for k in out:
+            if k in dd and k in tex:
+                raise ExpandError(f"default gives {k} twice: beside texture and in it",
+                                  self.span(path + ("texture", k), key=True))
+        for k, where in [(k, path) for k in dd if k != "texture"] + \
+                [(k, path + ("texture",)) for k in tex]:
+            v = (tex if len(where) > len(path) else dd)[k]
+            if k == "pigment":
+                out[k] = self.pigment_of(v, where + (k,), env)
+            elif k == "finish":
+                out[k] = self._finish(v, where + (k,), env)
+            else:
+                out[k] = self.normal_of(v, where + (k,), env)
+        return out
 
     def _params(self, names: dict) -> dict:
         src = self.param_src
