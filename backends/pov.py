@@ -180,6 +180,8 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes):
             parts.append(self.finish(ir.Finish()))
         if m.normal is not None:
             parts.append(self.normal(m.normal))
+        elif m.library is not None and self.scene.default_normal is not None:
+            parts.append("normal { bumps 0 }")   # a library texture has no #default normal
         if m.interior is not None:
             parts.append(self.interior(m.interior))
         parts.extend(m.sdl_extra)

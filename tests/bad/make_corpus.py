@@ -341,6 +341,12 @@ CASES = {
     "height_field_function_vector": obj("  - height_field: {function: '[x, 0, z]'}\n"),
     "height_field_function_unknown_name": obj("  - height_field: {function: 'x*y + w'}\n"),
     "height_field_not_png": obj("  - height_field: {file: height_field_not_png.yaml}\n"),
+    # --- the scene's default texture, #version, hf_gray_16
+    "default_pigment_twice": "default: {pigment: Red, texture: {pigment: Blue}}\n" + obj("  - sphere: {radius: 1}\n"),
+    "default_unknown_colour": "default: {pigment: Redd}\n" + obj("  - sphere: {radius: 1}\n"),
+    "default_unknown_part": "default: {interior: {ior: 1.5}}\n" + obj("  - sphere: {radius: 1}\n"),
+    "version_above_3_7": "version: 3.8\n" + obj("  - sphere: {radius: 1}\n"),
+    "hf_gray_16_not_bool": "settings: {hf_gray_16: 16}\n" + obj("  - sphere: {radius: 1}\n"),
 }
 
 
