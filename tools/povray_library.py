@@ -7,7 +7,8 @@
 An SDL-subset reader: the `#declare`s of colours, numbers, pigments, finishes, normals,
 colour maps, textures (layered ones too), materials and sky spheres in textures.inc,
 woods.inc (+ woodmaps.inc), stones.inc (stones1/2.inc), glass.inc, golds.inc, metals.inc,
-skies.inc, finish.inc and colors.inc. Each value becomes what a scene would write in YAML
+skies.inc, finish.inc and colors.inc, and the colour maps of the .map files (ash.map ...
+whiteash.map). Each value becomes what a scene would write in YAML
 (a material mapping, a pigment mapping, a finish mapping, [r, g, b, f, t]), with every
 identifier resolved, so the library is data; finish keywords and interiors the language
 has no field for are kept as SDL text ("sdl"). Macros and `#if` branches for old versions
@@ -24,6 +25,9 @@ import sys
 INCLUDE_DIR = "/usr/share/povray-3.7/include"
 FILES = ("colors.inc", "finish.inc", "metals.inc", "golds.inc", "glass.inc", "textures.inc",
          "woods.inc", "stones.inc", "skies.inc")
+# the woods' and stones' colour maps a scene #includes by itself (whiteash.map: M_WhiteAsh)
+MAP_FILES = ("ash.map", "benediti.map", "bubinga.map", "cedar.map", "marbteal.map",
+             "orngwood.map", "pinkmarb.map", "rdgranit.map", "teak.map", "whiteash.map")
 OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                    "compiler", "library_data.json")
 
@@ -600,9 +604,9 @@ def library() -> dict:
     each with the include file that declares it."""
     r = Reader()
     r.names_vector = False
-    for f in FILES:
+    for f in FILES + MAP_FILES:
         r.load(f)
-    out = {"source": "POV-Ray 3.7 include files (" + ", ".join(FILES) + "), read by "
+    out = {"source": "POV-Ray 3.7 include files (" + ", ".join(FILES + MAP_FILES) + "), read by "
                      "tools/povray_library.py",
            "colors": {}, "color_maps": {}, "pigments": {}, "finishes": {}, "normals": {},
            "textures": {}, "sky_spheres": {}, "include": {}}
