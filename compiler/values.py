@@ -5,7 +5,7 @@ import numpy as np
 
 # The kinds of value, with the axes one value has (an instance batch adds one in front).
 KINDS = {"number": 0, "vector2": 1, "vector3": 1, "list": None, "mapping": None,
-         "string": None, "function": None}
+         "string": None, "function": None, "object": None}
 
 
 class Value:
@@ -76,4 +76,4 @@ def take(v: Value, idx) -> Value:
 def kind_name(v: Value) -> str:
     return {"number": "a number", "vector2": "a 2D vector", "vector3": "a vector",
             "list": "a list", "mapping": "a mapping", "string": "a string",
-            "function": "a function"}[v.kind]
+            "function": "a function", "object": "an object"}[v.kind]

@@ -127,15 +127,15 @@ POVRAY_FEATURES = [
             "noise_generator", None,
             words("charset", "max_intersections", "number_of_waves", "irid_wavelength",
                   "noise_generator"), inside="global_settings"),
-    Feature("global_settings: hf_gray_16", "12.5", words("hf_gray_16"), inside="global_settings"),
+    # written as POV-Ray has it (3.7 itself ignores it in a scene: a command-line option)
+    Feature("global_settings: hf_gray_16", None, words("hf_gray_16"), inside="global_settings"),
     Feature("radiosity: normal/media/always_sample", None,
             words("normal", "media", "always_sample"), inside="radiosity"),
     Feature("radiosity: max_sample/save/load", "12.5",
             words("max_sample", "save_file", "load_file"), inside="radiosity"),
-    # 3.7 renders an older scene that sets no assumed_gamma at the machine's gamma (no
-    # gamma handling); gencompile writes #version 3.7, where that means assumed_gamma 1.0
-    # (assumed_gamma 2.2 only approximates the legacy look)
-    Feature("#version before 3.7 without assumed_gamma", "12.5",
+    # 3.7 renders an older scene that sets no assumed_gamma with gamma correction off;
+    # gencompile's `version` writes the scene's #version line, so POV-Ray does the same
+    Feature("#version before 3.7 without assumed_gamma", None,
             r"^(?![\s\S]*\bassumed_gamma\b)[\s\S]*#version\s+3\.[0-6]\b"),
     # --- lights (item 6)
     Feature("light: area_light", None, words("area_light")),
@@ -159,7 +159,7 @@ POVRAY_FEATURES = [
     # --- object modifiers
     Feature("object modifiers (no_image, no_reflection, double_illuminate)", "12",
             words("no_image", "no_reflection", "double_illuminate")),
-    Feature("#default texture/pigment/normal", "12",
+    Feature("#default texture/pigment/normal", None,
             r"(?:#|\b)default\s*\{\s*(?:texture|pigment|normal)"),
     Feature("layered textures", None, r"\btexture\s*\{%s\}\s*texture\s*\{" % NESTED),
     Feature("texture patterns (checker texture ...)", None, r"\b(?:checker|hexagon|brick)\s+texture\b"),
@@ -320,8 +320,9 @@ REVIEW: dict = {
         "meshcam_persp_compare, with a stereo mesh_camera"},
     "povray/incdemo/texture2.pov": {"note": "a 3x9 array of textures.inc's woods, glasses "
         "and metals on stacks placed by two #while loops"},
-    "povray/incdemo/woods/whiteash.pov": {"note": "P_WoodGrain3A with M_WhiteAsh; "
-        "`direction <0,0,3>` is an angle"},
+    "povray/incdemo/woods/whiteash.pov": {"note": "P_WoodGrain3A with M_WhiteAsh "
+        "(whiteash.map, library data); `direction <0,0,3>` is an angle; #version 3.6 "
+        "without assumed_gamma is `version: 3.6` (gamma correction off, as in POV-Ray)"},
     "povray/incdemo/woods/wood_8.pov": {"note": "18 layered wood textures (woods.inc, "
         "woodmaps.inc) on testobjs.inc's objects"},
     "povray/incdemo/woods/wood_9.pov": {"note": "as wood_8, another wood"},
@@ -329,10 +330,14 @@ REVIEW: dict = {
         "octaves/omega/lambda; camera without look_at looks along +z; phong_size"},
     "povray/interior/media/hollow3.pov": {"note": "emitting media with a spherical density "
         "(ramp_wave, turbulence) in a hollow sphere; rgbt checker; phong_size"},
-    "povray/language/macros/macro2.pov": {"add": {"macro that redeclares its argument": "12"},
-        "note": "Turn_Me() #declares its argument anew (a macro used for its side effect on "
-        "a name), which no template can do; the picture itself is three cones. "
-        + ASPECT_ONLY},
+    "povray/language/macros/macro2.pov": {"note": "Turn_Me() #declares its argument anew "
+        "(a macro used for its side effect on a name). Translated faithfully with a "
+        "template whose param Stuff is an object (object{Stuff rotate Axis*Degrees}) and "
+        "chained definitions, one name per state of Thing (Thing, Thing_2, Thing_3: SSA "
+        "names): the language keeps names immutable, so a use after a call takes the "
+        "newest name, and the SDL is #declare Def_Thing_2 = object{Def_Thing rotate ...}, "
+        "as POV-Ray itself builds it; a `redefine` would make a name's meaning depend on "
+        "document order, which no other part of the language does. " + ASPECT_ONLY},
     "povray/lights/fillite.pov": {"note": "two shadowless lights and a checker plane; "
         "finish.inc's Shiny (translated in tests/corpus/ by value)"},
     "povray/objects/blob1a.pov": {"note": "a blob of two cylinders and a negative sphere"},

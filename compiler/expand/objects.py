@@ -12,12 +12,17 @@ import numpy as np
 from .. import ir, kinds
 from ..diagnostics import ExpandError, LimitError, did_you_mean
 from .generators import MAX_CSG_NESTING, Part, gather, gather_env, gather_material, reindexed
-from .values import NeedsLoop
+from .values import NeedsLoop, Scope
 
 CONTROL = ("if", "then", "else")
 MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
              "no_shadow", "name", "repeat", "photons", "let", "clipped_by", "bounded_by")
 CLIPS = ("clipped_by", "bounded_by")
+
+
+def _is_object_param(k, env) -> bool:
+    o = env.names.local.get(k) if isinstance(env.names, Scope) else env.names.get(k)
+    return o is not None and o.kind == "object"
 
 
 def kind_names() -> tuple:
@@ -28,9 +33,10 @@ def kind_names() -> tuple:
 class Objects:
     """Object expansion (mixed into the Expander)."""
 
-    def _kind(self, d, path) -> str:
+    def _kind(self, d, path, env=None) -> str:
         known = kind_names()
-        found = [k for k in d if k in known or k in self.defs_src]
+        found = [k for k in d if k in known or k in self.defs_src
+                 or (env is not None and _is_object_param(k, env))]
         if len(found) == 1:
             kind = found[0]
             allowed = set(MODIFIERS) | ({"then", "else"} if kind == "if" else set())
@@ -46,6 +52,13 @@ class Objects:
         others = [k for k in d if k not in MODIFIERS]
         if others:
             k = others[0]
+            held = env.names.local.get(k) if env is not None and isinstance(env.names, Scope) \
+                else None
+            if held is not None:
+                from ..values import kind_name
+                raise ExpandError(f"'{k}' holds {kind_name(held)}, not an object (an object "
+                                  "argument is a mapping with its kind, such as {sphere: ...})",
+                                  self.span(path + (k,), key=True))
             cands = list(known) + list(self.defs_src) + list(MODIFIERS)
             raise ExpandError(f"unknown object kind or definition '{k}'{did_you_mean(k, cands)}",
                               self.span(path + (k,), key=True))
@@ -58,13 +71,15 @@ class Objects:
 
     def parts(self, d, path, env) -> list:
         """Expand one object mapping into Parts of env's batch (see .generators)."""
-        kind = self._kind(d, path)
+        kind = self._kind(d, path, env)
         if "repeat" in d:
             return self.generator(d, path, env)
         if "let" in d:
             d, env = self.with_let(d, path, env)
         if kind == "if":
             return self._if(d, path, env)
+        if _is_object_param(kind, env):     # a template's object argument, by its name
+            return self.object_param(kind, d, path, env)
         if kind in self.defs_src and kind not in kinds.KINDS:
             return self.call(kind, d, path, env)
         k = kinds.get(kind)

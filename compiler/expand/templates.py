@@ -13,6 +13,15 @@ from .generators import MAX_CSG_NESTING, Part, csg_depth, leaves
 from .values import Env, NeedsLoop, Scope
 
 
+class ObjectArgument:
+    """An object given as a template argument: its mapping, document path and scope."""
+
+    __slots__ = ("d", "path", "env")
+
+    def __init__(self, d, path, env):
+        self.d, self.path, self.env = d, path, env
+
+
 class Templates:
     """Definition uses and template calls (mixed into the Expander)."""
 
@@ -66,13 +75,41 @@ class Templates:
         names = Scope(self.global_names)
         for pn, default in params.items():
             if pn in args:
-                names[pn] = self.value(args[pn], path + (name, pn), env, lists=True)
+                names[pn] = self.argument(args[pn], path + (name, pn), env)
             elif default is REQUIRED:
                 raise ExpandError(f"missing argument '{pn}' in the call of '{name}'", call_span)
             else:
-                names[pn] = self.value(default, self.def_path(name) + ("params", pn), env,
-                                       lists=True)
+                names[pn] = self.argument(default, self.def_path(name) + ("params", pn),
+                                          Env(Scope(self.global_names)))
         return names
+
+    def argument(self, v, path, env) -> Value:
+        """A template argument: a value, or an object (a mapping whose key is an object
+        kind, a definition or an object param), which the body uses by the param's name
+        as it would a definition (`Stuff:`), expanded where the call wrote it."""
+        if isinstance(v, dict) and any(self.is_object_key(k, env) for k in v):
+            return Value("object", ObjectArgument(v, path, env))
+        return self.value(v, path, env, lists=True)
+
+    def is_object_key(self, k, env) -> bool:
+        """Whether key k of an object mapping names its kind: an object kind, a
+        definition, or an object param of a template in scope."""
+        from .objects import kind_names
+        o = env.names.get(k) if isinstance(k, str) else None
+        return (o is not None and o.kind == "object") or k in kind_names() or k in self.defs_src
+
+    def object_param(self, name, d, path, env) -> list:
+        """Parts of a use of object param `name` in a template body, with d's modifiers."""
+        arg = env.names[name].a
+        if env.depth >= self.limits.max_depth:
+            raise LimitError(f"object params nest deeper than {self.limits.max_depth} levels",
+                             self.span(path + (name,), key=True))
+        if d[name] is not None:
+            raise ExpandError(f"'{name}' is an object param: it takes no arguments",
+                              self.span(path + (name,)))
+        parts = self.parts(arg.d, arg.path, arg.env.child(arg.env.names, n=env.n,
+                                                          depth=env.depth + 1))
+        return self.group(parts, d, path, env)
 
     def call(self, name, d, path, env) -> list:
         """Parts of a use of definition `name` with the modifiers of mapping `d`."""

@@ -347,6 +347,10 @@ CASES = {
     "default_unknown_part": "default: {interior: {ior: 1.5}}\n" + obj("  - sphere: {radius: 1}\n"),
     "version_above_3_7": "version: 3.8\n" + obj("  - sphere: {radius: 1}\n"),
     "hf_gray_16_not_bool": "settings: {hf_gray_16: 16}\n" + obj("  - sphere: {radius: 1}\n"),
+    # --- templates' object params
+    "object_param_in_expression": "define:\n  T:\n    params: [S]\n    sphere: {radius: S}\n" + obj("  - T: {S: {sphere: {radius: 1}}}\n"),
+    "object_param_with_arguments": "define:\n  T:\n    params: [S]\n    S: {radius: 1}\n" + obj("  - T: {S: {sphere: {radius: 1}}}\n"),
+    "object_param_given_a_number": "define:\n  T:\n    params: [S]\n    S:\n    rotate: 90*x\n" + obj("  - T: {S: 3}\n"),
 }
 
 

@@ -1,31 +1,29 @@
 # yaml-language-server: $schema=../../../../../schemas/scene.schema.json
 # POV-Ray 3.7's scenes/language/macros/macro2.pov (CC-BY 3.0, Persistence of Vision
 # Raytracer Pty. Ltd.), translated: a macro that re-declares an object turned about an
-# axis. gencompile's names are not re-declared: each turn is a template call that turns
-# what it is given, and the second turn nests the first, as the macro's second call
-# turned the already turned Thing. The camera's right is x*image_width/image_height at
-# the test's 4:3 size.
+# axis. Turn_Me is a template whose param Stuff is an object (object{Stuff rotate
+# Axis*Degrees}); gencompile's names are not re-declared, so each call names its result
+# anew (Thing, Thing_2, Thing_3: the Things the scene sees after each call), and a use
+# of Thing after a call is a use of the newest name. The camera's right is
+# x*image_width/image_height at the test's 4:3 size.
 settings: {assumed_gamma: 1.0}
 default: {finish: {ambient: 0.1, diffuse: 0.9}}
 lights:
   - {location: [1000, 1000, -1000], color: White}
 camera:
   location: [3, 3, -10]
-  right: [1.3333333333333333, 0, 0]
+  right: x*image_width/image_height
   angle: 35
   look_at: [0, 0, 0]
 define:
+  Turn_Me:                                  # #macro Turn_Me(Stuff, Degrees, Axis)
+    params: [Stuff, Degrees, Axis]
+    Stuff:                                  #   #declare Stuff = object{Stuff rotate Axis*Degrees}
+    rotate: Axis*Degrees
   Thing:                                    # cone{0, 1/2, y, 0}
     cone: {base: [0, 0, 0], base_radius: 0.5, cap: [0, 1, 0], cap_radius: 0}
-  Turn_Me:                                  # #macro Turn_Me(Stuff, Degrees, Axis)
-    params: [Degrees, Axis, turns]
-    if: turns > 1
-    then:
-      Turn_Me: {Degrees: -90, Axis: x, turns: turns - 1}
-      rotate: Axis*Degrees
-    else:
-      Thing:
-      rotate: Axis*Degrees
+  Thing_2: {Turn_Me: {Stuff: {Thing: }, Degrees: -90, Axis: x}}     # Turn_Me(Thing, -90, x)
+  Thing_3: {Turn_Me: {Stuff: {Thing_2: }, Degrees: -90, Axis: y}}   # Turn_Me(Thing, -90, y)
 objects:
   - union:
       - plane: {normal: y, distance: -2}
@@ -35,8 +33,8 @@ objects:
   - Thing:                                  # the original Thing
     material: [1, 0, 0]
     translate: -2.25*x
-  - Turn_Me: {Degrees: -90, Axis: x, turns: 1}   # Turn_Me(Thing, -90, x)
+  - Thing_2:                                # Thing after the first turn
     material: [0, 1, 1]
-  - Turn_Me: {Degrees: -90, Axis: y, turns: 2}   # and Turn_Me(Thing, -90, y) after it
+  - Thing_3:                                # Thing after the second
     material: [1, 1, 0]
     translate: 2.25*x
