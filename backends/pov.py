@@ -265,6 +265,11 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes):
     def node_plane(self, n: ir.Plane, depth, parent, head):
         self._simple("plane", f"{self.vec(n.normal)}, {self.scalar(n.distance)}", n, depth, head)
 
+    def node_quadric(self, n, depth, parent, head):
+        args = (f"{self.vec(n.squares)}, {self.vec(n.products)}, {self.vec(n.linear)}, "
+                f"{self.scalar(n.constant)}")
+        self._simple("quadric", args, n, depth, head)
+
     def node_disc(self, n: ir.Disc, depth, parent, head):
         args = f"{self.vec(n.center)}, {self.vec(n.normal)}, {self.scalar(n.radius)}"
         if np.any(np.asarray(n.hole_radius) != 0):

@@ -121,7 +121,8 @@ class Kind:
     fail(message, field=None) raises at the field, or at the kind's mapping). `no_mesh`
     is the reason a kind has no finite mesh (mesh backends leave it out with a warning),
     or None when `gencompile.mesh.builders` has a builder for it; `half_space`: as a
-    direct member of an intersection or difference it trims the others. `family` names an IR
+    direct member of an intersection or difference it trims the others (a plane, or a
+    quadric: built inside the bounds of the others). `family` names an IR
     class shared by several kinds (the CSG operations share `CSG`, told apart by `op`).
     `dimension` 2 marks a 2D kind (a flat region in the x-y plane): valid only as a sweep's
     `profile` (a field of type "profile") or inside 2D CSG and offset there; expansion
@@ -189,7 +190,7 @@ def _node_class(kind: Kind, class_name: str, extra=()) -> type:
     return cls
 
 
-MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps", "data")
+MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps", "data", "quadrics")
 
 KINDS: dict = {}           # name -> Kind, in declaration order
 CLASSES: dict = {}         # IR class name -> class
