@@ -77,6 +77,8 @@ class Finite:
         return self._node(n, False)
 
     def definition(self, d: ir.Definition):
+        if d.name not in self._defs and _trims(d.body):
+            self._defs[d.name] = d      # a plane or quadric by name: its uses decide
         if d.name not in self._defs:
             body = self._node(d.body, False)
             self._defs[d.name] = None if body is None else replace(d, body=body)
@@ -90,6 +92,11 @@ class Finite:
             t = self._node(n.template, False)
             return None if t is None else replace(n, template=t)
         if isinstance(n, ir.Use):
+            if _trims(n):               # a plane or quadric by name trims the others
+                if trims:
+                    return n
+                self.warn(f"{kinds.of(_body(n)).no_mesh}; it is left out", n.span)
+                return None
             d = self.definition(n.definition)
             return None if d is None else replace(n, definition=d)
         kind = kinds.of(n)
@@ -260,6 +267,23 @@ def _transform_at(t: ir.Transform, i):
 
 
 def _is_half_space(n) -> bool:
+    """A plane (maybe through definition uses): infinite on its own. A quadric is not
+    counted: whether its intersection is bounded is the mesh evaluation's to say."""
+    while isinstance(n, ir.Use):
+        n = n.definition.body
+    return isinstance(n, ir.Plane)
+
+
+def _body(n):
+    while isinstance(n, ir.Use):
+        n = n.definition.body
+    return n
+
+
+def _trims(n) -> bool:
+    """A half-space kind (a plane, a quadric), maybe through definition uses."""
+    while isinstance(n, ir.Use):
+        n = n.definition.body
     kind = kinds.of(n)
     return kind is not None and kind.half_space
 

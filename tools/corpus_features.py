@@ -76,7 +76,7 @@ POVRAY_FEATURES = [
     Feature("shape: polygon", "11.1", shape("polygon")),
     Feature("shape: poly/cubic/quartic/polynomial", "11", shape("poly", "cubic", "quartic",
                                                               "polynomial")),
-    Feature("shape: quadric", "11", shape("quadric")),
+    Feature("shape: quadric", None, shape("quadric")),
     Feature("shape: sphere_sweep", "11", shape("sphere_sweep")),
     Feature("shape: superellipsoid", "11", shape("superellipsoid")),
     Feature("shape: text", None, shape("text")),
@@ -225,7 +225,7 @@ _COLOR_VALUE = ("rgb", "rgbf", "rgbt", "rgbft", "color", "colour", "srgb", "red"
                 "blue")
 # Identifiers POV-Ray's includes declare for their own use, never named by a scene
 _IGNORE = {"Colors_Inc_Temp", "View_POV_Include_Stack"}
-_PLAIN_SHAPES = ("box", "sphere", "cylinder", "cone", "torus", "plane")
+_PLAIN_SHAPES = ("box", "sphere", "cylinder", "cone", "torus", "plane", "quadric")
 _SHAPE_INCLUDES = {"shapes.inc", "shapes2.inc", "shapes3.inc", "shapesq.inc",
                    "shapes_old.inc"}
 
@@ -342,8 +342,9 @@ REVIEW: dict = {
         "finish.inc's Shiny (translated in tests/corpus/ by value)"},
     "povray/objects/blob1a.pov": {"note": "a blob of two cylinders and a negative sphere"},
     "povray/objects/csg/intee1.pov": {"drop": [INVERSE], "note": "inverse members of an "
-        "intersection are a difference, but Cylinder_X/Y (shapes_old.inc) are infinite "
-        "quadrics; two layered textures, Glossy (finish.inc)"},
+        "intersection are a difference; Cylinder_X/Y (shapes_old.inc) are infinite "
+        "quadrics, written by value (meshes: level sets within the bounds of the crossed "
+        "cylinders); two layered textures, Glossy (finish.inc)"},
     "povray/objects/fractal4.pov": {"note": "a hypercomplex julia_fractal"},
     "povray/portfolio/allobjects.pov": {"note": "every object type, chosen by frame_number "
         "from arrays; html_gen.inc writes an HTML page (#fopen)"},

@@ -26,5 +26,4 @@ register(Kind("quadric", (
 ), doc="POV-Ray's quadric: inside where A x² + B y² + C z² + D xy + E xz + F yz + G x + "
        "H y + I z + J < 0 (mostly infinite: meshes only inside an intersection or "
        "difference with a finite member, or bounded by its own terms).",
-   check=_quadric, half_space=True,
-   no_mesh="a quadric outside intersection or difference has no finite mesh"))
+   check=_quadric, half_space=True))

@@ -216,11 +216,17 @@ class Evaluator:
         return self._defs[d.name]
 
     def _members(self, n: ir.CSG, i):
-        """(finite members as Manifolds, half-spaces as (normal, d) in n's frame)."""
-        solids, planes = [], []
+        """(finite members as Manifolds, half-spaces as (normal, d) in n's frame,
+        quadrics as their matrices in n's frame: gencompile.mesh.quadrics)."""
+        from . import quadrics
+        solids, planes, quads = [], [], []
         for c in n.children:
-            if kinds.of(c) is not None and kinds.of(c).half_space:
-                planes.append(self.plane(c, i))
+            half = quadrics.resolved(c)
+            if half is not None:
+                if isinstance(half, ir.Plane):
+                    planes.append(self.plane(half, i))
+                else:
+                    quads.append(quadrics.matrix(half, node_matrix, i))
             elif isinstance(c, ir.InstanceSet) and n.op in ("intersection", "difference"):
                 for k in range(c.count):
                     s = self.solid(c.template, k)
@@ -232,7 +238,20 @@ class Evaluator:
                 s = self.solid(c, i)
                 if s is not None:
                     solids.append(s)
-        return solids, planes
+        return solids, planes, quads
+
+    def _quadric_solids(self, n: ir.CSG, quads: list, lo, hi) -> list:
+        """Each quadric of CSG node n as a solid within lo..hi (a finite box)."""
+        from . import quadrics
+        lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+        if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+            raise BackendError(f"this {n.op} of quadrics is unbounded, so it has no finite "
+                               "mesh: give it a finite member (a box, say) or clipped_by",
+                               n.span)
+        if np.any(hi <= lo):
+            return [m3d.Manifold() for _ in quads]
+        ctx = builders.Context(self.quality, self.warn, n, self)
+        return [quadrics.solid(q, lo, hi, ctx) for q in quads]
 
     def plane(self, p: ir.Plane, i=None):
         """A plane node as (unit normal, distance) in its parent's frame."""
@@ -257,7 +276,18 @@ class Evaluator:
                 return None
             tick = self._ticker(f"{n.op} of {len(parts)} parts")
             return self.check(unions.union_all(parts, tick), n, n.op)
-        solids, planes = self._members(n, i)
+        solids, planes, quads = self._members(n, i)
+        if quads:
+            from .quadrics import bounds, box_of
+            if n.op == "intersection":   # within the finite members, or the quadrics' own
+                boxes = [box_of(m) for m in solids] or [bounds(q) for q in quads]
+                lo = np.max([b[0] for b in boxes], axis=0)
+                hi = np.min([b[1] for b in boxes], axis=0)
+            elif solids:                 # a difference: within what they are cut from
+                lo, hi = box_of(solids[0])
+            else:
+                return None
+            solids = solids + self._quadric_solids(n, quads, lo, hi)
         if n.op == "intersection":
             if not solids:   # its members were left out (lowering said why)
                 return None

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import kinds
+from .. import ir, kinds
 from ..diagnostics import BackendError
 from .builders import Context, builder, m3d
 
@@ -50,11 +50,19 @@ def clipped(ev, man, n):
     """`man` (node n in its own frame) cut to the inside of each clipped_by and
     bounded_by object: a closed solid (POV-Ray leaves a clipped surface open)."""
     from . import _nonempty, _trimmed
+    from . import node_matrix, quadrics
     for o in (n.clipped_by or []) + (n.bounded_by or []):
         kind = kinds.of(o)
-        if kind is not None and kind.half_space:
-            nrm, d = ev.plane(o)
+        half = quadrics.resolved(o)
+        if isinstance(half, ir.Plane):
+            nrm, d = ev.plane(half)
             man = _trimmed(man, -nrm, -d)
+            continue
+        if half is not None:            # a quadric: built within what it clips
+            if not man.is_empty():
+                lo, hi = quadrics.box_of(man)
+                man = man ^ quadrics.solid(quadrics.matrix(half, node_matrix), lo, hi,
+                                           Context(ev.quality, ev.warn, n, ev))
             continue
         if kind is not None and kind.no_mesh is not None:
             raise BackendError(f"a clipped_by or bounded_by object must be a solid or a "

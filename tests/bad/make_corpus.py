@@ -351,6 +351,9 @@ CASES = {
     "object_param_in_expression": "define:\n  T:\n    params: [S]\n    sphere: {radius: S}\n" + obj("  - T: {S: {sphere: {radius: 1}}}\n"),
     "object_param_with_arguments": "define:\n  T:\n    params: [S]\n    S: {radius: 1}\n" + obj("  - T: {S: {sphere: {radius: 1}}}\n"),
     "object_param_given_a_number": "define:\n  T:\n    params: [S]\n    S:\n    rotate: 90*x\n" + obj("  - T: {S: 3}\n"),
+    # --- quadrics
+    "quadric_without_terms": obj("  - quadric: {squares: [0, 0, 0], constant: 1}\n"),
+    "quadric_squares_missing": obj("  - quadric: {constant: -1}\n"),
 }
 
 
