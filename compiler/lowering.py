@@ -61,7 +61,9 @@ def finite(scene: ir.Scene, warn) -> ir.Scene:
     objects = [lo if (lo := f.object(o)) is not None else
                ir.CSG(span=o.span, op="union", children=[], name=o.name)
                for o in scene.objects]
-    definitions = [d for d in map(f.definition, scene.definitions) if d is not None]
+    # a plane or quadric definition is no mesh of its own (its uses that trim refer to it)
+    definitions = [d for d in map(f.definition, scene.definitions)
+                   if d is not None and not _trims(d.body)]
     return replace(scene, objects=objects, definitions=definitions)
 
 

@@ -97,7 +97,9 @@ def test_what_has_no_finite_mesh_is_decided_once():
     scene = gencompile.build(doc(INFINITE))
     result = Result()
     low = lowering.lower(scene, {"finite_only": True}, result)
-    assert [w.span.line for w in result.warnings] == [3, 7, 9, 12]
+    # the plane by a definition's name is warned about at its use (a plane or quadric
+    # definition may also be used where it trims: inside an intersection or difference)
+    assert [w.span.line for w in result.warnings] == [5, 7, 9, 12]
     assert "no finite mesh" in result.warnings[0].message
     assert "planes only" in result.warnings[2].message
     assert "starts with an infinite plane" in result.warnings[3].message
