@@ -18,16 +18,16 @@ from .nodes import Node
 
 
 def has_defaults(scene: ir.Scene) -> bool:
-    return any(x is not None for x in (scene.default_pigment, scene.default_finish,
-                                       scene.default_normal))
+    """A default pigment or normal: the default finish needs no pass, since mesh
+    backends take it as the base of every material without a finish (gencompile.pbr)."""
+    return scene.default_pigment is not None or scene.default_normal is not None
 
 
 def apply_defaults(scene: ir.Scene) -> ir.Scene:
     """The scene with the default texture in its materials (the IR is copied)."""
     if not has_defaults(scene):
         return scene
-    default = ir.Material(pigment=scene.default_pigment, finish=scene.default_finish,
-                          normal=scene.default_normal)
+    default = ir.Material(pigment=scene.default_pigment, normal=scene.default_normal)
     done: dict = {}
 
     def node(n, top: bool):
@@ -66,6 +66,5 @@ def material(m: ir.Material, default: ir.Material) -> ir.Material:
         return replace(m, layers=[material(x, default) for x in m.layers],
                        texture_map=[(p, material(x, default)) for p, x in m.texture_map])
     return replace(m, pigment=m.pigment if m.pigment is not None else default.pigment,
-                   finish=m.finish if m.finish is not None else default.finish,
                    normal=m.normal if m.normal is not None else default.normal)
 
