@@ -54,7 +54,12 @@ class PovPatterns:
         for kind, args in t.warps:
             spec = reg.WARPS[kind]
             main = spec[0]
-            body = [f"{kind} {self._value(main, args[kind])}"]
+            if main.type == "bool":      # a mapping warp: on, or not written
+                if not args[kind]:
+                    continue
+                body = [kind]
+            else:
+                body = [f"{kind} {self._value(main, args[kind])}"]
             for a in spec[1:]:
                 if a.name not in args:
                     continue

@@ -95,6 +95,16 @@ WARPS = {
     "black_hole": (Arg("black_hole", "vector"), Arg("radius", positional=True), Arg("strength"),
                    Arg("falloff"), Arg("inverse", "bool"), Arg("repeat", "vector"),
                    Arg("turbulence", "vector")),
+    # the mapping warps: the pattern's x-y plane wrapped onto a plane, a cylinder, a
+    # sphere or a torus (`cylindrical: true`), and the cube's six faces (`cubic: true`)
+    "planar": (Arg("planar", "vector", doc="the plane's normal"),
+               Arg("distance", positional=True)),
+    "cylindrical": (Arg("cylindrical", "bool"), Arg("orientation", "vector"),
+                    Arg("dist_exp")),
+    "spherical": (Arg("spherical", "bool"), Arg("orientation", "vector"), Arg("dist_exp")),
+    "toroidal": (Arg("toroidal", "bool"), Arg("orientation", "vector"), Arg("dist_exp"),
+                 Arg("major_radius")),
+    "cubic": (Arg("cubic", "bool"),),
 }
 
 # image_map projections and their SDL map_type numbers
@@ -159,7 +169,8 @@ def _warp_schema() -> dict:
         props = {a.name: _arg_schema(a) for a in args}
         alts.append({"type": "object", "required": [name], "minProperties": 1,
                      "properties": props, "additionalProperties": False})
-    return {"title": "warp (turbulence, repeat or black_hole, with its arguments)",
+    return {"title": "warp (turbulence, repeat, black_hole, planar, cylindrical, spherical, "
+                     "toroidal or cubic, with its arguments)",
             "oneOf": alts}
 
 
