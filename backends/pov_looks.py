@@ -35,6 +35,13 @@ class PovLooks:
             items.append(f"irid_wavelength {self.color(st.irid_wavelength)}")
         if st.hf_gray_16 is not None:   # POV-Ray 3.7 reads it from its command line only
             items.append("hf_gray_16" + ("" if st.hf_gray_16 else " off"))
+        if st.mm_per_unit is not None:
+            items.append(f"mm_per_unit {_num(st.mm_per_unit)}")
+        if st.subsurface is not None:
+            samples, rad = st.subsurface
+            body = ([f"samples {samples[0]}, {samples[1]}"] if samples else []) + \
+                ([f"radiosity {'on' if rad else 'off'}"] if rad is not None else [])
+            items.append(f"subsurface {{ {' '.join(body)} }}")
         if not items and st.radiosity is None and st.photons is None:
             return
         self.line("global_settings {")
@@ -230,9 +237,12 @@ class PovLooks:
             elif k == "reflection" and isinstance(v, ir.Reflection):
                 items.append(self.reflection(v))
             elif isinstance(v, ir.Color):
-                items.append(f"{k} {self.color(v)}")
+                items.append(f"{k}{' albedo' if k in f.albedo else ''} {self.color(v)}")
             else:   # one value, or a column of per-instance values inside instances()
-                items.append(f"{k} {self.scalar(v)}")
+                albedo = " albedo" if k in f.albedo else ""
+                items.append(f"{k}{albedo} {self.scalar(v)}")
+        if f.translucency is not None:
+            items.append(f"subsurface {{ translucency {self.color(f.translucency)} }}")
         items.extend(f.sdl_extra)
         return f"finish {{ {' '.join(items)} }}"
 

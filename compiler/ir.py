@@ -113,6 +113,8 @@ class Finish:
     conserve_energy: bool | None = None
     library: str | None = None            # e.g. F_MetalE; the fields hold its values
     sdl_extra: tuple = ()                 # library finish keywords without a field, as SDL
+    albedo: tuple = ()                    # which of diffuse, specular, phong are albedos
+    translucency: Color | None = None     # subsurface { translucency ... }
 
     FIELDS = ("ambient", "diffuse", "specular", "roughness", "brilliance", "reflection",
               "metallic", "phong", "emission", "phong_size", "crand", "irid",
@@ -392,6 +394,8 @@ class Settings:
     number_of_waves: int | None = None
     noise_generator: int | None = None
     hf_gray_16: bool | None = None
+    mm_per_unit: float | None = None
+    subsurface: tuple | None = None       # (samples a, b or None, radiosity bool or None)
 
 
 @dataclass

@@ -52,7 +52,12 @@ FINISH = {"title": "finish (a library name such as F_MetalE, or a mapping)",
                           "crand": N,
                           "irid": {"anyOf": [N, _obj({"amount": N, "thickness": N,
                                                       "turbulence": N}, ["amount"])]},
-                          "conserve_energy": B})]}
+                          "conserve_energy": B,
+                          "albedo": {"type": "array", "uniqueItems": True, "minItems": 1,
+                                     "items": {"enum": ["diffuse", "specular", "phong"]},
+                                     "description": "which of diffuse, specular and phong "
+                                     "are given as albedos (POV-Ray's `diffuse albedo 0.6`)"},
+                          "subsurface": _obj({"translucency": C}, ["translucency"])})]}
 
 NC = {"anyOf": [{"type": "number"}, C]}
 
@@ -172,6 +177,9 @@ def apply(doc: dict, defs_before: dict, defs_after: dict, modifiers: dict) -> No
     settings["number_of_waves"] = N
     settings["noise_generator"] = {"enum": [1, 2, 3]}
     settings["hf_gray_16"] = B
+    settings["mm_per_unit"] = N
+    settings["subsurface"] = _obj({"samples": {"type": "array", "items": N, "minItems": 2,
+                                               "maxItems": 2}, "radiosity": B})
     parts = {"pigment": PIGMENT, "finish": {"$ref": "#/$defs/finish"},
              "normal": {"$ref": "#/$defs/normal"}}
     props["default"] = _obj(dict(parts, texture=_obj(dict(parts))),
@@ -183,6 +191,7 @@ def apply(doc: dict, defs_before: dict, defs_after: dict, modifiers: dict) -> No
     rad = settings["radiosity"]["anyOf"][1]["properties"]
     for k in ("normal", "media", "always_sample"):
         rad[k] = B
+    rad["max_sample"] = N      # save_file/load_file are not taken: a scene writes no files
 
 
 def apply_to_material(defs: dict) -> None:

@@ -226,6 +226,6 @@ RADIOSITY_PRESETS = {
 
 RADIOSITY_KEYS = ("pretrace_start", "pretrace_end", "count", "nearest_count", "error_bound",
                   "recursion_limit", "low_error_factor", "gray_threshold", "minimum_reuse",
-                  "brightness", "adc_bailout")
+                  "brightness", "adc_bailout", "max_sample")
 
 NORMAL_PATTERNS = ("bumps", "dents", "wrinkles", "ripples", "waves")

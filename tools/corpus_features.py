@@ -91,8 +91,9 @@ POVRAY_FEATURES = [
             r"\breflection\s*\{|\bfresnel\b|\breflection_exponent\b"),
     Feature("finish: colour ambient/diffuse/emission", None,
             r"\b(?:ambient|diffuse|emission)\s+(?:rgb\w*|colou?r|<|[A-Z])"),
-    Feature("finish: albedo/backside diffuse", "12.1", r"\balbedo\b|\bdiffuse\s+[\d.]+\s*,"),
-    Feature("finish: subsurface", "12.1", words("subsurface")),
+    Feature("finish: albedo", None, words("albedo")),
+    Feature("finish: backside diffuse (diffuse a, b)", "12.1", r"\bdiffuse\s+[\d.]+\s*,"),
+    Feature("finish: subsurface", None, words("subsurface")),
     # --- transparency, interiors, media (item 2)
     Feature("interior (ior, caustics, fade)", None,
             r"\binterior\s*\{|\bior\b|\bcaustics\b|\bdispersion\b"),
@@ -131,8 +132,10 @@ POVRAY_FEATURES = [
     Feature("global_settings: hf_gray_16", None, words("hf_gray_16"), inside="global_settings"),
     Feature("radiosity: normal/media/always_sample", None,
             words("normal", "media", "always_sample"), inside="radiosity"),
-    Feature("radiosity: max_sample/save/load", "12.5",
-            words("max_sample", "save_file", "load_file"), inside="radiosity"),
+    Feature("radiosity: max_sample", None, words("max_sample"), inside="radiosity"),
+    # a scene reads and writes no files of its own: no issue asks for these
+    Feature("radiosity: save_file/load_file", "none", words("save_file", "load_file"),
+            inside="radiosity"),
     # 3.7 renders an older scene that sets no assumed_gamma with gamma correction off;
     # gencompile's `version` writes the scene's #version line, so POV-Ray does the same
     Feature("#version before 3.7 without assumed_gamma", None,

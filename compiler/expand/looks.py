@@ -56,6 +56,15 @@ class Looks:
                 f.irid = ir.Irid(self.scalar(ir_, ip, env))
         if "conserve_energy" in v:
             f.conserve_energy = bool(v["conserve_energy"])
+        if "albedo" in v:
+            for i, k in enumerate(v["albedo"]):
+                if getattr(f, k) is None:
+                    raise ExpandError(f"albedo names {k}, which this finish does not give",
+                                      self.span(path + ("albedo", i)))
+            f.albedo = tuple(v["albedo"])
+        if "subsurface" in v:
+            f.translucency = self.color(v["subsurface"]["translucency"],
+                                        path + ("subsurface", "translucency"), env)
         if f.roughness is not None and np.any(np.asarray(f.roughness) <= 0):
             raise ExpandError("roughness must be positive (POV-Ray divides by it)",
                               self.span(path + ("roughness",)))
@@ -439,6 +448,15 @@ class Looks:
             out.noise_generator = s["noise_generator"]
         if "hf_gray_16" in s:
             out.hf_gray_16 = bool(s["hf_gray_16"])
+        if "mm_per_unit" in s:
+            out.mm_per_unit = self.scalar(s["mm_per_unit"], path + ("mm_per_unit",), env)
+            if out.mm_per_unit <= 0:
+                raise ExpandError("mm_per_unit must be positive", self.span(path + ("mm_per_unit",)))
+        if "subsurface" in s:
+            ss, sp = s["subsurface"], path + ("subsurface",)
+            samples = tuple(self._whole_count(x, sp + ("samples", i), env)
+                            for i, x in enumerate(ss["samples"])) if "samples" in ss else None
+            out.subsurface = (samples, bool(ss["radiosity"]) if "radiosity" in ss else None)
         if "irid_wavelength" in s:
             out.irid_wavelength = self.color(s["irid_wavelength"], path + ("irid_wavelength",), env)
         r = s.get("radiosity")

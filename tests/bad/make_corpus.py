@@ -354,6 +354,8 @@ CASES = {
     # --- quadrics
     "quadric_without_terms": obj("  - quadric: {squares: [0, 0, 0], constant: 1}\n"),
     "quadric_squares_missing": obj("  - quadric: {constant: -1}\n"),
+    "albedo_of_missing_phong": obj("  - sphere: {radius: 1}\n    material: {finish: {diffuse: 0.6, albedo: [phong]}}\n"),
+    "mm_per_unit_zero": "settings: {mm_per_unit: 0}\n" + obj("  - sphere: {radius: 1}\n"),
 }
 
 
