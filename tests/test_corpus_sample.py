@@ -53,7 +53,9 @@ def test_the_scan_tells_features_apart():
     assert "pattern modifiers (octaves, omega, lambda, frequency, phase, warp, waves)" not in found
     assert found["finish: phong_size"] is None      # gencompile has it
     assert scan("sphere {0,1 finish { subsurface { translucency 0.5 } }}")[
-        "finish: subsurface"] == "12.1"
+        "finish: subsurface"] is None
+    assert scan("sphere {0,1 finish { diffuse 0.6, 0.3 }}")[
+        "finish: backside diffuse (diffuse a, b)"] == "12.1"
     found = scan("camera { right x*image_width/image_height } #declare A = image_width;")
     assert found["camera: right from the image's aspect (image_width/image_height)"] is None
     assert "image_width/image_height in expressions" in found
@@ -75,13 +77,16 @@ def test_library_items_by_kind(tmp_path):
     (tmp_path / "colors.inc").write_text("#declare Orange = rgb <1, 0.5, 0>;\n")
     (tmp_path / "shapes_old.inc").write_text("#declare Cube = box { -1, 1 }\n"
                                              "#declare Paraboloid_Y = quadric { <1,0,1>,"
-                                             " <0,0,0>, <0,-1,0>, 0 }\n")
+                                             " <0,0,0>, <0,-1,0>, 0 }\n"
+                                             "#declare Ring = disc { 0, y, 1, 0.5 }\n")
     (tmp_path / "woods.inc").write_text("#declare P_WoodGrain1A = pigment { wood }\n"
                                         "#declare P_NotInTheData = pigment { wood }\n"
                                         "#macro Make(A) sphere {0, A} #end\n")
     includes = ["colors.inc", "shapes_old.inc", "woods.inc"]
     assert cf.library_status("object { Cube pigment { Orange } }", includes, str(tmp_path)) == {}
-    assert cf.library_status("object { Paraboloid_Y }", includes, str(tmp_path)) == {
+    # a quadric is written by value, like a box; other shapes are library data
+    assert cf.library_status("object { Paraboloid_Y }", includes, str(tmp_path)) == {}
+    assert cf.library_status("object { Ring }", includes, str(tmp_path)) == {
         "library data: shapes_old.inc": "11"}
     assert cf.library_status("Make(1) box {0,1 pigment {P_NotInTheData}}", includes,
                              str(tmp_path)) == {"woods.inc macros": "12.8",
