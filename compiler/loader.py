@@ -32,6 +32,7 @@ MAX_DEPTH = 200
 MAX_VALUES = 4_000_000        # values written in the file (raised with --max-values)
 MAX_ALIAS_VALUES = 1_000_000  # values that aliases repeat (raised with --max-alias-values)
 _PLAIN_CACHE = 65536  # distinct plain scalars remembered while loading
+_LITERAL_MIN_CHARS = 2048   # smaller files go straight to the parser (literal_text: long lists)
 
 _resolver = yaml.resolver.Resolver()
 _constructor = yaml.constructor.SafeConstructor()
@@ -43,8 +44,9 @@ class Document:
 
     Positions live in two parallel arrays: `pos` holds a packed (line, column) per entry
     and `sub` where a container's own entries start (0: a scalar, -1: an alias, whose
-    insides are placed at the alias). A list's entries are its items; a mapping's are
-    key, value, key, value, ... in the order written.
+    insides are placed at the alias, -2: an item of a list read by `literal_text`,
+    whose insides are parsed when asked for: `lazy`). A list's entries are its items;
+    a mapping's are key, value, key, value, ... in the order written.
     """
 
     file: str
@@ -55,6 +57,7 @@ class Document:
     root_pos: int = 0
     root_block: int = 0
     sources: object = None      # the gencompile.sources.Sources it was read through, if any
+    lazy: object = None         # literal_text.LazyItems: items placed on request (sub -2)
 
     @property
     def lines(self) -> list:
@@ -88,6 +91,9 @@ class Document:
             else:
                 break
             packed, block = self.pos[j], self.sub[j]
+            if block == _LAZY and i < last:
+                s = self.lazy.document(self, j).span((0,) + path[i + 1:], key)
+                return Span(self.file, s.line, s.column, path)
         return Span(self.file, (packed >> 32) + 1, (packed & 0xFFFFFFFF) + 1, path)
 
     def item_positions(self, path):
@@ -96,7 +102,10 @@ class Document:
         import numpy as np
 
         node, block = self.data, self.root_block
-        for step in tuple(path):
+        path = tuple(path)
+        for i, step in enumerate(path):
+            if block == _LAZY:
+                return self.lazy.document(self, j).item_positions((0,) + path[i:])
             if block <= 0:
                 return None
             if type(node) is list and isinstance(step, int) and 0 <= step < len(node):
@@ -152,8 +161,15 @@ class Document:
                 p = path + (step,)
                 if not keys:
                     out[p] = _unpack(self.pos[j])
+                if self.sub[j] == _LAZY:
+                    inner = self.lazy.document(self, j)._table(keys)
+                    out.update((p + q[1:], v) for q, v in inner.items() if len(q) > 1)
+                    continue
                 todo.append((p, node[step], self.pos[j], self.sub[j]))
         return out
+
+
+_LAZY = -2   # `sub` of an item whose own entries are parsed on request (Document.lazy)
 
 
 def _unpack(packed: int) -> tuple:
@@ -231,6 +247,12 @@ def load_text(text: str, file: str = "<string>", max_values: int = MAX_VALUES,
     big plain file and an alias bomb each meet their own limit.
     """
     limits = (max_values, max_alias_values)
+    if _CParser is not None and len(text) >= _LITERAL_MIN_CHARS and "\ufeff" not in text:
+        from . import literal_text   # it counts the values exactly, and leaves a file over
+        if literal_text.ENABLED:     # the limit to the scan below
+            doc = literal_text.load_literal(text, file, limits)
+            if doc is not None:
+                return doc
     crossed = values_limit_crossed(text, max_values)
     if crossed is not None:       # a big file refused before it is parsed
         err = _too_many_values(max_values, Span(file, *crossed))
@@ -429,6 +451,7 @@ def _build(parser, text: str, file: str, limits: tuple = (MAX_VALUES, MAX_ALIAS_
         raise LoadError("the file is empty: a scene is a YAML mapping with 'objects'",
                         Span(file, 1, 1))
     doc.data = root
+    doc.written = written
     return doc
 
 
