@@ -371,6 +371,21 @@ CASES = {
     "height_field_function_vector": obj("  - height_field: {function: '[x, 0, z]'}\n"),
     "height_field_function_unknown_name": obj("  - height_field: {function: 'x*y + w'}\n"),
     "height_field_not_png": obj("  - height_field: {file: height_field_not_png.yaml}\n"),
+    # --- the scene's default texture, #version, hf_gray_16
+    "default_pigment_twice": "default: {pigment: Red, texture: {pigment: Blue}}\n" + obj("  - sphere: {radius: 1}\n"),
+    "default_unknown_colour": "default: {pigment: Redd}\n" + obj("  - sphere: {radius: 1}\n"),
+    "default_unknown_part": "default: {interior: {ior: 1.5}}\n" + obj("  - sphere: {radius: 1}\n"),
+    "version_above_3_7": "version: 3.8\n" + obj("  - sphere: {radius: 1}\n"),
+    "hf_gray_16_not_bool": "settings: {hf_gray_16: 16}\n" + obj("  - sphere: {radius: 1}\n"),
+    # --- templates' object params
+    "object_param_in_expression": "define:\n  T:\n    params: [S]\n    sphere: {radius: S}\n" + obj("  - T: {S: {sphere: {radius: 1}}}\n"),
+    "object_param_with_arguments": "define:\n  T:\n    params: [S]\n    S: {radius: 1}\n" + obj("  - T: {S: {sphere: {radius: 1}}}\n"),
+    "object_param_given_a_number": "define:\n  T:\n    params: [S]\n    S:\n    rotate: 90*x\n" + obj("  - T: {S: 3}\n"),
+    # --- quadrics
+    "quadric_without_terms": obj("  - quadric: {squares: [0, 0, 0], constant: 1}\n"),
+    "quadric_squares_missing": obj("  - quadric: {constant: -1}\n"),
+    "albedo_of_missing_phong": obj("  - sphere: {radius: 1}\n    material: {finish: {diffuse: 0.6, albedo: [phong]}}\n"),
+    "mm_per_unit_zero": "settings: {mm_per_unit: 0}\n" + obj("  - sphere: {radius: 1}\n"),
 }
 
 
