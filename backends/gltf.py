@@ -226,7 +226,7 @@ def build(scene: ir.Scene, options: dict, result):
     camera = np.asarray(scene.camera.location, dtype=float)
     group_node = None
     for p in parts:
-        node = w.part(p, _meshio.contains_point(p, camera))
+        node = w.part(p, p.double_sided or _meshio.contains_point(p, camera))
         if p.group is None:
             group_node = None
             roots.append(node)

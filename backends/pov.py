@@ -20,6 +20,7 @@ from gencompile.text import sdl_comment, source_name
 from .pov_looks import PovLooks
 from .pov_implicit import ImplicitSDL
 from .pov_data import DataShapes
+from .pov_meshes import MeshesSDL
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
@@ -52,7 +53,7 @@ def emit(scene: ir.Scene, options: dict | None = None, result=None) -> str:
     return PovGenerator(scene, options or {}).generate()
 
 
-class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes):
+class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, MeshesSDL):
     HOLE = _HOLE
     num = staticmethod(num)
 

@@ -36,6 +36,7 @@ class Part:
     normals: np.ndarray | None = None          # (V, 3) unit vertex normals, as vertices
     instance_colors: np.ndarray | None = None  # (N, 3) rgb per placement, when it varies
     group: str | None = None   # the top-level object's name, when it yields several parts
+    double_sided: bool = False  # an open surface (triangle, open mesh2): seen from both sides
 
 
 
@@ -140,6 +141,8 @@ def _over_budget(total, max_triangles, span):
 
 def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, parts):
     mat = _resolve_material(n, inherited)
+    if _surface(ev, n, parent, mat, name, parts):
+        return
     one_surface = n.op == "merge" and not any(_has_material(c) for c in n.children) \
         if isinstance(n, ir.CSG) else False
     clipped = bool(n.clipped_by or n.bounded_by)   # shown as the one clipped solid
@@ -190,6 +193,26 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
     if len(f):
         place = parent[None] if not np.allclose(parent, np.eye(4)) else None
         parts.append(Part(n.name or name, v, f, mat, place, n.span, nrm))
+
+
+def _surface(ev, n, parent, mat, name, parts) -> bool:
+    """A triangle, smooth_triangle or mesh2 (or an instance set of them) as parts with
+    their own normals, double-sided when open; False for any other node."""
+    from .mesh import surfaces
+    clipped = bool(n.clipped_by or n.bounded_by)
+    if isinstance(n, ir.InstanceSet) and not clipped and surfaces.is_surface_kind(n.template):
+        m = parent @ node_matrix(n)
+        for k in range(n.count):
+            v, f, nrm, closed = surfaces.display_arrays(n.template, k)
+            parts.append(Part(f"{name}[{k}]", v, f, _material_at(_resolve_material(
+                n.template, mat), k), m[None], n.span, nrm, double_sided=not closed))
+        return True
+    if clipped or not surfaces.is_surface_kind(n):
+        return False
+    v, f, nrm, closed = surfaces.display_arrays(n)
+    place = parent[None] if not np.allclose(parent, np.eye(4)) else None
+    parts.append(Part(n.name or name, v, f, mat, place, n.span, nrm, double_sided=not closed))
+    return True
 
 
 def _sphere_frame(n: ir.Node, k: int | None = None):

@@ -41,3 +41,8 @@ def include_of(name: str) -> str:
 
 def color_maps() -> dict:
     return data()["color_maps"]
+
+
+def sky_spheres() -> dict:
+    """skies.inc's sky_spheres (S_Cloud1 ... S_Cloud5): each a list of pigment layers."""
+    return data()["sky_spheres"]

@@ -362,6 +362,12 @@ class Looks:
         return fog
 
     def _sky_sphere(self, s, path, env) -> ir.SkySphere:
+        if isinstance(s, str) and s in library.sky_spheres() and s not in env.names:
+            saved, self.in_library = getattr(self, "in_library", False), True
+            try:
+                return self._sky_sphere(library.sky_spheres()[s], path, env)
+            finally:
+                self.in_library = saved
         body = s if isinstance(s, dict) and "pigment" in s else {"pigment": s}
         pigs = body["pigment"]
         pp = path + ("pigment",) if body is s else path

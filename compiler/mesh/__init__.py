@@ -176,6 +176,7 @@ class Evaluator:
         self.warnings = self._found.warnings
         self.warn = self._found.warn  # warn(message, span): once per line; raised under strict
         self._defs: dict = {}
+        self.solid_needed = 0         # > 0 inside what needs solids (CSG, hull, clips)
 
     def check(self, man, node: ir.Node, what: str):
         status = man.status()
@@ -257,7 +258,11 @@ class Evaluator:
                 return None
             tick = self._ticker(f"{n.op} of {len(parts)} parts")
             return self.check(unions.union_all(parts, tick), n, n.op)
-        solids, planes = self._members(n, i)
+        self.solid_needed += 1
+        try:
+            solids, planes = self._members(n, i)
+        finally:
+            self.solid_needed -= 1
         if n.op == "intersection":
             if not solids:   # its members were left out (lowering said why)
                 return None
@@ -601,6 +606,8 @@ def estimated_triangles(n: ir.Node, q: Quality, defs: dict) -> float:
     if isinstance(n, ir.Torus):
         major = np.asarray(n.major, dtype=float) + np.asarray(n.minor, dtype=float)
         return 2.0 * circle(major) * circle(n.minor)
+    if isinstance(n, ir.Mesh2):
+        return float(len(n.faces))
     from . import sweeps
     swept = sweeps.estimated_triangles(n, q) if kinds.of(n) is not None else None
     if swept is not None:

@@ -20,7 +20,7 @@ except ImportError:  # only the mesh targets need it; gencompile.mesh reports it
     m3d = None
 
 BUILDERS: dict = {}
-FAMILIES = ("primitives", "ops", "implicit", "sweeps", "data")
+FAMILIES = ("primitives", "ops", "implicit", "sweeps", "data", "surfaces")
 _loaded: list = []
 
 
@@ -52,7 +52,11 @@ class Context:
         self.evaluator = evaluator
 
     def solid(self, child):
-        return self.evaluator.solid(child)
+        self.evaluator.solid_needed += 1
+        try:
+            return self.evaluator.solid(child)
+        finally:
+            self.evaluator.solid_needed -= 1
 
     def fail(self, message: str):
         raise BackendError(message, self.node.span)

@@ -59,6 +59,10 @@ def clipped(ev, man, n):
         if kind is not None and kind.no_mesh is not None:
             raise BackendError(f"a clipped_by or bounded_by object must be a solid or a "
                                f"plane: {kind.no_mesh}", o.span)
-        s = ev.solid(o)
+        ev.solid_needed += 1
+        try:
+            s = ev.solid(o)
+        finally:
+            ev.solid_needed -= 1
         man = m3d.Manifold() if s is None else man ^ s
     return _nonempty(ev.check(man, n, "the clipped object"))
