@@ -45,7 +45,8 @@ SEGMENTS_FOR = {"Old/example004": 128, "Old/example006": 8, "Advanced/animation"
 OPTIONS_FOR = {"Old/example006": ["--openscad-spheres"],
                "Advanced/animation": ["--openscad-spheres"]}
 # What an original reads beside it: include files, meshes, images, fonts.
-DATA_FILES = (".inc", ".stl", ".png", ".ttf")
+DATA_FILES = (".inc", ".stl", ".png", ".ttf",
+              ".py")   # a converter that wrote a generated translation beside its original
 
 
 def pairs(package: str, ext: str) -> list:
