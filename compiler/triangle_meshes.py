@@ -26,8 +26,8 @@ def mesh2_problem(v: dict):
             return "a normal must not be zero", "normals"
         if nidx is None:
             if m != n:
-                return (f"without normal_indices there is one normal per vertex: {n} "
-                        f"vertices, {m} normals", "normals")
+                return (f"without normal_indices there is one normal per vertex ({n}), "
+                        f"not {m}", "normals")
         else:
             if len(nidx) != len(faces):
                 return (f"normal_indices has {len(nidx)} entries for {len(faces)} faces",

@@ -10,9 +10,10 @@ from . import Field, Kind, register
 
 
 def _triangle(v, fail):
-    a, b, c = (np.asarray(v[k], dtype=float) for k in ("corner1", "corner2", "corner3"))
+    a, b, c = np.broadcast_arrays(*(np.asarray(v[k], dtype=float)
+                                    for k in ("corner1", "corner2", "corner3")))
     area = np.linalg.norm(np.cross(b - a, c - a), axis=-1)
-    if np.any(area <= 1e-12 * np.maximum(1.0, np.abs(np.stack([a, b, c])).max()) ** 2):
+    if np.any(area <= 1e-12 * max(1.0, float(np.abs(np.stack([a, b, c])).max())) ** 2):
         fail("the triangle's corners lie on one line (it has no area)")
 
 

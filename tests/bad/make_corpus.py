@@ -341,6 +341,20 @@ CASES = {
     "height_field_function_vector": obj("  - height_field: {function: '[x, 0, z]'}\n"),
     "height_field_function_unknown_name": obj("  - height_field: {function: 'x*y + w'}\n"),
     "height_field_not_png": obj("  - height_field: {file: height_field_not_png.yaml}\n"),
+    # --- triangles and triangle meshes (triangle, smooth_triangle, mesh2)
+    "triangle_no_area": obj("  - triangle: {corner1: [0, 0, 0], corner2: [1, 1, 1], corner3: [2, 2, 2]}\n"),
+    "smooth_triangle_zero_normal": obj("  - smooth_triangle: {corner1: [0, 0, 0], normal1: [0, 0, 1],\n"
+                                       "      corner2: [1, 0, 0], normal2: [0, 0, 0], corner3: [0, 1, 0], normal3: z}\n"),
+    "mesh2_face_not_a_triangle": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]\n"
+                                     "      faces: [[0, 1, 2, 3]]\n"),
+    "mesh2_index_out_of_range": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [1, 1, 0]]\n"
+                                    "      faces: [[0, 1, 2], [0, 2, 3]]\n"),
+    "mesh2_normals_count": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [1, 1, 0]]\n"
+                               "      faces: [[0, 1, 2]]\n      normals: [[0, 0, 1]]\n"),
+    "mesh2_normal_indices_alone": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [1, 1, 0]]\n"
+                                      "      faces: [[0, 1, 2]]\n      normal_indices: [[0, 0, 0]]\n"),
+    "mesh2_flat_face": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [2, 0, 0]]\n"
+                           "      faces: [[0, 1, 2]]\n"),
 }
 
 
