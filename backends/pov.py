@@ -21,6 +21,7 @@ from .pov_looks import PovLooks
 from .pov_implicit import ImplicitSDL
 from .pov_data import DataShapes
 from .pov_meshes import MeshesSDL
+from .pov_fractals import FractalsSDL
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
@@ -53,7 +54,8 @@ def emit(scene: ir.Scene, options: dict | None = None, result=None) -> str:
     return PovGenerator(scene, options or {}).generate()
 
 
-class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, MeshesSDL):
+class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, MeshesSDL,
+                   FractalsSDL):
     HOLE = _HOLE
     num = staticmethod(num)
 

@@ -226,6 +226,12 @@ class Objects:
             return self.vector(v, path, env)
         if t == "vector2":
             return self.vector2(v, path, env)
+        if t == "vector4":      # the schema gives a list of four numbers
+            parts = [self.number(c, path + (i,), env) for i, c in enumerate(v)]
+            out = np.stack(np.broadcast_arrays(*parts), axis=-1)
+            if not f.per_instance and out.ndim > 1:      # one value for every instance
+                raise NeedsLoop
+            return out
         if t in ("points2", "points3"):
             pts = self.points(v, path, env, 2 if t == "points2" else 3)
             if not f.per_instance and pts.ndim > 2:     # one value for every instance

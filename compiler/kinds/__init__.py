@@ -36,6 +36,9 @@ FIELD_TYPES = {
     "number": (0, {"$ref": "#/$defs/number"}),
     "vector2": (1, {"$ref": "#/$defs/vector2"}),
     "vector3": (1, {"$ref": "#/$defs/vector"}),
+    # a 4D vector [x, y, z, w] (a julia_fractal's parameter and slice)
+    "vector4": (1, {"type": "array", "items": {"$ref": "#/$defs/number"},
+                    "minItems": 4, "maxItems": 4}),
     "points2": (2, {"type": "array", "items": {"$ref": "#/$defs/vector2"}, "minItems": 1}),
     "points3": (2, {"type": "array", "items": {"$ref": "#/$defs/vector"}, "minItems": 1}),
     "bool": (None, {"type": "boolean"}),
@@ -189,7 +192,8 @@ def _node_class(kind: Kind, class_name: str, extra=()) -> type:
     return cls
 
 
-MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps", "data", "meshes")
+MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps", "data", "meshes",
+           "fractals")
 
 KINDS: dict = {}           # name -> Kind, in declaration order
 CLASSES: dict = {}         # IR class name -> class

@@ -20,7 +20,8 @@ except ImportError:  # only the mesh targets need it; gencompile.mesh reports it
     m3d = None
 
 BUILDERS: dict = {}
-FAMILIES = ("primitives", "ops", "implicit", "sweeps", "data", "surfaces")
+FAMILIES = ("primitives", "ops", "implicit", "sweeps", "data", "surfaces",
+            "fractals")
 _loaded: list = []
 
 
