@@ -353,6 +353,10 @@ CASES = {
                                "      faces: [[0, 1, 2]]\n      normals: [[0, 0, 1]]\n"),
     "mesh2_normal_indices_alone": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [1, 1, 0]]\n"
                                       "      faces: [[0, 1, 2]]\n      normal_indices: [[0, 0, 0]]\n"),
+    "julia_quaternion_reciprocal": obj("  - julia_fractal: {parameter: [0.1, 0.2, 0, 0], function: reciprocal}\n"),
+    "julia_slice_without_w": obj("  - julia_fractal: {parameter: [0.1, 0.2, 0, 0], slice: [0, 1, 0, 0]}\n"),
+    "julia_parameter_three": obj("  - julia_fractal: {parameter: [0.1, 0.2, 0]}\n"),
+    "julia_unknown_function": obj("  - julia_fractal: {parameter: [0.1, 0.2, 0, 0], algebra: hypercomplex, function: exp}\n"),
     "mesh2_flat_face": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [2, 0, 0]]\n"
                            "      faces: [[0, 1, 2]]\n"),
 }
