@@ -8,7 +8,7 @@ from gencompile.triangle_meshes import is_closed
 
 
 class MeshesSDL:
-    """node_triangle, node_smooth_triangle, node_mesh2."""
+    """node_triangle, node_smooth_triangle, node_mesh2, node_triangle_mesh."""
 
     def node_triangle(self, n, depth, parent, head):
         args = ", ".join(self.vec(getattr(n, f"corner{k}")) for k in (1, 2, 3))
@@ -36,6 +36,23 @@ class MeshesSDL:
             self.line(f"inside_vector {self.vec(n.inside_vector)}", depth + 1)
         elif is_closed(n.vertices, n.faces):
             self.line("inside_vector <0, 0, 1>", depth + 1)
+        self.modifiers(n, depth + 1)
+        self.line("}", depth)
+
+    def node_triangle_mesh(self, n, depth, parent, head):
+        """POV-Ray's inline mesh of its triangles, with an inside_vector when one is
+        given or the triangles close."""
+        from gencompile.triangle_meshes import mesh_triangles
+
+        self._open("mesh", head, depth)
+        for c in n.triangles:
+            self.node(c, depth + 1, parent="mesh")
+        if n.inside_vector is not None:
+            self.line(f"inside_vector {self.vec(n.inside_vector)}", depth + 1)
+        else:
+            corners, _ = mesh_triangles(n.triangles)
+            if is_closed(corners.reshape(-1, 3), np.arange(3 * len(corners)).reshape(-1, 3)):
+                self.line("inside_vector <0, 0, 1>", depth + 1)
         self.modifiers(n, depth + 1)
         self.line("}", depth)
 

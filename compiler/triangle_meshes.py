@@ -85,3 +85,24 @@ def corner_normals(v: dict) -> np.ndarray | None:
     normals = np.asarray(v["normals"], dtype=float)
     idx = v["normal_indices"] if v["normal_indices"] is not None else v["faces"]
     return normals[np.asarray(idx, dtype=np.int64)]
+
+
+def mesh_triangles(children) -> tuple:
+    """(corners (T, 3, 3), corner normals (T, 3, 3) or None) of a triangle_mesh's
+    triangle and smooth_triangle nodes (instance sets of them too), in order; a flat
+    triangle among smooth ones takes its face normal at each corner."""
+    corners, normals, smooth = [], [], False
+    for c in children:
+        t, count = (c.template, c.count) if hasattr(c, "template") else (c, 1)
+        tri = np.stack([np.broadcast_to(np.asarray(getattr(t, f"corner{k}"), dtype=float),
+                                        (count, 3)) for k in (1, 2, 3)], axis=1)
+        if hasattr(t, "normal1"):
+            smooth = True
+            nrm = np.stack([np.broadcast_to(np.asarray(getattr(t, f"normal{k}"), dtype=float),
+                                            (count, 3)) for k in (1, 2, 3)], axis=1)
+        else:
+            face = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+            nrm = np.repeat(face[:, None, :], 3, axis=1)
+        corners.append(tri)
+        normals.append(nrm)
+    return np.concatenate(corners), (np.concatenate(normals) if smooth else None)

@@ -1,8 +1,9 @@
 # yaml-language-server: $schema=../schemas/scene.schema.json
 # Triangles and triangle meshes, as POV-Ray has them: a fan of flat triangles made by a
 # generator, a smooth_triangle shaded by its corner normals, an open mesh2 (a surface:
-# viewers show it from both sides, a printer gets nothing) and a closed mesh2, which is a
-# solid: here an octahedron cut by a box in CSG.
+# viewers show it from both sides, a printer gets nothing), a closed mesh2, which is a
+# solid: here an octahedron cut by a box in CSG, and POV-Ray's inline mesh of triangles
+# (triangle_mesh), here a closed tetrahedron.
 camera: {location: [0, 3, -6], look_at: [0, 0.7, 0], angle: 50}
 lights:
   - {location: [4, 8, -6], color: White}
@@ -33,3 +34,11 @@ objects:
       - box: {corner1: [-1.2, 0.3, -1.2], corner2: [0, 1.2, 0]}
     translate: [2.2, 1, 0]
     material: {pigment: [0.9, 0.7, 0.2], finish: {specular: 0.4}}
+  - triangle_mesh:                              # POV-Ray's mesh { triangle {...} ... }
+      triangles:
+        - triangle: {corner1: [0, 0, 0], corner2: [1, 0, 0], corner3: [0.5, 0, 0.87]}
+        - triangle: {corner1: [0, 0, 0], corner2: [0.5, 0.8, 0.29], corner3: [1, 0, 0]}
+        - triangle: {corner1: [1, 0, 0], corner2: [0.5, 0.8, 0.29], corner3: [0.5, 0, 0.87]}
+        - triangle: {corner1: [0.5, 0, 0.87], corner2: [0.5, 0.8, 0.29], corner3: [0, 0, 0]}
+    translate: [1.6, 0, 2]
+    material: {pigment: [0.8, 0.3, 0.8], finish: {specular: 0.4}}

@@ -179,3 +179,40 @@ triangle { <-2, -1, 1>, <2, -1, 1>, <0, 1.5, 1.5> pigment { rgb <0.3, 0.5, 0.9> 
         images.append(load_rgb(str(tmp_path / f"{name}.png")))
     assert psnr(*images) >= 40
     assert float(images[0].std()) > 10          # a picture, not a blank frame
+
+
+OCTA_TRIANGLES = "".join(
+    f"        - triangle: {{corner1: {a}, corner2: {b}, corner3: {c}}}\n" for a, b, c in [
+        ("[1, 0, 0]", "[0, 0, 1]", "[0, 1, 0]"), ("[0, 0, 1]", "[-1, 0, 0]", "[0, 1, 0]"),
+        ("[-1, 0, 0]", "[0, 0, -1]", "[0, 1, 0]"), ("[0, 0, -1]", "[1, 0, 0]", "[0, 1, 0]"),
+        ("[1, 0, 0]", "[0, 0, -1]", "[0, -1, 0]"), ("[0, 0, -1]", "[-1, 0, 0]", "[0, -1, 0]"),
+        ("[-1, 0, 0]", "[0, 0, 1]", "[0, -1, 0]"), ("[0, 0, 1]", "[1, 0, 0]", "[0, -1, 0]")])
+
+
+def test_triangle_mesh_is_povrays_inline_mesh():
+    sdl = gencompile.compile(doc("  - triangle_mesh:\n      triangles:\n" + OCTA_TRIANGLES
+                                 + "    translate: [1, 0, 0]\n"))
+    assert sdl.count("  triangle { ") == 8
+    assert "mesh {\n  triangle { <1, 0, 0>, <0, 0, 1>, <0, 1, 0> }" in sdl
+    assert "  inside_vector <0, 0, 1>\n  translate <1, 0, 0>\n}" in sdl
+    fan = gencompile.compile(doc(
+        "  - triangle_mesh:\n      triangles:\n        - repeat: {k: {from: 0, to: 2}}\n"
+        "          smooth_triangle: {corner1: [k, 0, 0], normal1: z, corner2: [k + 1, 0, 0], "
+        "normal2: z, corner3: [k, 1, 0], normal3: [0, 1, 1]}\n"))
+    assert fan.count("smooth_triangle {") == 3 and "inside_vector" not in fan
+
+
+def test_a_closed_triangle_mesh_is_a_solid_and_an_open_one_a_surface():
+    m = trimesh.load(io.BytesIO(gencompile.compile(
+        doc("  - triangle_mesh:\n      triangles:\n" + OCTA_TRIANGLES), "stl")), file_type="stl")
+    assert m.is_watertight and m.volume == pytest.approx(4 / 3, rel=1e-6)
+    opened = OCTA_TRIANGLES.split("\n", 1)[1]            # one face taken away
+    result = gencompile.compile_result(doc("  - triangle_mesh:\n      triangles:\n" + opened
+                                           + "  - box: {corner1: 0, corner2: 1}\n"), "stl")
+    assert [w.message for w in result.warnings] == [
+        "this triangle_mesh (its triangles do not close into a solid) is an open surface and "
+        "has no solid to print; it is left out"]
+    from gencompile.display import display_parts
+    (part,) = display_parts(gencompile.build(
+        doc("  - triangle_mesh:\n      triangles:\n" + opened))).parts
+    assert part.double_sided and len(part.triangles) == 7

@@ -71,3 +71,30 @@ register(Kind("mesh2", (
        "an open one is a surface: POV-Ray draws it, viewers show it double-sided, a printer "
        "gets nothing (left out with a warning) and CSG on a mesh target refuses it.",
    check=_mesh2))
+
+
+def _triangle_mesh(v, fail):
+    from .. import ir
+    from ..diagnostics import ExpandError
+    for c in v["triangles"]:           # each problem at the member's own line
+        t = c.template if isinstance(c, ir.InstanceSet) else c
+        if not isinstance(t, (ir.Triangle, ir.Smooth_triangle)):
+            raise ExpandError("a triangle_mesh holds triangles and smooth_triangles only",
+                              c.span)
+        for n in (c, t):
+            if n.transforms or n.material is not None or n.clipped_by or n.bounded_by \
+                    or n.hollow or n.no_shadow:
+                raise ExpandError("the triangles of a triangle_mesh take no transforms, "
+                                  "materials or other modifiers (give them to the "
+                                  "triangle_mesh)", c.span)
+
+
+register(Kind("triangle_mesh", (
+    Field("triangles", "children",
+          description="triangle and smooth_triangle objects (generators too), nothing else"),
+    Field("inside_vector", "vector3", default=None, per_instance=False,
+          description="POV-Ray's inside_vector (written <0, 0, 1> for a closed mesh)"),
+), doc="POV-Ray's inline mesh { triangle {...} smooth_triangle {...} }: one object of "
+       "triangles, which is a solid when they close (welded by position) and an open "
+       "surface otherwise, as a mesh2.",
+   check=_triangle_mesh))

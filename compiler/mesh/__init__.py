@@ -608,6 +608,8 @@ def estimated_triangles(n: ir.Node, q: Quality, defs: dict) -> float:
         return 2.0 * circle(major) * circle(n.minor)
     if isinstance(n, ir.Mesh2):
         return float(len(n.faces))
+    if isinstance(n, ir.Triangle_mesh):
+        return float(sum(getattr(c, "count", 1) for c in n.triangles))
     from . import sweeps
     swept = sweeps.estimated_triangles(n, q) if kinds.of(n) is not None else None
     if swept is not None:

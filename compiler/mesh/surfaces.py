@@ -12,7 +12,7 @@ import numpy as np
 from .. import kinds
 from .builders import Context, builder
 
-SURFACE_KINDS = ("triangle", "smooth_triangle", "mesh2")
+SURFACE_KINDS = ("triangle", "smooth_triangle", "mesh2", "triangle_mesh")
 
 
 def triangles_of(v: dict, kind: str) -> tuple:
@@ -22,6 +22,10 @@ def triangles_of(v: dict, kind: str) -> tuple:
         from ..triangle_meshes import corner_normals
         return (np.asarray(v["vertices"], dtype=float),
                 np.asarray(v["faces"], dtype=np.int64), corner_normals(v))
+    if kind == "triangle_mesh":
+        from ..triangle_meshes import mesh_triangles
+        corners, normals = mesh_triangles(v["triangles"])
+        return corners.reshape(-1, 3), np.arange(3 * len(corners)).reshape(-1, 3), normals
     corners = np.stack([np.asarray(v[f"corner{k}"], dtype=float) for k in (1, 2, 3)])
     normals = None
     if kind == "smooth_triangle":
@@ -31,7 +35,8 @@ def triangles_of(v: dict, kind: str) -> tuple:
 
 def _open_surface(kind: str, ctx: Context):
     what = {"triangle": "a triangle", "smooth_triangle": "a smooth_triangle",
-            "mesh2": "this mesh2 (its faces do not close into a solid)"}[kind]
+            "mesh2": "this mesh2 (its faces do not close into a solid)",
+            "triangle_mesh": "this triangle_mesh (its triangles do not close into a solid)"}[kind]
     if getattr(ctx.evaluator, "solid_needed", 0):
         ctx.fail(f"{what} is an open surface with no inside, so a mesh target cannot use it "
                  "in CSG, hull, minkowski or a clip (close the mesh, or use it on its own)")
@@ -42,12 +47,12 @@ def _open_surface(kind: str, ctx: Context):
 
 def _solid(v: dict, kind: str, ctx: Context):
     vertices, tris, _ = triangles_of(v, kind)
-    if kind == "mesh2":
+    if kind in ("mesh2", "triangle_mesh"):
         from ..triangle_meshes import as_solid
         closed = as_solid(vertices, tris)
         if closed is not None:
             from .data import manifold_of
-            return manifold_of(*closed, ctx, "the mesh2")
+            return manifold_of(*closed, ctx, f"the {kind}")
     return _open_surface(kind, ctx)
 
 
@@ -69,7 +74,7 @@ def display_arrays(n, i: int | None = None) -> tuple:
 
     kind = kinds.of(n)
     vertices, tris, normals = triangles_of(kind.instance(n, i), kind.name)
-    solid = as_solid(vertices, tris) if kind.name == "mesh2" else None
+    solid = as_solid(vertices, tris) if kind.name in ("mesh2", "triangle_mesh") else None
     closed = solid is not None
     if closed and normals is None:
         vertices, tris = solid

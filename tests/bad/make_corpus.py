@@ -353,6 +353,10 @@ CASES = {
                                "      faces: [[0, 1, 2]]\n      normals: [[0, 0, 1]]\n"),
     "mesh2_normal_indices_alone": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [1, 1, 0]]\n"
                                       "      faces: [[0, 1, 2]]\n      normal_indices: [[0, 0, 0]]\n"),
+    "triangle_mesh_of_a_sphere": obj("  - triangle_mesh:\n      triangles:\n        - sphere: {radius: 1}\n"),
+    "triangle_mesh_member_moved": obj("  - triangle_mesh:\n      triangles:\n"
+                                      "        - triangle: {corner1: [0, 0, 0], corner2: [1, 0, 0], corner3: [0, 1, 0]}\n"
+                                      "          translate: [1, 0, 0]\n"),
     "julia_quaternion_reciprocal": obj("  - julia_fractal: {parameter: [0.1, 0.2, 0, 0], function: reciprocal}\n"),
     "julia_slice_without_w": obj("  - julia_fractal: {parameter: [0.1, 0.2, 0, 0], slice: [0, 1, 0, 0]}\n"),
     "julia_parameter_three": obj("  - julia_fractal: {parameter: [0.1, 0.2, 0]}\n"),

@@ -20,10 +20,10 @@ light_source {
   shadowless
 }
 
-// objects[0] (line 12)
+// objects[0] (line 13)
 plane { <0, 1, 0>, 0 pigment { checker rgb <0.8, 0.8, 0.8>, rgb <0.5, 0.5, 0.55> } }
 
-// objects[1] (line 14)
+// objects[1] (line 15)
 union {
   // 6 instances
   triangle {
@@ -58,14 +58,14 @@ union {
   }
 }
 
-// objects[2] (line 19)
+// objects[2] (line 20)
 smooth_triangle {
   <-1, 0, 0>, <-1, 0, -1>, <1, 0, 0>, <1, 0, -1>, <0, 1.6, 0>, <0, 1, -1>
   pigment { rgb <0.3, 0.8, 0.4> } finish { specular 0.6 }
   translate <0, 0, 0.5>
 }
 
-// objects[3] (line 23)
+// objects[3] (line 24)
 mesh2 {
   vertex_vectors { 6,
     <-0.8, 0, 0>,
@@ -93,7 +93,7 @@ mesh2 {
   translate <0, 0, 2>
 }
 
-// objects[4] (line 29)
+// objects[4] (line 30)
 difference {
   mesh2 {
     vertex_vectors { 6,
@@ -119,4 +119,15 @@ difference {
   box { <-1.2, 0.3, -1.2>, <0, 1.2, 0> }
   pigment { rgb <0.9, 0.7, 0.2> } finish { specular 0.4 }
   translate <2.2, 1, 0>
+}
+
+// objects[5] (line 37)
+mesh {
+  triangle { <0, 0, 0>, <1, 0, 0>, <0.5, 0, 0.87> }
+  triangle { <0, 0, 0>, <0.5, 0.8, 0.29>, <1, 0, 0> }
+  triangle { <1, 0, 0>, <0.5, 0.8, 0.29>, <0.5, 0, 0.87> }
+  triangle { <0.5, 0, 0.87>, <0.5, 0.8, 0.29>, <0, 0, 0> }
+  inside_vector <0, 0, 1>
+  pigment { rgb <0.8, 0.3, 0.8> } finish { specular 0.4 }
+  translate <1.6, 0, 2>
 }
