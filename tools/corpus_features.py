@@ -66,12 +66,15 @@ POVRAY_FEATURES = [
     Feature("shape: height_field of other images or a function", "11.3",
             r"\bheight_field\s*\{\s*(?!png\b)"),
     Feature("shape: isosurface", None, shape("isosurface")),
-    Feature("shape: julia_fractal", "11", shape("julia_fractal")),
+    Feature("shape: julia_fractal", None, shape("julia_fractal")),
+    Feature("julia_fractal: hypercomplex exp, ln, sin, ... pwr", "11",
+            words("exp", "ln", "sin", "asin", "cos", "acos", "tan", "atan", "sinh", "asinh",
+                  "cosh", "acosh", "tanh", "atanh", "pwr"), inside="julia_fractal"),
     Feature("shape: lathe", None, shape("lathe")),
     Feature("shape: sor", None, shape("sor")),
     Feature("shape: prism", None, shape("prism")),
-    Feature("shape: mesh/mesh2/triangle", "11.3", shape("mesh", "mesh2", "triangle",
-                                                    "smooth_triangle")),
+    Feature("shape: mesh/mesh2/triangle", None, shape("mesh", "mesh2", "triangle",
+                                                  "smooth_triangle")),
     Feature("shape: parametric", "11", shape("parametric")),
     Feature("shape: polygon", "11.1", shape("polygon")),
     Feature("shape: poly/cubic/quartic/polynomial", "11", shape("poly", "cubic", "quartic",
@@ -270,7 +273,7 @@ def _gencompile_library() -> set:
     return set(materials.COLORS) | set(materials.TEXTURES) | set(materials.METAL_FINISHES) \
         | set(materials.METAL_PIGMENTS) | set(materials.RADIOSITY_PRESETS) \
         | set(data["textures"]) | set(data["pigments"]) | set(data["finishes"]) \
-        | set(data["colors"]) | set(data["color_maps"])
+        | set(data["colors"]) | set(data["color_maps"]) | set(data["sky_spheres"])
 
 
 def library_status(text: str, includes: list, include_dir: str) -> dict:
