@@ -200,6 +200,10 @@ def _surface(ev, n, parent, mat, name, parts) -> bool:
     their own normals, double-sided when open; False for any other node."""
     from .mesh import surfaces
     clipped = bool(n.clipped_by or n.bounded_by)
+    if isinstance(n, ir.Use) and not clipped and _has_surface(n.definition.body, surfaces):
+        # shown as its body's members (a definition is otherwise shown as one solid)
+        _display(ev, n.definition.body, parent @ node_matrix(n), mat, name, parts)
+        return True
     if isinstance(n, ir.InstanceSet) and not clipped and surfaces.is_surface_kind(n.template):
         m = parent @ node_matrix(n)
         for k in range(n.count):
@@ -213,6 +217,17 @@ def _surface(ev, n, parent, mat, name, parts) -> bool:
     place = parent[None] if not np.allclose(parent, np.eye(4)) else None
     parts.append(Part(n.name or name, v, f, mat, place, n.span, nrm, double_sided=not closed))
     return True
+
+
+def _has_surface(n, surfaces) -> bool:
+    """Whether a node holds a triangle, smooth_triangle, mesh2 or triangle_mesh."""
+    if isinstance(n, ir.CSG):
+        return n.op in ("union", "merge") and any(_has_surface(c, surfaces) for c in n.children)
+    if isinstance(n, ir.InstanceSet):
+        return _has_surface(n.template, surfaces)
+    if isinstance(n, ir.Use):
+        return _has_surface(n.definition.body, surfaces)
+    return surfaces.is_surface_kind(n)
 
 
 def _sphere_frame(n: ir.Node, k: int | None = None):

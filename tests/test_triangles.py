@@ -216,3 +216,16 @@ def test_a_closed_triangle_mesh_is_a_solid_and_an_open_one_a_surface():
     (part,) = display_parts(gencompile.build(
         doc("  - triangle_mesh:\n      triangles:\n" + opened))).parts
     assert part.double_sided and len(part.triangles) == 7
+
+
+def test_viewers_show_the_triangles_of_a_definition():
+    body = ("  - Fan:\n    material: Red\n    translate: [1, 0, 0]\n")
+    text = ("camera: {location: [0, 2, -5], look_at: [0, 0, 0]}\ndefine:\n  Fan:\n    union:\n"
+            "      - triangle: {corner1: [0, 0, 0], corner2: [1, 0, 0], corner3: [0, 1, 0]}\n"
+            "      - triangle: {corner1: [0, 0, 0], corner2: [0, 1, 0], corner3: [-1, 0, 0]}\n"
+            "objects:\n" + body)
+    from gencompile.display import display_parts
+    parts = display_parts(gencompile.build(gencompile.load_string(text, "t.yaml"))).parts
+    assert len(parts) == 2 and all(p.double_sided for p in parts)
+    placed = [p.vertices @ p.placements[0][:3, :3].T + p.placements[0][:3, 3] for p in parts]
+    assert np.allclose(sorted(placed[0][:, 0]), [1, 1, 2])     # translated by the use
