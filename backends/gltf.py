@@ -191,7 +191,7 @@ def _scene_nodes(scene: ir.Scene, options: dict, result, moved: dict):
     group_node = None
     root_of = {}   # top-level object index -> its root node
     for p in parts:
-        inside = _meshio.contains_point(p, camera)
+        inside = p.double_sided or _meshio.contains_point(p, camera)
         if p.top in moved:
             p = gltf_animation.unmoved(p, moved[p.top])
         node = w.part(p, inside)

@@ -54,7 +54,8 @@ FLAT = {"Functions/recursion", "Functions/list_comprehensions", "Functions/polyg
 # units (of 48) left of OpenSCAD's at its left end (its volume agrees to 0.02%).
 BBOX_TOLERANCE_FOR = {"Functions/recursion": 0.02}
 # What an original reads beside it: include files, meshes, images, fonts.
-DATA_FILES = (".inc", ".stl", ".png", ".ttf")
+DATA_FILES = (".inc", ".stl", ".png", ".ttf",
+              ".py")   # a converter that wrote a generated translation beside its original
 
 
 def pairs(package: str, ext: str) -> list:
