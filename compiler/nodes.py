@@ -19,3 +19,4 @@ class Node:
     name: str | None = None
     clipped_by: list | None = None        # objects whose common inside keeps this one's
     bounded_by: list | None = None        # objects that bound it (POV-Ray: a speed hint)
+    tessellation: tuple | None = None     # (segments, fa, fs): gencompile.tessellation

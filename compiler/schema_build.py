@@ -218,6 +218,15 @@ MODIFIERS = {'translate': {'$ref': '#/$defs/vector'},
  'material': {'$ref': '#/$defs/material'},
  'hollow': {'type': 'boolean'},
  'no_shadow': {'type': 'boolean'},
+ 'segments': {'$ref': '#/$defs/number',
+              'description': "Segments per full circle for this object and those in it "
+                             "(OpenSCAD's $fn; 0: use fa and fs); meshes and mesh2 only."},
+ 'fa': {'$ref': '#/$defs/number',
+        'description': "The largest angle of one segment, in degrees (OpenSCAD's $fa), "
+                       "for this object and those in it."},
+ 'fs': {'$ref': '#/$defs/number',
+        'description': "The longest segment, in scene units (OpenSCAD's $fs), for this "
+                       "object and those in it."},
  'clipped_by': {'anyOf': [{'$ref': '#/$defs/node'}, {'$ref': '#/$defs/node_list'}],
                 'description': 'Keeps only the part of the object inside these objects (all '
                                'of them); POV-Ray leaves the cut open, meshes are closed.'},

@@ -61,5 +61,8 @@ def expand(doc: Document, overrides: dict | None = None, limits: Limits = Limits
     """
     expander = Expander(doc, overrides, limits, vectorise)
     scene = expander.scene()
+    if getattr(expander, "tessellated", False):    # per-object segments, fa, fs
+        from ..tessellation import resolved
+        scene = resolved(scene)
     check_scene_transforms(scene, expander.span)
     return scene

@@ -12,11 +12,13 @@ import numpy as np
 from .. import ir, kinds
 from ..diagnostics import ExpandError, LimitError, did_you_mean
 from .generators import MAX_CSG_NESTING, Part, gather, gather_env, gather_material, reindexed
+from ..tessellation import KEYS as TESSELLATION, merged, problem as tessellation_problem
 from .values import NeedsLoop
 
 CONTROL = ("if", "then", "else")
 MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
-             "no_shadow", "name", "repeat", "photons", "let", "clipped_by", "bounded_by")
+             "no_shadow", "name", "repeat", "photons", "let", "clipped_by", "bounded_by",
+             "segments", "fa", "fs")
 CLIPS = ("clipped_by", "bounded_by")
 
 
@@ -109,6 +111,7 @@ class Objects:
         own = self.transforms(d, path, env)
         mat = self.material(d["material"], path + ("material",), env) if "material" in d else None
         clips = {k: self._clip_objects(d[k], path + (k,), env) for k in CLIPS if k in d}
+        tess = self._tessellation(d, path, env)
         for p in parts:
             if clips:
                 p.node = self._clipped(p.node, clips, path)
@@ -124,9 +127,28 @@ class Objects:
             node.no_shadow = node.no_shadow or bool(d.get("no_shadow"))
             if "photons" in d and node.photons is None:
                 node.photons = self._object_photons(d["photons"], path + ("photons",), env)
+            if tess is not None:     # the object's own values win over those around it
+                node.tessellation = merged(node.tessellation, tess)
         if "name" in d and len(parts) == 1 and parts[0].origin is None:
             parts[0].node.name = d["name"]
         return parts
+
+    def _tessellation(self, d, path, env):
+        """(segments, fa, fs) of mapping `d`'s own options, or None (gencompile.tessellation)."""
+        if not any(k in d for k in TESSELLATION):
+            return None
+        out = []
+        for k in TESSELLATION:
+            if k not in d:
+                out.append(None)
+                continue
+            v = self.scalar(d[k], path + (k,), env)
+            wrong = tessellation_problem(k, v)
+            if wrong:
+                raise ExpandError(wrong, self.span(path + (k,)))
+            out.append(int(v) if k == "segments" else v)
+        self.tessellated = True
+        return tuple(out)
 
     def _clip_objects(self, v, path, env) -> list:
         """The objects of a clipped_by / bounded_by (one object or a list), in the

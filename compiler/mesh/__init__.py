@@ -15,6 +15,7 @@ gencompile.mesh.builders, one module per family of kinds (`primitives`, ...). An
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -42,7 +43,9 @@ class Quality:
     """Tessellation: `segments` per full circle, or OpenSCAD-style angle and edge size.
 
     With `segments` unset, a circle of radius r gets max(min(360/fa, 2*pi*r/fs), 8)
-    segments, rounded up to a multiple of 4 (so spheres stay symmetric).
+    segments, rounded up to a multiple of 4 (so spheres stay symmetric). Below an object
+    with its own segments, fa or fs (`for_node`), OpenSCAD's count instead
+    (gencompile.tessellation).
     """
 
     segments: int | None = None
@@ -51,6 +54,7 @@ class Quality:
     min_segments: int = 8
     fuse_contacts: float = 0.0  # each union member grows by this fraction of its size
     openscad_spheres: bool = False  # spheres as OpenSCAD's polyhedra (mesh/primitives.py)
+    openscad_count: bool = False    # OpenSCAD's segment count (an object's own options)
 
     def __post_init__(self):
         from ..diagnostics import GenCompileError
@@ -66,14 +70,36 @@ class Quality:
         if not (math.isfinite(self.fs) and self.fs >= 0):
             raise GenCompileError(f"--fs must be 0 (off) or a positive length, not {self.fs:g}")
 
+    def for_node(self, node) -> "Quality":
+        """The tessellation of `node`: its own (inherited) segments, fa, fs over these."""
+        own = getattr(node, "tessellation", None)
+        if own is None:
+            return self
+        segments, fa, fs = own
+        return _with_options(self, self.segments if segments is None else (segments or None),
+                             self.fa if fa is None else fa, self.fs if fs is None else fs)
+
     def circle(self, radius: float) -> int:
         if self.segments:
             return max(3, int(self.segments))
+        if self.openscad_count:     # OpenSCAD's get_fragments_from_r
+            if radius < 1e-8:
+                return 3
+            n = 360.0 / self.fa
+            if self.fs > 0:
+                n = min(n, 2 * math.pi * radius / self.fs)
+            return int(math.ceil(max(n, 5.0)))
         n = 360.0 / self.fa
         if self.fs > 0:
             n = min(n, 2 * math.pi * radius / self.fs)
         n = max(n, self.min_segments)
         return int(math.ceil(n / 4) * 4)
+
+
+@functools.lru_cache(maxsize=256)
+def _with_options(q: Quality, segments, fa, fs) -> Quality:
+    from dataclasses import replace
+    return replace(q, segments=segments, fa=fa, fs=fs, openscad_count=True)
 
 
 @dataclass
@@ -291,7 +317,8 @@ class Evaluator:
             r = np.broadcast_to(np.asarray(t.radius, dtype=float), (n.count,))
             c = np.broadcast_to(np.asarray(t.center, dtype=float), (n.count, 3))
             from .primitives import sphere_mesh
-            unit = sphere_mesh(1.0, self.quality.circle(float(r.max())), self.quality)
+            q = self.quality.for_node(t)
+            unit = sphere_mesh(1.0, q.circle(float(r.max())), q)
             place = np.zeros((n.count, 4, 4))
             place[:, 0, 0] = place[:, 1, 1] = place[:, 2, 2] = r
             place[:, :3, 3] = c
@@ -332,7 +359,7 @@ class Evaluator:
             self.warn("an open cylinder or cone is meshed closed (a mesh must be a solid)",
                       t.span)
         unit = m3d.Manifold.cylinder(1.0, float(u0[0]), float(u1[0]),
-                                     self.quality.circle(float(size.max())))
+                                     self.quality.for_node(t).circle(float(size.max())))
         place = np.broadcast_to(np.eye(4), (count, 4, 4)).copy()
         place[:, :3, :3] = _frames_to(axis / length[:, None]) * \
             np.stack([size, size, length], axis=1)[:, None, :]
@@ -577,6 +604,8 @@ def check_triangle_budget(objects, quality: Quality, max_triangles: int) -> None
 
 def estimated_triangles(n: ir.Node, q: Quality, defs: dict) -> float:
     """An upper estimate of the triangles meshing node `n` makes."""
+    q = q.for_node(n)
+
     def circle(r):
         return q.circle(float(np.max(np.abs(np.asarray(r, dtype=float)))))
     if isinstance(n, ir.CSG):

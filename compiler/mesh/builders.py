@@ -48,7 +48,8 @@ class Context:
     for kinds with child objects, `solid(child)` (the child as a Manifold, or None)."""
 
     def __init__(self, quality, warn, node, evaluator=None):
-        self.quality, self.warn, self.node = quality, warn, node
+        # the node's own segments, fa, fs (gencompile.tessellation) over `quality`
+        self.quality, self.warn, self.node = quality.for_node(node), warn, node
         self.evaluator = evaluator
 
     def solid(self, child):

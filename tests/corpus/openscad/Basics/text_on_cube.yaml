@@ -3,7 +3,8 @@
 # standing out of each side and a symbol cut into the top and the bottom. The font is
 # fontconfig's "Liberation Sans" (LiberationSans-Regular.ttf beside this file, under its
 # free licence); OpenSCAD's text(size = s) has an em of s/0.72. letter(l) takes a string,
-# which a template argument cannot be, so its six uses are written out. Written in
+# which a template argument cannot be, so its six uses are written out; each text has
+# its own segments: 16 ($fn = 16). Written in
 # OpenSCAD's z-up frame, then the matrix swapping y and z into gencompile's frame (the
 # STL writer swaps them back).
 params:
@@ -13,17 +14,17 @@ params:
   o: cube_size/2 - letter_height/2
 define:
   letter_C: {text: {text: C, font: LiberationSans-Regular.ttf, size: letter_size/0.72,
-                    depth: letter_height, halign: center, valign: center}}
+                    depth: letter_height, halign: center, valign: center}, segments: 16}
   letter_U: {text: {text: U, font: LiberationSans-Regular.ttf, size: letter_size/0.72,
-                    depth: letter_height, halign: center, valign: center}}
+                    depth: letter_height, halign: center, valign: center}, segments: 16}
   letter_B: {text: {text: B, font: LiberationSans-Regular.ttf, size: letter_size/0.72,
-                    depth: letter_height, halign: center, valign: center}}
+                    depth: letter_height, halign: center, valign: center}, segments: 16}
   letter_E: {text: {text: E, font: LiberationSans-Regular.ttf, size: letter_size/0.72,
-                    depth: letter_height, halign: center, valign: center}}
+                    depth: letter_height, halign: center, valign: center}, segments: 16}
   smiley: {text: {text: "\u263A", font: LiberationSans-Regular.ttf, size: letter_size/0.72,
-                  depth: letter_height, halign: center, valign: center}}
+                  depth: letter_height, halign: center, valign: center}, segments: 16}
   sun: {text: {text: "\u263C", font: LiberationSans-Regular.ttf, size: letter_size/0.72,
-               depth: letter_height, halign: center, valign: center}}
+               depth: letter_height, halign: center, valign: center}, segments: 16}
 objects:
   - difference:
       - union:
