@@ -38,14 +38,17 @@ SEGMENTS = 64
 SEGMENTS_FOR = {"Old/example004": 128, "Old/example006": 8, "Advanced/animation": 16,
                 # 41 spheres: OpenSCAD 2021's CGAL union takes minutes at 64; at 24 the
                 # spheres' difference is 0.38% of the volume
-                "Functions/functions": 24}
+                "Functions/functions": 24,
+                # a twisted extrude intersected with a revolve: OpenSCAD takes 23 s at 64,
+                # 3 s at 16 (volumes 0.1% apart there, 7e-5 at 64)
+                "Old/example009": 16}
 # OpenSCAD's spheres have no vertex at the poles, so the flat faces of a hull of spheres
 # lie (1 - cos(90/rings)) of a radius inside manifold3d's (0.9% of example006's volume at
 # 16 segments): such scenes are exported with OpenSCAD's sphere tessellation.
 OPTIONS_FOR = {"Old/example006": ["--openscad-spheres"],
                "Advanced/animation": ["--openscad-spheres"]}
 # What an original reads beside it: include files, meshes, images, fonts.
-DATA_FILES = (".inc", ".stl", ".png", ".ttf")
+DATA_FILES = (".inc", ".stl", ".png", ".ttf", ".dxf")
 
 
 def pairs(package: str, ext: str) -> list:

@@ -8,7 +8,7 @@ from .. import ir
 from .. import materials as lib
 from ..diagnostics import ExpandError, did_you_mean
 from ..expr import CONSTANTS, evaluate
-from ..values import Value
+from ..values import Value, lst
 from .values import Env, Scope
 
 
@@ -19,6 +19,9 @@ def plain(v: Value):
     if v.kind == "mapping":
         return {k: plain(i) for k, i in v.a.items()}
     return v.a.tolist()
+
+
+DXF_VALUES = ("dxf_dim", "dxf_cross")     # params read from a DXF drawing
 
 
 class SceneParts:
@@ -74,6 +77,8 @@ class SceneParts:
                     val = evaluate(text, names, None, functions=self.functions)
                 except Exception as e:  # an ExpressionError without a file position
                     raise ExpandError(f"--set {name}={text}: {getattr(e, 'message', e)}") from None
+            elif isinstance(v, dict) and len(v) == 1 and next(iter(v)) in DXF_VALUES:
+                val = self._dxf_value(v, path)
             elif isinstance(v, dict):   # {value, min, max, step}: the range is the preview's
                 if "min" in v and "max" in v and v["min"] >= v["max"]:
                     raise ExpandError(f"param '{name}': min must be less than max",
@@ -84,6 +89,37 @@ class SceneParts:
             names[name] = val
             out[name] = plain(val)
         return out
+
+    def _dxf_value(self, v, path) -> Value:
+        """A param read from a DXF drawing: {dxf_dim: {file, name, layer, origin, scale}}
+        (a number) or {dxf_cross: {file, layer, origin, scale}} (a list [x, y])."""
+        from .. import dxf
+        (what, a), = v.items()
+        here = path + (what,)
+        if not isinstance(a, dict) or "file" not in a:
+            raise ExpandError(f"{what} takes a mapping with a file", self.span(here))
+        sources = self.doc.sources
+        if sources is None:
+            raise ExpandError(f"'{a['file']}': a scene given as text cannot read files; load "
+                              "it from a file", self.span(here + ("file",)))
+        source = sources.file(str(a["file"]), relative_to=self.doc.file,
+                              span=self.span(here + ("file",)))
+        env = Env(Scope(dict(CONSTANTS)))
+        origin = (0.0, 0.0)
+        if "origin" in a:
+            origin = tuple(self.vector2(a["origin"], here + ("origin",), env).tolist())
+        scale = self.scalar(a["scale"], here + ("scale",), env) if "scale" in a else 1.0
+        layer = str(a["layer"]) if a.get("layer") is not None else None
+        try:
+            if what == "dxf_dim":
+                return Value(False, np.asarray(dxf.dimension(source, a.get("name"), layer,
+                                                             origin, scale)))
+            x, y = dxf.cross(source, layer, origin, scale)
+        except dxf.DxfError as e:
+            key = "name" if "dimension" in str(e) and "name" in a else \
+                "layer" if "layer" in str(e) and "layer" in a else "file"
+            raise ExpandError(str(e), self.span(here + (key,))) from None
+        return lst([Value(False, np.asarray(x)), Value(False, np.asarray(y))])
 
     def _settings(self, s, path, env) -> ir.Settings:
         out = ir.Settings()

@@ -94,3 +94,25 @@ register(Kind("slice", (
     Field("child", "child"),
 ), doc="A solid's section by the plane z = `height`, as a 2D region in x-y.",
    dimension=2))
+
+
+def _dxf(v, fail):
+    from ..dxf import DxfError, check
+    try:
+        check(v["file"], v["layer"], v["origin"], v["scale"], v["close"])
+    except DxfError as e:
+        fail(str(e), "layer" if v["layer"] and "layer" in str(e) else "file")
+
+
+register(Kind("dxf", (
+    Field("file", "file"),
+    Field("layer", "string", default=None),
+    Field("origin", "vector2", default=(0, 0), per_instance=False),
+    Field("scale", "number", default=1, positive="scale", per_instance=False),
+    Field("close", "bool", default=False),
+), doc="A layer of a DXF drawing as a 2D region (OpenSCAD's import() of a DXF file): its "
+       "lines, polylines, arcs, circles, ellipses and splines (all layers without `layer`), "
+       "each point p at (p - origin) * scale, curves sampled by the tessellation (segments, "
+       "fa, fs), chained into closed loops that fill even-odd. A loop left open is an error, "
+       "or with `close` closed by a line from its end to its start (as OpenSCAD does).",
+   check=_dxf, dimension=2))

@@ -102,6 +102,17 @@ def square(v, ctx: Context):
     return m3d.CrossSection.square(tuple(float(x) for x in v["size"]), bool(v["center"]))
 
 
+@builder("dxf")
+def dxf(v, ctx: Context):
+    from ..dxf import DxfError, loops
+    try:
+        contours = loops(v["file"], v["layer"], v["origin"], v["scale"], ctx.quality.circle,
+                         v["close"])
+    except DxfError as e:
+        ctx.fail(str(e))
+    return m3d.CrossSection([np.ascontiguousarray(c) for c in contours], m3d.FillRule.EvenOdd)
+
+
 @builder("offset")
 def offset(v, ctx: Context):
     cs = section(v["profile"], ctx)
@@ -291,6 +302,9 @@ def profile_vertices(n: ir.Node, quality) -> float:
         return 2 * profile_vertices(n.profile, quality) + _most_segments(quality)
     if name in ("projection", "slice"):
         return estimated_triangles(n.child, quality, {})
+    if name == "dxf":
+        from ..dxf import parsed
+        return len(parsed(n.file)[1]) * _most_segments(quality.for_node(n))
     return 4.0
 
 
