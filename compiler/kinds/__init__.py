@@ -189,7 +189,7 @@ def _node_class(kind: Kind, class_name: str, extra=()) -> type:
     return cls
 
 
-MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps", "data")
+MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps", "data", "surfaces")
 
 KINDS: dict = {}           # name -> Kind, in declaration order
 CLASSES: dict = {}         # IR class name -> class

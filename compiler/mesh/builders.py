@@ -20,7 +20,7 @@ except ImportError:  # only the mesh targets need it; gencompile.mesh reports it
     m3d = None
 
 BUILDERS: dict = {}
-FAMILIES = ("primitives", "ops", "implicit", "sweeps", "data")
+FAMILIES = ("primitives", "ops", "implicit", "sweeps", "data", "surfaces")
 _loaded: list = []
 
 
