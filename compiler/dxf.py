@@ -79,6 +79,7 @@ def _parse(source) -> tuple:
             _, kind, data = _entity(e)
             if kind is not None:
                 entities.append((layer, kind, data))
+    layers = sorted(set(layers) | {e[0] for e in entities} | {d[0] for d in dims})
     return layers, entities, dims
 
 

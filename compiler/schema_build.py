@@ -20,9 +20,12 @@ DOCUMENT = {'$schema': 'https://json-schema.org/draft/2020-12/schema',
  'type': 'object',
  'properties': {'params': {'type': 'object',
                            'additionalProperties': {'if': {'type': 'object'},
-                                                    'then': {'anyOf': [
-                                                        {'$ref': '#/$defs/param_control'},
-                                                        {'$ref': '#/$defs/dxf_value'}]},
+                                                    'then': {
+                                                        'if': {'anyOf': [
+                                                            {'required': ['dxf_dim']},
+                                                            {'required': ['dxf_cross']}]},
+                                                        'then': {'$ref': '#/$defs/dxf_value'},
+                                                        'else': {'$ref': '#/$defs/param_control'}},
                                                     'else': {'$ref': '#/$defs/data'}},
                            'propertyNames': {'pattern': '^[A-Za-z_][A-Za-z0-9_]*$',
                                              'maxLength': 200},

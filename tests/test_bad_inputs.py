@@ -41,13 +41,17 @@ print(json.dumps({"code": os.waitstatus_to_exitcode(status), "wall": time.perf_c
 def test_bad_scene(name, tmp_path):
     scene = tmp_path / f"{name}.yaml"
     shutil.copyfile(os.path.join(BAD, f"{name}.yaml"), scene)
+    data = [p for p in glob.glob(os.path.join(BAD, f"{name}.*")) if not p.endswith(".yaml")]
+    for path in data:             # the files the case reads (make_corpus.DATA)
+        shutil.copy(path, tmp_path)
     r = subprocess.run([sys.executable, "-c", _MEASURE, str(scene), "-o", str(tmp_path / "out.pov")],
                        capture_output=True, text=True, timeout=60, cwd=tmp_path)
     m = json.loads(r.stdout)
     assert m["code"] == 2, m["stderr"]
     assert m["stderr"].splitlines()[0] == f"{scene}:{EXPECTED[name]}", m["stderr"]
     assert "Traceback" not in m["stderr"]
-    assert os.listdir(tmp_path) == [scene.name]      # no output, no temporary file
+    assert sorted(os.listdir(tmp_path)) == sorted(   # no output, no temporary file
+        [scene.name] + [os.path.basename(p) for p in data])
     assert m["cpu"] < 2.0, f"took {m['cpu']:.2f} s of CPU time"
     assert m["wall"] < 30.0, f"took {m['wall']:.2f} s (a hang?)"
     assert m["rss_mib"] < 512, f"peak memory {m['rss_mib']:.0f} MiB"

@@ -341,6 +341,33 @@ CASES = {
     "height_field_function_vector": obj("  - height_field: {function: '[x, 0, z]'}\n"),
     "height_field_function_unknown_name": obj("  - height_field: {function: 'x*y + w'}\n"),
     "height_field_not_png": obj("  - height_field: {file: height_field_not_png.yaml}\n"),
+    # --- per-object tessellation, DXF drawings, OpenSCAD's surface
+    "segments_not_whole": obj("  - sphere: {radius: 1}\n    segments: 2.5\n"),
+    "fa_zero": obj("  - union:\n      - sphere: {radius: 1}\n    fa: 0\n"),
+    "fs_negative": obj("  - cylinder: {base: 0, cap: [0, 1, 0], radius: 1}\n    fs: -1\n"),
+    "dxf_layer_missing": obj("  - linear_extrude:\n      height: 1\n"
+                             "      profile: {dxf: {file: dxf_layer_missing.dxf, layer: cat}}\n"),
+    "dxf_open_loop": obj("  - linear_extrude:\n      height: 1\n"
+                         "      profile: {dxf: {file: dxf_open_loop.dxf, layer: cut}}\n"),
+    "dxf_not_a_dxf": obj("  - linear_extrude:\n      height: 1\n"
+                         "      profile: {dxf: {file: dxf_not_a_dxf.yaml}}\n"),
+    "dxf_dim_unknown": "params:\n  w: {dxf_dim: {file: dxf_dim_unknown.dxf, name: width}}\n"
+                       "objects: []\n",
+    "dxf_as_a_solid": obj("  - dxf: {file: dxf_as_a_solid.dxf}\n"),
+    "surface_not_numbers": obj("  - surface: {file: surface_not_numbers.yaml}\n"),
+    "surface_one_row": obj("  - surface: {file: surface_one_row.dat}\n"),
+}
+
+# Files the cases above read, beside them (tests/test_bad_inputs.py copies `<case>.*`).
+_OPEN_LINES = ("  0\nSECTION\n  2\nENTITIES\n"
+               "  0\nLINE\n  8\ncut\n 10\n0\n 20\n0\n 11\n1\n 21\n0\n"
+               "  0\nLINE\n  8\ncut\n 10\n1\n 20\n0\n 11\n1\n 21\n1\n  0\nENDSEC\n  0\nEOF\n")
+DATA = {
+    "dxf_layer_missing.dxf": _OPEN_LINES,
+    "dxf_open_loop.dxf": _OPEN_LINES,
+    "dxf_dim_unknown.dxf": _OPEN_LINES,
+    "dxf_as_a_solid.dxf": _OPEN_LINES,
+    "surface_one_row.dat": "# one row of heights\n1 2 3 4\n",
 }
 
 
@@ -352,6 +379,9 @@ def main():
         data = text if isinstance(text, bytes) else text.encode()
         with open(os.path.join(HERE, name + ".yaml"), "wb") as f:
             f.write(data)
+    for name, text in DATA.items():
+        with open(os.path.join(HERE, name), "w", encoding="utf-8") as f:
+            f.write(text)
     if record:
         root = os.path.dirname(os.path.dirname(HERE))
         for name in CASES:
