@@ -7,7 +7,7 @@ one layer (all layers when none is named), block references (INSERT) expanded, e
 point p taken as (p - origin) * scale. Curves are sampled at the tessellation of the
 object (segments, fa, fs) as OpenSCAD samples them at $fn, $fa, $fs: a circle of radius r
 in `segments(r)` pieces from angle 0, an arc in ceil(segments(r) * angle / 360) pieces.
-Ends closer than 0.001 are one point (OpenSCAD's grid); the pieces are chained into
+Points are snapped to a 0.001 grid, ends in neighbouring cells joined (OpenSCAD's grid); the pieces are chained into
 closed loops, which fill even-odd; a loop left open is an error, unless `close` asks for
 OpenSCAD's way (it joins an open path's last point to its first).
 """
@@ -228,19 +228,25 @@ def _chained(pieces, where, close) -> list:
     """Pieces joined end to end into closed loops (ends within GRID are one point); an
     open path is an error, or with `close` joined from its last point to its first."""
     points: list = []
-    cells: dict = {}
+    cells: dict = {}        # grid cell -> point index
 
     def index(p) -> int:
+        """OpenSCAD's Grid2d.align: the point snapped to the 0.001 grid, or to the
+        nearest cell around it that holds a point already."""
         kx, ky = round(p[0] / GRID), round(p[1] / GRID)
-        for dx in (-1, 0, 1):
-            for dy in (-1, 0, 1):
-                for k in cells.get((kx + dx, ky + dy), ()):
-                    q = points[k]
-                    if abs(q[0] - p[0]) <= GRID and abs(q[1] - p[1]) <= GRID:
-                        return k
-        points.append(p)
-        cells.setdefault((kx, ky), []).append(len(points) - 1)
-        return len(points) - 1
+        if (kx, ky) not in cells:
+            best = 10
+            for jx in (kx - 1, kx, kx + 1):
+                for jy in (ky - 1, ky, ky + 1):
+                    d = abs(kx - jx) + abs(ky - jy)
+                    if (jx, jy) in cells and d < best:
+                        best, near = d, (jx, jy)
+            if best < 10:
+                kx, ky = near
+        if (kx, ky) not in cells:
+            cells[(kx, ky)] = len(points)
+            points.append((kx * GRID, ky * GRID))
+        return cells[(kx, ky)]
 
     edges = []
     for a, b in pieces:
