@@ -190,8 +190,8 @@ OPENSCAD_FEATURES = [
     # the scan blanks strings, so it cannot tell an STL from a DXF by its name: an import
     # counts as an STL/OBJ/3MF one, and REVIEW adds the DXF ones
     Feature("import (STL/OBJ/3MF)", None, _call("import")),
-    Feature("import (DXF/SVG/OFF)", "11.3", _call("dxf_dim", "dxf_cross")),
-    Feature("surface (height field)", "11.3", _call("surface")),
+    Feature("import (DXF), dxf_dim, dxf_cross", None, _call("dxf_dim", "dxf_cross")),
+    Feature("surface (height field)", None, _call("surface")),
     Feature("polyhedron", None, _call("polyhedron")),
     Feature("linear_extrude", None, _call("linear_extrude")),
     Feature("rotate_extrude", None, _call("rotate_extrude")),
@@ -212,7 +212,7 @@ OPENSCAD_FEATURES = [
             r"\b(?!(?:translate|rotate|scale|mirror|cube|multmatrix|color|resize)\b)[A-Za-z_]\w*\s*\[|"
             r"=\s*\[\s*\["),
     Feature("is_list/is_num/... type tests", "12.9", r"\bis_(?:list|num|string|undef|bool)\s*\("),
-    Feature("per-object $fn/$fa/$fs", "11", r"\(\s*[^;]*\$f[nas]\s*="),
+    Feature("per-object $fn/$fa/$fs", None, r"\(\s*[^;]*\$f[nas]\s*="),
     Feature("intersection_for", "12", _call("intersection_for")),
 ]
 
@@ -387,9 +387,9 @@ REVIEW: dict = {
         "axis) with axis vectors"},
     "openscad/Old/example003.scad": {"note": "a union of centred cubes minus three bars"},
     "openscad/Old/example004.scad": {"note": "a cube minus a sphere"},
-    "openscad/Old/example007.scad": {"add": {"import (DXF/SVG/OFF)": "11.3"},
+    "openscad/Old/example007.scad": {"add": {"import (DXF), dxf_dim, dxf_cross": None},
                                      "drop": ["import (STL/OBJ/3MF)"],
-                                     "note": "DXF import with dxf_dim, extrusions"},
+                                     "note": "DXF import of three layers (one an open path OpenSCAD closes), a rotate_extrude at its own $fn/$fa/$fs, extrusions"},
     "openscad/Old/example009.scad": {"note": "DXF import, dxf_dim/dxf_cross, twisted "
         "linear_extrude"},
     "openscad/Old/example011.scad": {"drop": ["lists: indexing, list literals"],
