@@ -47,9 +47,9 @@ def _png(source, invert: bool) -> np.ndarray:
             if im.width * im.height > MAX_SAMPLES:
                 raise SurfaceError(f"{source.name} has {im.width}x{im.height} pixels, more "
                                    f"than a surface takes ({MAX_SAMPLES})")
-            if im.mode in ("I;16", "I;16B", "I;16L", "I"):   # 16 bits: their high bytes
-                a = np.asarray(im, dtype=np.float64) / 257.0
-                rgb = np.repeat(np.floor(a + 0.5)[..., None], 3, axis=-1)
+            if im.mode in ("I;16", "I;16B", "I;16L", "I"):   # 16 bits: the high byte,
+                a = np.asarray(im).astype(np.int64) >> 8      # as lodepng converts them
+                rgb = np.repeat(a[..., None].astype(np.float64), 3, axis=-1)
             else:
                 rgb = np.asarray(im.convert("RGB"), dtype=np.float64)
     except SurfaceError:

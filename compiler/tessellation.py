@@ -93,17 +93,3 @@ def resolved(scene: ir.Scene) -> ir.Scene:
             definition(d, None)
     return replace(scene, objects=objects, definitions=used)
 
-
-def any_set(scene: ir.Scene) -> bool:
-    """Whether some node of the scene sets a tessellation option."""
-    def walk(n) -> bool:
-        if n.tessellation is not None:
-            return True
-        for f in fields(n):
-            v = getattr(n, f.name)
-            if isinstance(v, ir.Node) and f.name != "span" and walk(v):
-                return True
-            if isinstance(v, list) and v and isinstance(v[0], ir.Node) and any(map(walk, v)):
-                return True
-        return False
-    return any(map(walk, scene.objects)) or any(walk(d.body) for d in scene.definitions)

@@ -77,8 +77,9 @@ def leaves(nodes) -> list:
             fields = tuple((name, _round(_at(value, k, SCALAR_FIELDS.get(name, 1))))
                            for name, value in sorted(vars(n).items()) if name not in
                            ("span", "material", "transforms", "name", "hollow", "no_shadow",
-                            "clipped_by", "bounded_by", "photons"))
-            out.append((type(n).__name__, fields, _round(world), _material(own, k), flags, chain))
+                            "clipped_by", "bounded_by", "photons", "tessellation"))
+            out.append((type(n).__name__, fields, _round(world), _material(own, k), flags, chain,
+                        n.tessellation))
 
     for n in nodes:
         walk(n, np.eye(4), None, (False, False), (), None)

@@ -257,14 +257,19 @@ def _image(path):
 
 @needs_openscad
 def test_a_colour_png_surface_is_openscads_solid(tmp_path):
+    from PIL import Image
     _image(tmp_path / "s.png")
+    grey16 = (np.arange(12).reshape(3, 4) * 5000 + 77).astype(np.uint16)
+    Image.fromarray(grey16).save(tmp_path / "g.png")       # 16 bits: lodepng's high byte
     (tmp_path / "s.scad").write_text('surface("s.png", center = true);\n'
-                                     'translate([10, 0, 0]) surface("s.png");\n')
+                                     'translate([10, 0, 0]) surface("s.png");\n'
+                                     'translate([0, 10, 0]) surface("g.png");\n')
     subprocess.run(["openscad", "-o", str(tmp_path / "ref.stl"), "s.scad"], cwd=tmp_path,
                    check=True, capture_output=True, timeout=300)
     theirs = trimesh.load(str(tmp_path / "ref.stl"))
     doc = scene_file(tmp_path, "objects:\n  - union:\n      - surface: {file: s.png, center: true}\n"
-                               "      - surface: {file: s.png}\n        translate: [10, 0, 0]\n")
+                               "      - surface: {file: s.png}\n        translate: [10, 0, 0]\n"
+                               "      - surface: {file: g.png}\n        translate: [0, 10, 0]\n")
     (ours,) = solids(doc)
     assert ours.volume() == pytest.approx(theirs.volume, rel=1e-6)
     assert np.allclose(np.asarray(ours.bounding_box()).reshape(2, 3), theirs.bounds, atol=1e-4)
