@@ -24,7 +24,12 @@ _PARSED: dict = {}   # sha256 -> (layer names, [(layer, entity kind, data)], [di
 
 
 class DxfError(ValueError):
-    """What is wrong with a DXF file or the part of it asked for (a message for the user)."""
+    """What is wrong with a DXF file or the part of it asked for (a message for the user);
+    `field`: the argument it is about (file, layer or name)."""
+
+    def __init__(self, message: str, field: str = "file"):
+        super().__init__(message)
+        self.field = field
 
 
 def parsed(source) -> tuple:
@@ -129,7 +134,7 @@ def _in_layer(layer: str, entity_layer: str) -> bool:
 def _check_layer(source, layers, layer):
     if layer not in (None, "") and layer not in layers:
         raise DxfError(f"{source.name} has no layer {layer!r} (its layers: "
-                       f"{', '.join(repr(n) for n in layers)})")
+                       f"{', '.join(repr(n) for n in layers)})", "layer")
 
 
 # ---------------------------------------------------------------- profiles
@@ -154,8 +159,8 @@ def loops(source, layer, origin, scale, segments, close=False) -> list:
             pieces.append((at(a), at(b)))
     where = f"layer {layer!r} of {source.name}" if layer else source.name
     if not pieces:
-        raise DxfError(f"{where} has no lines, arcs or curves")
-    return _chained(pieces, where, close)
+        raise DxfError(f"{where} has no lines, arcs or curves", "layer" if layer else "file")
+    return _chained(pieces, where, close, "layer" if layer else "file")
 
 
 def _pieces(kind, data, segments):
@@ -224,7 +229,7 @@ def _bulge(a, b, bulge, segments):
     yield from zip(pts, pts[1:])
 
 
-def _chained(pieces, where, close) -> list:
+def _chained(pieces, where, close, field) -> list:
     """Pieces joined end to end into closed loops (ends within GRID are one point); an
     open path is an error, or with `close` joined from its last point to its first."""
     points: list = []
@@ -280,7 +285,7 @@ def _chained(pieces, where, close) -> list:
                 raise DxfError(f"{where} has a loop left open (a line ends at ({x:.6g}, "
                                f"{y:.6g}) without another starting there); a profile's "
                                "outlines must be closed, or closed by `close: true` as "
-                               "OpenSCAD does")
+                               "OpenSCAD does", field)
             if len(path) >= 3:            # OpenSCAD joins its ends
                 out.append(np.array([points[i] for i in path], dtype=float))
     for start in range(len(edges)):
@@ -289,7 +294,7 @@ def _chained(pieces, where, close) -> list:
             if len(path) >= 4:
                 out.append(np.array([points[i] for i in path[:-1]], dtype=float))
     if not out:
-        raise DxfError(f"{where} has no closed outline with an area")
+        raise DxfError(f"{where} has no closed outline with an area", field)
     return out
 
 
@@ -329,9 +334,10 @@ def dimension(source, name, layer=None, origin=(0, 0), scale=1.0) -> float:
         if t == 6:        # ordinate
             return float(c(13)[0] if dimtype & 64 else c(13)[1])
         raise DxfError(f"the dimension {dim_name!r} of {source.name} is of a type "
-                       "gencompile cannot read (3-point angular)")
+                       "gencompile cannot read (3-point angular)", "name")
     what = f"dimension called {name!r}" if name else "dimension"
-    raise DxfError(f"{source.name} has no {what}" + (f" in layer {layer!r}" if layer else ""))
+    raise DxfError(f"{source.name} has no {what}" + (f" in layer {layer!r}" if layer else ""),
+                   "name" if name else "layer" if layer else "file")
 
 
 def cross(source, layer=None, origin=(0, 0), scale=1.0) -> tuple:
@@ -343,10 +349,11 @@ def cross(source, layer=None, origin=(0, 0), scale=1.0) -> tuple:
              if kind == "line" and _in_layer(layer, ent_layer)]
     where = f"layer {layer!r} of {source.name}" if layer else source.name
     if len(lines) < 2:
-        raise DxfError(f"{where} has fewer than two lines to cross")
+        raise DxfError(f"{where} has fewer than two lines to cross", "layer" if layer else "file")
     (p1, p2), (p3, p4) = [(ln - o) * s for ln in lines[:2]]
     den = (p4[1] - p3[1]) * (p2[0] - p1[0]) - (p4[0] - p3[0]) * (p2[1] - p1[1])
     if den == 0:
-        raise DxfError(f"the two lines of {where} are parallel: they do not cross")
+        raise DxfError(f"the two lines of {where} are parallel: they do not cross",
+                       "layer" if layer else "file")
     ua = ((p4[0] - p3[0]) * (p1[1] - p3[1]) - (p4[1] - p3[1]) * (p1[0] - p3[0])) / den
     return (float(p1[0] + ua * (p2[0] - p1[0])), float(p1[1] + ua * (p2[1] - p1[1])))

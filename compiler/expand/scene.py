@@ -116,9 +116,8 @@ class SceneParts:
                                                              origin, scale)))
             x, y = dxf.cross(source, layer, origin, scale)
         except dxf.DxfError as e:
-            key = "name" if "dimension" in str(e) and "name" in a else \
-                "layer" if "layer" in str(e) and "layer" in a else "file"
-            raise ExpandError(str(e), self.span(here + (key,))) from None
+            raise ExpandError(str(e), self.span(here + (e.field if e.field in a else "file",))) \
+                from None
         return lst([Value(False, np.asarray(x)), Value(False, np.asarray(y))])
 
     def _settings(self, s, path, env) -> ir.Settings:

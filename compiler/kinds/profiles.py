@@ -101,7 +101,7 @@ def _dxf(v, fail):
     try:
         check(v["file"], v["layer"], v["origin"], v["scale"], v["close"])
     except DxfError as e:
-        fail(str(e), "layer" if v["layer"] and "layer" in str(e) else "file")
+        fail(str(e), e.field)
 
 
 register(Kind("dxf", (
