@@ -200,7 +200,7 @@ def _node_class(kind: Kind, class_name: str, extra=()) -> type:
 
 
 MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps", "data", "quadrics",
-           "meshes", "fractals")
+           "meshes", "fractals", "surfaces")
 
 KINDS: dict = {}           # name -> Kind, in declaration order
 CLASSES: dict = {}         # IR class name -> class
