@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import os
 
-from gencompile import fonts, heightfields
 from gencompile.kinds.data import POVRAY_FONTS
 
 
@@ -40,6 +39,8 @@ class DataShapes:
         """POV-Ray's text (em 1, baseline y = 0, z from 0 to its thickness), scaled by
         `size` and moved to its alignment; with a spacing other than 1 each glyph is its
         own text object at the place gencompile's layout gives it."""
+        from gencompile import fonts     # fontTools: only scenes with text import it
+
         font = fonts.font_of(n.font)
         size, spacing = float(n.size), float(n.spacing)
         dx, dy = fonts.offset(font, n.text, spacing, n.halign, n.valign)
@@ -75,6 +76,8 @@ class DataShapes:
     def node_height_field(self, n, depth, parent, head):
         """POV-Ray's height_field from the PNG; from a function, the solid as a mesh2
         (the expression language is not SDL's function syntax)."""
+        from gencompile import heightfields
+
         if n.file is not None:
             heightfields.image_heights(n.file, n.span)      # its errors now, not POV-Ray's
             self._open("height_field", head, depth)

@@ -8,7 +8,6 @@ import argparse
 import math
 import os
 import sys
-import traceback
 
 from . import __version__
 from .diagnostics import GenCompileError, source_of
@@ -406,6 +405,8 @@ def main(argv=None) -> None:
     except Exception:  # a bug in gencompile, not the user's fault
         print("gencompile: internal error: this is a bug in gencompile, please report it "
               "with the scene and the traceback below", file=sys.stderr)
+        import traceback
+
         traceback.print_exc()
         code = 1
     sys.exit(code)

@@ -9,7 +9,6 @@ printed like a compiler diagnostic::
 """
 from __future__ import annotations
 
-import difflib
 from dataclasses import dataclass
 
 
@@ -40,6 +39,8 @@ def format_path(path) -> str:
 
 def did_you_mean(name: str, candidates) -> str:
     """A ' (did you mean 'x'?)' suffix, or '' when nothing is close."""
+    import difflib    # only a scene with a problem needs it
+
     close = difflib.get_close_matches(str(name), sorted(set(map(str, candidates))), n=1, cutoff=0.5)
     return f" (did you mean '{close[0]}'?)" if close else ""
 

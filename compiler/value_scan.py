@@ -17,8 +17,6 @@ over the byte limit, before its contents are checked.
 """
 from __future__ import annotations
 
-import numpy as np
-
 _CHUNK = 4 << 20          # bytes scanned at a time (the scan stops at the limit)
 _MAX_SHAPES = 20_000      # distinct (state, line shape) pairs before giving up
 _MAX_DEPTH = 90           # block or flow nesting (the loader refuses 200 together)
@@ -79,6 +77,8 @@ def _classes(chunk: bytes) -> bytes:
 
 def _shapes(classes: bytes) -> bytes:
     """The classes with each run of scalar characters shortened to one `x`."""
+    import numpy as np    # only files big enough to pass --max-values get here
+
     cls = np.frombuffer(classes, np.uint8)
     isx = cls == _X
     keep = np.ones(len(cls), bool)
