@@ -8,7 +8,8 @@ gencompile translation): OpenSCAD 2021 exports it to STL at `$fn = N`, gencompil
 CPU seconds (user + system of the process: the fairer figure on a shared machine), the
 best of --repeat runs (OpenSCAD's once, it is the slow one); the ratios are gencompile's
 over OpenSCAD's (goal: <= 0.1, i.e. 10x faster), with the two volumes (goal: within
-0.5%).
+0.5%). gencompile runs with its bytecode cached, as an installed package's is
+(frontend.cached_bytecode).
 
 Rows without an OpenSCAD original compare the volume with an exact value instead, and
 give the time alone (an isosurface: under 2 s at 1% error); a row with neither gives
@@ -27,6 +28,7 @@ import tempfile
 import time
 from typing import NamedTuple
 
+from frontend import cached_bytecode
 from mesh import GENCOMPILE, ROOT, volume_of
 
 CORPUS = "tests/corpus/openscad"
@@ -70,12 +72,13 @@ ROWS = [
 ]
 
 
-def timed(cmd, repeat: int) -> tuple:
+def timed(cmd, repeat: int, env=None) -> tuple:
     """(best wall seconds, best CPU seconds) of `repeat` runs of cmd in the repository."""
     wall, cpu = float("inf"), float("inf")
     for _ in range(repeat):
         t0 = time.perf_counter()
-        p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                             env=env)
         err = p.stderr.read()
         _, status, usage = os.wait4(p.pid, 0)
         if os.waitstatus_to_exitcode(status) != 0:
@@ -91,6 +94,7 @@ def main(repeat: int = 3) -> None:
         print("   (OpenSCAD not installed: `make test-tools` installs it)")
         return
     tmp = tempfile.mkdtemp(prefix="gencompile-breadth-")
+    env = cached_bytecode(tmp)
     print(f"   {'what':56s} {'N':>4s} {'gencompile':>15s} {'OpenSCAD':>15s} "
           f"{'ratio':>11s} {'volume diff':>11s}")
     print(f"   {'':56s} {'':4s} {'wall / CPU s':>15s} {'wall / CPU s':>15s} {'wall / CPU':>11s}")
@@ -98,7 +102,7 @@ def main(repeat: int = 3) -> None:
         theirs, ours = os.path.join(tmp, "theirs.stl"), os.path.join(tmp, "ours.stl")
         n = row.segments
         g, gc = timed([GENCOMPILE, row.yaml, "-t", "stl", "--segments", str(n), *row.options,
-                       "-o", ours], repeat)
+                       "-o", ours], repeat, env)
         vg = volume_of(ours)
         if row.scad is None and row.exact_volume is None:    # a time alone
             print(f"   {row.label:56s} {n:4d} {g:7.2f} /{gc:6.2f}")

@@ -9,7 +9,10 @@ gencompile writes for them, in the same run.
    <= 2x POV-Ray's parse of the SDL).
 3. The first diagnostic of a 50,000-object file whose last object has an unknown key
    (goal: < 2 s).
-4. Start-up: fig03 (one sphere), process start to SDL written (goal: <= 0.15 s).
+4. Start-up: fig03 (one sphere), process start to SDL written (goal: <= 0.15 s), with
+   gencompile's bytecode cached as an installed package's is (see `cached_bytecode`);
+   where PYTHONDONTWRITEBYTECODE is set, also as it runs here, compiling every module
+   of gencompile on every start.
 5. Time to refusal of a file over `--max-values` (4,000,000 by default): a 22 MB file
    of literal spheres just over it, and a 40 MB one far over it (goal: < 0.5 s each;
    the loader's scan finds the value that crosses the limit without parsing).
@@ -26,6 +29,7 @@ from __future__ import annotations
 
 import os
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -60,17 +64,33 @@ def write_cloud(path: str, n: int) -> None:
             f.write(f"  - sphere: {{radius: 0.05, center: [{x:.3f}, {y:.3f}, {z:.3f}]}}\n")
 
 
-def measured(cmd, expect=0, cwd=ROOT, merge=False):
+def cached_bytecode(tmp: str) -> dict:
+    """The environment of a gencompile whose bytecode is cached, as an installed package's
+    is (pip writes it at install time). With PYTHONDONTWRITEBYTECODE set (this machine
+    sets it) an editable install compiles each of its modules on every start; here its
+    bytecode is written once, under `tmp`, before anything is timed."""
+    env = dict(os.environ)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    env["PYTHONPYCACHEPREFIX"] = os.path.join(tmp, "pycache")
+    subprocess.run([sys.executable, "-m", "compileall", "-q", os.path.join(ROOT, "compiler"),
+                    os.path.join(ROOT, "backends"), os.path.join(ROOT, "schemas")],
+                   env=env, check=True, stdout=subprocess.DEVNULL)
+    return env
+
+
+def measured(cmd, expect=0, cwd=ROOT, merge=False, env=None):
     """(wall s, peak RSS MiB, stderr, CPU s) of one child process, checking its exit code.
 
     With `merge`, the text returned is stdout and stderr together.
     """
     t0 = time.perf_counter()
     if merge:
-        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                             env=env)
         err = p.stdout.read()
     else:
-        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                             env=env)
         err = p.stderr.read()
     _, status, usage = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
@@ -139,12 +159,7 @@ def main(repeat: int = 3, big: int = 1_000_000) -> None:
     print(f"   50,000 objects, an unknown key in the last: first diagnostic after {wall:5.2f} s "
           f"[{cpu:5.2f}], {rss:4.0f} MiB (goal < 2 s)\n     {first}")
 
-    fig03 = os.path.join(ROOT, "examples", "thesis", "fig03.yaml")
-    wall, rss, _, cpu = best([GENCOMPILE, fig03, "-o", os.path.join(tmp, "fig03.pov")],
-                             max(repeat, 5))
-    print(f"   fig03 start-up, process start to SDL written: {wall:5.3f} s [{cpu:5.3f}], "
-          f"{rss:4.0f} MiB (goal <= 0.15 s)")
-
+    start_up(tmp, max(3 * repeat, 9))
 
     for n, label in ((236_000, "just over"), (430_000, "far over")):
         over = os.path.join(tmp, f"over_{n}.yaml")
@@ -157,6 +172,26 @@ def main(repeat: int = 3, big: int = 1_000_000) -> None:
         where = err.splitlines()[0].split(": error")[0].rsplit("/", 1)[-1]
         print(f"   {size:.0f} MB file {label} the value limit: refused after {wall:5.2f} s "
               f"[{cpu:5.2f}], {rss:4.0f} MiB, at {where} (goal < 0.5 s)")
+
+
+def start_up(tmp: str, repeat: int) -> None:
+    """fig03, process start to SDL written: min and median of `repeat` runs of each way,
+    interleaved (the machine is shared: the minimum is the figure, the median its noise)."""
+    fig03 = os.path.join(ROOT, "examples", "thesis", "fig03.yaml")
+    cmd = [GENCOMPILE, fig03, "-o", os.path.join(tmp, "fig03.pov")]
+    ways = {"bytecode cached (as installed)": cached_bytecode(tmp)}
+    if os.environ.get("PYTHONDONTWRITEBYTECODE"):
+        ways["compiling its modules on each start (PYTHONDONTWRITEBYTECODE)"] = None
+    runs = {way: [] for way in ways}
+    for _ in range(repeat):
+        for way, env in ways.items():
+            runs[way].append(measured(cmd, env=env))
+    for way, rs in runs.items():
+        walls, cpus = [r[0] for r in rs], [r[3] for r in rs]
+        print(f"   fig03 start-up, process start to SDL written, {way}: {min(walls):5.3f} s "
+              f"[{min(cpus):5.3f}], median {statistics.median(walls):5.3f} s "
+              f"[{statistics.median(cpus):5.3f}], {max(r[1] for r in rs):4.0f} MiB "
+              f"(goal <= 0.15 s)")
 
 
 if __name__ == "__main__":

@@ -11,9 +11,10 @@ reference validator decides, so the diagnostics are the same as without it.
 from __future__ import annotations
 
 import json
+import os
 from functools import lru_cache
-from importlib import resources
 
+from . import schemas
 from .diagnostics import SchemaError, did_you_mean, format_path
 from .loader import Document
 
@@ -21,8 +22,10 @@ from .loader import Document
 @lru_cache(maxsize=1)
 def scene_schema() -> dict:
     """The scene language's JSON Schema (draft 2020-12), as a dict."""
-    text = resources.files("gencompile.schemas").joinpath("scene.schema.json").read_text("utf-8")
-    return json.loads(text)
+    # a plain read: importlib.resources costs more to import than the whole read
+    with open(os.path.join(os.path.dirname(schemas.__file__), "scene.schema.json"),
+              encoding="utf-8") as f:
+        return json.loads(f.read())
 
 
 def schema_text() -> str:
