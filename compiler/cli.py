@@ -391,6 +391,9 @@ def run(argv) -> int:
 def main(argv=None) -> None:
     """Entry point of the `gencompile` command."""
     argv = sys.argv[1:] if argv is None else argv
+    # Before numpy loads: OpenBLAS's thread pool, started with it, spins for a while on
+    # another core; that costs a short run more than its matrices (4x4, 3x3) ever gain.
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     try:
         code = run(argv)
     except GenCompileError as e:
