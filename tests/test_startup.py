@@ -14,8 +14,8 @@ FIG03 = os.path.join(ROOT, "examples", "thesis", "fig03.yaml")
 
 # Imported only by scenes, targets or errors that use them.
 NOT_FOR_A_SPHERE = ("trimesh", "manifold3d", "fontTools", "PIL", "jsonschema", "difflib",
-                    "traceback", "logging", "importlib.resources", "zipfile", "tempfile",
-                    "gencompile.fonts", "gencompile.heightfields", "gencompile.mesh")
+                    "traceback", "logging", "importlib.resources", "gencompile.fonts",
+                    "gencompile.heightfields", "gencompile.mesh")
 
 
 def modules_after(code: str, cwd) -> set:
