@@ -389,7 +389,7 @@ def _rows(fmt: str, table) -> str:
 # What this backend writes natively (gencompile.lowering makes the rest mesh2): every
 # kind with a node_<kind> handler, every camera and environment.
 SUPPORTS = {"literal_runs": True, "kinds": tuple(k.name for k in kinds.KINDS.values()
-                           if hasattr(PovGenerator, "node_" + k.node.__name__.lower())),
+                           if hasattr(PovGenerator, "node_" + k.class_name.lower())),
             "native_if": NATIVE_IF}
 
 

@@ -193,9 +193,9 @@ class Interior:
 
 
 # Node (span, material, transforms, flags) is in .nodes; each kind's class (Sphere, Box,
-# ..., CSG) is made from its declaration in .kinds and exported here under its name.
+# ..., CSG) is made from its declaration in .kinds at its first use, and found here under
+# its name (see __getattr__).
 Node = _Node
-globals().update(_kinds.CLASSES)
 
 
 @dataclass(eq=False)
@@ -238,8 +238,22 @@ class TriangleMesh(Node):
     source: str = ""
 
 
-# The kinds without children: one leaf of a CSG tree each.
-PRIMITIVES = tuple(k.node for k in _kinds.KINDS.values() if not k.family)
+
+def __getattr__(name: str):
+    """A kind's IR class (made at its first use), or PRIMITIVES: the classes of the kinds
+    without children, one leaf of a CSG tree each."""
+    if name in _kinds.CLASS_KINDS:
+        value = _kinds.node_class(name)
+    elif name == "PRIMITIVES":
+        value = tuple(k.node for k in _kinds.KINDS.values() if not k.family)
+    else:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_kinds.CLASS_KINDS) | {"PRIMITIVES"})
 
 
 # ---------------------------------------------------------------- the scene

@@ -150,16 +150,17 @@ def _largest(value) -> float:
     return float(np.max(np.abs(value))) if value.size else 0.0
 
 
-_NUMBERS = {ir.Sphere: ("center", "radius"), ir.Box: ("corner1", "corner2"),
-            ir.Cylinder: ("base", "cap", "radius"),
-            ir.Cone: ("base", "cap", "base_radius", "cap_radius"),
-            ir.Torus: ("major", "minor"), ir.Plane: ("distance",)}
+# by IR class name: the kinds' classes are made at their first use
+_NUMBERS = {"Sphere": ("center", "radius"), "Box": ("corner1", "corner2"),
+            "Cylinder": ("base", "cap", "radius"),
+            "Cone": ("base", "cap", "base_radius", "cap_radius"),
+            "Torus": ("major", "minor"), "Plane": ("distance",)}
 
 
 def _log_extent(node) -> float:
     """log of the largest magnitude among a primitive's own numbers (centre, radius,
     corners ...): a bound on its coordinates before its transforms."""
-    fields = _NUMBERS.get(type(node))
+    fields = _NUMBERS.get(type(node).__name__)
     if fields is not None:
         return _log(max([_largest(np.asarray(getattr(node, f))) for f in fields]))
     largest = 0.0

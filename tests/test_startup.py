@@ -38,6 +38,19 @@ def test_a_sphere_to_sdl_imports_no_mesh_font_or_error_libraries(tmp_path):
     assert sorted(loaded & set(NOT_FOR_A_SPHERE)) == []
 
 
+def test_a_sphere_makes_only_the_ir_classes_it_uses(tmp_path):
+    """A kind's IR class (a dataclass: costly to make) is made at its first use."""
+    code = ("from gencompile.cli import run\n"
+            f"assert run([{FIG03!r}, '-o', 'fig03.pov']) == 0\n"
+            "from gencompile import ir, kinds\n"
+            "print(sorted(kinds.CLASSES))\n"
+            "assert ir.Torus is kinds.get('torus').node and 'Torus' in kinds.CLASSES\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split("\n")[0] == "['CSG', 'Sphere']"
+
+
 def test_stl_is_written_without_trimesh(tmp_path):
     loaded = compiled_with_cli([FIG03, "-t", "stl", "-o", "fig03.stl"], tmp_path)
     assert (tmp_path / "fig03.stl").stat().st_size > 84

@@ -137,7 +137,16 @@ class Kind:
     half_space: bool = False
     family: str | None = None
     dimension: int = 3
-    node: type = dc_field(default=None, repr=False)
+
+    @property
+    def class_name(self) -> str:
+        """The name of its IR class (in gencompile.ir)."""
+        return self.family or self.name.capitalize()
+
+    @property
+    def node(self) -> type:
+        """Its IR class, made at the first use (a dataclass costs start-up time)."""
+        return node_class(self.class_name)
 
     @property
     def list_form(self) -> bool:
@@ -192,23 +201,30 @@ def _node_class(kind: Kind, class_name: str, extra=()) -> type:
 MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps", "data")
 
 KINDS: dict = {}           # name -> Kind, in declaration order
-CLASSES: dict = {}         # IR class name -> class
+CLASS_KINDS: dict = {}     # IR class name -> the first kind declared with it
+CLASSES: dict = {}         # IR class name -> class, for the classes made so far
 
 
 def register(kind: Kind) -> Kind:
-    """Add a kind to the registry and give it its IR class."""
+    """Add a kind to the registry (its IR class is made at its first use)."""
     if kind.name in KINDS:
         raise ValueError(f"kind {kind.name!r} declared twice")
-    class_name = kind.family or kind.name.capitalize()
-    if class_name in CLASSES:
-        kind.node = CLASSES[class_name]
-    else:
-        extra = [("op", str, dc_field(default=kind.name))] if kind.family else []
-        kind.node = CLASSES[class_name] = _node_class(kind, class_name, extra)
-        if not kind.family:
-            kind.node.KIND = kind
+    CLASS_KINDS.setdefault(kind.class_name, kind)
     KINDS[kind.name] = kind
     return kind
+
+
+def node_class(class_name: str) -> type:
+    """The IR class called `class_name`, made from the first kind declared with it (a
+    family's kinds share one, told apart by its `op` field)."""
+    cls = CLASSES.get(class_name)
+    if cls is None:
+        kind = CLASS_KINDS[class_name]
+        extra = [("op", str, dc_field(default=kind.name))] if kind.family else []
+        cls = CLASSES[class_name] = _node_class(kind, class_name, extra)
+        if not kind.family:
+            cls.KIND = kind
+    return cls
 
 
 def get(name: str) -> Kind:
