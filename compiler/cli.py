@@ -8,7 +8,6 @@ import argparse
 import math
 import os
 import sys
-import traceback
 
 from . import __version__
 from .diagnostics import GenCompileError, source_of
@@ -404,6 +403,9 @@ def run(argv) -> int:
 def main(argv=None) -> None:
     """Entry point of the `gencompile` command."""
     argv = sys.argv[1:] if argv is None else argv
+    # Before numpy loads: OpenBLAS's thread pool, started with it, spins for a while on
+    # another core; that costs a short run more than its matrices (4x4, 3x3) ever gain.
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     try:
         code = run(argv)
     except GenCompileError as e:
@@ -418,6 +420,8 @@ def main(argv=None) -> None:
     except Exception:  # a bug in gencompile, not the user's fault
         print("gencompile: internal error: this is a bug in gencompile, please report it "
               "with the scene and the traceback below", file=sys.stderr)
+        import traceback
+
         traceback.print_exc()
         code = 1
     sys.exit(code)
