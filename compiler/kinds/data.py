@@ -27,7 +27,7 @@ def _text(v, fail):
 
 register(Kind("text", (
     Field("text", "string"),
-    Field("font", "file", default=None, library=POVRAY_FONTS,
+    Field("font", "file", library=POVRAY_FONTS,
           description="a TrueType/OpenType font: one of POV-Ray's (timrom.ttf, cyrvetic.ttf, "
                       "crystal.ttf, povlogo.ttf) or a file in the scene's folder tree"),
     Field("size", "number", default=1, positive="size", per_instance=False),

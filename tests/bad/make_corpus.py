@@ -361,6 +361,7 @@ CASES = {
     "text_font_outside_folder": obj('  - text: {text: "hi", font: ../../examples/text.yaml}\n'),
     "text_font_not_a_font": obj('  - text: {text: "hi", font: text_font_not_a_font.yaml}\n'),
     "text_font_unknown": obj('  - text: {text: "hi", font: arial.ttf}\n'),
+    "text_without_font": obj('  - text: {text: "hi"}\n'),
     "text_missing_glyph": obj('  - text: {text: "h\u263a", font: povlogo.ttf}\n'),
     "text_beyond_the_bmp": obj('  - text: {text: "a\\U0001F600", font: timrom.ttf}\n'),
     "text_bad_halign": obj('  - text: {text: "hi", font: timrom.ttf, halign: middle}\n'),

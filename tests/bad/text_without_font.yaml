@@ -1,0 +1,5 @@
+camera: {location: [0, 0, -5], look_at: [0, 0, 0]}
+lights:
+  - {location: [9, 9, -9]}
+objects:
+  - text: {text: "hi"}
