@@ -352,24 +352,52 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes):
         fmt = lead + text.replace("%", "%%").replace(_HOLE, "%.8g")
         cols = list(lead_cols) + cols
         table = _clean(np.column_stack([np.broadcast_to(c, (count,)) for c in cols]))
-        formats = np.zeros(count, dtype=np.int8)      # 0: fmt; 1: the block form
         if layout:
             (fixed, holes, block), = layout
-            widths = fixed + np.char.str_len(np.char.mod("%.8g", table[:, len(cols) - holes:]))\
-                .sum(axis=1) if holes else np.full(count, fixed)
-            formats = (widths > _LINE).astype(np.int8)
-            block_fmt = lead + ("\n".join(block) + "\n").replace("%", "%%").replace(_HOLE, "%.8g")
+            block_fmt = lead + ("\n".join(block) + "\n").replace("%", "%%").replace(_HOLE, "%s")
+            forms = (lead + text.replace("%", "%%").replace(_HOLE, "%s"), block_fmt)
         chunks = []
         limit = self.options.get("max_output_bytes")
-        for start, stop, form in _segments(formats, _CHUNK):
-            part = table[start:stop]
-            chunks.append(((block_fmt if form else fmt) * len(part)) % tuple(part.ravel().tolist()))
+        for start in range(0, count, _CHUNK):
+            part = table[start:start + _CHUNK]
+            if not layout:
+                chunks.append((fmt * len(part)) % tuple(part.ravel().tolist()))
+            else:
+                chunks.append(_laid_out(part, len(cols) - holes, fixed, forms))
             self.size += len(chunks[-1])
             if limit is not None and self.size > limit:   # stop before the memory is spent
                 from gencompile.diagnostics import LimitError
                 raise LimitError(f"the SDL grows past the output limit of {limit} bytes here "
                                  "(raise it with --max-output-bytes)", t.span)
         self.lines.append("".join(chunks)[:-1])
+
+
+def _laid_out(part: np.ndarray, lead: int, fixed: int, forms: tuple) -> str:
+    """Rows of `part` written each in its own form: `forms[0]` (one line) when its text is
+    at most _LINE wide, else `forms[1]` (a block). The first `lead` columns fill the lead's
+    own holes; the others are written once with %.8g, and those strings both give each
+    row's width and fill the form."""
+    rows, width = part.shape
+    holes = width - lead
+    values = part[:, lead:].ravel().tolist()
+    if values:
+        strings = ("%.8g\n" * len(values) % tuple(values)).split("\n")
+        del strings[-1]
+        lengths = np.fromiter(map(len, strings), np.int64, len(strings)).reshape(rows, holes)
+        widths = fixed + lengths.sum(axis=1)
+    else:
+        strings = []
+        widths = np.full(rows, fixed)
+    cells = np.empty((rows, width), object)
+    if lead:
+        cells[:, :lead] = part[:, :lead].tolist()
+    if holes:
+        cells[:, lead:] = np.array(strings, object).reshape(rows, holes)
+    formats = (widths > _LINE).astype(np.int8)
+    out = []
+    for start, stop, form in _segments(formats, rows):
+        out.append((forms[form] * (stop - start)) % tuple(cells[start:stop].ravel().tolist()))
+    return "".join(out)
 
 
 def _segments(kinds: np.ndarray, longest: int):
