@@ -57,7 +57,6 @@ def compile_result(source, target: str = "pov", params: dict | None = None,
     and gltf also animate_frames, clock_from, clock_to. `options` is only read.
     """
     from . import backends
-    from .result import Result
 
     if target not in backends.TARGETS:
         from .diagnostics import did_you_mean
@@ -66,6 +65,17 @@ def compile_result(source, target: str = "pov", params: dict | None = None,
     from .loader import Document
 
     doc = source if isinstance(source, Document) else load(source, limits)
+    if not getattr(doc, "literal_lists", None):
+        return _compile_document(doc, target, params, limits, options)
+    from .literal_text import collector_frozen
+    with collector_frozen():
+        return _compile_document(doc, target, params, limits, options)
+
+
+def _compile_document(doc, target: str, params: dict | None, limits: Limits, options):
+    from . import backends
+    from .result import Result
+
     options = dict(options or {})
     if options.get("animate_frames"):   # glTF: an animation of what moves with the clock
         if target not in ("glb", "gltf"):

@@ -23,6 +23,8 @@ the normal path, which then gives every diagnostic.
 """
 from __future__ import annotations
 
+import contextlib
+import gc
 import json
 import os
 import re
@@ -347,7 +349,39 @@ def _items(reps: list, group: np.ndarray, tokens: list) -> list:
     is_token = (within & 1).astype(bool)        # a skeleton's tail stands at 2m: even
     del within
     out[is_token] = tokens
-    return json.loads(b"[" + b"".join(out.tolist())[:-1] + b"]")
+    text = b"[" + b"".join(out.tolist())[:-1] + b"]"
+    del out
+    return _without_gc(json.loads, text)
+
+
+def _without_gc(function, *args):
+    """function(*args) with the cyclic garbage collector paused: building a million
+    containers (none of them in a cycle) otherwise starts collections that walk every
+    container built so far, again and again, and take most of the time. What it built
+    goes straight to the collector's oldest generation (a freeze and an unfreeze, which
+    also reset the young generations' counts), skipping the walks of the young ones."""
+    was_on = gc.isenabled()
+    gc.disable()
+    try:
+        return function(*args)
+    finally:
+        gc.freeze()
+        gc.unfreeze()
+        if was_on:
+            gc.enable()
+
+
+@contextlib.contextmanager
+def collector_frozen():
+    """A block (the compile of a fast-path Document) during which the cyclic garbage
+    collector leaves alone every object alive at its start (gc.freeze): the containers
+    of a long list (millions, none in a cycle) would otherwise be walked by collections
+    again and again. At its end they go back to the collector's oldest generation."""
+    gc.freeze()
+    try:
+        yield
+    finally:
+        gc.unfreeze()
 
 
 class LiteralList:
