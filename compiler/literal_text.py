@@ -98,6 +98,10 @@ def _flags() -> tuple:
 _FLAGS, _BEFORE, _AFTER = _flags()
 _FLAG_BYTES = _FLAGS.tobytes()   # a bytes.translate table: each byte's flags
 _NUMBER, _DIGIT, _EXP, _OUT = 1, 2, 8, 16   # _OUT: outside the subset
+# The same with e and E not number characters (they keep _EXP): in text where no e or E
+# touches a number character, the e and E of words such as `sphere` are in no token,
+# and leaving them out of the runs makes far fewer runs.
+_FLAG_BYTES_NO_EXP = bytes(f & ~_NUMBER if c in b"eE" else f for c, f in enumerate(_FLAG_BYTES))
 _STRICT = re.compile(rb"-?(?:0|[1-9][0-9]*)\.[0-9]+[eE][-+][0-9]+")
 
 
@@ -108,10 +112,17 @@ def _tokens(raw: bytes, starts: list | None = None):
     skeleton: JSON, like YAML, reads a token with a dot as a float, without as an int."""
     b = np.frombuffer(raw, np.uint8)
     size = len(b)
-    flags = np.frombuffer(raw.translate(_FLAG_BYTES), np.uint8)
+    flags = np.frombuffer(raw.translate(_FLAG_BYTES_NO_EXP), np.uint8)
     if np.bitwise_or.reduce(flags & _OUT):
         raise _Unfit
     isnum = (flags & _NUMBER).view(bool)
+    letters = np.flatnonzero(flags & _EXP)      # each e or E
+    exponents = len(letters) > 0 and bool(isnum[np.maximum(letters - 1, 0)].any()
+                                           or isnum[np.minimum(letters + 1, size - 1)].any())
+    del letters
+    if exponents:                               # an e or E touches a number: in the runs
+        flags = np.frombuffer(raw.translate(_FLAG_BYTES), np.uint8)
+        isnum = (flags & _NUMBER).view(bool)
     edge = np.empty(size + 1, bool)
     edge[0], edge[-1] = isnum[0], isnum[-1]
     np.not_equal(isnum[1:], isnum[:-1], out=edge[1:-1])
@@ -138,7 +149,7 @@ def _tokens(raw: bytes, starts: list | None = None):
     tokens = np.where(inside, b, 32).tobytes().split()
     if starts is not None:
         starts.extend(s.tolist())
-    for k in np.flatnonzero(kind & _EXP):       # exponents: only the form YAML reads
+    for k in np.flatnonzero(kind & _EXP) if exponents else ():   # only the form YAML reads
         if not _STRICT.fullmatch(tokens[k]):
             raise _Unfit
     keep = ~inside
