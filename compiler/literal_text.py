@@ -340,28 +340,23 @@ def _json_pieces(value, pieces: list, current: list) -> None:
 
 
 def _items(reps: list, group: np.ndarray, tokens: list) -> list:
-    """The items' data: each skeleton's JSON with the items' number tokens put back,
-    read by json.loads in one call."""
-    # A skeleton's sequence: piece0, (number), piece1, (number), ..., tail + ","
-    seqs = [[x for p in r.pieces for x in (p.encode(), None)] + [r.tail.encode() + b","]
-            for r in reps]
-    counts = np.array([len(s) for s in seqs], np.int64)      # 2m + 1 per skeleton
-    flat = np.empty(int(counts.sum()), object)
-    offsets = np.zeros(len(seqs), np.int64)
-    np.cumsum(counts[:-1], out=offsets[1:])
-    for s, o in zip(seqs, offsets):
-        flat[o:o + len(s)] = s
-    per_item = counts[group]
-    total = int(per_item.sum())
-    item_start = np.zeros(len(group), np.int64)
-    np.cumsum(per_item[:-1], out=item_start[1:])
-    within = np.arange(total, dtype=np.int64) - np.repeat(item_start, per_item)
-    out = flat[within + np.repeat(offsets[group], per_item)]
-    is_token = (within & 1).astype(bool)        # a skeleton's tail stands at 2m: even
-    del within
-    out[is_token] = tokens
-    text = b"[" + b"".join(out.tolist())[:-1] + b"]"
-    del out
+    """The items' data: each skeleton's JSON with the items' number tokens put back
+    (one %-format per stretch of items of one skeleton), read by json.loads in one call."""
+    # A skeleton's format: piece0 %s piece1 %s ... piece(m-1) %s tail,
+    forms = [b"".join(p.encode().replace(b"%", b"%%") + b"%s" for p in r.pieces)
+             + r.tail.encode().replace(b"%", b"%%") + b"," for r in reps]
+    holes = np.array([len(r.pieces) for r in reps], np.int64)
+    edges = np.flatnonzero(np.diff(group)) + 1
+    bounds = np.concatenate(([0], edges, [len(group)])).tolist()
+    firsts = np.zeros(len(group) + 1, np.int64)
+    np.cumsum(holes[group], out=firsts[1:])
+    at = firsts[bounds].tolist()           # each stretch's first token
+    del firsts
+    parts = [(forms[g] * (b - a)) % tuple(tokens[t:u])
+             for a, b, g, t, u in zip(bounds[:-1], bounds[1:], group[bounds[:-1]].tolist(),
+                                      at[:-1], at[1:])]
+    text = b"[" + b"".join(parts)[:-1] + b"]"
+    del parts
     return _without_gc(json.loads, text)
 
 
