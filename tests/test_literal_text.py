@@ -233,3 +233,24 @@ def test_a_scene_file_compiles_to_the_same_bytes(tmp_path, monkeypatch):
     fast = gencompile.compile(str(path))
     monkeypatch.setattr(literal_text, "ENABLED", False)
     assert fast == gencompile.compile(str(path))
+
+
+def test_the_garbage_collector_is_handed_back_after_a_compile(tmp_path):
+    """The fast path pauses the cyclic collector while it builds the items and freezes
+    what is alive while the Document compiles: afterwards the collector is on and nothing
+    stays frozen, whether the compile succeeds or fails."""
+    import gc
+
+    rows = [f"  - sphere: {{radius: 0.3, center: [{i}, 0, 0]}}\n" for i in range(100)]
+    good, bad = tmp_path / "good.yaml", tmp_path / "bad.yaml"
+    good.write_text(HEADER + "objects:\n" + "".join(rows))
+    bad.write_text(HEADER + "objects:\n" + "".join(rows[:-1]) + rows[-1].replace("0.3", "-1"))
+    assert gc.isenabled()
+    frozen = gc.get_freeze_count()
+    assert load(good.read_text(), True).literal_lists, "the fast path was not taken"
+    assert gc.isenabled() and gc.get_freeze_count() == frozen
+    gencompile.compile(str(good))
+    assert gc.isenabled() and gc.get_freeze_count() == frozen
+    with pytest.raises(GenCompileError, match="radius"):
+        gencompile.compile(str(bad))
+    assert gc.isenabled() and gc.get_freeze_count() == frozen
