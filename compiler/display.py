@@ -42,6 +42,7 @@ class Part:
     # (4, 4) from the part's vertex coordinates to its image_map's space (see the module)
     texture_frame: np.ndarray | None = None
     top: int | None = None     # the index of the top-level object it comes from
+    double_sided: bool = False  # an open surface (triangle, open mesh2): seen from both sides
 
 
 
@@ -177,6 +178,8 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
     """Append node `n`'s parts; `inherited_world` is the frame the inherited material
     was attached in (its pattern space, before its node's own transforms)."""
     mat = _resolve_material(n, inherited)
+    if _surface(ev, n, parent, mat, name, parts):
+        return
     mat_world = inherited_world if n.material is None else \
         parent @ node_matrix(n) if texture_image(n.material) is not None else None
     one_surface = n.op == "merge" and not any(_has_material(c) for c in n.children) \
@@ -243,6 +246,41 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
         place = parent[None] if not np.allclose(parent, np.eye(4)) else None
         parts.append(Part(n.name or name, v, f, mat, place, n.span, nrm,
                           texture_frame=_image_space(mat, mat_world, parent)))
+
+
+def _surface(ev, n, parent, mat, name, parts) -> bool:
+    """A triangle, smooth_triangle or mesh2 (or an instance set of them) as parts with
+    their own normals, double-sided when open; False for any other node."""
+    from .mesh import surfaces
+    clipped = bool(n.clipped_by or n.bounded_by)
+    if isinstance(n, ir.Use) and not clipped and _has_surface(n.definition.body, surfaces):
+        # shown as its body's members (a definition is otherwise shown as one solid)
+        _display(ev, n.definition.body, parent @ node_matrix(n), mat, name, parts)
+        return True
+    if isinstance(n, ir.InstanceSet) and not clipped and surfaces.is_surface_kind(n.template):
+        m = parent @ node_matrix(n)
+        for k in range(n.count):
+            v, f, nrm, closed = surfaces.display_arrays(n.template, k)
+            parts.append(Part(f"{name}[{k}]", v, f, _material_at(_resolve_material(
+                n.template, mat), k), m[None], n.span, nrm, double_sided=not closed))
+        return True
+    if clipped or not surfaces.is_surface_kind(n):
+        return False
+    v, f, nrm, closed = surfaces.display_arrays(n)
+    place = parent[None] if not np.allclose(parent, np.eye(4)) else None
+    parts.append(Part(n.name or name, v, f, mat, place, n.span, nrm, double_sided=not closed))
+    return True
+
+
+def _has_surface(n, surfaces) -> bool:
+    """Whether a node holds a triangle, smooth_triangle, mesh2 or triangle_mesh."""
+    if isinstance(n, ir.CSG):
+        return n.op in ("union", "merge") and any(_has_surface(c, surfaces) for c in n.children)
+    if isinstance(n, ir.InstanceSet):
+        return _has_surface(n.template, surfaces)
+    if isinstance(n, ir.Use):
+        return _has_surface(n.definition.body, surfaces)
+    return surfaces.is_surface_kind(n)
 
 
 def _sphere_frame(n: ir.Node, k: int | None = None):

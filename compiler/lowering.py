@@ -10,6 +10,8 @@ module): a backend gets a scene it can write entirely.
 - `literal_members`: a literal run (siblings written out one by one, expanded over
   arrays: gencompile.expand.runs) becomes its members again, for a backend that does not
   declare `literal_runs`, or whose run is of a kind it lowers to a mesh.
+- `defaults`: the scene's `default` texture (#default) is put into the materials
+  (gencompile.scene_defaults) for a backend that does not declare `defaults`.
 - `meshes`: a kind the backend has no native object for (not in its `kinds`, or named
   in option `lower_to_mesh`) becomes a TriangleMesh made by the kind's mesh builder
   (POV-Ray: mesh2); manifold3d is imported only when a scene has such a node.
@@ -42,6 +44,9 @@ def lower(scene: ir.Scene, supports: dict, result, options: dict | None = None) 
             scene = meshes(scene, lacking, options.get("quality"), native_if, options)
     if supports.get("finite_only"):
         scene = finite(scene, result.warn)
+    if not supports.get("defaults"):     # no #default of its own: into the materials
+        from .scene_defaults import apply_defaults
+        scene = apply_defaults(scene)
     cameras = supports.get("cameras")
     if cameras is not None and scene.camera.kind not in cameras:
         scene = replace(scene, camera=perspective_camera(scene.camera, result.warn))
@@ -56,7 +61,9 @@ def finite(scene: ir.Scene, warn) -> ir.Scene:
     objects = [lo if (lo := f.object(o)) is not None else
                ir.CSG(span=o.span, op="union", children=[], name=o.name)
                for o in scene.objects]
-    definitions = [d for d in map(f.definition, scene.definitions) if d is not None]
+    # a plane or quadric definition is no mesh of its own (its uses that trim refer to it)
+    definitions = [d for d in map(f.definition, scene.definitions)
+                   if d is not None and not _trims(d.body)]
     return replace(scene, objects=objects, definitions=definitions)
 
 
@@ -72,6 +79,8 @@ class Finite:
         return self._node(n, False)
 
     def definition(self, d: ir.Definition):
+        if d.name not in self._defs and _trims(d.body):
+            self._defs[d.name] = d      # a plane or quadric by name: its uses decide
         if d.name not in self._defs:
             body = self._node(d.body, False)
             self._defs[d.name] = None if body is None else replace(d, body=body)
@@ -85,6 +94,11 @@ class Finite:
             t = self._node(n.template, False)
             return None if t is None else replace(n, template=t)
         if isinstance(n, ir.Use):
+            if _trims(n):               # a plane or quadric by name trims the others
+                if trims:
+                    return n
+                self.warn(f"{kinds.of(_body(n)).no_mesh}; it is left out", n.span)
+                return None
             d = self.definition(n.definition)
             return None if d is None else replace(n, definition=d)
         kind = kinds.of(n)
@@ -255,6 +269,23 @@ def _transform_at(t: ir.Transform, i):
 
 
 def _is_half_space(n) -> bool:
+    """A plane (maybe through definition uses): infinite on its own. A quadric is not
+    counted: whether its intersection is bounded is the mesh evaluation's to say."""
+    while isinstance(n, ir.Use):
+        n = n.definition.body
+    return isinstance(n, ir.Plane)
+
+
+def _body(n):
+    while isinstance(n, ir.Use):
+        n = n.definition.body
+    return n
+
+
+def _trims(n) -> bool:
+    """A half-space kind (a plane, a quadric), maybe through definition uses."""
+    while isinstance(n, ir.Use):
+        n = n.definition.body
     kind = kinds.of(n)
     return kind is not None and kind.half_space
 

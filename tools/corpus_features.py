@@ -66,17 +66,20 @@ POVRAY_FEATURES = [
     Feature("shape: height_field of other images or a function", "11.3",
             r"\bheight_field\s*\{\s*(?!png\b)"),
     Feature("shape: isosurface", None, shape("isosurface")),
-    Feature("shape: julia_fractal", "11", shape("julia_fractal")),
+    Feature("shape: julia_fractal", None, shape("julia_fractal")),
+    Feature("julia_fractal: hypercomplex exp, ln, sin, ... pwr", "11",
+            words("exp", "ln", "sin", "asin", "cos", "acos", "tan", "atan", "sinh", "asinh",
+                  "cosh", "acosh", "tanh", "atanh", "pwr"), inside="julia_fractal"),
     Feature("shape: lathe", None, shape("lathe")),
     Feature("shape: sor", None, shape("sor")),
     Feature("shape: prism", None, shape("prism")),
-    Feature("shape: mesh/mesh2/triangle", "11.3", shape("mesh", "mesh2", "triangle",
-                                                    "smooth_triangle")),
+    Feature("shape: mesh/mesh2/triangle", None, shape("mesh", "mesh2", "triangle",
+                                                  "smooth_triangle")),
     Feature("shape: parametric", "11", shape("parametric")),
     Feature("shape: polygon", "11.1", shape("polygon")),
     Feature("shape: poly/cubic/quartic/polynomial", "11", shape("poly", "cubic", "quartic",
                                                               "polynomial")),
-    Feature("shape: quadric", "11", shape("quadric")),
+    Feature("shape: quadric", None, shape("quadric")),
     Feature("shape: sphere_sweep", "11", shape("sphere_sweep")),
     Feature("shape: superellipsoid", "11", shape("superellipsoid")),
     Feature("shape: text", None, shape("text")),
@@ -91,8 +94,9 @@ POVRAY_FEATURES = [
             r"\breflection\s*\{|\bfresnel\b|\breflection_exponent\b"),
     Feature("finish: colour ambient/diffuse/emission", None,
             r"\b(?:ambient|diffuse|emission)\s+(?:rgb\w*|colou?r|<|[A-Z])"),
-    Feature("finish: albedo/backside diffuse", "12.1", r"\balbedo\b|\bdiffuse\s+[\d.]+\s*,"),
-    Feature("finish: subsurface", "12.1", words("subsurface")),
+    Feature("finish: albedo", None, words("albedo")),
+    Feature("finish: backside diffuse (diffuse a, b)", "12.1", r"\bdiffuse\s+[\d.]+\s*,"),
+    Feature("finish: subsurface", None, words("subsurface")),
     # --- transparency, interiors, media (item 2)
     Feature("interior (ior, caustics, fade)", None,
             r"\binterior\s*\{|\bior\b|\bcaustics\b|\bdispersion\b"),
@@ -127,15 +131,17 @@ POVRAY_FEATURES = [
             "noise_generator", None,
             words("charset", "max_intersections", "number_of_waves", "irid_wavelength",
                   "noise_generator"), inside="global_settings"),
-    Feature("global_settings: hf_gray_16", "12.5", words("hf_gray_16"), inside="global_settings"),
+    # written as POV-Ray has it (3.7 itself ignores it in a scene: a command-line option)
+    Feature("global_settings: hf_gray_16", None, words("hf_gray_16"), inside="global_settings"),
     Feature("radiosity: normal/media/always_sample", None,
             words("normal", "media", "always_sample"), inside="radiosity"),
-    Feature("radiosity: max_sample/save/load", "12.5",
-            words("max_sample", "save_file", "load_file"), inside="radiosity"),
-    # 3.7 renders an older scene that sets no assumed_gamma at the machine's gamma (no
-    # gamma handling); gencompile writes #version 3.7, where that means assumed_gamma 1.0
-    # (assumed_gamma 2.2 only approximates the legacy look)
-    Feature("#version before 3.7 without assumed_gamma", "12.5",
+    Feature("radiosity: max_sample", None, words("max_sample"), inside="radiosity"),
+    # a scene reads and writes no files of its own: no issue asks for these
+    Feature("radiosity: save_file/load_file", "none", words("save_file", "load_file"),
+            inside="radiosity"),
+    # 3.7 renders an older scene that sets no assumed_gamma with gamma correction off;
+    # gencompile's `version` writes the scene's #version line, so POV-Ray does the same
+    Feature("#version before 3.7 without assumed_gamma", None,
             r"^(?![\s\S]*\bassumed_gamma\b)[\s\S]*#version\s+3\.[0-6]\b"),
     # --- lights (item 6)
     Feature("light: area_light", None, words("area_light")),
@@ -159,7 +165,7 @@ POVRAY_FEATURES = [
     # --- object modifiers
     Feature("object modifiers (no_image, no_reflection, double_illuminate)", "12",
             words("no_image", "no_reflection", "double_illuminate")),
-    Feature("#default texture/pigment/normal", "12",
+    Feature("#default texture/pigment/normal", None,
             r"(?:#|\b)default\s*\{\s*(?:texture|pigment|normal)"),
     Feature("layered textures", None, r"\btexture\s*\{%s\}\s*texture\s*\{" % NESTED),
     Feature("texture patterns (checker texture ...)", None, r"\b(?:checker|hexagon|brick)\s+texture\b"),
@@ -225,7 +231,7 @@ _COLOR_VALUE = ("rgb", "rgbf", "rgbt", "rgbft", "color", "colour", "srgb", "red"
                 "blue")
 # Identifiers POV-Ray's includes declare for their own use, never named by a scene
 _IGNORE = {"Colors_Inc_Temp", "View_POV_Include_Stack"}
-_PLAIN_SHAPES = ("box", "sphere", "cylinder", "cone", "torus", "plane")
+_PLAIN_SHAPES = ("box", "sphere", "cylinder", "cone", "torus", "plane", "quadric")
 _SHAPE_INCLUDES = {"shapes.inc", "shapes2.inc", "shapes3.inc", "shapesq.inc",
                    "shapes_old.inc"}
 
@@ -270,7 +276,7 @@ def _gencompile_library() -> set:
     return set(materials.COLORS) | set(materials.TEXTURES) | set(materials.METAL_FINISHES) \
         | set(materials.METAL_PIGMENTS) | set(materials.RADIOSITY_PRESETS) \
         | set(data["textures"]) | set(data["pigments"]) | set(data["finishes"]) \
-        | set(data["colors"]) | set(data["color_maps"])
+        | set(data["colors"]) | set(data["color_maps"]) | set(data["sky_spheres"])
 
 
 def library_status(text: str, includes: list, include_dir: str) -> dict:
@@ -320,8 +326,9 @@ REVIEW: dict = {
         "meshcam_persp_compare, with a stereo mesh_camera"},
     "povray/incdemo/texture2.pov": {"note": "a 3x9 array of textures.inc's woods, glasses "
         "and metals on stacks placed by two #while loops"},
-    "povray/incdemo/woods/whiteash.pov": {"note": "P_WoodGrain3A with M_WhiteAsh; "
-        "`direction <0,0,3>` is an angle"},
+    "povray/incdemo/woods/whiteash.pov": {"note": "P_WoodGrain3A with M_WhiteAsh "
+        "(whiteash.map, library data); `direction <0,0,3>` is an angle; #version 3.6 "
+        "without assumed_gamma is `version: 3.6` (gamma correction off, as in POV-Ray)"},
     "povray/incdemo/woods/wood_8.pov": {"note": "18 layered wood textures (woods.inc, "
         "woodmaps.inc) on testobjs.inc's objects"},
     "povray/incdemo/woods/wood_9.pov": {"note": "as wood_8, another wood"},
@@ -329,16 +336,21 @@ REVIEW: dict = {
         "octaves/omega/lambda; camera without look_at looks along +z; phong_size"},
     "povray/interior/media/hollow3.pov": {"note": "emitting media with a spherical density "
         "(ramp_wave, turbulence) in a hollow sphere; rgbt checker; phong_size"},
-    "povray/language/macros/macro2.pov": {"add": {"macro that redeclares its argument": "12"},
-        "note": "Turn_Me() #declares its argument anew (a macro used for its side effect on "
-        "a name), which no template can do; the picture itself is three cones. "
-        + ASPECT_ONLY},
+    "povray/language/macros/macro2.pov": {"note": "Turn_Me() #declares its argument anew "
+        "(a macro used for its side effect on a name). Translated faithfully with a "
+        "template whose param Stuff is an object (object{Stuff rotate Axis*Degrees}) and "
+        "chained definitions, one name per state of Thing (Thing, Thing_2, Thing_3: SSA "
+        "names): the language keeps names immutable, so a use after a call takes the "
+        "newest name, and the SDL is #declare Def_Thing_2 = object{Def_Thing rotate ...}, "
+        "as POV-Ray itself builds it; a `redefine` would make a name's meaning depend on "
+        "document order, which no other part of the language does. " + ASPECT_ONLY},
     "povray/lights/fillite.pov": {"note": "two shadowless lights and a checker plane; "
         "finish.inc's Shiny (translated in tests/corpus/ by value)"},
     "povray/objects/blob1a.pov": {"note": "a blob of two cylinders and a negative sphere"},
     "povray/objects/csg/intee1.pov": {"drop": [INVERSE], "note": "inverse members of an "
-        "intersection are a difference, but Cylinder_X/Y (shapes_old.inc) are infinite "
-        "quadrics; two layered textures, Glossy (finish.inc)"},
+        "intersection are a difference; Cylinder_X/Y (shapes_old.inc) are infinite "
+        "quadrics, written by value (meshes: level sets within the bounds of the crossed "
+        "cylinders); two layered textures, Glossy (finish.inc)"},
     "povray/objects/fractal4.pov": {"note": "a hypercomplex julia_fractal"},
     "povray/portfolio/allobjects.pov": {"note": "every object type, chosen by frame_number "
         "from arrays; html_gen.inc writes an HTML page (#fopen)"},

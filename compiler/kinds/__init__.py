@@ -36,6 +36,9 @@ FIELD_TYPES = {
     "number": (0, {"$ref": "#/$defs/number"}),
     "vector2": (1, {"$ref": "#/$defs/vector2"}),
     "vector3": (1, {"$ref": "#/$defs/vector"}),
+    # a 4D vector [x, y, z, w] (a julia_fractal's parameter and slice)
+    "vector4": (1, {"type": "array", "items": {"$ref": "#/$defs/number"},
+                    "minItems": 4, "maxItems": 4}),
     # a list of points, or an expression giving one (a list comprehension)
     "points2": (2, {"anyOf": [{"type": "array", "items": {"$ref": "#/$defs/vector2"},
                                "minItems": 1}, {"type": "string", "minLength": 1}]}),
@@ -127,7 +130,8 @@ class Kind:
     fail(message, field=None) raises at the field, or at the kind's mapping). `no_mesh`
     is the reason a kind has no finite mesh (mesh backends leave it out with a warning),
     or None when `gencompile.mesh.builders` has a builder for it; `half_space`: as a
-    direct member of an intersection or difference it trims the others. `family` names an IR
+    direct member of an intersection or difference it trims the others (a plane, or a
+    quadric: built inside the bounds of the others). `family` names an IR
     class shared by several kinds (the CSG operations share `CSG`, told apart by `op`).
     `dimension` 2 marks a 2D kind (a flat region in the x-y plane): valid only as a sweep's
     `profile` (a field of type "profile") or inside 2D CSG and offset there; expansion
@@ -195,7 +199,8 @@ def _node_class(kind: Kind, class_name: str, extra=()) -> type:
     return cls
 
 
-MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps", "data")
+MODULES = ("shapes", "csg", "ops", "implicit", "profiles", "sweeps", "data", "quadrics",
+           "meshes", "fractals")
 
 KINDS: dict = {}           # name -> Kind, in declaration order
 CLASSES: dict = {}         # IR class name -> class

@@ -371,6 +371,43 @@ CASES = {
     "height_field_function_vector": obj("  - height_field: {function: '[x, 0, z]'}\n"),
     "height_field_function_unknown_name": obj("  - height_field: {function: 'x*y + w'}\n"),
     "height_field_not_png": obj("  - height_field: {file: height_field_not_png.yaml}\n"),
+    # --- the scene's default texture, #version, hf_gray_16
+    "default_pigment_twice": "default: {pigment: Red, texture: {pigment: Blue}}\n" + obj("  - sphere: {radius: 1}\n"),
+    "default_unknown_colour": "default: {pigment: Redd}\n" + obj("  - sphere: {radius: 1}\n"),
+    "default_unknown_part": "default: {interior: {ior: 1.5}}\n" + obj("  - sphere: {radius: 1}\n"),
+    "version_above_3_7": "version: 3.8\n" + obj("  - sphere: {radius: 1}\n"),
+    "hf_gray_16_not_bool": "settings: {hf_gray_16: 16}\n" + obj("  - sphere: {radius: 1}\n"),
+    # --- templates' object params
+    "object_param_in_expression": "define:\n  T:\n    params: [S]\n    sphere: {radius: S}\n" + obj("  - T: {S: {sphere: {radius: 1}}}\n"),
+    "object_param_with_arguments": "define:\n  T:\n    params: [S]\n    S: {radius: 1}\n" + obj("  - T: {S: {sphere: {radius: 1}}}\n"),
+    "object_param_given_a_number": "define:\n  T:\n    params: [S]\n    S:\n    rotate: 90*x\n" + obj("  - T: {S: 3}\n"),
+    # --- quadrics
+    "quadric_without_terms": obj("  - quadric: {squares: [0, 0, 0], constant: 1}\n"),
+    "quadric_squares_missing": obj("  - quadric: {constant: -1}\n"),
+    "albedo_of_missing_phong": obj("  - sphere: {radius: 1}\n    material: {finish: {diffuse: 0.6, albedo: [phong]}}\n"),
+    "mm_per_unit_zero": "settings: {mm_per_unit: 0}\n" + obj("  - sphere: {radius: 1}\n"),
+    # --- triangles and triangle meshes (triangle, smooth_triangle, mesh2)
+    "triangle_no_area": obj("  - triangle: {corner1: [0, 0, 0], corner2: [1, 1, 1], corner3: [2, 2, 2]}\n"),
+    "smooth_triangle_zero_normal": obj("  - smooth_triangle: {corner1: [0, 0, 0], normal1: [0, 0, 1],\n"
+                                       "      corner2: [1, 0, 0], normal2: [0, 0, 0], corner3: [0, 1, 0], normal3: z}\n"),
+    "mesh2_face_not_a_triangle": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]\n"
+                                     "      faces: [[0, 1, 2, 3]]\n"),
+    "mesh2_index_out_of_range": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [1, 1, 0]]\n"
+                                    "      faces: [[0, 1, 2], [0, 2, 3]]\n"),
+    "mesh2_normals_count": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [1, 1, 0]]\n"
+                               "      faces: [[0, 1, 2]]\n      normals: [[0, 0, 1]]\n"),
+    "mesh2_normal_indices_alone": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [1, 1, 0]]\n"
+                                      "      faces: [[0, 1, 2]]\n      normal_indices: [[0, 0, 0]]\n"),
+    "triangle_mesh_of_a_sphere": obj("  - triangle_mesh:\n      triangles:\n        - sphere: {radius: 1}\n"),
+    "triangle_mesh_member_moved": obj("  - triangle_mesh:\n      triangles:\n"
+                                      "        - triangle: {corner1: [0, 0, 0], corner2: [1, 0, 0], corner3: [0, 1, 0]}\n"
+                                      "          translate: [1, 0, 0]\n"),
+    "julia_quaternion_reciprocal": obj("  - julia_fractal: {parameter: [0.1, 0.2, 0, 0], function: reciprocal}\n"),
+    "julia_slice_without_w": obj("  - julia_fractal: {parameter: [0.1, 0.2, 0, 0], slice: [0, 1, 0, 0]}\n"),
+    "julia_parameter_three": obj("  - julia_fractal: {parameter: [0.1, 0.2, 0]}\n"),
+    "julia_unknown_function": obj("  - julia_fractal: {parameter: [0.1, 0.2, 0, 0], algebra: hypercomplex, function: exp}\n"),
+    "mesh2_flat_face": obj("  - mesh2:\n      vertices: [[0, 0, 0], [1, 0, 0], [2, 0, 0]]\n"
+                           "      faces: [[0, 1, 2]]\n"),
 }
 
 
