@@ -23,6 +23,8 @@ the normal path, which then gives every diagnostic.
 """
 from __future__ import annotations
 
+import contextlib
+import gc
 import json
 import os
 import re
@@ -96,6 +98,10 @@ def _flags() -> tuple:
 _FLAGS, _BEFORE, _AFTER = _flags()
 _FLAG_BYTES = _FLAGS.tobytes()   # a bytes.translate table: each byte's flags
 _NUMBER, _DIGIT, _EXP, _OUT = 1, 2, 8, 16   # _OUT: outside the subset
+# The same with e and E not number characters (they keep _EXP): in text where no e or E
+# touches a number character, the e and E of words such as `sphere` are in no token,
+# and leaving them out of the runs makes far fewer runs.
+_FLAG_BYTES_NO_EXP = bytes(f & ~_NUMBER if c in b"eE" else f for c, f in enumerate(_FLAG_BYTES))
 _STRICT = re.compile(rb"-?(?:0|[1-9][0-9]*)\.[0-9]+[eE][-+][0-9]+")
 
 
@@ -106,10 +112,17 @@ def _tokens(raw: bytes, starts: list | None = None):
     skeleton: JSON, like YAML, reads a token with a dot as a float, without as an int."""
     b = np.frombuffer(raw, np.uint8)
     size = len(b)
-    flags = np.frombuffer(raw.translate(_FLAG_BYTES), np.uint8)
+    flags = np.frombuffer(raw.translate(_FLAG_BYTES_NO_EXP), np.uint8)
     if np.bitwise_or.reduce(flags & _OUT):
         raise _Unfit
     isnum = (flags & _NUMBER).view(bool)
+    letters = np.flatnonzero(flags & _EXP)      # each e or E
+    exponents = len(letters) > 0 and bool(isnum[np.maximum(letters - 1, 0)].any()
+                                           or isnum[np.minimum(letters + 1, size - 1)].any())
+    del letters
+    if exponents:                               # an e or E touches a number: in the runs
+        flags = np.frombuffer(raw.translate(_FLAG_BYTES), np.uint8)
+        isnum = (flags & _NUMBER).view(bool)
     edge = np.empty(size + 1, bool)
     edge[0], edge[-1] = isnum[0], isnum[-1]
     np.not_equal(isnum[1:], isnum[:-1], out=edge[1:-1])
@@ -136,7 +149,7 @@ def _tokens(raw: bytes, starts: list | None = None):
     tokens = np.where(inside, b, 32).tobytes().split()
     if starts is not None:
         starts.extend(s.tolist())
-    for k in np.flatnonzero(kind & _EXP):       # exponents: only the form YAML reads
+    for k in np.flatnonzero(kind & _EXP) if exponents else ():   # only the form YAML reads
         if not _STRICT.fullmatch(tokens[k]):
             raise _Unfit
     keep = ~inside
@@ -327,27 +340,54 @@ def _json_pieces(value, pieces: list, current: list) -> None:
 
 
 def _items(reps: list, group: np.ndarray, tokens: list) -> list:
-    """The items' data: each skeleton's JSON with the items' number tokens put back,
-    read by json.loads in one call."""
-    # A skeleton's sequence: piece0, (number), piece1, (number), ..., tail + ","
-    seqs = [[x for p in r.pieces for x in (p.encode(), None)] + [r.tail.encode() + b","]
-            for r in reps]
-    counts = np.array([len(s) for s in seqs], np.int64)      # 2m + 1 per skeleton
-    flat = np.empty(int(counts.sum()), object)
-    offsets = np.zeros(len(seqs), np.int64)
-    np.cumsum(counts[:-1], out=offsets[1:])
-    for s, o in zip(seqs, offsets):
-        flat[o:o + len(s)] = s
-    per_item = counts[group]
-    total = int(per_item.sum())
-    item_start = np.zeros(len(group), np.int64)
-    np.cumsum(per_item[:-1], out=item_start[1:])
-    within = np.arange(total, dtype=np.int64) - np.repeat(item_start, per_item)
-    out = flat[within + np.repeat(offsets[group], per_item)]
-    is_token = (within & 1).astype(bool)        # a skeleton's tail stands at 2m: even
-    del within
-    out[is_token] = tokens
-    return json.loads(b"[" + b"".join(out.tolist())[:-1] + b"]")
+    """The items' data: each skeleton's JSON with the items' number tokens put back
+    (one %-format per stretch of items of one skeleton), read by json.loads in one call."""
+    # A skeleton's format: piece0 %s piece1 %s ... piece(m-1) %s tail,
+    forms = [b"".join(p.encode().replace(b"%", b"%%") + b"%s" for p in r.pieces)
+             + r.tail.encode().replace(b"%", b"%%") + b"," for r in reps]
+    holes = np.array([len(r.pieces) for r in reps], np.int64)
+    edges = np.flatnonzero(np.diff(group)) + 1
+    bounds = np.concatenate(([0], edges, [len(group)])).tolist()
+    firsts = np.zeros(len(group) + 1, np.int64)
+    np.cumsum(holes[group], out=firsts[1:])
+    at = firsts[bounds].tolist()           # each stretch's first token
+    del firsts
+    parts = [(forms[g] * (b - a)) % tuple(tokens[t:u])
+             for a, b, g, t, u in zip(bounds[:-1], bounds[1:], group[bounds[:-1]].tolist(),
+                                      at[:-1], at[1:])]
+    text = b"[" + b"".join(parts)[:-1] + b"]"
+    del parts
+    return _without_gc(json.loads, text)
+
+
+def _without_gc(function, *args):
+    """function(*args) with the cyclic garbage collector paused: building a million
+    containers (none of them in a cycle) otherwise starts collections that walk every
+    container built so far, again and again, and take most of the time. What it built
+    goes straight to the collector's oldest generation (a freeze and an unfreeze, which
+    also reset the young generations' counts), skipping the walks of the young ones."""
+    was_on = gc.isenabled()
+    gc.disable()
+    try:
+        return function(*args)
+    finally:
+        gc.freeze()
+        gc.unfreeze()
+        if was_on:
+            gc.enable()
+
+
+@contextlib.contextmanager
+def collector_frozen():
+    """A block (the compile of a fast-path Document) during which the cyclic garbage
+    collector leaves alone every object alive at its start (gc.freeze): the containers
+    of a long list (millions, none in a cycle) would otherwise be walked by collections
+    again and again. At its end they go back to the collector's oldest generation."""
+    gc.freeze()
+    try:
+        yield
+    finally:
+        gc.unfreeze()
 
 
 class LiteralList:

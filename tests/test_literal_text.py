@@ -138,7 +138,9 @@ EDGE = ["1e5", "1.0e+5", "1.0e5", "1E+5", "1.5E-3", "010", "0", "-0", "-0.0", "0
         "-.5", "1.", "1_000", "0x1F", "0o7", "0b11", "+1", "+1.5", "inf", ".inf", "-.inf",
         ".nan", "1:30", "1:30.5", "190:20:30", "1-2", "1.2.3", "--1", "1e+5", "12e-3", "7.e+1",
         "99999999999999999999999", "1.0e+400", "-1.0e-400", "12.5", "2001-12-14", "0.1e+1", "1__0",
-        "1.5_5", "3d", "x1", "1x", "~", "null", "true", "yes", "on", "No", "-", "0.", "-0x1"]
+        "1.5_5", "3d", "x1", "1x", "~", "null", "true", "yes", "on", "No", "-", "0.", "-0x1",
+        # an e or E touching a number character (the masking then keeps e and E in runs)
+        "e5", "5e", "E-1", "-e", "e.", "1.0E+5e", "x.e+1"]
 
 
 @pytest.mark.parametrize("token", EDGE)
@@ -231,3 +233,24 @@ def test_a_scene_file_compiles_to_the_same_bytes(tmp_path, monkeypatch):
     fast = gencompile.compile(str(path))
     monkeypatch.setattr(literal_text, "ENABLED", False)
     assert fast == gencompile.compile(str(path))
+
+
+def test_the_garbage_collector_is_handed_back_after_a_compile(tmp_path):
+    """The fast path pauses the cyclic collector while it builds the items and freezes
+    what is alive while the Document compiles: afterwards the collector is on and nothing
+    stays frozen, whether the compile succeeds or fails."""
+    import gc
+
+    rows = [f"  - sphere: {{radius: 0.3, center: [{i}, 0, 0]}}\n" for i in range(100)]
+    good, bad = tmp_path / "good.yaml", tmp_path / "bad.yaml"
+    good.write_text(HEADER + "objects:\n" + "".join(rows))
+    bad.write_text(HEADER + "objects:\n" + "".join(rows[:-1]) + rows[-1].replace("0.3", "-1"))
+    assert gc.isenabled()
+    frozen = gc.get_freeze_count()
+    assert load(good.read_text(), True).literal_lists, "the fast path was not taken"
+    assert gc.isenabled() and gc.get_freeze_count() == frozen
+    gencompile.compile(str(good))
+    assert gc.isenabled() and gc.get_freeze_count() == frozen
+    with pytest.raises(GenCompileError, match="radius"):
+        gencompile.compile(str(bad))
+    assert gc.isenabled() and gc.get_freeze_count() == frozen
