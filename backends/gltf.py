@@ -63,8 +63,9 @@ def emit(scene, options: dict | None = None, result=None) -> bytes:
 def emit_gltf(scene, options: dict | None = None, result=None) -> bytes:
     """The scene as a .gltf with its buffer embedded as a data URI."""
     doc, blob = build(scene, {} if options is None else options, _meshio.result_of(result))
-    doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + \
-        base64.b64encode(blob).decode("ascii")
+    if doc.get("buffers"):   # a scene with nothing to mesh has no buffer
+        doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + \
+            base64.b64encode(blob).decode("ascii")
     return (json.dumps(doc, indent=1, sort_keys=False) + "\n").encode()
 
 

@@ -73,6 +73,21 @@ def warn_lost(scene: ir.Scene, warn) -> None:
         if m is not None and m.interior is not None and m.interior.media:
             warn("glTF has no media: the media inside this object are left out", n.span)
             break
+    for n in _nodes(scene):
+        if n.material is not None and _lit_from_behind(n.material):
+            warn("glTF has no backside illumination: diffuse's second (backside) amount "
+                 "is left out", n.span)
+            break
+
+
+def _lit_from_behind(m: ir.Material) -> bool:
+    """Whether a finish of material `m` (or of its layers or texture_map) has a backside
+    diffuse amount."""
+    f = m.finish
+    if f is not None and f.diffuse_back is not None and f.diffuse_back != 0:
+        return True
+    return any(_lit_from_behind(sub) for sub in list(m.layers) +
+               [entry for _, entry in m.texture_map])
 
 
 def _nodes(scene):

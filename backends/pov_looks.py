@@ -240,7 +240,9 @@ class PovLooks:
                 items.append(f"{k}{' albedo' if k in f.albedo else ''} {self.color(v)}")
             else:   # one value, or a column of per-instance values inside instances()
                 albedo = " albedo" if k in f.albedo else ""
-                items.append(f"{k}{albedo} {self.scalar(v)}")
+                back = f", {self.scalar(f.diffuse_back)}" \
+                    if k == "diffuse" and f.diffuse_back is not None else ""
+                items.append(f"{k}{albedo} {self.scalar(v)}{back}")
         if f.translucency is not None:
             items.append(f"subsurface {{ translucency {self.color(f.translucency)} }}")
         items.extend(f.sdl_extra)

@@ -115,6 +115,7 @@ class Finish:
     sdl_extra: tuple = ()                 # library finish keywords without a field, as SDL
     albedo: tuple = ()                    # which of diffuse, specular, phong are albedos
     translucency: Color | None = None     # subsurface { translucency ... }
+    diffuse_back: float | None = None     # diffuse's backside amount (`diffuse 0.6, 0.3`)
 
     FIELDS = ("ambient", "diffuse", "specular", "roughness", "brilliance", "reflection",
               "metallic", "phong", "emission", "phong_size", "crand", "irid",

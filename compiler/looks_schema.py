@@ -39,11 +39,16 @@ REFLECTION = {"title": "reflection (a number, a colour, or a block {min, max, fr
                               "max": {"anyOf": [{"type": "number"}, C]}, "fresnel": B, "falloff": N,
                               "exponent": N, "metallic": N})]}
 
+# POV-Ray 3.7's `diffuse AMOUNT, BACKSIDE`: the second amount lights a surface from behind
+# (thin translucent objects: paper, leaves, curtains).
+DIFFUSE = {"title": "diffuse (an amount, or [amount, backside amount])",
+           "anyOf": [N, {"type": "array", "items": N, "minItems": 1}]}   # two: expansion says so
+
 FINISH = {"title": "finish (a library name such as F_MetalE, or a mapping)",
           "anyOf": [{"type": "string"},
                     _obj({"base": {"type": "string"},
                           "ambient": _number_or_color("ambient (a number or a colour)"),
-                          "diffuse": N,
+                          "diffuse": DIFFUSE,
                           "specular": N, "roughness": N, "brilliance": N,
                           "phong": N, "phong_size": N,
                           "reflection": REFLECTION,

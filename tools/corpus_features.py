@@ -95,7 +95,7 @@ POVRAY_FEATURES = [
     Feature("finish: colour ambient/diffuse/emission", None,
             r"\b(?:ambient|diffuse|emission)\s+(?:rgb\w*|colou?r|<|[A-Z])"),
     Feature("finish: albedo", None, words("albedo")),
-    Feature("finish: backside diffuse (diffuse a, b)", "12.1", r"\bdiffuse\s+[\d.]+\s*,"),
+    Feature("finish: backside diffuse (diffuse a, b)", None, r"\bdiffuse\s+[\d.]+\s*,"),
     Feature("finish: subsurface", None, words("subsurface")),
     # --- transparency, interiors, media (item 2)
     Feature("interior (ior, caustics, fade)", None,

@@ -33,8 +33,17 @@ class Looks:
                         library=name)
         if "sdl" in v:            # library data only: keywords without a field, as SDL
             f.sdl_extra = tuple(v["sdl"])
-        for k in ("diffuse", "specular", "roughness", "brilliance", "phong", "phong_size",
-                  "crand"):
+        if "diffuse" in v:   # a new diffuse resets the backside amount, as in POV-Ray
+            d = v["diffuse"]
+            p = path + ("diffuse",)
+            if isinstance(d, list) and len(d) != 2:
+                raise ExpandError(f"diffuse is an amount or [amount, backside amount] "
+                                  f"(POV-Ray's `diffuse 0.6, 0.3`), not a list of {len(d)}",
+                                  self.span(p))
+            front, back = d if isinstance(d, list) else (d, None)
+            f.diffuse = self.per_instance(front, p + ((0,) if back is not None else ()), env)
+            f.diffuse_back = None if back is None else self.scalar(back, p + (1,), env)
+        for k in ("specular", "roughness", "brilliance", "phong", "phong_size", "crand"):
             if k in v:
                 setattr(f, k, self.per_instance(v[k], path + (k,), env))
         for k in ("ambient", "emission"):

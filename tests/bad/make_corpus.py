@@ -386,6 +386,10 @@ CASES = {
     "quadric_without_terms": obj("  - quadric: {squares: [0, 0, 0], constant: 1}\n"),
     "quadric_squares_missing": obj("  - quadric: {constant: -1}\n"),
     "albedo_of_missing_phong": obj("  - sphere: {radius: 1}\n    material: {finish: {diffuse: 0.6, albedo: [phong]}}\n"),
+    "diffuse_three_amounts": obj("  - disc: {center: [0, 0, 0], normal: [0, 0, -1], radius: 1}\n"
+                                 "    material: {finish: {diffuse: [0.6, 0.3, 0.1]}}\n"),
+    "diffuse_back_not_a_number": obj("  - sphere: {radius: 1}\n"
+                                     "    material: {finish: {diffuse: [0.6, Red]}}\n"),
     "mm_per_unit_zero": "settings: {mm_per_unit: 0}\n" + obj("  - sphere: {radius: 1}\n"),
     # --- triangles and triangle meshes (triangle, smooth_triangle, mesh2)
     "triangle_no_area": obj("  - triangle: {corner1: [0, 0, 0], corner2: [1, 1, 1], corner3: [2, 2, 2]}\n"),
