@@ -55,7 +55,9 @@ def test_the_scan_tells_features_apart():
     assert scan("sphere {0,1 finish { subsurface { translucency 0.5 } }}")[
         "finish: subsurface"] is None
     assert scan("sphere {0,1 finish { diffuse 0.6, 0.3 }}")[
-        "finish: backside diffuse (diffuse a, b)"] == "12.1"
+        "finish: backside diffuse (diffuse a, b)"] is None   # gencompile has it
+    assert scan("camera { mesh_camera { 1 0 mesh { triangle { 0, x, y } } } }")[
+        "camera: mesh_camera"] == "12.7"                 # and not this one
     found = scan("camera { right x*image_width/image_height } #declare A = image_width;")
     assert found["camera: right from the image's aspect (image_width/image_height)"] is None
     assert "image_width/image_height in expressions" in found
