@@ -26,6 +26,44 @@ def _touching_points(v: np.ndarray, f: np.ndarray) -> int:
     return int(np.sum(same & ~np.r_[False, same[:-1]]))   # count where runs start
 
 
+def count_parts(man) -> int:
+    """The number of connected parts of a Manifold: what `len(man.decompose())` says,
+    found from the mesh's vertex sharing without building a Manifold per part."""
+    mesh = man.to_mesh()
+    f = np.asarray(mesh.tri_verts, dtype=np.int64)
+    n = len(mesh.vert_properties)
+    if len(f) == 0:
+        return 0
+    merged = np.asarray(mesh.merge_from_vert, dtype=np.int64)
+    if len(merged):      # vertices split by properties (normals, uv) are one vertex
+        same = np.arange(n)
+        same[merged] = np.asarray(mesh.merge_to_vert, dtype=np.int64)
+        f = same[f]
+    return _components(n, f)
+
+
+def _components(n: int, f: np.ndarray) -> int:
+    """Connected components of the vertices used by triangles `f` (a vectorised
+    union-find: hook each root to the smallest root across an edge, then flatten)."""
+    a = np.concatenate([f[:, 0], f[:, 1]])
+    b = np.concatenate([f[:, 1], f[:, 2]])
+    root = np.arange(n)
+    while True:
+        ra, rb = root[a], root[b]
+        apart = ra != rb
+        if not apart.any():
+            break
+        ra, rb = ra[apart], rb[apart]
+        np.minimum.at(root, np.maximum(ra, rb), np.minimum(ra, rb))   # root[x] <= x always
+        while True:
+            up = root[root]
+            if np.array_equal(up, root):
+                break
+            root = up
+    used = np.flatnonzero(np.bincount(f.ravel(), minlength=n))
+    return int(np.count_nonzero(root[used] == used))
+
+
 def _thinnest_wall(man, v, f, samples: int) -> float:
     """The smallest distance from a sampled face, inwards along its normal, to the
     opposite surface (a lower bound of the wall thickness there)."""
@@ -68,7 +106,7 @@ def printability(solids, scale: float = 1.0, min_wall: float = 0.8, units: str =
         v, f = s.arrays()
         out_v = v @ frame.T
         lo, hi = out_v.min(axis=0), out_v.max(axis=0)
-        parts = len(man.decompose())
+        parts = count_parts(man)
         warnings = []
         touching = _touching_points(v, f)
         if touching:

@@ -612,7 +612,7 @@ def _without_pinches(solid: Solid) -> Solid:
 
 def _shared_positions(v: np.ndarray, f: np.ndarray) -> bool:
     """Do two distinct vertices that triangles use sit at exactly one position?"""
-    used = np.unique(f)
+    used = np.flatnonzero(np.bincount(f.ravel(), minlength=len(v)))   # np.unique, faster
     if len(used) < 2:
         return False
     p = v[used]
