@@ -256,7 +256,7 @@ def test_polygon_points_and_paths_from_expressions():
 
 def test_scene_errors_name_their_line_and_column():
     with pytest.raises(GenCompileError) as e:
-        build("objects:\n  - text: {text: {expr: '1 + 2'}}\n")
+        build("objects:\n  - text: {text: {expr: '1 + 2'}, font: timrom.ttf}\n")
     assert "expected a string here, but the expression gives a number" in e.value.message
     assert (e.value.span.line, e.value.span.column) == (2, 25)
     with pytest.raises(GenCompileError) as e:
