@@ -58,6 +58,12 @@ NOT_COMPARABLE = {
                       "sky fills every background pixel (IoU 0.10)",
 }
 
+# Scenes with nothing a mesh target can hold (only discs and planes): their glb has the
+# camera and lights and no mesh; it must still load without a message.
+NO_MESHES = {
+    "diffuse_back": "three discs over a plane: a disc has no solid mesh, a plane is infinite",
+}
+
 # Scenes whose silhouettes are compared but not their brightness, with the reason.
 BRIGHTNESS_NOT_COMPARABLE = {
     "radiosity": "radiosity's bounce light, and a light that does not fade across a room "
@@ -151,8 +157,9 @@ def test_three_js_shows_what_povray_shows(renders, name):
     assert result is not None and "error" not in result, result
     assert result["messages"] == [], result["messages"]        # GLTFLoader said nothing
     info = result["info"]   # every mesh has normals, or none and is shaded flat
-    assert info["meshes"] > 0 and info["normals"] + info["flat"] == info["meshes"], info
-    if name in NOT_COMPARABLE:
+    assert (info["meshes"] > 0 or name in NO_MESHES) and \
+        info["normals"] + info["flat"] == info["meshes"], info
+    if name in NOT_COMPARABLE or name in NO_MESHES:
         return
     pov_mask, pov_rgb = masks_and_rgb(r["pov"])
     three_mask, three_rgb = masks_and_rgb(r["three"])
