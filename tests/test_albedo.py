@@ -1,17 +1,15 @@
 """Finish albedos (`diffuse albedo 0.7`), subsurface translucency, and the subsurface
 global settings (mm_per_unit, samples): SDL as POV-Ray has it, a render against
 hand-written SDL, and the errors."""
-import os
 import shutil
 
 import pytest
 
 import gencompile
 from gencompile.diagnostics import ExpandError
-from gencompile.images import psnr
 
-from conftest import ROOT, requires
-from test_corpus import render_pov
+from conftest import requires
+from test_corpus import hand_written_psnr
 
 needs_povray = requires(shutil.which("povray") is None, "POV-Ray is installed by `make setup`")
 SCENE = """settings: {assumed_gamma: 1.0, mm_per_unit: 20, subsurface: {samples: [20, 10]}}
@@ -57,8 +55,5 @@ def test_albedo_names_what_the_finish_gives():
 
 @needs_povray
 def test_albedo_and_subsurface_render_like_hand_written_sdl(tmp_path):
-    (tmp_path / "ours.pov").write_text(gencompile.compile(gencompile.load_string(SCENE, "a.yaml")))
-    shutil.copy(os.path.join(ROOT, "tests", "looks", "albedo.pov"), tmp_path / "theirs.pov")
-    ours = render_pov(str(tmp_path / "ours.pov"), str(tmp_path / "ours.png"))
-    theirs = render_pov(str(tmp_path / "theirs.pov"), str(tmp_path / "theirs.png"))
-    assert psnr(theirs, ours) >= 40.0
+    sdl = gencompile.compile(gencompile.load_string(SCENE, "a.yaml"))
+    assert hand_written_psnr(sdl, "albedo", tmp_path)[0] >= 40.0

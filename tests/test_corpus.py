@@ -89,6 +89,16 @@ def render_pov(pov: str, png: str) -> np.ndarray:
     return load_rgb(png)
 
 
+def hand_written_psnr(ours_sdl: str, name: str, tmp_path):
+    """(PSNR, ours, theirs): gencompile's SDL rendered against the hand-written
+    tests/looks/<name>.pov, both by render_pov."""
+    (tmp_path / "ours.pov").write_text(ours_sdl)
+    shutil.copy(os.path.join(ROOT, "tests", "looks", name + ".pov"), tmp_path / "theirs.pov")
+    ours = render_pov(str(tmp_path / "ours.pov"), str(tmp_path / "ours.png"))
+    theirs = render_pov(str(tmp_path / "theirs.pov"), str(tmp_path / "theirs.png"))
+    return psnr(theirs, ours), ours, theirs
+
+
 def render_psnr(original_pov: str, translation_yaml: str, tmp_path) -> float:
     """PSNR between the render of the original and that of the translation's SDL, both in
     a copy of the original's folder so that both find the same files."""

@@ -9,10 +9,9 @@ import shutil
 import pytest
 
 import gencompile
-from gencompile.images import psnr
 
 from conftest import ROOT, requires
-from test_corpus import render_pov
+from test_corpus import hand_written_psnr
 
 HEAD = "camera: {location: [0, 2, -5], look_at: [0, 0, 0]}\n"
 needs_povray = requires(shutil.which("povray") is None, "POV-Ray is installed by `make setup`")
@@ -240,9 +239,5 @@ def test_gltf_lights_and_what_glTF_cannot_carry():
 @needs_povray
 @pytest.mark.parametrize("name", ["finishes", "sky_and_lights"])
 def test_example_renders_like_hand_written_sdl(name, tmp_path):
-    sdl = tmp_path / "ours.pov"
-    gencompile.compile_to_file(os.path.join(ROOT, "examples", name + ".yaml"), str(sdl))
-    shutil.copy(os.path.join(ROOT, "tests", "looks", name + ".pov"), tmp_path / "theirs.pov")
-    ours = render_pov(str(sdl), str(tmp_path / "ours.png"))
-    theirs = render_pov(str(tmp_path / "theirs.pov"), str(tmp_path / "theirs.png"))
-    assert psnr(theirs, ours) >= 40.0
+    sdl = gencompile.compile(os.path.join(ROOT, "examples", name + ".yaml"))
+    assert hand_written_psnr(sdl, name, tmp_path)[0] >= 40.0

@@ -4,7 +4,6 @@ hand-written SDL, the glTF warning, and the errors."""
 import os
 import shutil
 
-import numpy as np
 import pytest
 
 import gencompile
@@ -12,7 +11,7 @@ from gencompile.diagnostics import ExpandError
 from gencompile.images import psnr
 
 from conftest import ROOT, requires
-from test_corpus import render_pov
+from test_corpus import hand_written_psnr, render_pov
 
 needs_povray = requires(shutil.which("povray") is None, "POV-Ray is installed by `make setup`")
 EXAMPLE = os.path.join(ROOT, "examples", "diffuse_back.yaml")
@@ -74,12 +73,9 @@ def test_a_gltf_of_a_scene_with_nothing_to_mesh_has_no_buffer():
 
 @needs_povray
 def test_backside_illumination_renders_like_hand_written_sdl(tmp_path):
-    gencompile.compile_to_file(EXAMPLE, str(tmp_path / "ours.pov"))
+    value, ours, theirs = hand_written_psnr(gencompile.compile(EXAMPLE), "diffuse_back", tmp_path)
+    assert value >= 40.0
     theirs_pov = os.path.join(ROOT, "tests", "looks", "diffuse_back.pov")
-    shutil.copy(theirs_pov, tmp_path / "theirs.pov")
-    ours = render_pov(str(tmp_path / "ours.pov"), str(tmp_path / "ours.png"))
-    theirs = render_pov(str(tmp_path / "theirs.pov"), str(tmp_path / "theirs.png"))
-    assert psnr(theirs, ours) >= 40.0
     # and the backside amounts are what the picture shows: without them it differs
     with open(theirs_pov) as f:
         unlit = f.read().replace(", 0.3 }", " }").replace(", 0.6 }", " }")

@@ -4,13 +4,12 @@ import json
 import os
 import shutil
 
-import pytest
 
 import gencompile
 from gencompile.images import psnr
 
 from conftest import ROOT, requires
-from test_corpus import render_pov
+from test_corpus import hand_written_psnr, render_pov
 
 needs_povray = requires(shutil.which("povray") is None, "POV-Ray is installed by `make setup`")
 HEAD = "camera: {location: [0, 2, -5], look_at: [0, 0, 0]}\n"
@@ -70,12 +69,8 @@ def test_mesh_targets_take_the_default_where_a_material_leaves_it_open():
 
 @needs_povray
 def test_default_texture_renders_like_hand_written_sdl(tmp_path):
-    sdl = tmp_path / "ours.pov"
-    gencompile.compile_to_file(os.path.join(ROOT, "examples", "scene_defaults.yaml"), str(sdl))
-    shutil.copy(os.path.join(ROOT, "tests", "looks", "scene_defaults.pov"), tmp_path / "theirs.pov")
-    ours = render_pov(str(sdl), str(tmp_path / "ours.png"))
-    theirs = render_pov(str(tmp_path / "theirs.pov"), str(tmp_path / "theirs.png"))
-    assert psnr(theirs, ours) >= 40.0
+    sdl = gencompile.compile(os.path.join(ROOT, "examples", "scene_defaults.yaml"))
+    assert hand_written_psnr(sdl, "scene_defaults", tmp_path)[0] >= 40.0
 
 
 @needs_povray

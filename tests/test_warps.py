@@ -1,16 +1,14 @@
 """The mapping warps (planar, cylindrical, spherical, toroidal, cubic): SDL as POV-Ray
 has it, and a render against hand-written SDL."""
-import os
 import shutil
 
 import pytest
 
 import gencompile
 from gencompile.diagnostics import GenCompileError
-from gencompile.images import psnr
 
-from conftest import ROOT, requires
-from test_corpus import render_pov
+from conftest import requires
+from test_corpus import hand_written_psnr
 
 needs_povray = requires(shutil.which("povray") is None, "POV-Ray is installed by `make setup`")
 SCENE = """settings: {assumed_gamma: 1.0}
@@ -54,8 +52,5 @@ def test_a_warp_is_one_kind_of_warp():
 
 @needs_povray
 def test_mapping_warps_render_like_hand_written_sdl(tmp_path):
-    (tmp_path / "ours.pov").write_text(gencompile.compile(gencompile.load_string(SCENE, "w.yaml")))
-    shutil.copy(os.path.join(ROOT, "tests", "looks", "warps.pov"), tmp_path / "theirs.pov")
-    ours = render_pov(str(tmp_path / "ours.pov"), str(tmp_path / "ours.png"))
-    theirs = render_pov(str(tmp_path / "theirs.pov"), str(tmp_path / "theirs.png"))
-    assert psnr(theirs, ours) >= 40.0
+    sdl = gencompile.compile(gencompile.load_string(SCENE, "w.yaml"))
+    assert hand_written_psnr(sdl, "warps", tmp_path)[0] >= 40.0
