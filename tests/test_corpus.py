@@ -89,11 +89,21 @@ def render_pov(pov: str, png: str) -> np.ndarray:
     return load_rgb(png)
 
 
+def sdl_psnr(ours_sdl: str, theirs_sdl: str, tmp_path):
+    """(PSNR, ours, theirs): two SDL texts rendered by render_pov in tmp_path."""
+    (tmp_path / "theirs.pov").write_text(theirs_sdl)
+    return _psnr_against_theirs(ours_sdl, tmp_path)
+
+
 def hand_written_psnr(ours_sdl: str, name: str, tmp_path):
     """(PSNR, ours, theirs): gencompile's SDL rendered against the hand-written
     tests/looks/<name>.pov, both by render_pov."""
-    (tmp_path / "ours.pov").write_text(ours_sdl)
     shutil.copy(os.path.join(ROOT, "tests", "looks", name + ".pov"), tmp_path / "theirs.pov")
+    return _psnr_against_theirs(ours_sdl, tmp_path)
+
+
+def _psnr_against_theirs(ours_sdl: str, tmp_path):
+    (tmp_path / "ours.pov").write_text(ours_sdl)
     ours = render_pov(str(tmp_path / "ours.pov"), str(tmp_path / "ours.png"))
     theirs = render_pov(str(tmp_path / "theirs.pov"), str(tmp_path / "theirs.png"))
     return psnr(theirs, ours), ours, theirs

@@ -14,9 +14,9 @@ import trimesh
 import gencompile
 from gencompile import ir
 from gencompile.diagnostics import GenCompileError
-from gencompile.images import load_rgb, psnr
 
 from conftest import ROOT, requires
+from test_corpus import sdl_psnr
 
 HEAD = "camera: {location: [0, 2, -5], look_at: [0, 0, 0]}\nobjects:\n"
 OCTAHEDRON = ("      vertices: [[1, 0, 0], [0, 0, 1], [-1, 0, 0], [0, 0, -1], [0, 1, 0], [0, -1, 0]]\n"
@@ -171,14 +171,9 @@ difference {
 }
 triangle { <-2, -1, 1>, <2, -1, 1>, <0, 1.5, 1.5> pigment { rgb <0.3, 0.5, 0.9> } }
 """
-    images = []
-    for name, sdl in (("ours", ours), ("theirs", theirs)):
-        (tmp_path / f"{name}.pov").write_text(sdl)
-        subprocess.run(["povray", f"+I{name}.pov", f"+O{name}.png", "+W160", "+H120", "-D",
-                        "+WT1", "+FN"], cwd=tmp_path, capture_output=True, check=True, timeout=120)
-        images.append(load_rgb(str(tmp_path / f"{name}.png")))
-    assert psnr(*images) >= 40
-    assert float(images[0].std()) > 10          # a picture, not a blank frame
+    value, ours_image, _ = sdl_psnr(ours, theirs, tmp_path)
+    assert value >= 40
+    assert float(ours_image.std()) > 10          # a picture, not a blank frame
 
 
 OCTA_TRIANGLES = "".join(
