@@ -26,9 +26,13 @@ def _touching_points(v: np.ndarray, f: np.ndarray) -> int:
     return int(np.sum(same & ~np.r_[False, same[:-1]]))   # count where runs start
 
 
-def count_parts(man) -> int:
+def count_parts(man, triangles: np.ndarray | None = None) -> int:
     """The number of connected parts of a Manifold: what `len(man.decompose())` says,
-    found from the mesh's vertex sharing without building a Manifold per part."""
+    found from the mesh's vertex sharing without building a Manifold per part.
+    `triangles`, the manifold's own (mesh_arrays), spare a second extraction when its
+    vertices carry no properties (none is then split)."""
+    if triangles is not None and man.num_prop() == 0:
+        return _components(int(triangles.max()) + 1 if len(triangles) else 0, triangles)
     mesh = man.to_mesh()
     f = np.asarray(mesh.tri_verts, dtype=np.int64)
     n = len(mesh.vert_properties)
@@ -106,7 +110,7 @@ def printability(solids, scale: float = 1.0, min_wall: float = 0.8, units: str =
         v, f = s.arrays()
         out_v = v @ frame.T
         lo, hi = out_v.min(axis=0), out_v.max(axis=0)
-        parts = count_parts(man)
+        parts = count_parts(man, f)
         warnings = []
         touching = _touching_points(v, f)
         if touching:

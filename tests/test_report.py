@@ -6,6 +6,7 @@ import pytest
 
 import gencompile
 from gencompile.mesh import print_solids
+from gencompile.mesh import mesh_arrays
 from gencompile.report import _components, count_parts
 
 
@@ -43,6 +44,7 @@ def test_count_parts_is_what_decompose_says(name, manifold_of):
                 "torus": 1}[name]
     assert len(man.decompose()) == expected
     assert count_parts(man) == expected
+    assert count_parts(man, mesh_arrays(man)[1]) == expected    # the report's own triangles
 
 
 def test_vertices_split_by_properties_count_once(manifold_of):
@@ -51,6 +53,7 @@ def test_vertices_split_by_properties_count_once(manifold_of):
     split = _components(len(mesh.vert_properties), np.asarray(mesh.tri_verts, dtype=np.int64))
     assert split > len(man.decompose())          # the normals' seams cut the raw mesh apart
     assert count_parts(man) == len(man.decompose())
+    assert count_parts(man, mesh_arrays(man)[1]) == len(man.decompose())   # not taken as-is
 
 
 def test_count_parts_of_many_random_unions():
@@ -64,3 +67,4 @@ def test_count_parts_of_many_random_unions():
 
 def test_an_empty_solid_has_no_parts():
     assert count_parts(m3d.Manifold()) == len(m3d.Manifold().decompose()) == 0
+    assert count_parts(m3d.Manifold(), np.zeros((0, 3), dtype=np.int64)) == 0
