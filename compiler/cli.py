@@ -5,6 +5,7 @@ Exit codes: 0 success, 2 a problem in the user's input, 1 an internal error (a b
 from __future__ import annotations
 
 import argparse
+import gc
 import math
 import os
 import sys
@@ -55,8 +56,29 @@ def _number(kind, low, high=None, low_open=False):
     return parse
 
 
+def _terminal_columns() -> int:
+    """shutil.get_terminal_size().columns ($COLUMNS, else the terminal's, else 80), asked
+    of os directly: argparse makes a formatter at every add_argument, and importing
+    shutil (with its compression modules) for it costs each start a few milliseconds."""
+    try:
+        columns = int(os.environ["COLUMNS"])
+    except (KeyError, ValueError):
+        columns = 0
+    if columns <= 0:
+        try:
+            columns = os.get_terminal_size(sys.__stdout__.fileno()).columns
+        except (AttributeError, ValueError, OSError):
+            columns = 0
+    return columns if columns > 0 else 80
+
+
 class _Help(argparse.HelpFormatter):
     """Help text with each option's default, where it has one worth saying."""
+
+    def __init__(self, prog, indent_increment=2, max_help_position=24, width=None):
+        if width is None:                 # as argparse does, without shutil
+            width = _terminal_columns() - 2
+        super().__init__(prog, indent_increment, max_help_position, width)
 
     def _get_help_string(self, action):
         text = action.help or ""
@@ -70,7 +92,12 @@ _positive_int = _number(int, 1)
 _positive = _number(float, 0, low_open=True)
 
 
-def _parser() -> argparse.ArgumentParser:
+def _parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The command line's parser; with `command`, only that command's options are added
+    (every command is still listed): a parser of all of them costs start-up time."""
+    def wanted(name):
+        return command is None or command == name
+
     ap = argparse.ArgumentParser(
         prog="gencompile",
         description="Compile generative 3D scenes (YAML) to POV-Ray SDL, glTF, OBJ, STL and "
@@ -109,99 +136,104 @@ def _parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("compile", help="compile a scene for a target (the default command)",
                        formatter_class=fmt)
-    common(c)
-    c.add_argument("-t", "--target", default="pov",
-                   help="output target: pov, glb, gltf, obj, stl, 3mf")
-    m = c.add_argument_group("mesh targets")
-    m.add_argument("--segments", type=_number(int, 3),
-                   help="segments per full circle (overrides --fa/--fs)")
-    m.add_argument("--fa", type=_number(float, 0, 180, low_open=True), default=12.0,
-                   help="largest angle per segment, degrees")
-    m.add_argument("--fs", type=_positive, default=None,
-                   help="largest segment length, scene units (default: off)")
-    m.add_argument("--fuse-contacts", type=_number(float, 0, 0.1), default=0.0,
-                   metavar="FRACTION",
-                   help="grow every member of a union by this fraction of its size (e.g. "
-                        "0.01), so parts touching only at an edge or a vertex overlap and "
-                        "fuse into one solid a slicer takes without repair")
-    m.add_argument("--openscad-spheres", action="store_true",
-                   help="tessellate spheres as OpenSCAD does (rings at half steps, no "
-                        "poles), to compare with OpenSCAD's output at the same $fn")
-    m.add_argument("--units", default="mm", choices=["mm", "cm", "m", "in", "ft", "um"],
-                   help="what one scene unit is in the 3MF file")
-    m.add_argument("--scale", type=_positive, default=1.0, help="scale the mesh output by this")
-    m.add_argument("--objects", metavar="NAME,...",
-                   help="only these top-level objects (by their name:)")
-    m.add_argument("--report", metavar="FILE.json",
-                   help="stl/3mf: write the printability report as JSON ('-': standard "
-                        "output; it is also printed on standard error)")
-    g = c.add_argument_group("glTF animation (glb, gltf)")
-    g.add_argument("--animate-frames", type=_number(int, 2, 100000), metavar="N",
-                   help="animate the transforms that move with the clock: N keyframes from "
-                        "--clock-from to --clock-to, keyframe k at clock_k - clock-from s")
-    g.add_argument("--clock-from", type=_number(float, -1e300), default=0.0,
-                   help="the clock of the first keyframe")
-    g.add_argument("--clock-to", type=_number(float, -1e300), default=1.0,
-                   help="the clock of the last keyframe")
+    if wanted("compile"):
+        common(c)
+        c.add_argument("-t", "--target", default="pov",
+                       help="output target: pov, glb, gltf, obj, stl, 3mf")
+        m = c.add_argument_group("mesh targets")
+        m.add_argument("--segments", type=_number(int, 3),
+                       help="segments per full circle (overrides --fa/--fs)")
+        m.add_argument("--fa", type=_number(float, 0, 180, low_open=True), default=12.0,
+                       help="largest angle per segment, degrees")
+        m.add_argument("--fs", type=_positive, default=None,
+                       help="largest segment length, scene units (default: off)")
+        m.add_argument("--fuse-contacts", type=_number(float, 0, 0.1), default=0.0,
+                       metavar="FRACTION",
+                       help="grow every member of a union by this fraction of its size (e.g. "
+                            "0.01), so parts touching only at an edge or a vertex overlap and "
+                            "fuse into one solid a slicer takes without repair")
+        m.add_argument("--openscad-spheres", action="store_true",
+                       help="tessellate spheres as OpenSCAD does (rings at half steps, no "
+                            "poles), to compare with OpenSCAD's output at the same $fn")
+        m.add_argument("--units", default="mm", choices=["mm", "cm", "m", "in", "ft", "um"],
+                       help="what one scene unit is in the 3MF file")
+        m.add_argument("--scale", type=_positive, default=1.0, help="scale the mesh output by this")
+        m.add_argument("--objects", metavar="NAME,...",
+                       help="only these top-level objects (by their name:)")
+        m.add_argument("--report", metavar="FILE.json",
+                       help="stl/3mf: write the printability report as JSON ('-': standard "
+                            "output; it is also printed on standard error)")
+        g = c.add_argument_group("glTF animation (glb, gltf)")
+        g.add_argument("--animate-frames", type=_number(int, 2, 100000), metavar="N",
+                       help="animate the transforms that move with the clock: N keyframes from "
+                            "--clock-from to --clock-to, keyframe k at clock_k - clock-from s")
+        g.add_argument("--clock-from", type=_number(float, -1e300), default=0.0,
+                       help="the clock of the first keyframe")
+        g.add_argument("--clock-to", type=_number(float, -1e300), default=1.0,
+                       help="the clock of the last keyframe")
 
     r = sub.add_parser("render", help="compile a scene and render it with POV-Ray",
                        formatter_class=fmt)
-    common(r)
-    image(r, 640, 480)
-    r.add_argument("--keep-sdl", metavar="FILE", help="also write the SDL that was rendered")
-    r.add_argument("--bands", type=_number(int, 1, MAX_IMAGE_SIDE), default=1,
-                   help="render as N row bands in parallel and stitch them")
-    r.add_argument("--scheduler", metavar="tcp://HOST:PORT",
-                   help="render the bands on this Dask cluster (needs gencompile[cluster])")
-    an = r.add_argument_group("animation (POV-Ray's clock, frame_number, initial_clock, "
-                              "final_clock)")
-    an.add_argument("--frames", type=_number(int, 1, 100000),
-                    help="render N numbered frames (OUT01.png ...) in parallel, cached")
-    an.add_argument("--clock-from", type=_number(float, -1e300), default=0.0,
-                    help="the clock of the first frame")
-    an.add_argument("--clock-to", type=_number(float, -1e300), default=1.0,
-                    help="the clock of the last frame")
-    an.add_argument("--animation", metavar="FILE.gif|FILE.png",
-                    help="also assemble the frames into an animated GIF or PNG")
-    an.add_argument("--frame-delay", type=_number(int, 1, 60000), default=100, metavar="MS",
-                    help="milliseconds per frame in the --animation")
-    an.add_argument("--jobs", type=_number(int, 1, 1024),
-                    help="frames rendered at once (default: the cores)")
+    if wanted("render"):
+        common(r)
+        image(r, 640, 480)
+        r.add_argument("--keep-sdl", metavar="FILE", help="also write the SDL that was rendered")
+        r.add_argument("--bands", type=_number(int, 1, MAX_IMAGE_SIDE), default=1,
+                       help="render as N row bands in parallel and stitch them")
+        r.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                       help="render the bands on this Dask cluster (needs gencompile[cluster])")
+        an = r.add_argument_group("animation (POV-Ray's clock, frame_number, initial_clock, "
+                                  "final_clock)")
+        an.add_argument("--frames", type=_number(int, 1, 100000),
+                        help="render N numbered frames (OUT01.png ...) in parallel, cached")
+        an.add_argument("--clock-from", type=_number(float, -1e300), default=0.0,
+                        help="the clock of the first frame")
+        an.add_argument("--clock-to", type=_number(float, -1e300), default=1.0,
+                        help="the clock of the last frame")
+        an.add_argument("--animation", metavar="FILE.gif|FILE.png",
+                        help="also assemble the frames into an animated GIF or PNG")
+        an.add_argument("--frame-delay", type=_number(int, 1, 60000), default=100, metavar="MS",
+                        help="milliseconds per frame in the --animation")
+        an.add_argument("--jobs", type=_number(int, 1, 1024),
+                        help="frames rendered at once (default: the cores)")
 
     b = sub.add_parser("batch", help="compile and render many scenes, in parallel, cached",
                        formatter_class=fmt)
-    b.add_argument("paths", nargs="+", metavar="PATH", help="scene files or folders")
-    b.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    b.add_argument("--targets", default="pov,png", help="comma list: pov,png,glb,gltf,obj,stl,3mf")
-    b.add_argument("--jobs", type=_number(int, 1, 1024),
-                   help="local worker processes (default: the cores)")
-    image(b, 320, 240)
-    b.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="override a param of every scene (repeatable)")
-    b.add_argument("--scheduler", metavar="tcp://HOST:PORT",
-                   help="run on this Dask cluster (needs gencompile[cluster])")
-    b.add_argument("--compare", metavar="REFDIR", help="compare renders with REFDIR/<name>.png")
-    b.add_argument("--threshold", type=_number(float, 0), default=40.0,
-                   help="PSNR in dB below which a render counts as changed")
-    b.add_argument("--update-references", action="store_true",
-                   help="with --compare: write the renders into REFDIR")
+    if wanted("batch"):
+        b.add_argument("paths", nargs="+", metavar="PATH", help="scene files or folders")
+        b.add_argument("--out", required=True, metavar="DIR", help="output folder")
+        b.add_argument("--targets", default="pov,png",
+                       help="comma list: pov,png,glb,gltf,obj,stl,3mf")
+        b.add_argument("--jobs", type=_number(int, 1, 1024),
+                       help="local worker processes (default: the cores)")
+        image(b, 320, 240)
+        b.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                       help="override a param of every scene (repeatable)")
+        b.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                       help="run on this Dask cluster (needs gencompile[cluster])")
+        b.add_argument("--compare", metavar="REFDIR", help="compare renders with REFDIR/<name>.png")
+        b.add_argument("--threshold", type=_number(float, 0), default=40.0,
+                       help="PSNR in dB below which a render counts as changed")
+        b.add_argument("--update-references", action="store_true",
+                       help="with --compare: write the renders into REFDIR")
 
     v = sub.add_parser("preview", help="serve a page that shows the scene (3D view, render, "
                        "diagnostics) and follows every save", formatter_class=fmt)
-    common(v, output=False)
-    v.add_argument("--host", default="127.0.0.1",
-                   help="address to serve on (default 127.0.0.1; anything else lets other "
-                   "machines see the scene)")
-    v.add_argument("--port", type=_number(int, 0, 65535), default=8000,
-                   help="port (default 8000; 0: any free)")
-    v.add_argument("--open", action="store_true", help="open the page in the web browser")
-    v.add_argument("--width", type=_number(int, 1, MAX_IMAGE_SIDE), default=480,
-                   help="width of the render (default 480)")
-    v.add_argument("--height", type=_number(int, 1, MAX_IMAGE_SIDE), default=360,
-                   help="height of the render (default 360)")
+    if wanted("preview"):
+        common(v, output=False)
+        v.add_argument("--host", default="127.0.0.1",
+                       help="address to serve on (default 127.0.0.1; anything else lets other "
+                       "machines see the scene)")
+        v.add_argument("--port", type=_number(int, 0, 65535), default=8000,
+                       help="port (default 8000; 0: any free)")
+        v.add_argument("--open", action="store_true", help="open the page in the web browser")
+        v.add_argument("--width", type=_number(int, 1, MAX_IMAGE_SIDE), default=480,
+                       help="width of the render (default 480)")
+        v.add_argument("--height", type=_number(int, 1, MAX_IMAGE_SIDE), default=360,
+                       help="height of the render (default 360)")
 
-    sub.add_parser("schema", help="print the scene language's JSON Schema")
-    sub.add_parser("targets", help="list the output targets")
+    sub.add_parser("schema", help="print the scene language's JSON Schema", formatter_class=fmt)
+    sub.add_parser("targets", help="list the output targets", formatter_class=fmt)
     return ap
 
 
@@ -289,7 +321,7 @@ def run(argv) -> int:
         compile_help = parser._subparsers._group_actions[0].choices["compile"].format_help()
         print("\nThe default command, compile:\n\n" + compile_help)
         return 0
-    a = _parser().parse_args(argv)
+    a = _parser(argv[0] if argv and argv[0] in COMMANDS else None).parse_args(argv)
     if a.command is None:
         _parser().print_help()
         return 2
@@ -406,6 +438,11 @@ def main(argv=None) -> None:
     # Before numpy loads: OpenBLAS's thread pool, started with it, spins for a while on
     # another core; that costs a short run more than its matrices (4x4, 3x3) ever gain.
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    # Start-up makes ~100,000 objects that live to the end (modules, functions, classes,
+    # the kind registry) and almost no cycles: at Python's default threshold (700) the
+    # collector runs ~80 times over them, about 7 ms of a small scene's compile. Cyclic
+    # garbage is still collected, after 100,000 allocations instead of 700.
+    gc.set_threshold(100_000, 10, 10)
     try:
         code = run(argv)
     except GenCompileError as e:

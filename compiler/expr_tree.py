@@ -1,87 +1,110 @@
 """The expression language's syntax tree: the nodes gencompile.expr's parser makes (each
-with `pos`, its column in the expression text)."""
+with `pos`, its column in the expression text).
+
+Each node is an immutable value, as a frozen dataclass is (equal and hashed by its
+fields, `Num(value=1.0, pos=0)` as its repr), written as a plain class with `__slots__`:
+a dozen frozen dataclasses cost several milliseconds at every start."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import FrozenInstanceError
 
 
-@dataclass(frozen=True)
-class Num:
-    value: float
-    pos: int
+class _Tree:
+    """The behaviour every node shares; a subclass lists its fields in `__slots__`."""
+
+    __slots__ = ()
+
+    def __init__(self, *args, **kwargs):
+        names = self.__slots__
+        if kwargs or len(args) != len(names):
+            args = self._arguments(args, kwargs)
+        for name, value in zip(names, args):
+            object.__setattr__(self, name, value)
+
+    def _arguments(self, args, kwargs) -> tuple:
+        """The field values of a call with keywords (TypeError as a dataclass gives)."""
+        names, cls = self.__slots__, type(self).__name__
+        if len(args) > len(names):
+            raise TypeError(f"{cls}() takes {len(names)} arguments, {len(args)} given")
+        values = dict(zip(names, args))
+        for name, value in kwargs.items():
+            if name not in names or name in values:
+                raise TypeError(f"{cls}() got an unexpected or repeated argument {name!r}")
+            values[name] = value
+        missing = [n for n in names if n not in values]
+        if missing:
+            raise TypeError(f"{cls}() is missing {', '.join(missing)}")
+        return tuple(values[n] for n in names)
+
+    def _fields(self) -> tuple:
+        return tuple(getattr(self, n) for n in self.__slots__)
+
+    def __eq__(self, other):
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return self._fields() == other._fields()
+
+    def __hash__(self):
+        return hash(self._fields())
+
+    def __repr__(self):
+        inner = ", ".join(f"{n}={getattr(self, n)!r}" for n in self.__slots__)
+        return f"{type(self).__name__}({inner})"
+
+    def __setattr__(self, name, value):
+        raise FrozenInstanceError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name):
+        raise FrozenInstanceError(f"cannot delete field {name!r}")
+
+    def __reduce__(self):
+        return type(self), self._fields()
 
 
-@dataclass(frozen=True)
-class Str:
-    value: str
-    pos: int
+class Num(_Tree):
+    __slots__ = ('value', 'pos')
 
 
-@dataclass(frozen=True)
-class Each:
-    arg: object
-    pos: int
+class Str(_Tree):
+    __slots__ = ('value', 'pos')
 
 
-@dataclass(frozen=True)
-class Comprehension:
+class Each(_Tree):
+    __slots__ = ('arg', 'pos')
+
+
+class Comprehension(_Tree):
     """[body clause...]: clauses ("for", name, expr), ("if", expr), ("let", name, expr)."""
-    body: object
-    clauses: tuple
-    pos: int
+    __slots__ = ('body', 'clauses', 'pos')
 
 
-@dataclass(frozen=True)
-class Name:
-    id: str
-    pos: int
+class Name(_Tree):
+    __slots__ = ('id', 'pos')
 
 
-@dataclass(frozen=True)
-class VecLit:
-    items: tuple
-    pos: int
+class VecLit(_Tree):
+    __slots__ = ('items', 'pos')
 
 
-@dataclass(frozen=True)
-class Unary:
-    op: str
-    arg: object
-    pos: int
+class Unary(_Tree):
+    __slots__ = ('op', 'arg', 'pos')
 
 
-@dataclass(frozen=True)
-class Binary:
-    op: str
-    left: object
-    right: object
-    pos: int
+class Binary(_Tree):
+    __slots__ = ('op', 'left', 'right', 'pos')
 
 
-@dataclass(frozen=True)
-class Index:
-    base: object
-    index: object
-    pos: int
+class Index(_Tree):
+    __slots__ = ('base', 'index', 'pos')
 
 
-@dataclass(frozen=True)
-class Slice:
-    base: object
-    lo: object
-    hi: object
-    pos: int
+class Slice(_Tree):
+    __slots__ = ('base', 'lo', 'hi', 'pos')
 
 
-@dataclass(frozen=True)
-class Field:
-    base: object
-    name: str
-    pos: int
+class Field(_Tree):
+    __slots__ = ('base', 'name', 'pos')
 
 
-@dataclass(frozen=True)
-class Call:
-    fn: str
-    args: tuple
-    pos: int
+class Call(_Tree):
+    __slots__ = ('fn', 'args', 'pos')

@@ -10,18 +10,22 @@ the user's line.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 
 import numpy as np
 
 from . import kinds as _kinds
 from .diagnostics import Span
+from .lazy_classes import Declarations
 from .nodes import Node as _Node
+
+# Each class below is made a dataclass at its first use (see gencompile.lazy_classes).
+_declared = Declarations(globals())
 
 # ---------------------------------------------------------------- materials
 
 
-@dataclass
+@_declared
 class Color:
     """rgb in [0, 1] (may be batched); `name` keeps a library colour's name for SDL."""
 
@@ -31,7 +35,7 @@ class Color:
     transmit: float = 0.0
 
 
-@dataclass
+@_declared
 class Transform:
     """One modifier step, applied in order: translate, rotate (degrees xyz), scale, matrix."""
 
@@ -40,7 +44,7 @@ class Transform:
     path: tuple | None = None  # where the scene wrote it (a path in the document)
 
 
-@dataclass
+@_declared
 class Pigment:
     """A solid colour, or a pattern (compiler/patterns.py) with a colour or pigment map.
 
@@ -62,7 +66,7 @@ class Pigment:
     image: "ImageMap | None" = None
 
 
-@dataclass
+@_declared
 class ImageMap:
     """A PNG of the scene's folder tree, projected onto the object (POV-Ray's image_map)."""
 
@@ -72,7 +76,7 @@ class ImageMap:
     once: bool = False
 
 
-@dataclass
+@_declared
 class Reflection:
     """POV-Ray's reflection block: `min` colour at facing angles up to `max` at grazing."""
 
@@ -84,7 +88,7 @@ class Reflection:
     metallic: float | None = None
 
 
-@dataclass
+@_declared
 class Irid:
     """Iridescence (thin-film interference): amount, film thickness and its turbulence."""
 
@@ -93,7 +97,7 @@ class Irid:
     turbulence: float | None = None
 
 
-@dataclass
+@_declared
 class Finish:
     """A finish; ambient, diffuse and emission may be a number or a Color, reflection a
     number or a Reflection block, metallic True/False or an amount."""
@@ -122,7 +126,7 @@ class Finish:
               "conserve_energy")
 
 
-@dataclass
+@_declared
 class Normal:
     """A normal pattern with its bump size (`amount`), or a map of normals."""
 
@@ -135,7 +139,7 @@ class Normal:
     normal_map: list = field(default_factory=list)   # [(position or weight, Normal)]
 
 
-@dataclass
+@_declared
 class Material:
     """A texture: optional library base, with pigment/finish/normal on top of it.
 
@@ -157,7 +161,7 @@ class Material:
     interior: "Interior | None" = None
 
 
-@dataclass
+@_declared
 class Media:
     """A participating medium inside a hollow object (POV-Ray `media`); `density` is a
     list of Pigments written as `density` blocks (their patterns are the pigments')."""
@@ -178,7 +182,7 @@ class Media:
     transforms: list = field(default_factory=list)
 
 
-@dataclass
+@_declared
 class Interior:
     """What is inside an object: refraction, dispersion, fading, caustics, media."""
 
@@ -201,7 +205,7 @@ class Interior:
 Node = _Node
 
 
-@dataclass(eq=False)
+@_declared(eq=False)
 class Definition:
     """A named object without parameters, expanded once and shared by every use."""
 
@@ -211,14 +215,14 @@ class Definition:
     dimension: int = 3        # 2: a 2D region, used only inside sweeps' profiles
 
 
-@dataclass(eq=False)
+@_declared(eq=False)
 class Use(Node):
     """A reference to a shared Definition, with its own modifiers and material."""
 
     definition: Definition = None
 
 
-@dataclass(eq=False)
+@_declared(eq=False)
 class InstanceSet(Node):
     """`count` copies of `template`, whose batched fields give each copy its values.
 
@@ -231,7 +235,7 @@ class InstanceSet(Node):
     literal: object = None   # a LiteralRun (gencompile.expand.runs): siblings written out one by one
 
 
-@dataclass(eq=False)
+@_declared(eq=False)
 class TriangleMesh(Node):
     """A closed triangle mesh a lowering pass made from a kind the backend lacks
     (POV-Ray: mesh2). `source` is the kind it stands for."""
@@ -243,8 +247,11 @@ class TriangleMesh(Node):
 
 
 def __getattr__(name: str):
-    """A kind's IR class (made at its first use), or PRIMITIVES: the classes of the kinds
-    without children, one leaf of a CSG tree each."""
+    """A class of this module or a kind's IR class (made at its first use), or
+    PRIMITIVES: the classes of the kinds without children, one leaf of a CSG tree each."""
+    value = _declared.make(name)
+    if value is not None:
+        return value
     if name in _kinds.CLASS_KINDS:
         value = _kinds.node_class(name)
     elif name == "PRIMITIVES":
@@ -256,14 +263,17 @@ def __getattr__(name: str):
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_kinds.CLASS_KINDS) | {"PRIMITIVES"})
+    return sorted(set(globals()) | set(_declared.names()) | set(_kinds.CLASS_KINDS)
+                  | {"PRIMITIVES"})
 
 
 # ---------------------------------------------------------------- the scene
 
 
-@dataclass
+@_declared
 class FocalBlur:
+    """A camera's depth of field: aperture, focal point and its sampling."""
+
     aperture: float
     focal_point: np.ndarray
     blur_samples: tuple = (None, None)    # (min, max) or (count, None)
@@ -271,8 +281,10 @@ class FocalBlur:
     variance: float | None = None
 
 
-@dataclass
+@_declared
 class Camera:
+    """The camera: its kind, placement and POV-Ray's optional camera keywords."""
+
     kind: str = "perspective"             # perspective, orthographic, fisheye, ... (CAMERA_KINDS)
     location: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, -5.0]))
     look_at: np.ndarray = field(default_factory=lambda: np.zeros(3))
@@ -295,8 +307,10 @@ CAMERA_KINDS = ("perspective", "orthographic", "fisheye", "ultra_wide_angle", "o
                 "panoramic", "cylinder", "spherical")
 
 
-@dataclass
+@_declared
 class Spotlight:
+    """A light's spotlight cone: where it points, its radius, falloff and tightness."""
+
     point_at: np.ndarray
     radius: float | None = None
     falloff: float | None = None
@@ -304,7 +318,7 @@ class Spotlight:
     cylinder: bool = False                # POV-Ray's cylinder light: parallel spot rays
 
 
-@dataclass
+@_declared
 class AreaLight:
     """A rectangle (or with `circular`, an ellipse) of size1 x size2 point lights."""
 
@@ -318,8 +332,11 @@ class AreaLight:
     orient: bool = False
 
 
-@dataclass
+@_declared
 class Light:
+    """A light source: a point light, or with `spotlight`, `area` or `parallel` set,
+    that kind of light."""
+
     location: np.ndarray
     color: Color
     spotlight: Spotlight | None = None
@@ -337,8 +354,10 @@ class Light:
     photons: dict | None = None           # reflection, refraction, area_light switches
 
 
-@dataclass
+@_declared
 class Fog:
+    """A fog: constant, or ground fog (`ground`) with its offset and altitude."""
+
     distance: float
     color: Color
     ground: bool = False                  # POV-Ray fog_type 2
@@ -354,7 +373,7 @@ class Fog:
     span: Span | None = None
 
 
-@dataclass
+@_declared
 class SkySphere:
     """Pigment layers on the sphere at infinity, the first one innermost (POV-Ray order)."""
 
@@ -364,8 +383,10 @@ class SkySphere:
     span: Span | None = None
 
 
-@dataclass
+@_declared
 class Rainbow:
+    """A rainbow: its direction, angle, width and colour map (POV-Ray `rainbow`)."""
+
     direction: np.ndarray
     angle: float
     width: float
@@ -378,7 +399,7 @@ class Rainbow:
     span: Span | None = None
 
 
-@dataclass
+@_declared
 class Photons:
     """global_settings photons: spacing or count, and the rest of its keywords."""
 
@@ -387,7 +408,7 @@ class Photons:
     values: dict = field(default_factory=dict)
 
 
-@dataclass
+@_declared
 class Radiosity:
     preset: str | None                    # e.g. Radiosity_Normal, or None for explicit values
     values: dict                          # POV-Ray radiosity keywords -> numbers
@@ -396,8 +417,10 @@ class Radiosity:
     always_sample: bool | None = None
 
 
-@dataclass
+@_declared
 class Settings:
+    """global_settings: the values the scene gives (None: POV-Ray's default)."""
+
     max_trace_level: int | None = None
     assumed_gamma: float | None = None
     ambient_light: Color | None = None
@@ -413,8 +436,10 @@ class Settings:
     subsurface: tuple | None = None       # (samples a, b or None, radiosity bool or None)
 
 
-@dataclass
+@_declared
 class Scene:
+    """A whole scene: camera, lights, settings, objects and the atmosphere."""
+
     source_file: str
     camera: Camera
     lights: list
@@ -464,3 +489,6 @@ def compose(transforms) -> np.ndarray:
     for t in transforms:
         m = transform_matrix(t) @ m
     return m
+
+
+_declared.seal()

@@ -18,31 +18,51 @@ DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "library_data.js
 
 @lru_cache(maxsize=1)
 def data() -> dict:
+    """The whole library data."""
     with open(DATA, encoding="utf-8") as f:
         return json.load(f)
 
 
+@lru_cache(maxsize=1)
+def _section_texts() -> dict:
+    """Section name -> its JSON text: the file has one top-level section to a line."""
+    with open(DATA, encoding="utf-8") as f:
+        lines = f.read().split("\n")[1:-2]         # between the lines "{" and "}"
+    texts = {}
+    for line in lines:
+        key, _, value = line.partition(":")
+        texts[json.loads(key)] = value.removesuffix(",")
+    return texts
+
+
+@lru_cache(maxsize=None)
+def section(name: str):
+    """One top-level section of the data, parsed at its first use (a scene with one
+    colour does not pay for parsing the 372 textures)."""
+    return json.loads(_section_texts()[name])
+
+
 def textures() -> dict:
-    return data()["textures"]
+    return section("textures")
 
 
 def pigments() -> dict:
-    return data()["pigments"]
+    return section("pigments")
 
 
 def finishes() -> dict:
-    return data()["finishes"]
+    return section("finishes")
 
 
 def include_of(name: str) -> str:
     """The include file that declares `name`."""
-    return data()["include"][name]
+    return section("include")[name]
 
 
 def color_maps() -> dict:
-    return data()["color_maps"]
+    return section("color_maps")
 
 
 def sky_spheres() -> dict:
     """skies.inc's sky_spheres (S_Cloud1 ... S_Cloud5): each a list of pigment layers."""
-    return data()["sky_spheres"]
+    return section("sky_spheres")

@@ -6,6 +6,8 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Limits:
+    """The limits of one compile: a scene going past one is refused at its line."""
+
     max_instances: int = 10_000_000     # primitives after expansion (instance sets counted whole)
     max_calls: int = 250_000            # template and user function calls while expanding
     max_depth: int = 64                 # nesting of template calls (recursion depth)

@@ -26,6 +26,8 @@ class Arg:
 
 @dataclass(frozen=True)
 class Pattern:
+    """One pattern: its arguments, its map's form and where it may be used."""
+
     name: str
     args: tuple = ()
     entries: int | None = None       # a list pattern: exactly this many map entries

@@ -627,7 +627,11 @@ def library() -> dict:
 
 
 def text() -> str:
-    return json.dumps(library(), indent=0, sort_keys=False, separators=(",", ":")) + "\n"
+    """The JSON file, one top-level section to a line: gencompile.library parses only the
+    sections a scene uses (a scene with one colour does not parse 372 textures)."""
+    lines = [json.dumps(k) + ":" + json.dumps(v, separators=(",", ":"))
+             for k, v in library().items()]
+    return "{\n" + ",\n".join(lines) + "\n}\n"
 
 
 if __name__ == "__main__":
