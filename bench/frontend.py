@@ -9,10 +9,13 @@ gencompile writes for them, in the same run.
    <= 2x POV-Ray's parse of the SDL).
 3. The first diagnostic of a 50,000-object file whose last object has an unknown key
    (goal: < 2 s).
-4. Start-up: fig03 (one sphere), process start to SDL written (goal: <= 0.15 s), with
-   gencompile's bytecode cached as an installed package's is (see `cached_bytecode`);
-   where PYTHONDONTWRITEBYTECODE is set, also as it runs here, compiling every module
-   of gencompile on every start.
+4. Start-up: fig03 (one sphere), process start to SDL written (goal: <= 0.15 s), as a
+   user who ran `pip install .` gets it: this repository installed, not editable, into
+   a virtual environment made in the run (`installed_command`; its build fetches
+   setuptools as `make setup` does). Beside it, the editable install of `make setup`
+   with its bytecode cached (`cached_bytecode`; its finder costs each start some
+   milliseconds) and, where PYTHONDONTWRITEBYTECODE is set, as it runs here, compiling
+   every module of gencompile on every start.
 5. Time to refusal of a file over `--max-values` (4,000,000 by default): a 22 MB file
    of literal spheres just over it, and a 40 MB one far over it (goal: < 0.5 s each;
    the loader's scan finds the value that crosses the limit without parsing).
@@ -76,6 +79,36 @@ def cached_bytecode(tmp: str) -> dict:
                     os.path.join(ROOT, "backends"), os.path.join(ROOT, "schemas")],
                    env=env, check=True, stdout=subprocess.DEVNULL)
     return env
+
+
+def installed_command(tmp: str) -> str:
+    """The `gencompile` command of a non-editable install of this repository, as
+    `pip install .` makes it: a virtual environment under `tmp` whose only package is
+    gencompile (its bytecode written by pip at install time), its dependencies read from
+    the running environment's site-packages (listed in a .pth file, which makes them
+    importable without running that environment's own .pth files: no editable finder)."""
+    import shutil
+    import sysconfig
+
+    venv, src = os.path.join(tmp, "installed"), os.path.join(tmp, "installed-src")
+    subprocess.run([sys.executable, "-m", "venv", "--without-pip", venv], check=True)
+    python = os.path.join(venv, "bin", "python")
+    site = subprocess.run([python, "-c", "import sysconfig; print(sysconfig.get_paths()"
+                           "['purelib'])"], capture_output=True, text=True, check=True)
+    with open(os.path.join(site.stdout.strip(), "gencompile_bench_deps.pth"), "w") as f:
+        f.write(sysconfig.get_paths()["purelib"] + "\n")
+    # a copy of what the package is built from: an in-tree build would leave build/ here
+    os.makedirs(src)
+    for name in ("pyproject.toml", "README.md"):
+        shutil.copy(os.path.join(ROOT, name), src)
+    for name in ("compiler", "backends", "schemas"):
+        shutil.copytree(os.path.join(ROOT, name), os.path.join(src, name),
+                        ignore=shutil.ignore_patterns("__pycache__"))
+    r = subprocess.run([python, "-m", "pip", "install", "--quiet", "--no-deps", src],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"pip install . into {venv} failed:\n{r.stdout[-1500:]}{r.stderr[-1500:]}")
+    return os.path.join(venv, "bin", "gencompile")
 
 
 def measured(cmd, expect=0, cwd=ROOT, merge=False, env=None):
@@ -194,20 +227,25 @@ def start_up(tmp: str, repeat: int) -> None:
     """fig03, process start to SDL written: min and median of `repeat` runs of each way,
     interleaved (the machine is shared: the minimum is the figure, the median its noise)."""
     fig03 = os.path.join(ROOT, "examples", "thesis", "fig03.yaml")
-    cmd = [GENCOMPILE, fig03, "-o", os.path.join(tmp, "fig03.pov")]
-    ways = {"bytecode cached (as installed)": cached_bytecode(tmp)}
+    out = ["-o", os.path.join(tmp, "fig03.pov")]
+    ways = {"installed (pip install .)": ([installed_command(tmp), fig03, *out], None),
+            "editable install, bytecode cached": ([GENCOMPILE, fig03, *out],
+                                                  cached_bytecode(tmp))}
     if os.environ.get("PYTHONDONTWRITEBYTECODE"):
-        ways["compiling its modules on each start (PYTHONDONTWRITEBYTECODE)"] = None
+        ways["editable, compiling its modules on each start (PYTHONDONTWRITEBYTECODE)"] = \
+            ([GENCOMPILE, fig03, *out], None)
     runs = {way: [] for way in ways}
+    for cmd, env in ways.values():      # once each first: the file cache warm for all
+        measured(cmd, env=env)
     for _ in range(repeat):
-        for way, env in ways.items():
+        for way, (cmd, env) in ways.items():
             runs[way].append(measured(cmd, env=env))
     for way, rs in runs.items():
         walls, cpus = [r[0] for r in rs], [r[3] for r in rs]
+        goal = " (goal <= 0.15 s)" if way.startswith("installed") else ""
         print(f"   fig03 start-up, process start to SDL written, {way}: {min(walls):5.3f} s "
               f"[{min(cpus):5.3f}], median {statistics.median(walls):5.3f} s "
-              f"[{statistics.median(cpus):5.3f}], {max(r[1] for r in rs):4.0f} MiB "
-              f"(goal <= 0.15 s)")
+              f"[{statistics.median(cpus):5.3f}], {max(r[1] for r in rs):4.0f} MiB{goal}")
 
 
 if __name__ == "__main__":
