@@ -23,7 +23,7 @@ from .pov_data import DataShapes
 from .pov_meshes import MeshesSDL
 from .pov_fractals import FractalsSDL
 
-_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_IDENTIFIER = r"[A-Za-z_][A-Za-z0-9_]*"     # a regex, compiled at its first use
 
 NAME = "pov"
 EXTENSIONS = (".pov",)
@@ -142,7 +142,7 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
         self.lines.append("  " * depth + text if text else "")
 
     def def_name(self, d: ir.Definition) -> str:
-        if not _IDENTIFIER.fullmatch(str(d.name)):   # the loader's grammar guarantees it
+        if not re.fullmatch(_IDENTIFIER, str(d.name)):   # the loader's grammar guarantees it
             from gencompile.diagnostics import BackendError
             raise BackendError(f"definition name '{d.name}' is not an SDL identifier", d.span)
         return f"Def_{d.name}"

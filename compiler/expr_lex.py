@@ -6,13 +6,14 @@ import re
 
 from .diagnostics import ExpressionError, Span
 
-_TOKEN = re.compile(r"""
+# compiled at the first tokenize (re caches it): start-up compiles no regex of ours
+_TOKEN = r"""
     (?P<ws>\s+)
   | (?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
   | (?P<str>"(?:[^"\\\n]|\\.)*"|'(?:[^'\\\n]|\\.)*')
   | (?P<name>[A-Za-z_][A-Za-z_0-9]*)
   | (?P<op><=|>=|==|!=|&&|\|\||[-+*/%^<>!(),\[\]:=]|\.(?=[A-Za-z_]))
-""", re.X)
+"""
 
 _WORD_OPS = {"and": "&&", "or": "||", "not": "!"}
 _ESCAPES = {"n": "\n", "t": "\t", "r": "\r", "\\": "\\", '"': '"', "'": "'"}
@@ -49,8 +50,9 @@ _PY_KEYWORDS = {"lambda", "import", "else", "def", "class", "while",
 def tokenize(text: str, span: Span | None):
     toks = []
     i = 0
+    token = re.compile(_TOKEN, re.X)
     while i < len(text):
-        m = _TOKEN.match(text, i)
+        m = token.match(text, i)
         if not m:
             ch = text[i]
             what = {

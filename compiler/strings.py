@@ -224,7 +224,7 @@ def _case(ev, n, args):
     return Value("string", _per_member(str.upper if n.fn == "strupr" else str.lower, a))
 
 
-_NUMBER_PREFIX = re.compile(r"\s*[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+_NUMBER_PREFIX = r"\s*[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"   # compiled at its first use
 
 
 def _val(ev, n, args):
@@ -232,7 +232,7 @@ def _val(ev, n, args):
     a = need_string(ev, args[0], n.args[0], "val")
 
     def one(text):
-        m = _NUMBER_PREFIX.match(text)
+        m = re.match(_NUMBER_PREFIX, text)
         return float(m.group()) if m else 0.0
     return num(_per_member(one, a).astype(float))
 

@@ -75,12 +75,12 @@ def url_path(relative: str) -> str:
     return encoded if not encoded.startswith("/") else "." + encoded
 
 
-_YAML_LINE_BREAK = re.compile("\r\n|[\n\r\x85\u2028\u2029]")
+_YAML_LINE_BREAK = "\r\n|[\n\r\x85\u2028\u2029]"     # a regex (re compiles it at its first use)
 
 
 def source_lines(text: str) -> list:
     """A scene's lines as YAML (and so every line:col in a diagnostic) counts them."""
-    return _YAML_LINE_BREAK.split(text)
+    return re.split(_YAML_LINE_BREAK, text)
 
 
 def source_line(text: str, number: int):
@@ -89,7 +89,7 @@ def source_line(text: str, number: int):
     if number < 1:
         return None
     if "\r" in text or "\x85" in text or "\u2028" in text or "\u2029" in text:
-        lines = _YAML_LINE_BREAK.split(text, maxsplit=number)
+        lines = re.split(_YAML_LINE_BREAK, text, maxsplit=number)
     else:
         lines = text.split("\n", number)
     return lines[number - 1] if number <= len(lines) else None

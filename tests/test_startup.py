@@ -15,7 +15,9 @@ FIG03 = os.path.join(ROOT, "examples", "thesis", "fig03.yaml")
 # Imported only by scenes, targets or errors that use them.
 NOT_FOR_A_SPHERE = ("trimesh", "manifold3d", "fontTools", "PIL", "jsonschema", "difflib",
                     "traceback", "logging", "importlib.resources", "gencompile.fonts",
-                    "gencompile.heightfields", "gencompile.mesh")
+                    "gencompile.heightfields", "gencompile.mesh",
+                    # argparse imports shutil (and bz2, lzma) for the terminal's width
+                    "shutil", "bz2", "lzma")
 
 
 def modules_after(code: str, cwd) -> set:
@@ -49,6 +51,87 @@ def test_a_sphere_makes_only_the_ir_classes_it_uses(tmp_path):
                        cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert r.stdout.split("\n")[0] == "['CSG', 'Sphere']"
+
+
+def test_a_sphere_makes_only_the_ir_classes_it_uses_of_ir_py(tmp_path):
+    """ir.py's own classes (materials, lights, fog, ...) are made dataclasses at their first
+    use too: fig03 leaves fog, media, rainbows ... unmade, and they work when asked for."""
+    code = ("from gencompile.cli import run\n"
+            f"assert run([{FIG03!r}, '-o', 'fig03.pov']) == 0\n"
+            "import dataclasses\n"
+            "from gencompile import ir\n"
+            "print(sorted(ir._declared.names()))\n"
+            "from gencompile.ir import Fog\n"
+            "assert dataclasses.is_dataclass(Fog) and Fog is ir.Fog\n"
+            "f = dataclasses.replace(Fog(1.0, ir.Color([1, 1, 1])), ground=True)\n"
+            "assert f.ground and 'Fog' not in ir._declared.names()\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    unmade = set(eval(r.stdout.split("\n")[0]))
+    assert {"Fog", "Media", "Interior", "Rainbow", "SkySphere", "Normal", "Radiosity",
+            "TriangleMesh"} <= unmade
+    assert not unmade & {"Scene", "Camera", "Light", "Color", "Material"}   # fig03 uses them
+
+
+def test_no_regex_of_gencompile_is_compiled_at_import(tmp_path):
+    """The modules a compile to SDL imports compile their regexes at their first use."""
+    code = ("import re, sys\n"
+            "compiled = []\n"
+            "_compile = re.compile\n"
+            "def spy(pattern, flags=0):\n"
+            "    where = sys._getframe(1).f_code.co_filename\n"
+            "    if '/compiler/' in where or '/backends/' in where or '/gencompile/' in where:\n"
+            "        compiled.append((where, pattern))\n"
+            "    return _compile(pattern, flags)\n"
+            "re.compile = spy\n"
+            "import gencompile.cli, gencompile.expand, gencompile.loader, gencompile.schema\n"
+            "import gencompile.backends.pov\n"
+            "assert compiled == [], compiled\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+
+
+def test_a_sphere_parses_only_the_library_sections_it_uses(tmp_path):
+    """compiler/library_data.json holds one section to a line: fig03 (Red, White) parses
+    the pigments it looks its colour up in, not the 372 textures."""
+    code = ("from gencompile import library\n"
+            "asked, section = [], library.section\n"
+            "def spy(name):\n"
+            "    asked.append(name)\n"
+            "    return section(name)\n"
+            "library.section = spy\n"
+            "from gencompile.cli import run\n"
+            f"assert run([{FIG03!r}, '-o', 'fig03.pov']) == 0\n"
+            "print(library.data.cache_info().currsize, sorted(set(asked)))\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    whole, asked = r.stdout.split(" ", 1)
+    assert whole == "0" and eval(asked) == ["pigments"]
+
+
+def test_the_library_sections_are_the_whole_file():
+    from gencompile import library
+
+    whole = library.data()
+    assert list(library._section_texts()) == list(whole)
+    assert all(library.section(name) == value for name, value in whole.items())
+
+
+@pytest.mark.parametrize("argv", [
+    ["compile", "s.yaml", "-o", "s.pov", "--segments", "12", "--max-values", "9"],
+    ["render", "s.yaml", "--width", "64", "--frames", "3", "--set", "a=1"],
+    ["batch", "a", "b", "--out", "o", "--targets", "pov"],
+    ["preview", "s.yaml", "--port", "0"],
+    ["schema"], ["targets"]])
+def test_the_parser_of_one_command_parses_as_the_whole_parser(argv):
+    """The command line builds only the options of the command given (a parser of every
+    command costs start-up time); what it parses is what the whole parser parses."""
+    from gencompile.cli import _parser
+
+    assert vars(_parser(argv[0]).parse_args(argv)) == vars(_parser().parse_args(argv))
 
 
 def test_stl_is_written_without_trimesh(tmp_path):
