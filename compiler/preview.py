@@ -1,7 +1,10 @@
 """`gencompile preview`: a local page showing a scene's 3D view (its glb in three.js), its
-POV-Ray render and its diagnostics, rebuilt on every save of the scene file.
+POV-Ray render and its diagnostics, rebuilt on every save of the scene file or of any
+file it reads.
 
-Three parts: a `Watcher` polls the scene file's (mtime_ns, size); a `Preview` runs the
+Three parts: a `Watcher` polls the (mtime_ns, size, inode) of every file the last build
+read or looked for (the scene's `Sources.watch_list()`: images, meshes, DXF and data
+files, fonts, imports, missing files too), a new set after each build; a `Preview` runs the
 builds in one worker thread (glb first, then a draft render, then the full one; a newer
 save cancels the running POV-Ray) and keeps the last good outputs in memory; the HTTP
 server (standard library, server-sent events) serves the page's own files, those
@@ -22,6 +25,7 @@ from urllib.parse import parse_qs, unquote, urlsplit
 
 from .diagnostics import GenCompileError, source_of
 from .limits import Limits
+from .sources import Sources, file_state
 
 PAGE_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "preview_page")
 PREVIEW_FA = 24.0                  # preview tessellation: at most 24 degrees per segment
@@ -36,36 +40,54 @@ PAGE_POLICY = ("default-src 'none'; script-src 'self' 'nonce-{nonce}'; style-src
                "base-uri 'none'; form-action 'none'")
 MAX_TOKENS = 64
 POLL_SECONDS = 0.05
+MISSING_SECONDS = 0.5              # a file gone this long was deleted, not being saved
 
 
 class Watcher(threading.Thread):
-    """Calls `on_change` once a watched file's (mtime_ns, size) changed and then held
-    still for one poll (an editor's save may take several writes)."""
+    """Calls `on_change` once a watched file's (mtime_ns, size, inode) changed and then
+    held still for one poll (an editor's save may take several writes); a file that
+    vanished counts once it stayed away for MISSING_SECONDS (an editor's rename-save
+    leaves it missing for a moment). `watch()` replaces the set of files."""
 
     def __init__(self, paths, on_change, interval: float = POLL_SECONDS):
         super().__init__(daemon=True, name="preview-watcher")
-        self.paths, self.on_change, self.interval = list(paths), on_change, interval
+        self.on_change, self.interval = on_change, interval
         self.stopped = threading.Event()
+        self._lock = threading.Lock()
+        self._seen = {p: file_state(p) for p in paths}
+        self._sets = 0                  # bumped by every watch(): a poll in between is void
 
-    @staticmethod
-    def _stat(path):
-        try:
-            st = os.stat(path)
-            return st.st_mtime_ns, st.st_size
-        except OSError:
-            return None
+    @property
+    def paths(self) -> list:
+        """The files watched now."""
+        with self._lock:
+            return list(self._seen)
+
+    def watch(self, states: dict) -> None:
+        """Watch exactly these {path: file_state as the build saw it}: a file that differs
+        from its state already counts as changed."""
+        with self._lock:
+            self._seen, self._sets = dict(states), self._sets + 1
 
     def run(self) -> None:
-        seen = [self._stat(p) for p in self.paths]
-        pending = None
+        pending, since = None, 0.0
         while not self.stopped.wait(self.interval):
-            now = [self._stat(p) for p in self.paths]
-            if now != seen and None not in now:
-                if now == pending:          # unchanged for one poll: the save is over
-                    seen, pending = now, None
-                    self.on_change()
-                else:
-                    pending = now
+            with self._lock:
+                seen, sets = self._seen, self._sets
+            now = {p: file_state(p) for p in seen}
+            if now == seen:
+                pending = None
+            elif now != pending:
+                pending, since = now, time.monotonic()
+            elif (all(now[p] is not None or seen[p] is None for p in now)
+                  or time.monotonic() - since >= MISSING_SECONDS):
+                with self._lock:            # unchanged for one poll: the save is over
+                    if sets != self._sets:
+                        pending = None
+                        continue
+                    self._seen = now
+                pending = None
+                self.on_change()
 
 
 def infer_range(value: float) -> tuple[float, float, float]:
@@ -128,14 +150,23 @@ class Preview:
         self.cancelled_renders = 0
         self.stopped = False
         self.worker = threading.Thread(target=self._work, daemon=True, name="preview-worker")
+        self.watcher: Watcher | None = None
+        self.watched_build = 0       # the build whose files the watcher follows
 
     # ---------------------------------------------------------------- control
 
-    def start(self) -> None:
+    def start(self, watch: bool = False, interval: float = POLL_SECONDS) -> None:
+        """Start the worker and the first build; `watch`: rebuild whenever a file the last
+        build read (or looked for) changes, polled every `interval` seconds."""
         self.worker.start()
+        if watch:
+            self.watcher = Watcher([os.path.abspath(self.scene)], self.rebuild, interval)
+            self.watcher.start()
         self.rebuild()
 
     def stop(self) -> None:
+        if self.watcher is not None:
+            self.watcher.stopped.set()
         with self.cond:
             self.stopped = True
             self.cancel.set()
@@ -213,6 +244,18 @@ class Preview:
             return True
 
     def _build(self, generation: int, cancel: threading.Event, overrides: dict) -> None:
+        sources = Sources(self.scene, self.limits)
+        try:
+            self._build_from(sources, generation, cancel, overrides)
+        finally:   # what this build read, good or bad, is what the next save may change
+            with self.cond:
+                if generation == self.generation and not self.stopped:
+                    if self.watcher is not None:
+                        self.watcher.watch(sources.watch_list())
+                    self.watched_build = generation
+
+    def _build_from(self, sources: Sources, generation: int, cancel: threading.Event,
+                    overrides: dict) -> None:
         import gencompile
         from .mesh_options import quality_from
         from .povray import RenderCancelled, render_sdl
@@ -220,7 +263,7 @@ class Preview:
         self._publish(building=True, status="compiling", command=self.command_line(overrides))
         t0 = time.perf_counter()
         try:
-            doc = gencompile.load(self.scene, self.limits)
+            doc = sources.scene()
             built = gencompile.build(doc, overrides, self.limits)
             shown = gencompile.compile_result(doc, "glb", overrides, self.limits,
                                               {"quality": quality_from(None, PREVIEW_FA, 0.0),
@@ -484,12 +527,10 @@ def serve(scene: str, overrides: dict, host: str = "127.0.0.1", port: int = 8000
         raise GenCompileError(f"cannot read {scene}: no such file")
     server = PreviewServer(Preview(scene, overrides, width, height, limits), host, port)
     preview = server.preview
-    watcher = Watcher([scene], preview.rebuild)
     if threading.current_thread() is threading.main_thread():
         import signal
         signal.signal(signal.SIGTERM, _interrupt)   # a kill also ends a running POV-Ray
-    preview.start()
-    watcher.start()
+    preview.start(watch=True)
     print(f"gencompile preview: {server.url()} (Ctrl-C stops)", file=sys.stderr, flush=True)
     if open_browser:
         import webbrowser
@@ -499,6 +540,5 @@ def serve(scene: str, overrides: dict, host: str = "127.0.0.1", port: int = 8000
     except KeyboardInterrupt:
         print("gencompile preview: stopped", file=sys.stderr)
     finally:
-        watcher.stopped.set()
         preview.stop()
         server.server_close()

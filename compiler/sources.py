@@ -8,6 +8,8 @@ The scene file is the first dependency; the language's file references (a `file`
 of a kind: mesh, height_field and font files; imports) read through `read()` (or
 `read_library()` for a font among POV-Ray's) and `document()`. The batch cache keeps
 the list in each record and redoes an output when any of those files changed.
+`watch_list()` is the wider set the preview follows: every path the scene read or looked
+for (a missing file, the --include-path and font folders searched), as first seen.
 """
 from __future__ import annotations
 
@@ -47,28 +49,36 @@ class Sources:
         self._documents: dict = {}     # real path -> Document
         self._hashes: dict = {}        # real path -> sha256 of the bytes read, in read order
         self._files: dict = {}         # (real path, name) -> SourceFile
+        self._looked: dict = {}        # path as named -> file_state() before any read of it
 
     def scene(self) -> Document:
         """The scene file's Document."""
+        self._look(os.path.abspath(self.scene_path))
         return self._document(self.scene_path, self.scene_path, None)
 
     def resolve(self, name: str, relative_to: str | None = None, span: Span | None = None) -> str:
         """The real path of `name` (relative to the folder of `relative_to`, by default the
         scene's), refused with an error at `span` when it leaves the scene's folder tree."""
         base = os.path.dirname(os.path.abspath(relative_to or self.scene_path))
-        real = os.path.realpath(os.path.join(base, name))
+        here = os.path.join(base, name)
+        real = os.path.realpath(here)
+        looked = [(here, real)]            # the places that would change what `name` is
         roots = [self.root] + [os.path.realpath(p) for p in self.limits.include_paths]
         if not os.path.exists(real) and not os.path.isabs(name):
             for folder in roots[1:]:       # --include-path folders, in order
-                there = os.path.realpath(os.path.join(folder, name))
-                if os.path.exists(there):
-                    real = there
+                there = os.path.join(folder, name)
+                looked.append((there, os.path.realpath(there)))
+                if os.path.exists(looked[-1][1]):
+                    real = looked[-1][1]
                     break
-        if not any(os.path.commonpath([real, r]) == r for r in roots):
+        if not _inside(real, roots):
             where = "its own folder tree" + \
                 (" and the --include-path folders" if roots[1:] else "")
             raise LoadError(f"'{name}' is outside the scene's folder; a scene reads only "
                             f"files in {where}", span)
+        for path, resolved in looked:
+            if _inside(resolved, roots):
+                self._look(os.path.normpath(path))
         return real
 
     def read(self, name: str, relative_to: str | None = None, span: Span | None = None,
@@ -86,8 +96,11 @@ class Sources:
         """The file called `name` (a bare file name) in one of the given library folders
         (POV-Ray's fonts), as a SourceFile recorded as a dependency."""
         if name == os.path.basename(name) and name not in (".", ".."):
+            # a file of that name in the scene's folder would be read instead
+            self._look(os.path.join(self.root, name))
             for folder in folders:      # the library's own files (POV-Ray's are symlinks)
                 path = os.path.join(folder, name)
+                self._look(os.path.abspath(path))
                 if os.path.isfile(path):
                     return self._file(path, name, span)
         raise LoadError(f"'{name}' is not in the scene's folder nor in "
@@ -109,6 +122,17 @@ class Sources:
     def dependencies(self) -> list:
         """[(path, sha256)] of every file read so far, the scene file first."""
         return list(self._hashes.items())
+
+    def watch_list(self) -> dict:
+        """{path: file_state(path)} of every path read or looked for so far (missing files
+        too, as None), each as it was before the scene first read it: the preview
+        rebuilds when any of them changes. Paths are as named, not resolved, so a
+        symlink pointed elsewhere counts as a change."""
+        return dict(self._looked)
+
+    def _look(self, path: str) -> None:
+        if path not in self._looked:      # the first state: taken before the first read
+            self._looked[path] = file_state(path)
 
     def _file(self, real: str, name: str, span) -> SourceFile:
         key = (real, name)
@@ -143,6 +167,20 @@ class Sources:
             raise LoadError(e.message.replace(real, shown), span or e.span) from None
         self._hashes[real] = hashlib.sha256(raw).hexdigest()
         return raw
+
+
+def _inside(real: str, roots) -> bool:
+    return any(os.path.commonpath([real, r]) == r for r in roots)
+
+
+def file_state(path: str):
+    """(mtime_ns, size, inode) of the file at `path` (following symlinks), None when
+    there is none: what the preview compares to see a save."""
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return st.st_mtime_ns, st.st_size, st.st_ino
 
 
 def current(dependencies) -> bool:
