@@ -187,7 +187,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="with --compare: write the renders into REFDIR")
 
     v = sub.add_parser("preview", help="serve a page that shows the scene (3D view, render, "
-                       "diagnostics) and follows every save", formatter_class=fmt)
+                       "diagnostics) and follows every save of it and of the files it reads",
+                       formatter_class=fmt)
     common(v, output=False)
     v.add_argument("--host", default="127.0.0.1",
                    help="address to serve on (default 127.0.0.1; anything else lets other "
