@@ -178,7 +178,11 @@ class Running:
     def __init__(self, scene):
         self.p = pv.Preview(str(scene), width=32, height=24)
         self.p.start(watch=True, interval=POLL)
-        self.done = self.settled(0)
+        try:
+            self.done = self.settled(0)
+        except BaseException:
+            self.p.stop()
+            raise
 
     def settled(self, after: int, timeout: float = 20) -> dict:
         """The state once a build newer than `after` has finished (or failed)."""
@@ -262,3 +266,33 @@ def test_a_missing_file_is_watched_its_creation_rebuilds_its_deletion_is_an_erro
         assert back["files"]["view.glb"] != made["files"]["view.glb"]
     finally:
         r.stop()
+
+
+@requires(NO_POVRAY, "POV-Ray is installed by `make test`")
+def test_the_preview_command_follows_the_files_the_scene_reads(tmp_path):
+    import re
+    import urllib.request
+
+    from test_preview import start_preview
+    write_png(tmp_path / "tex.png", (255, 0, 0))
+    (tmp_path / "s.yaml").write_text(
+        "objects:\n  - box: {corner1: [-1, -1, 0], corner2: [1, 1, 0.1]}\n"
+        "    material: {pigment: {image_map: {file: tex.png}}}\n")
+    proc, url = start_preview(tmp_path / "s.yaml", "--width", "32", "--height", "24")
+
+    def get(path):
+        try:
+            with urllib.request.urlopen(url + path, timeout=10) as r:
+                return r.read()
+        except OSError:
+            return None
+    try:
+        token = re.search(rb'name="gencompile-token" content="([^"]+)"', get("")).group(1)
+        view = f"file/view.glb?token={token.decode()}"
+        assert wait_for(lambda: get(view), 20)
+        first = get(view)
+        write_png(tmp_path / "tex.png", (0, 0, 255))
+        assert wait_for(lambda: get(view) not in (None, first), 10)
+    finally:
+        proc.terminate()
+        assert proc.wait(30) == 0
