@@ -77,8 +77,9 @@ class Sources:
             raise LoadError(f"'{name}' is outside the scene's folder; a scene reads only "
                             f"files in {where}", span)
         for path, resolved in looked:
-            if _inside(resolved, roots):
-                self._look(os.path.normpath(path))
+            path = os.path.normpath(path)
+            if path not in self._looked and _inside(resolved, roots):
+                self._looked[path] = file_state(path)
         return real
 
     def read(self, name: str, relative_to: str | None = None, span: Span | None = None,
