@@ -18,9 +18,11 @@ import math
 
 import numpy as np
 
+from .content_cache import ContentCache
+
 GRID = 1e-3          # OpenSCAD's GRID_COARSE: ends this close are one point
 CURVES = ("CIRCLE", "ARC", "ELLIPSE", "SPLINE", "LWPOLYLINE", "POLYLINE")
-_PARSED: dict = {}   # sha256 -> (layer names, [(layer, entity kind, data)], [dimensions])
+_PARSED = ContentCache()   # sha256 -> (layer names, [(layer, entity kind, data)], [dimensions])
 
 
 class DxfError(ValueError):
@@ -40,9 +42,7 @@ def parsed(source) -> tuple:
     degrees), "ellipse" (centre, major axis, ratio, start, end in radians), "spline"
     (points sampled by ezdxf). A dimension is (layer, name, type, {group code: point},
     angle)."""
-    if source.sha256 not in _PARSED:
-        _PARSED[source.sha256] = _parse(source)
-    return _PARSED[source.sha256]
+    return _PARSED.get(source.sha256, lambda: _parse(source))
 
 
 def _parse(source) -> tuple:

@@ -14,11 +14,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .content_cache import ContentCache
+
 # fontTools warns about the old timestamps and padding of POV-Ray's fonts; they do not
 # matter here.
 logging.getLogger("fontTools.ttLib").setLevel(logging.ERROR)
 
-_FONTS: dict = {}        # sha256 of the bytes -> Font
+_FONTS = ContentCache()  # sha256 of the bytes -> Font
 
 
 @dataclass(frozen=True)
@@ -125,8 +127,7 @@ class Font:
 def font_of(source, fail=None) -> Font:
     """The Font of a SourceFile, parsed once per file content; an unreadable font is
     `fail(message)` (or a ValueError)."""
-    key = source.sha256
-    if key not in _FONTS:
+    def read() -> Font:
         try:
             font = Font(source)
             font.tt["hmtx"], font.tt["glyf" if "glyf" in font.tt else "CFF "]
@@ -135,8 +136,8 @@ def font_of(source, fail=None) -> Font:
             if fail:
                 fail(message)
             raise ValueError(message) from None
-        _FONTS[key] = font
-    return _FONTS[key]
+        return font
+    return _FONTS.get(source.sha256, read)
 
 
 def offset(font: Font, text: str, spacing: float, halign: str, valign: str) -> tuple:

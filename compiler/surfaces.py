@@ -17,9 +17,11 @@ import io
 
 import numpy as np
 
+from .content_cache import ContentCache
+
 MAX_SAMPLES = 2048 * 2048
 GREY = np.array([0.2126, 0.7152, 0.0722])
-_READ: dict = {}         # (sha256, invert) -> heights
+_READ = ContentCache()   # (sha256, invert) -> heights
 
 
 class SurfaceError(ValueError):
@@ -28,15 +30,14 @@ class SurfaceError(ValueError):
 
 def heights(source, invert: bool) -> np.ndarray:
     """(rows, columns) heights of a PNG or DAT SourceFile, row k at y = k."""
-    key = (source.sha256, bool(invert))
-    if key not in _READ:
+    def read() -> np.ndarray:
         data = source.data
         h = _png(source, invert) if data[:8] == b"\x89PNG\r\n\x1a\n" else _dat(source)
         if h.shape[0] < 2 or h.shape[1] < 2:
             raise SurfaceError(f"{source.name} has {h.shape[1]}x{h.shape[0]} values; a "
                                "surface needs at least 2x2")
-        _READ[key] = h
-    return _READ[key]
+        return h
+    return _READ.get((source.sha256, bool(invert)), read)
 
 
 def _png(source, invert: bool) -> np.ndarray:

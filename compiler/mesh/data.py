@@ -7,6 +7,7 @@ import os
 
 import numpy as np
 
+from ..content_cache import ContentCache
 from .builders import Context, builder, m3d
 
 MESH_FORMATS = {".stl": "stl", ".obj": "obj", ".3mf": "3mf", ".glb": "glb"}
@@ -14,7 +15,7 @@ MESH_FORMATS = {".stl": "stl", ".obj": "obj", ".3mf": "3mf", ".glb": "glb"}
 # y up right-handed. Reading maps it back into POV-Ray's frame, so an exported solid
 # imports where it was.
 FILE_FRAMES = {".stl": "zup", ".3mf": "zup", ".obj": "gltf", ".glb": "gltf"}
-_IMPORTED: dict = {}     # (sha256, repair) -> (vertices, triangles)
+_IMPORTED = ContentCache()   # (sha256, repair) -> (vertices, triangles)
 
 
 def manifold_of(vertices, triangles, ctx: Context, what: str):
@@ -67,10 +68,8 @@ def imported(v, ctx: Context):
 def read_mesh(source, repair: bool, fail) -> tuple:
     """(vertices, triangles) of a mesh file (a SourceFile) in POV-Ray's frame, read once
     per content; what keeps it from being a closed manifold solid is `fail(message)`."""
-    key = (source.sha256, bool(repair))
-    if key not in _IMPORTED:
-        _IMPORTED[key] = _read_mesh(source, bool(repair), fail)
-    return _IMPORTED[key]
+    return _IMPORTED.get((source.sha256, bool(repair)),
+                         lambda: _read_mesh(source, bool(repair), fail))
 
 
 def _read_mesh(source, repair: bool, fail) -> tuple:
