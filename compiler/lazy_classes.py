@@ -6,11 +6,16 @@ classes. A module declares its classes with a `Declarations` decorator, calls `s
 at its end and answers its module `__getattr__` with `make(name)`: each class is made a
 dataclass (the same class object, with the same options) the first time anything asks
 the module for it, by `module.Name` or `from module import Name`.
+
+Of the methods dataclasses writes, `__init__` is made as dataclasses makes it; `__repr__`
+and `__eq__` (rarely called) are shared functions that give what the generated ones give,
+which saves compiling two more pieces of source per class.
 """
 from __future__ import annotations
 
 import _thread    # the threading module's own lock, without importing threading
-from dataclasses import dataclass
+import reprlib
+from dataclasses import dataclass, fields
 
 
 class Declarations:
@@ -46,5 +51,31 @@ class Declarations:
             if entry is None:
                 return None
             cls, options = entry
-            self._globals[name] = cls = dataclass(**options)(cls)
+            if options.get("frozen") or options.get("unsafe_hash") or options.get("order") \
+                    or {"__repr__", "__eq__", "__hash__"} & set(cls.__dict__):
+                cls = dataclass(**options)(cls)       # hashed by its fields: as it is
+            else:
+                eq, repr_ = options.get("eq", True), options.get("repr", True)
+                cls = dataclass(**{**options, "eq": False, "repr": False})(cls)
+                if repr_:
+                    cls.__repr__ = _repr
+                if eq:
+                    cls.__eq__ = _eq
+                    cls.__hash__ = None       # as a dataclass with eq, not frozen
+            self._globals[name] = cls
             return cls
+
+
+@reprlib.recursive_repr()
+def _repr(self) -> str:
+    """A dataclass's repr: `Name(field=value, ...)` of the fields with repr."""
+    inner = ", ".join(f"{f.name}={getattr(self, f.name)!r}" for f in fields(self) if f.repr)
+    return f"{type(self).__qualname__}({inner})"
+
+
+def _eq(self, other):
+    """A dataclass's ==: the same class and equal tuples of the compared fields."""
+    if other.__class__ is not self.__class__:
+        return NotImplemented
+    names = [f.name for f in fields(self) if f.compare]
+    return tuple(getattr(self, n) for n in names) == tuple(getattr(other, n) for n in names)

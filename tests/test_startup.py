@@ -192,3 +192,51 @@ def test_stl_of_a_scene_has_trimesh_bytes():
              for s in _meshio.solids(scene, options, result)]
     ours = gencompile.compile(os.path.join(ROOT, "examples", "thesis", "fig04.yaml"), "stl")
     assert ours == _trimesh_stl(parts)
+
+
+@pytest.mark.parametrize("options", [{}, {"eq": False}, {"frozen": True}, {"repr": False}])
+def test_a_class_made_at_first_use_behaves_as_its_dataclass(options):
+    """gencompile.lazy_classes gives a declared class the dataclass it would be: the same
+    fields and __init__, and (shared, not generated) __repr__, == and hashability."""
+    import dataclasses
+
+    from gencompile.lazy_classes import Declarations
+
+    def declare():
+        class Pair:
+            a: object
+            b: list = dataclasses.field(default_factory=list)
+            c: float = dataclasses.field(default=0.0, repr=False, compare=False)
+        return Pair
+
+    namespace = {}
+    declared = Declarations(namespace)
+    namespace["Pair"] = declared(**options)(declare())
+    declared.seal()
+    assert "Pair" not in namespace and declared.names() == ["Pair"]
+    ours, theirs = declared.make("Pair"), dataclasses.dataclass(**options)(declare())
+    assert declared.make("Pair") is ours and namespace["Pair"] is ours
+    assert declared.make("Other") is None
+
+    def outcome(f):
+        try:
+            return f()
+        except Exception as e:       # the same exception counts as the same behaviour
+            return type(e).__name__
+
+    for cls in (ours, theirs):
+        cls.__qualname__ = "Pair"
+    x, y = ours(1, [2], 3.0), theirs(1, [2], 3.0)
+    y2 = theirs(1, [2], 4.0)
+    shown = options.get("repr", True)
+    assert repr(x) == repr(y) if shown else ours.__repr__ is theirs.__repr__ is object.__repr__
+    assert (ours(1, [2], 4.0) == x) == (y2 == y) and (x == (1, [2])) == (y == (1, [2]))
+    assert (ours(9) != x) == (theirs(9) != y)
+    assert type(outcome(lambda: hash(ours(1)))) is type(outcome(lambda: hash(theirs(1))))
+    assert (ours.__hash__ is None) == (theirs.__hash__ is None)
+    assert outcome(lambda: setattr(x, "a", 2)) == outcome(lambda: setattr(y, "a", 2))
+    x.b.append(x)
+    y.b.append(y)
+    assert repr(x) == repr(y) or not shown    # a cycle prints as [...] in both
+    assert [f.name for f in dataclasses.fields(ours)] == ["a", "b", "c"]
+    assert dataclasses.replace(x, a=5).a == 5
