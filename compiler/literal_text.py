@@ -96,68 +96,180 @@ def _flags() -> tuple:
 
 
 _FLAGS, _BEFORE, _AFTER = _flags()
-_FLAG_BYTES = _FLAGS.tobytes()   # a bytes.translate table: each byte's flags
 _NUMBER, _DIGIT, _EXP, _OUT = 1, 2, 8, 16   # _OUT: outside the subset
-# The same with e and E not number characters (they keep _EXP): in text where no e or E
-# touches a number character, the e and E of words such as `sphere` are in no token,
-# and leaving them out of the runs makes far fewer runs.
-_FLAG_BYTES_NO_EXP = bytes(f & ~_NUMBER if c in b"eE" else f for c, f in enumerate(_FLAG_BYTES))
+
+
+def _table(chars: bytes) -> bytes:
+    """A bytes.translate table: 1 for `chars`, 0 for every other byte."""
+    return bytes(int(c in chars) for c in range(256))
+
+
+_ALLOWED = bytes(c for c in range(256) if not _FLAGS[c] & _OUT)   # deleted: what remains is out
+_NUMBER_ALL = _table(b"0123456789.eE+-")
+# The same with e and E not number characters: in text where no e or E touches a number
+# character, the e and E of words such as `sphere` are in no token, and leaving them out
+# of the runs makes far fewer runs.
+_NUMBER_NO_EXP = _table(b"0123456789.+-")
+_DIGITS = _table(b"0123456789")
+_LETTER_E = _table(b"eE")
+_POWERS = 10.0 ** np.arange(23)
+_K_OTHER, _K_DIGIT, _K_DOT, _K_MINUS, _K_PLUS, _K_EXP = range(6)
+_KIND = np.zeros(256, np.uint8)
+_KIND[list(b"0123456789")] = _K_DIGIT
+_KIND[ord(".")], _KIND[ord("-")], _KIND[ord("+")] = _K_DOT, _K_MINUS, _K_PLUS
+_KIND[list(b"eE")] = _K_EXP
+_KIND_BYTES = _KIND.tobytes()
+_DIGIT_VALUE = np.where(_KIND == _K_DIGIT, np.arange(256) - 48, 0).astype(np.uint8).tobytes()
 _STRICT = re.compile(rb"-?(?:0|[1-9][0-9]*)\.[0-9]+[eE][-+][0-9]+")
 
 
 def _tokens(raw: bytes, starts: list | None = None):
     """(skeleton text, number tokens) of ASCII text: each number token (a run of
     `0-9.eE+-` holding a digit, between YAML separators) becomes one byte _MARK in the
-    skeleton, and is listed as bytes in `tokens`. An int and a float may share a
-    skeleton: JSON, like YAML, reads a token with a dot as a float, without as an int."""
+    skeleton. An int and a float may share a skeleton: JSON, like YAML, reads a token with
+    a dot as a float, without as an int. Every token must have JSON's grammar (an
+    exponent also YAML's form), else _Unfit."""
+    if raw.translate(None, _ALLOWED):
+        raise _Unfit                            # a byte outside the subset
     b = np.frombuffer(raw, np.uint8)
     size = len(b)
-    flags = np.frombuffer(raw.translate(_FLAG_BYTES_NO_EXP), np.uint8)
-    if np.bitwise_or.reduce(flags & _OUT):
-        raise _Unfit
-    isnum = (flags & _NUMBER).view(bool)
-    letters = np.flatnonzero(flags & _EXP)      # each e or E
-    exponents = len(letters) > 0 and bool(isnum[np.maximum(letters - 1, 0)].any()
-                                           or isnum[np.minimum(letters + 1, size - 1)].any())
-    del letters
+    if not size:
+        return raw, Tokens(raw, np.zeros(0, np.int64), np.zeros(0, np.int64), False)
+    isnum = np.frombuffer(raw.translate(_NUMBER_NO_EXP), bool)
+    exponents = _exponents(raw, isnum)
     if exponents:                               # an e or E touches a number: in the runs
-        flags = np.frombuffer(raw.translate(_FLAG_BYTES), np.uint8)
-        isnum = (flags & _NUMBER).view(bool)
-    edge = np.empty(size + 1, bool)
-    edge[0], edge[-1] = isnum[0], isnum[-1]
-    np.not_equal(isnum[1:], isnum[:-1], out=edge[1:-1])
-    bounds = np.flatnonzero(edge)
-    del edge, isnum
+        isnum = np.frombuffer(raw.translate(_NUMBER_ALL), bool)
+    bounds = np.flatnonzero(isnum[1:] != isnum[:-1]) + 1
+    if isnum[0]:
+        bounds = np.concatenate(([0], bounds))
+    if isnum[-1]:
+        bounds = np.concatenate((bounds, [size]))
     s, e = bounds[0::2], bounds[1::2]          # runs [s, e) of number characters
+    del bounds
     if len(s) == 0:
-        return raw, []
-    # Each segment [s_k, s_k+1) is run k, then characters that are not number characters.
+        return raw, Tokens(raw, s, e, False)
+    # A run is a token when it holds a digit and stands between separators.
+    digits = np.frombuffer(raw.translate(_DIGITS), np.uint8)
     lead = s if s[0] == 0 else np.concatenate(([0], s))
-    kind = np.bitwise_or.reduceat(flags, lead)[0 if s[0] == 0 else 1:]
-    del flags
-    ok = (kind & _DIGIT) > 0
+    ok = np.maximum.reduceat(digits, lead)[0 if s[0] == 0 else 1:].view(bool)
+    del digits
     ok &= _BEFORE[b[np.maximum(s - 1, 0)]] | (s == 0)
     ok &= _AFTER[b[np.minimum(e, size - 1)]] | (e == size)
-    s, e, kind = s[ok], e[ok], kind[ok]
+    keep = ~isnum
+    del isnum
+    if not ok.all():                            # runs that are no token stay as they are
+        rs, re_ = s[~ok], e[~ok]
+        rlen = re_ - rs
+        for j in range(int(rlen.max())):
+            keep[rs[rlen > j] + j] = True
+        s, e = s[ok], e[ok]
     if len(s) == 0:
-        return raw, []
-    marks = np.zeros(size + 1, np.int8)
-    marks[s] = 1
-    marks[e] = -1
-    inside = np.cumsum(marks, dtype=np.int8)[:-1].view(bool)
-    del marks
-    tokens = np.where(inside, b, 32).tobytes().split()
+        return raw, Tokens(raw, s, e, False)
+    keep[s] = True
+    tokens = Tokens(raw, s, e, exponents)
     if starts is not None:
         starts.extend(s.tolist())
-    for k in np.flatnonzero(kind & _EXP) if exponents else ():   # only the form YAML reads
-        if not _STRICT.fullmatch(tokens[k]):
-            raise _Unfit
-    keep = ~inside
-    keep[s] = True
     masked = b[keep]
+    del keep
     dropped = e - s - 1                         # bytes of each token that go
     masked[s - (np.cumsum(dropped) - dropped)] = _MARK
     return masked.tobytes(), tokens
+
+
+def _exponents(raw: bytes, isnum: np.ndarray) -> bool:
+    """True when an e or E stands beside a number character."""
+    if b"e" not in raw and b"E" not in raw:
+        return False
+    letters = np.frombuffer(raw.translate(_LETTER_E), bool)
+    return bool((letters[1:] & isnum[:-1]).any() or (letters[:-1] & isnum[1:]).any())
+
+
+class Tokens:
+    """The number tokens of a text: token k is raw[s[k]:e[k]]."""
+
+    def __init__(self, raw: bytes, s, e, exponents: bool):
+        self.raw, self.s, self.e, self.exponents = raw, s, e, exponents
+
+    def __len__(self):
+        return len(self.s)
+
+    def columns(self) -> np.ndarray:
+        """(widest, tokens) bytes: row j holds each token's byte j, or 0 past its end."""
+        b = np.frombuffer(self.raw, np.uint8)
+        length = self.e - self.s
+        width = int(length.max()) if len(length) else 1
+        cols = np.empty((width, len(self.s)), np.uint8)
+        at = self.s.copy()
+        for j in range(width):
+            np.take(b, at, out=cols[j], mode="clip")
+            cols[j][length <= j] = 0
+            at += 1
+        return cols
+
+    def texts(self) -> list:
+        """Each token as bytes."""
+        cols = self.columns()
+        return _as_strings(cols).tolist() if cols.shape[1] else []
+
+    def values(self):
+        """(values as floats, integer: True where a token has neither dot nor exponent)
+        of tokens checked for JSON's grammar (and YAML's form of an exponent), else _Unfit."""
+        cols = self.columns()
+        width, rows = cols.shape
+        if not rows:
+            return np.zeros(0), np.zeros(0, bool)
+        length = self.e - self.s
+        text = cols.tobytes()
+        kind = np.frombuffer(text.translate(_KIND_BYTES), np.uint8).reshape(cols.shape)
+        digit_value = np.frombuffer(text.translate(_DIGIT_VALUE), np.uint8).reshape(cols.shape)
+        neg = kind[0] == _K_MINUS
+        exponents = self.exponents and (b"e" in text or b"E" in text)
+        if not exponents and (b"+" in text or text.count(b"-") != int(neg.sum())):
+            raise _Unfit                  # a plus, or a minus after a token's start
+        mantissa = np.zeros(rows, np.int64)
+        scale = np.zeros(rows, np.int64)
+        dots = np.zeros(rows, np.int8)
+        first = np.where(neg, kind[1] if width > 1 else 0, kind[0])
+        lead_zero = np.where(neg, digit_value[1] if width > 1 else 1, digit_value[0]) == 0
+        lead_zero &= np.where(neg, kind[1] if width > 1 else 0, kind[0]) == _K_DIGIT
+        for j in range(width):
+            k = kind[j]
+            is_digit = k == _K_DIGIT
+            np.multiply(mantissa, 10, out=mantissa, where=is_digit)
+            mantissa += digit_value[j]
+            scale += is_digit & (dots > 0)
+            dots += k == _K_DOT
+        at = np.arange(rows)
+        bad = first != _K_DIGIT
+        bad |= kind[length - 1, at] != _K_DIGIT
+        bad |= dots > 1
+        if width > 1:                     # 0 then more: only `0.` may follow
+            after = kind[np.minimum(neg + 1, width - 1), at]
+            bad |= lead_zero & (length > neg + 1) & (after != _K_DOT)
+        integer = dots == 0
+        if exponents:
+            has_exp = ((kind == _K_EXP).sum(axis=0) > 0)
+            bad &= ~has_exp
+            integer &= ~has_exp
+            strings = _as_strings(cols)
+            for k in np.flatnonzero(has_exp):     # only the form YAML reads
+                if not _STRICT.fullmatch(strings[k]):
+                    raise _Unfit
+        if bad.any():
+            raise _Unfit
+        if exponents or int((length - neg - (dots > 0)).max()) > 15:
+            return _as_strings(cols).astype(np.float64), integer
+        # At most 15 digits: mantissa and power of ten are exact doubles, and their
+        # quotient is the correctly rounded value (what float() of the text gives).
+        out = mantissa.astype(np.float64)
+        out /= _POWERS[scale]
+        np.negative(out, out=out, where=neg)
+        return out, integer
+
+
+def _as_strings(cols: np.ndarray) -> np.ndarray:
+    """The tokens of `Tokens.columns` as a bytes array (each without its padding)."""
+    return np.ascontiguousarray(cols.T).view("S%d" % cols.shape[0]).ravel()
 
 
 def _load(text: str, file: str, limits: tuple):
@@ -237,8 +349,8 @@ def _load(text: str, file: str, limits: tuple):
     if written > limits[0]:
         raise _Unfit                  # the normal path says where the limit is crossed
 
-    items = _items(reps, group, tokens)
-    tokens_as_floats = np.array(tokens).astype(np.float64) if tokens else np.zeros(0)
+    tokens_as_floats, _ = tokens.values()
+    items = _items(reps, group, tokens.texts())
     del tokens
     rel = np.array([r.value_pos for r in reps], np.int64)[group]
     packed = ((item_lines + (rel >> 32)) << 32) | (rel & 0xFFFFFFFF)
@@ -273,7 +385,8 @@ def _representative(text: str, file: str, start: int, end: int) -> _Rep:
     _numbers(doc, value, int(doc.pos[doc.root_block]), int(doc.sub[doc.root_block]), numbers, 0)
     lines = _line_starts(item_text)
     at = []
-    _, tokens = _tokens(item_text.encode("ascii"), at)
+    _, found = _tokens(item_text.encode("ascii"), at)
+    tokens = found.texts()
     if [lines[p >> 32] + (p & 0xFFFFFFFF) for p, _ in numbers] != at:
         raise _Unfit
     for (_, v), tok in zip(numbers, tokens):
