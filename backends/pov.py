@@ -367,8 +367,10 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
         table = _clean(np.column_stack([np.broadcast_to(c, (count,)) for c in cols]))
         if layout:
             (fixed, holes, block), = layout
-            block_fmt = lead + ("\n".join(block) + "\n").replace("%", "%%").replace(_HOLE, "%s")
-            forms = (lead + text.replace("%", "%%").replace(_HOLE, "%s"), block_fmt)
+            specs, lead_s = _lead_specs(lead)
+            cell_specs = specs + ["%s"] * (len(cols) - holes - len(specs)) + ["%.8g"] * holes
+            forms = (lead_s + text.replace("%", "%%").replace(_HOLE, "%s"),
+                     lead_s + ("\n".join(block) + "\n").replace("%", "%%").replace(_HOLE, "%s"))
         chunks = []
         limit = self.options.get("max_output_bytes")
         for start in range(0, count, _CHUNK):
@@ -376,7 +378,7 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
             if not layout:
                 chunks.append((fmt * len(part)) % tuple(part.ravel().tolist()))
             else:
-                chunks.append(_laid_out(part, len(cols) - holes, fixed, forms))
+                chunks.append(_laid_out(part, cell_specs, len(cols) - holes, fixed, forms))
             self.size += len(chunks[-1])
             if limit is not None and self.size > limit:   # stop before the memory is spent
                 from gencompile.diagnostics import LimitError
@@ -385,32 +387,37 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
         self.lines.append("".join(chunks)[:-1])
 
 
-def _laid_out(part: np.ndarray, lead: int, fixed: int, forms: tuple) -> str:
+def _laid_out(part: np.ndarray, specs: list, lead: int, fixed: int, forms: tuple) -> str:
     """Rows of `part` written each in its own form: `forms[0]` (one line) when its text is
-    at most _LINE wide, else `forms[1]` (a block). The first `lead` columns fill the lead's
-    own holes; the others are written once with %.8g, and those strings both give each
-    row's width and fill the form."""
+    at most _LINE wide, else `forms[1]` (a block), both with a %s per column. Every cell
+    is formatted once, by its own spec in `specs` (the lead's own, then %.8g), in one
+    pass over the whole table; the strings of the columns after the first `lead` give
+    each row's width, and all of them fill the forms."""
     rows, width = part.shape
-    holes = width - lead
-    values = part[:, lead:].ravel().tolist()
-    if values:
-        strings = ("%.8g\n" * len(values) % tuple(values)).split("\n")
-        del strings[-1]
-        lengths = np.fromiter(map(len, strings), np.int64, len(strings)).reshape(rows, holes)
-        widths = fixed + lengths.sum(axis=1)
+    joined = ("\n".join(specs) + "\n") * rows % tuple(part.ravel().tolist())
+    strings = joined.split("\n")
+    del strings[-1]
+    if width > lead:
+        ends = np.flatnonzero(np.frombuffer(joined.encode("ascii"), np.uint8) == 10)
+        lengths = np.diff(ends, prepend=-1) - 1
+        widths = fixed + lengths.reshape(rows, width)[:, lead:].sum(axis=1)
     else:
-        strings = []
         widths = np.full(rows, fixed)
-    cells = np.empty((rows, width), object)
-    if lead:
-        cells[:, :lead] = part[:, :lead].tolist()
-    if holes:
-        cells[:, lead:] = np.array(strings, object).reshape(rows, holes)
+    del joined
     formats = (widths > _LINE).astype(np.int8)
     out = []
     for start, stop, form in _segments(formats, rows):
-        out.append((forms[form] * (stop - start)) % tuple(cells[start:stop].ravel().tolist()))
+        out.append((forms[form] * (stop - start)) % tuple(strings[start * width:stop * width]))
     return "".join(out)
+
+
+def _lead_specs(lead: str) -> tuple:
+    """(the conversion specs of format `lead`, `lead` with each of them made %s)."""
+    specs = [m.group() for m in _SPEC.finditer(lead) if m.group() != "%%"]
+    return specs, _SPEC.sub(lambda m: m.group() if m.group() == "%%" else "%s", lead)
+
+
+_SPEC = re.compile(r"%%|%[-#0 +]*[0-9]*(?:\.[0-9]+)?[diouxXeEfFgGcrsa]")
 
 
 def _segments(kinds: np.ndarray, longest: int):
