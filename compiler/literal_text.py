@@ -32,6 +32,8 @@ from array import array
 
 import numpy as np
 
+from .loader import LazyList
+
 ENABLED = os.environ.get("GENCOMPILE_SLOW_LOAD", "") in ("", "0")
 MIN_ITEMS = 64            # shorter lists gain nothing
 MAX_SKELETONS = 256       # distinct item shapes parsed one by one before giving up
@@ -350,8 +352,7 @@ def _load(text: str, file: str, limits: tuple):
         raise _Unfit                  # the normal path says where the limit is crossed
 
     tokens_as_floats, _ = tokens.values()
-    items = _items(reps, group, tokens.texts())
-    del tokens
+    items = LiteralItems(reps, group, tokens, holes[group])
     rel = np.array([r.value_pos for r in reps], np.int64)[group]
     packed = ((item_lines + (rel >> 32)) << 32) | (rel & 0xFFFFFFFF)
     block = len(main.pos)
@@ -370,8 +371,8 @@ def _load(text: str, file: str, limits: tuple):
 class _Rep:
     """One skeleton's representative: its JSON pieces and where its value stands."""
 
-    def __init__(self, pieces, tail, value_pos, container, written):
-        self.pieces, self.tail, self.value_pos = pieces, tail, value_pos
+    def __init__(self, value, pieces, tail, value_pos, container, written):
+        self.value, self.pieces, self.tail, self.value_pos = value, pieces, tail, value_pos
         self.container, self.written = container, written
 
 
@@ -395,7 +396,7 @@ def _representative(text: str, file: str, start: int, end: int) -> _Rep:
             raise _Unfit
     pieces, tail = [], [""]
     _json_pieces(value, pieces, tail)
-    return _Rep(pieces, tail[0], int(doc.pos[doc.root_block]), type(value) in (list, dict),
+    return _Rep(value, pieces, tail[0], int(doc.pos[doc.root_block]), type(value) in (list, dict),
                 doc.written - 1)
 
 
@@ -452,12 +453,123 @@ def _json_pieces(value, pieces: list, current: list) -> None:
         raise _Unfit
 
 
+def _forms(reps: list) -> list:
+    """Each skeleton's JSON as a format: piece0 %s piece1 %s ... piece(m-1) %s tail."""
+    return [b"".join(p.encode().replace(b"%", b"%%") + b"%s" for p in r.pieces)
+            + r.tail.encode().replace(b"%", b"%%") for r in reps]
+
+
+class LiteralItems(LazyList):
+    """The items of a list the fast path read, each built (as today, by json.loads of its
+    skeleton's JSON with its own number tokens) only when it is asked for: the literal
+    runs read the number columns instead (LiteralList), and `checked` validates the
+    items by their columns. `materialize()` builds them all, as a plain list."""
+
+    def __init__(self, reps: list, group: np.ndarray, tokens: Tokens, holes: np.ndarray):
+        self.reps, self.group, self.tokens = reps, group, tokens
+        self.offsets = np.zeros(len(group) + 1, np.int64)
+        np.cumsum(holes, out=self.offsets[1:])
+        self.forms = _forms(reps)
+        self.built: dict = {}
+
+    def __len__(self) -> int:
+        return len(self.group)
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [self[k] for k in range(*i.indices(len(self)))]
+        i = range(len(self))[i]              # an IndexError past the end
+        item = self.built.get(i)
+        if item is None:
+            raw, s, e = self.tokens.raw, self.tokens.s, self.tokens.e
+            a, b = int(self.offsets[i]), int(self.offsets[i + 1])
+            texts = tuple(raw[x:y] for x, y in zip(s[a:b].tolist(), e[a:b].tolist()))
+            item = self.built[i] = json.loads(self.forms[int(self.group[i])] % texts)
+        return item
+
+    def __iter__(self):
+        return (self[i] for i in range(len(self)))
+
+    def __eq__(self, other):
+        if isinstance(other, (list, LiteralItems)):
+            return len(self) == len(other) and all(a == b for a, b in zip(self, other))
+        return NotImplemented
+
+    __hash__ = None
+
+    def materialize(self) -> list:
+        """Every item, in a plain list (those already built kept)."""
+        out = _items(self.reps, self.group, self.tokens.texts())
+        for i, item in self.built.items():
+            out[i] = item
+        return out
+
+
+def checked(doc, compiled_check, root: dict) -> bool:
+    """True when the whole of `doc` is valid under the schema `root`, its fast-path lists
+    checked by their skeletons (each representative by jsonschema-rs, in the document
+    with the list cut to them) and their number columns (schema_fast.ColumnCheck).
+    Otherwise (or when that cannot be worked out) every list is made a plain list of
+    its items, for the usual validation and its diagnostics, and False is returned."""
+    from .schema_fast import ColumnCheck, Undecided
+
+    lists = getattr(doc, "literal_lists", ())
+    data = doc.data
+    try:
+        if len(lists) != 1 or type(data) is not dict or data.get("objects") is not lists[0].items:
+            raise Undecided("not one fast-path list at objects")
+        known = lists[0]
+        items = known.items
+        head = dict(data)
+        head["objects"] = [r.value for r in items.reps]
+        if compiled_check(head) and _columns_valid(ColumnCheck(root), _items_schema(root),
+                                                   known, items.reps):
+            return True
+    except Undecided:
+        pass
+    for known in lists:
+        if isinstance(known.items, LiteralItems):
+            plain = known.items.materialize()
+            if data.get("objects") is known.items:
+                data["objects"] = plain
+            known.items = plain
+    return False
+
+
+def _items_schema(root):
+    """The schema of every item of `objects`, when nothing else at the top level looks
+    at that list, else Undecided."""
+    from .schema_fast import Undecided, _ANNOTATIONS
+
+    if not isinstance(root, dict) or set(root) - _ANNOTATIONS - {
+            "$id", "type", "properties", "required", "additionalProperties"}:
+        raise Undecided("the top level")
+    objects = root.get("properties", {}).get("objects")
+    if not isinstance(objects, dict) or set(objects) - _ANNOTATIONS - {"type", "items"} \
+            or objects.get("type", "array") != "array" or "items" not in objects:
+        raise Undecided("objects")
+    return objects["items"]
+
+
+def _columns_valid(check, schema, known, reps) -> bool:
+    order = np.argsort(known.group, kind="stable")
+    counts = np.bincount(known.group, minlength=len(reps))
+    at = 0
+    for g, rep in enumerate(reps):
+        members = order[at:at + counts[g]]
+        at += counts[g]
+        width = int(known.offsets[members[0] + 1] - known.offsets[members[0]])
+        table = known.numbers[known.offsets[members][:, None] + np.arange(width)]
+        ok = check.valid(schema, rep.value, [table[:, k] for k in range(width)])
+        if ok is False or (ok is not True and not ok.all()):
+            return False
+    return True
+
+
 def _items(reps: list, group: np.ndarray, tokens: list) -> list:
     """The items' data: each skeleton's JSON with the items' number tokens put back
     (one %-format per stretch of items of one skeleton), read by json.loads in one call."""
-    # A skeleton's format: piece0 %s piece1 %s ... piece(m-1) %s tail,
-    forms = [b"".join(p.encode().replace(b"%", b"%%") + b"%s" for p in r.pieces)
-             + r.tail.encode().replace(b"%", b"%%") + b"," for r in reps]
+    forms = [f + b"," for f in _forms(reps)]
     holes = np.array([len(r.pieces) for r in reps], np.int64)
     edges = np.flatnonzero(np.diff(group)) + 1
     bounds = np.concatenate(([0], edges, [len(group)])).tolist()

@@ -38,6 +38,11 @@ _resolver = yaml.resolver.Resolver()
 _constructor = yaml.constructor.SafeConstructor()
 
 
+class LazyList:
+    """A list whose items are built when asked for (literal_text.LiteralItems): a
+    Document's positions treat it as a list."""
+
+
 @dataclass
 class Document:
     """A loaded scene file: its data, its text and the source position of each value.
@@ -75,7 +80,7 @@ class Document:
         for i, step in enumerate(path):
             if block <= 0:
                 break
-            if type(node) is list:
+            if type(node) is list or isinstance(node, LazyList):
                 if not isinstance(step, int) or not 0 <= step < len(node):
                     break
                 j = block + step
@@ -108,14 +113,15 @@ class Document:
                 return self.lazy.document(self, j).item_positions((0,) + path[i:])
             if block <= 0:
                 return None
-            if type(node) is list and isinstance(step, int) and 0 <= step < len(node):
+            if (type(node) is list or isinstance(node, LazyList)) and isinstance(step, int) \
+                    and 0 <= step < len(node):
                 j = block + step
             elif type(node) is dict and isinstance(step, str) and step in node:
                 j = block + 2 * self._key_index(node, step) + 1
             else:
                 return None
             node, block = node[step], self.sub[j]
-        if type(node) is not list or block <= 0:
+        if not (type(node) is list or isinstance(node, LazyList)) or block <= 0:
             return None
         packed = np.frombuffer(self.pos, dtype=np.int64)[block:block + len(node)]
         return (packed >> 32) + 1, (packed & 0xFFFFFFFF) + 1
@@ -150,7 +156,7 @@ class Document:
             path, node, packed, block = todo.pop()
             if block <= 0:
                 continue
-            if type(node) is list:
+            if type(node) is list or isinstance(node, LazyList):
                 items = [(i, block + i) for i in range(len(node))]
             else:
                 if keys:

@@ -103,6 +103,10 @@ def _fast(ref: str | None = None):
 
 def validate(doc: Document) -> None:
     """Raise SchemaError for the most relevant problem in the whole document."""
+    if getattr(doc, "literal_lists", None):    # long literal lists: by skeleton and column
+        from .literal_text import checked
+        if checked(doc, _fast(None), scene_schema()):
+            return
     _check(doc, doc.data, (), None)
 
 

@@ -118,3 +118,206 @@ def _nested_ids(schema) -> bool:
     """True when a subschema declares its own $id or $anchor (refs would resolve differently)."""
     return any(("$id" in n or "$anchor" in n or "$dynamicAnchor" in n) and n is not schema
                for n in _walk(schema))
+
+
+class Undecided(Exception):
+    """A schema keyword whose outcome on varying numbers `ColumnCheck` does not work out."""
+
+
+# Keywords that say nothing about validity; those that look at one type of instance only.
+_ANNOTATIONS = frozenset(("title", "description", "default", "examples", "$comment", "deprecated",
+                          "readOnly", "writeOnly", "$schema", "$defs", "definitions",
+                          "format", "contentMediaType", "contentEncoding"))
+_OWN = {
+    "number": frozenset(("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum",
+                         "multipleOf")),
+    "string": frozenset(("minLength", "maxLength", "pattern")),
+    "array": frozenset(("items", "prefixItems", "minItems", "maxItems", "uniqueItems",
+                        "contains", "minContains", "maxContains", "unevaluatedItems")),
+    "object": frozenset(("properties", "patternProperties", "additionalProperties", "required",
+                         "propertyNames", "minProperties", "maxProperties",
+                         "dependentRequired", "dependentSchemas", "unevaluatedProperties")),
+}
+_ANY_TYPE = frozenset(("$ref", "type", "anyOf", "oneOf", "allOf"))
+_WORKED_OUT = _ANY_TYPE | frozenset((
+    "minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum", "items", "prefixItems",
+    "minItems", "maxItems", "properties", "patternProperties", "additionalProperties",
+    "required", "propertyNames", "minProperties", "maxProperties", "dependentRequired"))
+_BOUNDS = (("minimum", "greater_equal"), ("maximum", "less_equal"),
+           ("exclusiveMinimum", "greater"), ("exclusiveMaximum", "less"))
+
+
+class ColumnCheck:
+    """Validity under a JSON Schema of many values of one shape that differ only in their
+    numbers (the items of one skeleton of a literal list), worked out once per shape
+    and checked on the number columns with numpy.
+
+    `valid(schema, value, columns)`: `value` is one of the items (its structure, keys
+    and strings are every item's); `columns[k]` holds number k of `value` (in document
+    order) for every item. Returns True, False or a bool array over the items. Parts of
+    `value` holding no number are the same in every item and are decided by
+    jsonschema-rs; at a number, the type and bounds the schema gives there are checked
+    on its column. A keyword it does not work out on varying numbers (enum, const, not,
+    if, multipleOf, uniqueItems, contains, dependentSchemas, unevaluated*, a reference
+    outside the document, an unknown keyword) raises Undecided: the caller then
+    validates the items one by one.
+    """
+
+    def __init__(self, root: dict):
+        self.root = root
+        self.compiled: dict = {}
+        self.matches: dict = {}
+
+    def valid(self, schema, value, columns):
+        if _count_numbers(value) != len(columns):
+            raise Undecided("the value's numbers and the columns differ")
+        return self._walk(schema, value, columns, 0, 0)
+
+    def _constant(self, schema, value) -> bool:
+        """Validity of a part without numbers (the same in every item)."""
+        if schema is True or schema is False:
+            return schema
+        key = id(schema)        # the entry keeps `schema` alive: its id stays its own
+        if key not in self.compiled:
+            sub = dict(schema)
+            sub.update({"$schema": self.root.get("$schema"), "$defs": self.root.get("$defs", {})})
+            if "$id" in self.root:
+                sub["$id"] = self.root["$id"]
+            try:
+                import jsonschema_rs
+                self.compiled[key] = (schema, jsonschema_rs.Draft202012Validator(sub))
+            except Exception as e:   # not installed, or a schema it cannot compile
+                raise Undecided(str(e)) from None
+        try:
+            return bool(self.compiled[key][1].is_valid(value))
+        except Exception as e:       # a value it cannot represent
+            raise Undecided(str(e)) from None
+
+    def _matches(self, pattern: str, name: str) -> bool:
+        """Whether the ECMA-262 regex `pattern` (of patternProperties) finds `name`."""
+        if (pattern, name) not in self.matches:
+            self.matches[pattern, name] = not self._constant(
+                {"patternProperties": {pattern: False}}, {name: 0})
+        return self.matches[pattern, name]
+
+    def _resolve(self, ref: str):
+        if not isinstance(ref, str) or not ref.startswith("#/"):
+            raise Undecided(ref)
+        node = self.root
+        for part in ref[2:].split("/"):
+            part = part.replace("~1", "/").replace("~0", "~")
+            if not isinstance(node, dict) or part not in node:
+                raise Undecided(ref)
+            node = node[part]
+        return node
+
+    def _walk(self, schema, value, columns, first: int, depth: int):
+        import numpy as np
+
+        if depth > 100:
+            raise Undecided("nested too deep")
+        if _count_numbers(value) == 0:
+            return self._constant(schema, value)
+        if schema is True or schema is False:
+            return schema
+        if not isinstance(schema, dict):
+            raise Undecided("not a schema")
+        t = type(value)
+        kind = "number" if t is int or t is float else "array" if t is list else "object"
+        for k in schema:
+            if k in _ANNOTATIONS or k in _ANY_TYPE:
+                continue
+            if k in _OWN[kind] and k in _WORKED_OUT:
+                continue
+            if any(k in own for name, own in _OWN.items() if name != kind):
+                continue          # a keyword for another type of instance: it holds
+            raise Undecided(k)
+        ok = True
+        if "$ref" in schema:
+            ok = _and(ok, self._walk(self._resolve(schema["$ref"]), value, columns, first,
+                                     depth + 1))
+        if "type" in schema:
+            types = schema["type"] if isinstance(schema["type"], list) else [schema["type"]]
+            if kind == "number" and "number" not in types:
+                column = columns[first]
+                ok = _and(ok, (np.floor(column) == column) if "integer" in types else False)
+            elif kind != "number" and kind not in types:
+                ok = False
+        for k in ("allOf", "anyOf", "oneOf"):
+            if k in schema:
+                results = [self._walk(s, value, columns, first, depth + 1) for s in schema[k]]
+                ok = _and(ok, _combine(k, results, len(columns[first])))
+        if kind == "number":
+            column = columns[first]
+            ok = _and(ok, np.isfinite(column))
+            for k, compare in _BOUNDS:
+                if k in schema:
+                    ok = _and(ok, getattr(np, compare)(column, schema[k]))
+        elif kind == "array":
+            if len(value) < schema.get("minItems", 0) or len(value) > schema.get("maxItems",
+                                                                                 len(value)):
+                ok = False
+            prefix = schema.get("prefixItems", [])
+            at = first
+            for i, v in enumerate(value):
+                s = prefix[i] if i < len(prefix) else schema.get("items", True)
+                ok = _and(ok, self._walk(s, v, columns, at, depth + 1))
+                at += _count_numbers(v)
+        else:
+            if any(r not in value for r in schema.get("required", ())) \
+                    or len(value) < schema.get("minProperties", 0) \
+                    or len(value) > schema.get("maxProperties", len(value)) \
+                    or any(r not in value for k, needs in schema.get("dependentRequired",
+                                                                     {}).items()
+                           if k in value for r in needs) \
+                    or ("propertyNames" in schema and not all(
+                        self._constant(schema["propertyNames"], k) for k in value)):
+                ok = False
+            properties = schema.get("properties", {})
+            patterns = schema.get("patternProperties", {})
+            at = first
+            for name, v in value.items():
+                applies = [properties[name]] if name in properties else []
+                applies += [s for p, s in patterns.items() if self._matches(p, name)]
+                if not applies and "additionalProperties" in schema:
+                    applies = [schema["additionalProperties"]]
+                for s in applies:
+                    ok = _and(ok, self._walk(s, v, columns, at, depth + 1))
+                at += _count_numbers(v)
+        return ok
+
+
+def _and(a, b):
+    if a is True:
+        return b
+    if b is True:
+        return a
+    if a is False or b is False:
+        return False
+    return a & b
+
+
+def _combine(keyword: str, results: list, count: int):
+    import numpy as np
+
+    if all(r is True or r is False for r in results):
+        flags = [bool(r) for r in results]
+        return all(flags) if keyword == "allOf" else any(flags) if keyword == "anyOf" \
+            else sum(flags) == 1
+    stacked = np.array([np.broadcast_to(np.asarray(r, bool), (count,)) for r in results])
+    if keyword == "allOf":
+        return stacked.all(axis=0)
+    if keyword == "anyOf":
+        return stacked.any(axis=0)
+    return stacked.sum(axis=0) == 1
+
+
+def _count_numbers(value) -> int:
+    t = type(value)
+    if t is int or t is float:
+        return 1
+    if t is list:
+        return sum(map(_count_numbers, value))
+    if t is dict:
+        return sum(map(_count_numbers, value.values()))
+    return 0
