@@ -371,6 +371,8 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
             cell_specs = specs + ["%s"] * (len(cols) - holes - len(specs)) + ["%.8g"] * holes
             forms = (lead_s + text.replace("%", "%%").replace(_HOLE, "%s"),
                      lead_s + ("\n".join(block) + "\n").replace("%", "%%").replace(_HOLE, "%s"))
+            forms += tuple(_SPEC.sub(lambda m, it=iter(cell_specs): m.group() if m.group() == "%%"
+                                     else next(it), f) for f in forms)
         chunks = []
         limit = self.options.get("max_output_bytes")
         for start in range(0, count, _CHUNK):
@@ -388,12 +390,24 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
 
 
 def _laid_out(part: np.ndarray, specs: list, lead: int, fixed: int, forms: tuple) -> str:
-    """Rows of `part` written each in its own form: `forms[0]` (one line) when its text is
-    at most _LINE wide, else `forms[1]` (a block), both with a %s per column. Every cell
-    is formatted once, by its own spec in `specs` (the lead's own, then %.8g), in one
-    pass over the whole table; the strings of the columns after the first `lead` give
-    each row's width, and all of them fill the forms."""
+    """Rows of `part` written each in its own form: one line when its text is at most
+    _LINE wide, else a block. `forms`: the two with a %s per column, then the two with
+    each column's own spec (`specs`: the lead's, then %.8g). The widths of the %.8g
+    columns (after the first `lead`) are worked out from the numbers when that is sure
+    (_g8_lengths), and the rows written straight from them; otherwise every cell is
+    formatted once by its spec, in one pass, and those strings give the widths and fill
+    the forms."""
     rows, width = part.shape
+    if width > lead:          # each row's width worked out without writing its numbers
+        with np.errstate(all="ignore"):
+            lengths, sure = _g8_lengths(part[:, lead:].ravel())
+        if sure.all():
+            widths = fixed + lengths.reshape(rows, width - lead).sum(axis=1)
+            values = part.ravel().tolist()
+            return "".join((forms[2 + form] * (stop - start)) % tuple(values[start * width:
+                                                                              stop * width])
+                           for start, stop, form in _segments((widths > _LINE).astype(np.int8),
+                                                              rows))
     joined = ("\n".join(specs) + "\n") * rows % tuple(part.ravel().tolist())
     strings = joined.split("\n")
     del strings[-1]
@@ -409,6 +423,48 @@ def _laid_out(part: np.ndarray, specs: list, lead: int, fixed: int, forms: tuple
     for start, stop, form in _segments(formats, rows):
         out.append((forms[form] * (stop - start)) % tuple(strings[start * width:stop * width]))
     return "".join(out)
+
+
+def _g8_lengths(v: np.ndarray):
+    """(len("%.8g" % x) for each x of `v`, where that is sure): False where the rounding
+    to 8 digits is too close to call in floating point, or x is not finite or is
+    beyond 1e-15..1e29 (those rows are written and measured instead)."""
+    a = np.abs(v)
+    finite = np.isfinite(a)
+    safe = np.where((a == 0) | ~finite, 1.0, a)
+    x = np.floor(np.log10(safe)).astype(np.int64)      # the decimal exponent
+    for _ in range(2):                     # log10 may be one off near a power of ten
+        y = _scaled(safe, x)
+        x += (y >= 1e8).astype(np.int64) - (y < 1e7).astype(np.int64)
+    y = _scaled(safe, x)                   # the 8 digits, one correctly rounded operation
+    sure = finite & (np.abs(7 - x) <= 22) & (y >= 1e7) & (y < 1e8)
+    sure &= np.abs(y - np.floor(y) - 0.5) > 1e-6
+    m = np.rint(y).astype(np.int64)
+    up = m >= 100_000_000                  # 99999999.7 rounds to 1e8: one digit more
+    x += up
+    m = np.where(up, 10_000_000, m)
+    zeros = np.zeros(len(m), np.int64)     # trailing zeros of the 8 digits, which %g drops
+    for k in range(1, 8):
+        zeros += m % _TENS_INT[k] == 0
+    digits = 8 - zeros
+    exp_form = (x < -4) | (x >= 8)
+    exp_len = np.where(digits > 1, digits + 1, 1) + 2 + np.where(np.abs(x) >= 100, 3, 2)
+    decimals = np.maximum(digits - x - 1, 0)
+    fixed_len = np.where(x >= 0, x + 1 + np.where(decimals > 0, decimals + 1, 0), 1 - x + digits)
+    out = np.where(exp_form, exp_len, fixed_len) + np.signbit(v)
+    zero = a == 0
+    return np.where(zero, 1 + np.signbit(v), out), sure | zero
+
+
+def _scaled(a: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """a * 10**(7 - x), by one multiplication or division by an exact power of ten."""
+    p = 7 - x
+    q = np.minimum(np.abs(p), 22)
+    return np.where(p >= 0, a * _TENS[q], a / _TENS[q])
+
+
+_TENS = 10.0 ** np.arange(23)
+_TENS_INT = 10 ** np.arange(8, dtype=np.int64)
 
 
 def _lead_specs(lead: str) -> tuple:
