@@ -112,8 +112,8 @@ _NUMBER_ALL = _table(b"0123456789.eE+-")
 # character, the e and E of words such as `sphere` are in no token, and leaving them out
 # of the runs makes far fewer runs.
 _NUMBER_NO_EXP = _table(b"0123456789.+-")
-_DIGITS = _table(b"0123456789")
-_LETTER_E = _table(b"eE")
+_IS_DIGIT = np.frombuffer(_table(b"0123456789"), bool)
+_IS_E = np.frombuffer(_table(b"eE"), bool)
 _POWERS = 10.0 ** np.arange(23)
 _K_OTHER, _K_DIGIT, _K_DOT, _K_MINUS, _K_PLUS, _K_EXP = range(6)
 _KIND = np.zeros(256, np.uint8)
@@ -138,23 +138,24 @@ def _tokens(raw: bytes, starts: list | None = None):
     if not size:
         return raw, Tokens(raw, np.zeros(0, np.int64), np.zeros(0, np.int64), False)
     isnum = np.frombuffer(raw.translate(_NUMBER_NO_EXP), bool)
-    exponents = _exponents(raw, isnum)
-    if exponents:                               # an e or E touches a number: in the runs
+    s, e = _runs(isnum, size)
+    # An e or E beside a number character stands just before or after one of these runs.
+    exponents = bool(_IS_E[b[s[s > 0] - 1]].any() or _IS_E[b[e[e < size]]].any())
+    if exponents:                               # then e and E are number characters too
         isnum = np.frombuffer(raw.translate(_NUMBER_ALL), bool)
-    bounds = np.flatnonzero(isnum[1:] != isnum[:-1]) + 1
-    if isnum[0]:
-        bounds = np.concatenate(([0], bounds))
-    if isnum[-1]:
-        bounds = np.concatenate((bounds, [size]))
-    s, e = bounds[0::2], bounds[1::2]          # runs [s, e) of number characters
-    del bounds
+        s, e = _runs(isnum, size)
     if len(s) == 0:
         return raw, Tokens(raw, s, e, False)
     # A run is a token when it holds a digit and stands between separators.
-    digits = np.frombuffer(raw.translate(_DIGITS), np.uint8)
-    lead = s if s[0] == 0 else np.concatenate(([0], s))
-    ok = np.maximum.reduceat(digits, lead)[0 if s[0] == 0 else 1:].view(bool)
-    del digits
+    ok = _IS_DIGIT[b[s]]
+    length = e - s
+    todo = np.flatnonzero(~ok & (length > 1))
+    j = 1
+    while len(todo):                            # runs whose first j bytes are no digit
+        hit = _IS_DIGIT[b[s[todo] + j]]
+        ok[todo[hit]] = True
+        j += 1
+        todo = todo[~hit & (length[todo] > j)]
     ok &= _BEFORE[b[np.maximum(s - 1, 0)]] | (s == 0)
     ok &= _AFTER[b[np.minimum(e, size - 1)]] | (e == size)
     keep = ~isnum
@@ -178,12 +179,14 @@ def _tokens(raw: bytes, starts: list | None = None):
     return masked.tobytes(), tokens
 
 
-def _exponents(raw: bytes, isnum: np.ndarray) -> bool:
-    """True when an e or E stands beside a number character."""
-    if b"e" not in raw and b"E" not in raw:
-        return False
-    letters = np.frombuffer(raw.translate(_LETTER_E), bool)
-    return bool((letters[1:] & isnum[:-1]).any() or (letters[:-1] & isnum[1:]).any())
+def _runs(isnum: np.ndarray, size: int) -> tuple:
+    """(starts, ends) of the runs of True in `isnum`."""
+    bounds = np.flatnonzero(isnum[1:] != isnum[:-1]) + 1
+    if isnum[0]:
+        bounds = np.concatenate(([0], bounds))
+    if isnum[-1]:
+        bounds = np.concatenate((bounds, [size]))
+    return bounds[0::2], bounds[1::2]
 
 
 class Tokens:
@@ -250,8 +253,11 @@ class Tokens:
             bad |= lead_zero & (length > neg + 1) & (after != _K_DOT)
         integer = dots == 0
         if exponents:
-            has_exp = ((kind == _K_EXP).sum(axis=0) > 0)
-            bad &= ~has_exp
+            has_exp = (kind == _K_EXP).any(axis=0)
+            bad |= (kind == _K_PLUS).any(axis=0)
+            if width > 1:
+                bad |= (kind[1:] == _K_MINUS).any(axis=0)
+            bad &= ~has_exp               # those are checked whole, below
             integer &= ~has_exp
             strings = _as_strings(cols)
             for k in np.flatnonzero(has_exp):     # only the form YAML reads

@@ -112,3 +112,15 @@ def test_number_widths_are_those_of_the_written_numbers():
     assert sure.mean() > 0.9
     actual = np.array([len("%.8g" % v) for v in values.tolist()])
     assert np.array_equal(lengths[sure], actual[sure])
+
+
+@pytest.mark.parametrize("token", ["+1", "4-7", "1-", "+1.5", "1e5", "0.5e3"])
+def test_tokens_beside_exponents_keep_the_parsers_outcome(token):
+    """With exponents in the file, every other token still needs JSON's grammar."""
+    from test_literal_text import outcome
+
+    rows = [f"  - sphere: {{radius: 1.0e+0, center: [{i}, 0.5, 2.5e-1]}}\n" for i in range(80)]
+    text = HEADER + "objects:\n" + "".join(
+        r.replace("0.5", token) if i == 41 else r for i, r in enumerate(rows))
+    assert outcome(text, True) == outcome(text, False)
+    assert compiled(text, True, "pov") == compiled(text, False, "pov")
