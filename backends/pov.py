@@ -364,7 +364,7 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
             return
         fmt = lead + text.replace("%", "%%").replace(_HOLE, "%.8g")
         cols = list(lead_cols) + cols
-        table = _clean(np.column_stack([np.broadcast_to(c, (count,)) for c in cols]))
+        columns = [np.broadcast_to(np.asarray(c, dtype=float), (count,)) for c in cols]
         if layout:
             (fixed, holes, block), = layout
             specs, lead_s = _lead_specs(lead)
@@ -376,7 +376,7 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
         chunks = []
         limit = self.options.get("max_output_bytes")
         for start in range(0, count, _CHUNK):
-            part = table[start:start + _CHUNK]
+            part = _chunk(columns, start, min(start + _CHUNK, count))
             if not layout:
                 chunks.append((fmt * len(part)) % tuple(part.ravel().tolist()))
             else:
@@ -387,6 +387,17 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
                 raise LimitError(f"the SDL grows past the output limit of {limit} bytes here "
                                  "(raise it with --max-output-bytes)", t.span)
         self.lines.append("".join(chunks)[:-1])
+
+
+def _chunk(columns: list, start: int, stop: int) -> np.ndarray:
+    """Rows start..stop of the columns as one table, cleaned as _clean cleans (built a
+    chunk at a time: no table of every instance in memory)."""
+    part = np.empty((stop - start, len(columns)))
+    for j, c in enumerate(columns):
+        part[:, j] = c[start:stop]
+    part[np.abs(part) < 1e-12] = 0.0
+    part += 0.0                               # -0.0 becomes 0.0
+    return part
 
 
 def _laid_out(part: np.ndarray, specs: list, lead: int, fixed: int, forms: tuple) -> str:
