@@ -411,8 +411,13 @@ def _laid_out(part: np.ndarray, specs: list, lead: int, fixed: int, forms: tuple
     rows, width = part.shape
     if width > lead:          # each row's width worked out without writing its numbers
         with np.errstate(all="ignore"):
-            lengths, sure = _g8_lengths(part[:, lead:].ravel())
-        if sure.all():
+            values = part[:, lead:].ravel()
+            widest = fixed + _g8_bounds(values).reshape(rows, width - lead).sum(axis=1)
+            if widest.max() <= _LINE:             # every row on one line
+                lengths, sure = np.zeros(len(values), np.int64), True
+            else:
+                lengths, sure = _g8_lengths(values)
+        if np.all(sure):
             widths = fixed + lengths.reshape(rows, width - lead).sum(axis=1)
             values = part.ravel().tolist()
             return "".join((forms[2 + form] * (stop - start)) % tuple(values[start * width:
@@ -465,6 +470,17 @@ def _g8_lengths(v: np.ndarray):
     out = np.where(exp_form, exp_len, fixed_len) + np.signbit(v)
     zero = a == 0
     return np.where(zero, 1 + np.signbit(v), out), sure | zero
+
+
+def _g8_bounds(v: np.ndarray) -> np.ndarray:
+    """An upper bound of len("%.8g" % x) for each x of `v`, cheaper than the length: a
+    whole number below 1e8 has its digits and sign; another number at most 8 digits,
+    a dot, a sign and, below 1, the zeros after the dot; 16 covers every exponent form."""
+    a = np.abs(v)
+    x = np.floor(np.log10(np.where(a == 0, 1.0, a)))    # may be one off: the bounds allow it
+    whole = (v == np.rint(v)) & (a < 1e7)
+    out = np.where(whole, x + 3, np.where((x >= -3) & (x < 7), np.where(x >= 0, 11, 12 - x), 16))
+    return np.where(np.isfinite(v), out, 16).astype(np.int64)
 
 
 def _scaled(a: np.ndarray, x: np.ndarray) -> np.ndarray:

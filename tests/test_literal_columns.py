@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from gencompile import literal_text
-from gencompile.backends.pov import _g8_lengths
+from gencompile.backends.pov import _g8_bounds, _g8_lengths
 from gencompile.schema import scene_schema, validate
 from gencompile.schema_fast import ColumnCheck, Undecided
 
@@ -109,9 +109,11 @@ def test_number_widths_are_those_of_the_written_numbers():
          12345678, 123456785, 5e-324, 1e300, np.inf, np.nan]])
     with np.errstate(all="ignore"):
         lengths, sure = _g8_lengths(values)
+        bounds = _g8_bounds(values)
     assert sure.mean() > 0.9
     actual = np.array([len("%.8g" % v) for v in values.tolist()])
     assert np.array_equal(lengths[sure], actual[sure])
+    assert np.all(bounds >= actual)
 
 
 @pytest.mark.parametrize("token", ["+1", "4-7", "1-", "+1.5", "1e5", "0.5e3"])
