@@ -112,8 +112,20 @@ _NUMBER_ALL = _table(b"0123456789.eE+-")
 # character, the e and E of words such as `sphere` are in no token, and leaving them out
 # of the runs makes far fewer runs.
 _NUMBER_NO_EXP = _table(b"0123456789.+-")
-_IS_DIGIT = np.frombuffer(_table(b"0123456789"), bool)
-_IS_E = np.frombuffer(_table(b"eE"), bool)
+_IS_DIGIT = _table(b"0123456789")
+_IS_E = _table(b"eE")
+_BEFORE_BYTES = _BEFORE.astype(np.uint8).tobytes()
+_AFTER_BYTES = _AFTER.astype(np.uint8).tobytes()
+
+
+def _lookup(table: bytes, values: np.ndarray) -> np.ndarray:
+    """table[v] for each byte v of `values`, as bools (a translate: no index array)."""
+    return np.frombuffer(values.tobytes().translate(table), bool).copy()
+
+
+def _has(table: bytes, values: np.ndarray) -> bool:
+    """Whether table[v] is set for some byte v of `values`."""
+    return b"\x01" in values.tobytes().translate(table)
 _POWERS = 10.0 ** np.arange(23)
 _K_OTHER, _K_DIGIT, _K_DOT, _K_MINUS, _K_PLUS, _K_EXP = range(6)
 _KIND = np.zeros(256, np.uint8)
@@ -140,24 +152,24 @@ def _tokens(raw: bytes, starts: list | None = None):
     isnum = np.frombuffer(raw.translate(_NUMBER_NO_EXP), bool)
     s, e = _runs(isnum, size)
     # An e or E beside a number character stands just before or after one of these runs.
-    exponents = bool(_IS_E[b[s[s > 0] - 1]].any() or _IS_E[b[e[e < size]]].any())
+    exponents = bool(_has(_IS_E, b[s[s > 0] - 1]) or _has(_IS_E, b[e[e < size]]))
     if exponents:                               # then e and E are number characters too
         isnum = np.frombuffer(raw.translate(_NUMBER_ALL), bool)
         s, e = _runs(isnum, size)
     if len(s) == 0:
         return raw, Tokens(raw, s, e, False)
     # A run is a token when it holds a digit and stands between separators.
-    ok = _IS_DIGIT[b[s]]
+    ok = _lookup(_IS_DIGIT, b[s])
     length = e - s
     todo = np.flatnonzero(~ok & (length > 1))
     j = 1
     while len(todo):                            # runs whose first j bytes are no digit
-        hit = _IS_DIGIT[b[s[todo] + j]]
+        hit = _lookup(_IS_DIGIT, b[s[todo] + j])
         ok[todo[hit]] = True
         j += 1
         todo = todo[~hit & (length[todo] > j)]
-    ok &= _BEFORE[b[np.maximum(s - 1, 0)]] | (s == 0)
-    ok &= _AFTER[b[np.minimum(e, size - 1)]] | (e == size)
+    ok &= _lookup(_BEFORE_BYTES, b[np.maximum(s - 1, 0)]) | (s == 0)
+    ok &= _lookup(_AFTER_BYTES, b[np.minimum(e, size - 1)]) | (e == size)
     keep = ~isnum
     del isnum
     if not ok.all():                            # runs that are no token stay as they are
@@ -299,7 +311,8 @@ def _load(text: str, file: str, limits: tuple):
     raw = region.encode("ascii")     # non-ASCII text: a UnicodeError, the normal path
     head = head_text.encode()
     masked, tokens = _tokens(raw)
-    skeletons = masked[indent + 2:].split(head)
+    skeletons = masked.split(head)
+    skeletons[0] = skeletons[0][indent + 2:]
     del masked
     if skeletons[-1].endswith(b"\n"):      # the other items' newlines went with the split
         skeletons[-1] = skeletons[-1][:-1]
