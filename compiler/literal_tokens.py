@@ -87,12 +87,13 @@ def number_tokens(raw: bytes, starts: list | None = None):
     if not size:
         return raw, Tokens(raw, np.zeros(0, np.int64), np.zeros(0, np.int64), False)
     isnum = np.frombuffer(raw.translate(_NUMBER_NO_EXP), bool)
-    s, e = _runs(isnum, size)
+    scratch = np.empty(size, bool)             # fresh memory costs: one buffer, reused
+    s, e = _runs(isnum, size, scratch)
     # An e or E beside a number character stands just before or after one of these runs.
     exponents = bool(_has(_IS_E, b[s[s > 0] - 1]) or _has(_IS_E, b[e[e < size]]))
     if exponents:                               # then e and E are number characters too
         isnum = np.frombuffer(raw.translate(_NUMBER_ALL), bool)
-        s, e = _runs(isnum, size)
+        s, e = _runs(isnum, size, scratch)
     if len(s) == 0:
         return raw, Tokens(raw, s, e, False)
     # A run is a token when it holds a digit and stands between separators.
@@ -107,8 +108,8 @@ def number_tokens(raw: bytes, starts: list | None = None):
         todo = todo[~hit & (length[todo] > j)]
     ok &= _lookup(_BEFORE_BYTES, b[np.maximum(s - 1, 0)]) | (s == 0)
     ok &= _lookup(_AFTER_BYTES, b[np.minimum(e, size - 1)]) | (e == size)
-    keep = ~isnum
-    del isnum
+    keep = np.logical_not(isnum, out=scratch)
+    del isnum, scratch
     if not ok.all():                            # runs that are no token stay as they are
         rs, re_ = s[~ok], e[~ok]
         rlen = re_ - rs
@@ -128,9 +129,11 @@ def number_tokens(raw: bytes, starts: list | None = None):
     return masked.tobytes(), tokens
 
 
-def _runs(isnum: np.ndarray, size: int) -> tuple:
-    """(starts, ends) of the runs of True in `isnum`."""
-    bounds = np.flatnonzero(isnum[1:] != isnum[:-1]) + 1
+def _runs(isnum: np.ndarray, size: int, scratch: np.ndarray) -> tuple:
+    """(starts, ends) of the runs of True in `isnum`; `scratch`: size bools to use."""
+    edges = np.not_equal(isnum[1:], isnum[:-1], out=scratch[:size - 1])
+    bounds = np.flatnonzero(edges)
+    bounds += 1
     if isnum[0]:
         bounds = np.concatenate(([0], bounds))
     if isnum[-1]:
