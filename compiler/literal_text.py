@@ -338,13 +338,20 @@ def checked(doc, compiled_check, root: dict) -> bool:
             return True
     except Undecided:
         pass
-    for known in lists:
+    make_plain(doc)
+    return False
+
+
+def make_plain(doc) -> None:
+    """Make each of `doc`'s fast-path lists a plain list of its items (for validation
+    item by item); the literal runs still read its columns."""
+    data = doc.data
+    for known in getattr(doc, "literal_lists", ()):
         if isinstance(known.items, LiteralItems):
             plain = known.items.materialize()
-            if data.get("objects") is known.items:
+            if type(data) is dict and data.get("objects") is known.items:
                 data["objects"] = plain
             known.items = plain
-    return False
 
 
 def _items_schema(root):

@@ -121,6 +121,9 @@ def validate_node(doc: Document, data, path: tuple) -> None:
 
 
 def _check(doc: Document, data, base: tuple, ref):
+    if data is doc.data and getattr(doc, "literal_lists", None):
+        from .literal_text import make_plain    # every check but `checked` sees plain lists
+        make_plain(doc)
     if not isinstance(data, dict):
         raise SchemaError(f"expected a mapping here, found {_describe(data)}"
                           + (" (a scene file is a mapping with 'objects', 'camera', ...)"

@@ -126,3 +126,21 @@ def test_tokens_beside_exponents_keep_the_parsers_outcome(token):
         r.replace("0.5", token) if i == 41 else r for i, r in enumerate(rows))
     assert outcome(text, True) == outcome(text, False)
     assert compiled(text, True, "pov") == compiled(text, False, "pov")
+
+
+def test_an_imported_file_with_a_long_list_gives_the_parsers_diagnostic(tmp_path, monkeypatch):
+    import gencompile
+    from gencompile.diagnostics import GenCompileError
+
+    rows = "".join(f"  - sphere: {{radius: 0.4, center: [{i}, 0, 0]}}\n" for i in range(200))
+    (tmp_path / "parts.yaml").write_text("define:\n  ball:\n    sphere: {radius: 1}\n"
+                                         "objects:\n" + rows)
+    scene = tmp_path / "scene.yaml"
+    scene.write_text("import: [parts.yaml]\n" + HEADER + "objects:\n  - ball: {}\n")
+    messages = []
+    for fast in (True, False):
+        monkeypatch.setattr(literal_text, "ENABLED", fast)
+        with pytest.raises(GenCompileError) as e:
+            gencompile.compile(str(scene))
+        messages.append(str(e.value))
+    assert messages[0] == messages[1] and "unknown key 'objects'" in messages[0]
