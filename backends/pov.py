@@ -404,10 +404,10 @@ def _laid_out(part: np.ndarray, specs: list, lead: int, fixed: int, forms: tuple
     """Rows of `part` written each in its own form: one line when its text is at most
     _LINE wide, else a block. `forms`: the two with a %s per column, then the two with
     each column's own spec (`specs`: the lead's, then %.8g). The widths of the %.8g
-    columns (after the first `lead`) are worked out from the numbers when that is sure
-    (_g8_lengths), and the rows written straight from them; otherwise every cell is
-    formatted once by its spec, in one pass, and those strings give the widths and fill
-    the forms."""
+    columns (after the first `lead`) are bounded (_g8_bounds) or worked out (_g8_lengths)
+    from the numbers when that is sure, and the rows written straight from them;
+    otherwise every cell is formatted once by its spec, in one pass, and those strings
+    give the widths and fill the forms."""
     rows, width = part.shape
     if width > lead:          # each row's width worked out without writing its numbers
         with np.errstate(all="ignore"):
@@ -474,7 +474,7 @@ def _g8_lengths(v: np.ndarray):
 
 def _g8_bounds(v: np.ndarray) -> np.ndarray:
     """An upper bound of len("%.8g" % x) for each x of `v`, cheaper than the length: a
-    whole number below 1e8 has its digits and sign; another number at most 8 digits,
+    whole number below 1e7 has its digits and sign; another number at most 8 digits,
     a dot, a sign and, below 1, the zeros after the dot; 16 covers every exponent form."""
     a = np.abs(v)
     x = np.floor(np.log10(np.where(a == 0, 1.0, a)))    # may be one off: the bounds allow it
