@@ -70,7 +70,6 @@ _KIND[ord(".")], _KIND[ord("-")], _KIND[ord("+")] = _K_DOT, _K_MINUS, _K_PLUS
 _KIND[list(b"eE")] = _K_EXP
 _KIND_BYTES = _KIND.tobytes()
 _DIGIT_VALUE = np.where(_KIND == _K_DIGIT, np.arange(256) - 48, 0).astype(np.uint8).tobytes()
-_TIMES = np.where(_KIND == _K_DIGIT, 10, 1).astype(np.uint8).tobytes()
 _STRICT = re.compile(rb"-?(?:0|[1-9][0-9]*)\.[0-9]+[eE][-+][0-9]+")
 
 
@@ -183,20 +182,19 @@ class Tokens:
         exponents = self.exponents and (b"e" in text or b"E" in text)
         if not exponents and (b"+" in text or text.count(b"-") != int(neg.sum())):
             raise Unfit                  # a plus, or a minus after a token's start
+        mantissa = np.zeros(rows, np.int64)
+        scale = np.zeros(rows, np.int64)
+        dots = np.zeros(rows, np.int8)
         first = np.where(neg, kind[1] if width > 1 else 0, kind[0])
         lead_zero = np.where(neg, digit_value[1] if width > 1 else 1, digit_value[0]) == 0
-        lead_zero &= first == _K_DIGIT
-        times = np.frombuffer(text.translate(_TIMES), np.uint8).reshape(cols.shape)
-        mantissa = np.zeros(rows, np.int64)      # the digits, the dot left out
-        dots = np.zeros(rows, np.int8)
-        dot_at = np.zeros(rows, np.int64)
+        lead_zero &= np.where(neg, kind[1] if width > 1 else 0, kind[0]) == _K_DIGIT
         for j in range(width):
-            mantissa *= times[j]                 # 10 at a digit, else 1
+            k = kind[j]
+            is_digit = k == _K_DIGIT
+            np.multiply(mantissa, 10, out=mantissa, where=is_digit)
             mantissa += digit_value[j]
-            is_dot = kind[j] == _K_DOT
-            dots += is_dot
-            if j:
-                np.add(dot_at, j, out=dot_at, where=is_dot)
+            scale += is_digit & (dots > 0)
+            dots += k == _K_DOT
         at = np.arange(rows)
         bad = first != _K_DIGIT
         bad |= kind[length - 1, at] != _K_DIGIT
@@ -223,7 +221,7 @@ class Tokens:
         # At most 15 digits: mantissa and power of ten are exact doubles, and their
         # quotient is the correctly rounded value (what float() of the text gives).
         out = mantissa.astype(np.float64)
-        out /= _POWERS[np.where(dots > 0, length - 1 - dot_at, 0)]   # the digits after the dot
+        out /= _POWERS[scale]
         np.negative(out, out=out, where=neg)
         return out, integer
 
