@@ -106,6 +106,17 @@ def test_polyhedron_is_the_solid_its_faces_close(tmp_path):
         == pytest.approx(200 * 10 / 3)
 
 
+def test_face_indices_written_as_whole_floats_are_the_same_indices(tmp_path):
+    # the schema's integer accepts 1.0 (JSON Schema's rule); it once reached the
+    # expansion as a float and crashed it
+    floats = [[float(i) for i in f] for f in FACES]
+    ints_sdl = gencompile.compile(write(tmp_path, CAMERA + "objects:\n" + PYRAMID.format(faces=FACES)))
+    floats_sdl = gencompile.compile(write(tmp_path, CAMERA + "objects:\n" + PYRAMID.format(faces=floats)))
+    assert floats_sdl == ints_sdl
+    assert solid(write(tmp_path, "objects:\n" + PYRAMID.format(faces=floats))).volume() \
+        == pytest.approx(200 * 10 / 3)
+
+
 def test_a_concave_face_is_triangulated_in_its_plane(tmp_path):
     # an L-shaped prism: two concave faces of six points
     ell = [[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]]

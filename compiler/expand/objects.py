@@ -14,7 +14,7 @@ from .. import ir, kinds
 from ..diagnostics import ExpandError, LimitError, did_you_mean
 from .generators import MAX_CSG_NESTING, Part, gather, gather_env, gather_material, reindexed
 from ..tessellation import KEYS as TESSELLATION, merged, problem as tessellation_problem
-from .values import NeedsLoop, Scope
+from .values import Column, NeedsLoop, Scope
 
 CONTROL = ("if", "then", "else")
 MODIFIERS = ("translate", "rotate", "scale", "matrix", "transform", "material", "hollow",
@@ -300,9 +300,9 @@ class Objects:
         if t == "file":
             return self.source_file(f, v, path)
         if t == "faces":
-            if not all(type(i) is int for face in v for i in face):
+            if any(isinstance(i, Column) for face in v for i in face):
                 raise NeedsLoop          # a literal run's column: one polyhedron at a time
-            return tuple(tuple(face) for face in v)
+            return tuple(tuple(int(i) for i in face) for face in v)   # the schema's 1.0 is 1
         if t == "function":
             from ..scalar_function import checked
             return checked(str(v), self._expr_span(path, str(v)), env.names, f.variables)
