@@ -42,17 +42,45 @@ def result_of(result: Result | None) -> Result:
     return Result() if result is None else result
 
 
+# When a solid would not read back watertight and no --fuse-contacts was given: the
+# growths tried, smallest first (1e-5 of a 100 mm part is 1 um, far below a printer's
+# resolution; the float32 grid there is 8 um apart).
+AUTO_FUSE = (1e-5, 1e-4)
+
+
 def solids(scene, options, result: Result):
-    """The printable solids; their warnings and (when asked) the report go to `result`."""
-    ev = print_solids(scene, quality(options), options.get("strict", False), progress(options),
+    """The printable solids; their warnings and (when asked) the report go to `result`.
+
+    A solid whose file would not be watertight (parts that touch along an edge, or faces
+    that meet within float32's precision) is made again with its contacts fused by the
+    smallest of AUTO_FUSE that makes it watertight, unless the options set
+    `fuse_contacts_given` (the user chose a --fuse-contacts, 0 included).
+    """
+    q = quality(options)
+    ev = print_solids(scene, q, options.get("strict", False), progress(options),
                       options.get("only"), options.get("max_triangles"))
     result.warnings.extend(ev.warnings)
+    found = ev.solids
+    if not q.fuse_contacts and not options.get("fuse_contacts_given"):
+        found = [_watertight(scene, s, q, options) for s in found]
     if options.get("report"):
         from gencompile.report import printability
-        result.report = printability(ev.solids, options.get("scale", 1.0),
+        result.report = printability(found, options.get("scale", 1.0),
                                      options.get("min_wall", 0.8), options.get("units", "mm"),
-                                     quality(options).fuse_contacts)
-    return ev.solids
+                                     q.fuse_contacts)
+    return found
+
+
+def _watertight(scene, solid, q: Quality, options: dict):
+    """`solid`, or it made again with fused contacts if only that reads back watertight."""
+    if solid.node is None or welded(solid, options)[2] == 0:
+        return solid
+    from gencompile.mesh.solids import refused
+    for fraction in AUTO_FUSE:
+        again = refused(scene, solid, q, fraction)
+        if again is not None and welded(again, options)[2] == 0:
+            return again
+    return solid
 
 
 def finish_report(result: Result) -> None:
@@ -67,14 +95,25 @@ def finish_report(result: Result) -> None:
 
 
 def printable_arrays(solid, options: dict, result: Result) -> tuple:
-    """A solid's (vertices, triangles) as printers read them: z up, scaled, float32.
+    """A solid's (vertices, triangles) as printers read them: z up, scaled, float32
+    (`welded`); if an edge is not shared by exactly two triangles there, a warning says
+    the file is not watertight. Positions stay float64 (3MF writes 9 digits)."""
+    v, f, bad = welded(solid, options)
+    if bad:
+        result.warnings.append(Warning_(
+            f"'{solid.name}' is not watertight at the file's float32 precision "
+            f"({bad} edges)", solid.span))
+    return v, f
+
+
+def welded(solid, options: dict) -> tuple:
+    """(vertices, triangles, edges not shared by exactly two triangles) of a solid as
+    printers read it: z up, scaled, float32.
 
     STL stores float32 and slicers read 3MF into float32, so vertices that float32
     makes coincide (slivers of big unions, like fig14's) would read back as triangles
     with a zero-length edge and edges shared by four triangles. Such vertices are
-    merged here and the triangles they flatten dropped; if an edge is then still not
-    shared by exactly two triangles, a warning says the file is not watertight.
-    Positions stay float64 (3MF writes 9 digits).
+    merged here and the triangles they flatten dropped.
     """
     v, f = to_frame(*solid.arrays(), "zup", options.get("scale", 1.0))
     v32 = v.astype(np.float32)
@@ -82,7 +121,7 @@ def printable_arrays(solid, options: dict, result: Result) -> tuple:
     sv = v32[order]
     first = np.r_[True, np.any(sv[1:] != sv[:-1], axis=1)]
     if first.all():
-        return v, f
+        return v, f, 0
     group = np.empty(len(v), dtype=np.int64)
     group[order] = np.cumsum(first) - 1
     keeper = np.full(int(first.sum()), len(v), dtype=np.int64)   # lowest index per group
@@ -94,11 +133,7 @@ def printable_arrays(solid, options: dict, result: Result) -> tuple:
     f = f[(f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 2] != f[:, 0])]
     edges = np.sort(f[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
     _, uses = np.unique(edges[:, 0] * int(used.sum()) + edges[:, 1], return_counts=True)
-    if np.any(uses != 2):
-        result.warnings.append(Warning_(
-            f"'{solid.name}' is not watertight at the file's float32 precision "
-            f"({int(np.sum(uses != 2))} edges)", solid.span))
-    return v[used], f
+    return v[used], f, int(np.sum(uses != 2))
 
 
 def parts(scene, options, result: Result, instanced: bool = True, textures: bool = False):

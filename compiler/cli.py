@@ -119,11 +119,13 @@ def _parser() -> argparse.ArgumentParser:
                    help="largest angle per segment, degrees")
     m.add_argument("--fs", type=_positive, default=None,
                    help="largest segment length, scene units (default: off)")
-    m.add_argument("--fuse-contacts", type=_number(float, 0, 0.1), default=0.0,
+    m.add_argument("--fuse-contacts", type=_number(float, 0, 0.1), default=None,
                    metavar="FRACTION",
                    help="grow every member of a union by this fraction of its size (e.g. "
                         "0.01), so parts touching only at an edge or a vertex overlap and "
-                        "fuse into one solid a slicer takes without repair")
+                        "fuse into one solid a slicer takes without repair (default: "
+                        "stl/3mf fuse by 1e-5 or 1e-4 a solid that would not read back "
+                        "watertight; 0: never)")
     m.add_argument("--openscad-spheres", action="store_true",
                    help="tessellate spheres as OpenSCAD does (rings at half steps, no "
                         "poles), to compare with OpenSCAD's output at the same $fn")
@@ -230,13 +232,14 @@ def _target_options(a, dest: str) -> dict:
     quality = None
     if a.target in MESH_TARGETS:   # imports manifold3d; `--target pov` stays light
         from .mesh_options import quality_from
-        quality = quality_from(a.segments, a.fa, a.fs or 0.0, a.fuse_contacts,
+        quality = quality_from(a.segments, a.fa, a.fs or 0.0, a.fuse_contacts or 0.0,
                                a.openscad_spheres)
     return {"quality": quality, "units": a.units,
             "scale": a.scale, "strict": a.strict, "progress": sys.stderr.isatty(),
             "stem": os.path.splitext(os.path.basename(dest))[0] if dest != "-" else "scene",
             "only": a.objects.split(",") if a.objects else None,
             "report": a.report is not None or a.target in ("stl", "3mf"),
+            "fuse_contacts_given": a.fuse_contacts is not None,
             "animate_frames": a.animate_frames, "clock_from": a.clock_from,
             "clock_to": a.clock_to}
 

@@ -16,9 +16,10 @@ import numpy as np
 
 from . import ir
 from .diagnostics import LimitError
-from .mesh import (Evaluation, Evaluator, Quality, _batched_fields, _each_object,
-                   _object_name, _resolve_material, estimated_triangles, node_matrices,
-                   node_matrix, selected)
+from .mesh import Evaluation, Evaluator, Quality, estimated_triangles, selected
+from .mesh.evaluator import batched_fields
+from .mesh.solids import each_object, object_name, resolve_material
+from .mesh.transforms import node_matrices, node_matrix
 
 # Edges whose faces meet at more than this angle (degrees) keep one normal per side:
 # a box's 90 degrees and the Sierpinski pyramid's 60 degrees stay sharp, while the
@@ -91,7 +92,7 @@ def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = 
     instances once when the file is `instanced` (glTF), each instance otherwise (OBJ).
     """
     def one(ev, out, k, obj):
-        name = _object_name(obj, k)
+        name = object_name(obj, k)
         parts: list = []
         ev.display_max_triangles = max_triangles
         _display(ev, obj, np.eye(4), None, name, parts)
@@ -104,10 +105,10 @@ def display_parts(scene: ir.Scene, quality: Quality = Quality(), strict: bool = 
             p.top = k
         out.parts.extend(parts)
     if not instanced:   # every instance written out: the full count
-        return _each_object(scene, quality, strict, progress, only, one, max_triangles)
+        return each_object(scene, quality, strict, progress, only, one, max_triangles)
     if max_triangles is not None:
         _check_display_budget(selected(scene, only), quality, max_triangles)
-    return _each_object(scene, quality, strict, progress, only, one, None)
+    return each_object(scene, quality, strict, progress, only, one, None)
 
 
 # The template fields by which instances may differ and stay one shared mesh
@@ -119,7 +120,7 @@ _INSTANCED_FIELDS = {ir.Sphere: {"center", "radius"}, ir.Box: {"corner1", "corne
 
 def _shared_template(n: ir.InstanceSet) -> bool:
     """Whether an instance set is (likely) written as one template mesh and placements."""
-    fields = set(_batched_fields(n.template))
+    fields = set(batched_fields(n.template))
     return not fields or fields <= _INSTANCED_FIELDS.get(type(n.template), set())
 
 
@@ -177,7 +178,7 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
              inherited_world=None):
     """Append node `n`'s parts; `inherited_world` is the frame the inherited material
     was attached in (its pattern space, before its node's own transforms)."""
-    mat = _resolve_material(n, inherited)
+    mat = resolve_material(n, inherited)
     if _surface(ev, n, parent, mat, name, parts):
         return
     mat_world = inherited_world if n.material is None else \
@@ -194,7 +195,7 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
     if isinstance(n, ir.InstanceSet) and not clipped:
         m = parent @ node_matrix(n)
         t = n.template
-        tmat = _resolve_material(t, mat)
+        tmat = resolve_material(t, mat)
         base, mats = ev.template_and_placements(n)
         frame = tworld = None
         if texture_image(tmat) is not None:   # each instance's material frame, as in SDL
@@ -210,7 +211,7 @@ def _display(ev: Evaluator, n: ir.Node, parent: np.ndarray, inherited, name, par
             sphere = None
             if isinstance(t, ir.Sphere):
                 sphere = np.eye(4)
-                if not _batched_fields(t):
+                if not batched_fields(t):
                     sphere[:3, 3] = np.asarray(t.center, dtype=float)
             v, f, nrm = display_arrays(ev.check(base, n, "the instance template"), sphere)
             if not len(f):   # the template is empty (e.g. all cut away): nothing to show
@@ -261,7 +262,7 @@ def _surface(ev, n, parent, mat, name, parts) -> bool:
         m = parent @ node_matrix(n)
         for k in range(n.count):
             v, f, nrm, closed = surfaces.display_arrays(n.template, k)
-            parts.append(Part(f"{name}[{k}]", v, f, _material_at(_resolve_material(
+            parts.append(Part(f"{name}[{k}]", v, f, _material_at(resolve_material(
                 n.template, mat), k), m[None], n.span, nrm, double_sided=not closed))
         return True
     if clipped or not surfaces.is_surface_kind(n):

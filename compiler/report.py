@@ -70,7 +70,14 @@ def _components(n: int, f: np.ndarray) -> int:
 
 def _thinnest_wall(man, v, f, samples: int) -> float:
     """The smallest distance from a sampled face, inwards along its normal, to the
-    opposite surface (a lower bound of the wall thickness there)."""
+    opposite surface (a lower bound of the wall thickness there).
+
+    Each ray is cast over a segment that doubles until it hits (a long diagonal segment
+    is slow to cast). All rays take each length in turn, and a ray is left once its
+    segment is longer than the thinnest wall found so far: what it hits beyond cannot be
+    thinner. A shorter probe decides that first; a ray that hits within it is cast again
+    over the full segment, so every distance is the one the full segment gives.
+    """
     if len(f) == 0:
         return float("inf")
     idx = np.linspace(0, len(f) - 1, min(samples, len(f))).astype(int)
@@ -82,20 +89,36 @@ def _thinnest_wall(man, v, f, samples: int) -> float:
     n = n[ok] / length[ok, None]
     size = float(np.linalg.norm(v.max(axis=0) - v.min(axis=0)))
     eps = 1e-7 * size
-    first = min(size, 2 * math.sqrt(man.surface_area() / len(f)))
+    near = 10 * eps     # a hit this close is the face the ray starts from
+
+    def first_far(start, d, length, near):
+        """The first hit beyond `near` on the segment of `length` from `start` along -d."""
+        sx, sy, sz = start
+        dx, dy, dz = d
+        for h in man.ray_cast(start, (sx - dx * length, sy - dy * length, sz - dz * length)):
+            if h.distance * length > near:
+                return h.distance * length
+        return None
+
+    # The rays as Python floats: a numpy array per step costs more than the cast itself.
+    rays = list(zip(map(tuple, (centre - n * eps).tolist()), n.tolist()))
     best = float("inf")
-    for c, d in zip(centre, n):
-        start = c - d * eps
-        length = first       # a long diagonal ray is slow to cast: lengthen as needed
-        while True:
-            hits = [h.distance * length for h in
-                    man.ray_cast(tuple(start), tuple(start - d * length))]
-            far = [h for h in hits if h > 10 * eps]
-            if far or length >= size:
-                break
-            length = min(2 * length, size)
-        if far:
-            best = min(best, far[0])
+    length = min(size, 2 * math.sqrt(man.surface_area() / len(f)))
+    while rays:
+        unresolved = []
+        for start, d in rays:
+            bound = best * (1 + 1e-6)      # beyond this, a hit cannot be the thinnest
+            if bound < length and first_far(start, d, bound, near * (1 - 1e-6)) is None:
+                continue
+            hit = first_far(start, d, length, near)
+            if hit is not None:
+                best = min(best, hit)
+            else:
+                unresolved.append((start, d))
+        if length >= size:
+            break
+        rays = [r for r in unresolved if length < best * (1 + 1e-6)]
+        length = min(2 * length, size)
     return best
 
 
@@ -129,6 +152,8 @@ def printability(solids, scale: float = 1.0, min_wall: float = 0.8, units: str =
             "thinnest_wall_sampled": None if not np.isfinite(wall) else wall,
             "warnings": warnings,
         })
+        if getattr(s, "fused", 0):
+            objects[-1]["fused_contacts"] = s.fused
     return {"units": units, "frame": "z up, right-handed", "fuse_contacts": fuse_contacts,
             "objects": objects}
 
@@ -145,6 +170,9 @@ def format_report(report: dict) -> str:
         lines.append(f"{visible(o['name'])}: volume {o['volume']:.6g} {u}^3, area {o['surface_area']:.6g} "
                      f"{u}^2, size {size} {u}, genus {o['genus']}, {o['parts']} part"
                      f"{'s' if o['parts'] != 1 else ''}, {o['triangles']} triangles")
+        if o.get("fused_contacts"):
+            lines.append(f"  contacts fused: its union members grown by {o['fused_contacts']:g} "
+                         "of their size to read back watertight (--fuse-contacts 0 keeps them as they are)")
         for w in o["warnings"]:
             lines.append(f"  warning: {visible(w)}")
     return "\n".join(lines)

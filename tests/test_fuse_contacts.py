@@ -45,7 +45,8 @@ def _compile(scene, tmp_path, target, *extra):
 
 def test_without_fusing_the_report_lists_the_watertightness_warning_it_prints(scene_file,
                                                                                tmp_path):
-    out, report, stderr = _compile(scene_file(EDGE_AND_VERTEX), tmp_path, "stl")
+    out, report, stderr = _compile(scene_file(EDGE_AND_VERTEX), tmp_path, "stl",
+                                   "--fuse-contacts", "0")
     assert "'part' is not watertight at the file's float32 precision" in stderr
     assert any("not watertight at the file's float32 precision" in w
                for w in report["warnings"]), report
@@ -70,6 +71,43 @@ def test_fused_contacts_read_back_watertight(scene_file, tmp_path, target):
     assert obj["bounding_box"]["size"] == pytest.approx([3.01, 2.01, 3.01], abs=1e-9)
     mesh = _read_back(out)
     assert mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0
+
+
+@pytest.mark.parametrize("target", ["stl", "3mf"])
+def test_by_default_touching_parts_are_fused_just_enough_to_read_back_watertight(
+        scene_file, tmp_path, target):
+    out, report, stderr = _compile(scene_file(EDGE_AND_VERTEX), tmp_path, target)
+    assert "watertight at the file's float32" not in stderr, stderr
+    assert "contacts fused: its union members grown by 1e-05 of their size" in stderr
+    (obj,) = report["objects"]
+    assert obj["fused_contacts"] == 1e-5 and obj["parts"] == 1
+    assert report["fuse_contacts"] == 0 and report["warnings"] == []
+    mesh = _read_back(out)
+    assert mesh.is_watertight and mesh.is_winding_consistent
+    assert mesh.volume == pytest.approx(3, rel=1e-4)
+
+
+EXAMPLE017 = os.path.join(ROOT, "tests", "corpus", "openscad", "Old", "example017.yaml")
+
+
+def test_example017_reads_back_watertight(tmp_path):
+    """OpenSCAD's example017: the tripods fill the discs' slots exactly, face to face;
+    rotated by 120 and 240 degrees those faces miss each other by 1e-9, and one tripod's
+    edge touches the disc. Unfused, float32 leaves 16 edges of four triangles (OpenSCAD's
+    own STL of it has 17, and OpenSCAD warns it may not be a valid 2-manifold)."""
+    reports = {}
+    for fuse in ("0", None):
+        out = tmp_path / f"x{fuse}.stl"
+        extra = ["--fuse-contacts", fuse] if fuse else []
+        r = run_cli(EXAMPLE017, "-t", "stl", "--segments", "16", "-o", str(out),
+                    "--report", str(tmp_path / "r.json"), *extra)
+        assert r.returncode == 0, r.stderr
+        reports[fuse] = json.loads((tmp_path / "r.json").read_text())["objects"][0]
+        watertight = _read_back(out).is_watertight
+        assert watertight == (fuse is None), r.stderr
+        assert ("not watertight at the file's float32 precision" in r.stderr) == (fuse == "0")
+    assert reports[None]["fused_contacts"] == 1e-5 and reports[None]["parts"] == 1
+    assert reports[None]["volume"] == pytest.approx(reports["0"]["volume"], rel=1e-4)
 
 
 def _fig18_part():

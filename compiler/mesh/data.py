@@ -103,7 +103,7 @@ def _read_mesh(source, repair: bool, fail) -> tuple:
         fail(f"{source.name} is not a closed manifold solid: {problem}"
              + ("; it could not be repaired" if repair else
                 " (add `repair: true` to let gencompile try to close it)"))
-    from . import to_frame     # each frame is its own inverse
+    from .transforms import to_frame     # each frame is its own inverse
     return to_frame(v, f, FILE_FRAMES[ext])
 
 

@@ -49,14 +49,15 @@ def estimated_triangles(n, each) -> float:
 def clipped(ev, man, n):
     """`man` (node n in its own frame) cut to the inside of each clipped_by and
     bounded_by object: a closed solid (POV-Ray leaves a clipped surface open)."""
-    from . import _nonempty, _trimmed
-    from . import node_matrix, quadrics
+    from . import quadrics
+    from .evaluator import nonempty, trimmed
+    from .transforms import node_matrix
     for o in (n.clipped_by or []) + (n.bounded_by or []):
         kind = kinds.of(o)
         half = quadrics.resolved(o)
         if isinstance(half, ir.Plane):
             nrm, d = ev.plane(half)
-            man = _trimmed(man, -nrm, -d)
+            man = trimmed(man, -nrm, -d)
             continue
         if half is not None:            # a quadric: built within what it clips
             if not man.is_empty():
@@ -73,4 +74,4 @@ def clipped(ev, man, n):
         finally:
             ev.solid_needed -= 1
         man = m3d.Manifold() if s is None else man ^ s
-    return _nonempty(ev.check(man, n, "the clipped object"))
+    return nonempty(ev.check(man, n, "the clipped object"))

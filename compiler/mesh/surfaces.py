@@ -70,7 +70,7 @@ def display_arrays(n, i: int | None = None) -> tuple:
     the node's parent frame: corners unshared (flat, or the given shading normals), the
     triangles turned to agree with their normals."""
     from ..triangle_meshes import as_solid
-    from . import node_matrix
+    from .transforms import node_matrix
 
     kind = kinds.of(n)
     vertices, tris, normals = triangles_of(kind.instance(n, i), kind.name)

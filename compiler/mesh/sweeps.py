@@ -53,7 +53,7 @@ def section(n: ir.Node, ctx: Context, i=None):
         from .builders import all_builders
         cs = all_builders()[kind.name](kind.instance(n, i), Context(ctx.quality, ctx.warn, n))
     if n.transforms:
-        from . import node_matrix
+        from .transforms import node_matrix
         m = node_matrix(n, i if not isinstance(n, ir.InstanceSet) else None)
         if abs(m[2, 0]) > 1e-12 or abs(m[2, 1]) > 1e-12 or abs(m[2, 3]) > 1e-12:
             Context(ctx.quality, ctx.warn, n).fail(
@@ -67,7 +67,7 @@ def _members(n: ir.InstanceSet, ctx: Context) -> list:
     """The instances of a 2D instance set, each a CrossSection in the set's parent frame."""
     out = [section(n.template, ctx, k) for k in range(n.count)]
     if n.transforms:
-        from . import node_matrix
+        from .transforms import node_matrix
         m = node_matrix(n)
         out = [cs.transform(np.ascontiguousarray(m[:2, [0, 1, 3]], dtype=np.float64))
                for cs in out]
@@ -126,7 +126,7 @@ def offset(v, ctx: Context):
 
 
 def _solid(child, ctx: Context):
-    from . import Evaluator
+    from .evaluator import Evaluator
     ev = Evaluator(None, ctx.quality)
     ev.warn = ctx.warn
     man = ev.solid(child)
@@ -286,7 +286,7 @@ def _most_segments(quality) -> int:
 
 def profile_vertices(n: ir.Node, quality) -> float:
     """An upper estimate of the vertices of a profile's polygons."""
-    from . import estimated_triangles
+    from .budget import estimated_triangles
     if isinstance(n, ir.CSG):
         return sum(profile_vertices(c, quality) for c in n.children)
     if isinstance(n, ir.InstanceSet):
