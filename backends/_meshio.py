@@ -6,9 +6,7 @@ import sys
 import numpy as np
 
 from gencompile.diagnostics import Warning_
-from gencompile.display import display_parts
 from gencompile.mesh import Quality, print_solids, to_frame
-from gencompile.pbr import approximated
 from gencompile.result import Result
 
 # What every mesh backend declares to gencompile.lowering: only finite solids.
@@ -73,9 +71,9 @@ def solids(scene, options, result: Result):
 
 def _watertight(scene, solid, q: Quality, options: dict):
     """`solid`, or it made again with fused contacts if only that reads back watertight."""
-    if solid.node is None or welded(solid, options)[2] == 0:
+    from gencompile.mesh.solids import fusible, refused
+    if solid.node is None or not fusible(solid.node) or welded(solid, options)[2] == 0:
         return solid
-    from gencompile.mesh.solids import refused
     for fraction in AUTO_FUSE:
         again = refused(scene, solid, q, fraction)
         if again is not None and welded(again, options)[2] == 0:
@@ -141,6 +139,8 @@ def parts(scene, options, result: Result, instanced: bool = True, textures: bool
     template mesh among its instances (glTF), so the triangle budget counts it once
     (OBJ writes each out). `textures`: the file shows the image_maps display gives a
     texture_frame as textures."""
+    from gencompile.display import display_parts    # the viewers' meshes: not for print
+    from gencompile.pbr import approximated
     ev = display_parts(scene, quality(options), options.get("strict", False), progress(options),
                        options.get("only"), options.get("max_triangles"), instanced)
     result.warnings.extend(ev.warnings)

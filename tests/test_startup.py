@@ -56,6 +56,7 @@ def test_stl_is_written_without_trimesh(tmp_path):
     assert (tmp_path / "fig03.stl").stat().st_size > 84
     assert "manifold3d" in loaded          # the mesh is made...
     assert "trimesh" not in loaded         # ... and written without trimesh
+    assert "gencompile.display" not in loaded and "gencompile.pbr" not in loaded  # viewers'
 
 
 def test_a_small_file_is_loaded_without_numpy(tmp_path):

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import ir, kinds
+from .builders import kind_name
 from .quality import Quality
 
 
@@ -37,22 +38,23 @@ def estimated_triangles(n: ir.Node, q: Quality, defs: dict) -> float:
         if name not in defs:
             defs[name] = estimated_triangles(n.definition.body, q, defs)
         return defs[name]
-    if isinstance(n, (ir.Hull, ir.Minkowski)):     # what their members make
+    kind = kind_name(n)
+    if kind in ("hull", "minkowski"):     # what their members make
         from .ops import estimated_triangles as of_members
         return of_members(n, lambda c: estimated_triangles(c, q, defs))
-    if isinstance(n, ir.Sphere):
+    if kind == "sphere":
         k = circle(n.radius)
         return k * k / 2.0
-    if isinstance(n, ir.Cylinder):
+    if kind == "cylinder":
         return 4.0 * circle(n.radius)
-    if isinstance(n, ir.Cone):
+    if kind == "cone":
         return 4.0 * circle(np.maximum(np.max(n.base_radius), np.max(n.cap_radius)))
-    if isinstance(n, ir.Torus):
+    if kind == "torus":
         major = np.asarray(n.major, dtype=float) + np.asarray(n.minor, dtype=float)
         return 2.0 * circle(major) * circle(n.minor)
-    if isinstance(n, ir.Mesh2):
+    if kind == "mesh2":
         return float(len(n.faces))
-    if isinstance(n, ir.Triangle_mesh):
+    if kind == "triangle_mesh":
         return float(sum(getattr(c, "count", 1) for c in n.triangles))
     from . import sweeps
     swept = sweeps.estimated_triangles(n, q) if kinds.of(n) is not None else None

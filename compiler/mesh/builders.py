@@ -44,6 +44,13 @@ def builder(kind: str):
     return register
 
 
+def kind_name(node) -> str | None:
+    """The kind of a node without children (`sphere`, `linear_extrude`, ...), else None
+    (CSG, Use, InstanceSet); read off its class, so no other IR class is made."""
+    kind = getattr(type(node), "KIND", None)
+    return None if kind is None else kind.name
+
+
 class Context:
     """What a builder may use: the tessellation, warnings, the node (for its span) and,
     for kinds with child objects, `solid(child)` (the child as a Manifold, or None)."""

@@ -13,7 +13,7 @@ from .. import ir, kinds, unions
 from ..diagnostics import BackendError
 from ..result import Result
 from . import builders
-from .builders import affine
+from .builders import affine, kind_name
 from .quality import Quality
 from .transforms import frames_to, node_matrices, node_matrix
 
@@ -59,7 +59,7 @@ class Evaluator:
 
     def solid(self, n: ir.Node, i: int | None = None):
         """The node as a Manifold in its parent's frame, or None (nothing finite)."""
-        if isinstance(n, ir.PRIMITIVES):
+        if kind_name(n) is not None:       # a kind without children: its builder
             man = self.primitive(n, i)
         elif isinstance(n, ir.Use):
             man = self.definition(n.definition)
@@ -189,7 +189,8 @@ class Evaluator:
             return base, mats
         if t.clipped_by or t.bounded_by:
             return None, None
-        if isinstance(t, ir.Sphere) and set(fields) <= {"center", "radius"}:
+        kind = kind_name(t)
+        if kind == "sphere" and set(fields) <= {"center", "radius"}:
             r = np.broadcast_to(np.asarray(t.radius, dtype=float), (n.count,))
             c = np.broadcast_to(np.asarray(t.center, dtype=float), (n.count, 3))
             from .primitives import sphere_mesh
@@ -200,7 +201,7 @@ class Evaluator:
             place[:, :3, 3] = c
             place[:, 3, 3] = 1
             return unit, place if not t.transforms else mats @ place
-        if isinstance(t, ir.Box) and set(fields) <= {"corner1", "corner2"}:
+        if kind == "box" and set(fields) <= {"corner1", "corner2"}:
             a = np.broadcast_to(np.asarray(t.corner1, dtype=float), (n.count, 3))
             b = np.broadcast_to(np.asarray(t.corner2, dtype=float), (n.count, 3))
             lo, size = np.minimum(a, b), np.abs(b - a)
@@ -208,7 +209,7 @@ class Evaluator:
             place[:, 0, 0], place[:, 1, 1], place[:, 2, 2] = size[:, 0], size[:, 1], size[:, 2]
             place[:, :3, 3] = lo
             return m3d.Manifold.cube((1, 1, 1)), mats @ place
-        if isinstance(t, (ir.Cylinder, ir.Cone)) and set(fields) <= {
+        if kind in ("cylinder", "cone") and set(fields) <= {
                 "base", "cap", "radius", "base_radius", "cap_radius"}:
             return self._unit_cone(t, n.count, mats)
         return None, None
@@ -219,7 +220,7 @@ class Evaluator:
         def each(a, shape):
             return np.broadcast_to(np.asarray(a, dtype=float), (count,) + shape)
         base, cap = each(t.base, (3,)), each(t.cap, (3,))
-        if isinstance(t, ir.Cylinder):
+        if kind_name(t) == "cylinder":
             r0 = r1 = each(t.radius, ())
         else:
             r0, r1 = each(t.base_radius, ()), each(t.cap_radius, ())

@@ -3,7 +3,7 @@ printer gets (STL, 3MF), each top-level object one closed, manifold solid with e
 union, instance set and boolean evaluated."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -128,6 +128,23 @@ def refused(scene: ir.Scene, solid: Solid, quality: Quality, fraction: float) ->
     if again is not None:
         again.fused = fraction
     return again
+
+
+def fusible(n) -> bool:
+    """Would --fuse-contacts change node `n`'s solid (has it a union or instance set)?"""
+    if isinstance(n, ir.InstanceSet) or (isinstance(n, ir.CSG) and n.op in ("union", "merge")):
+        return True
+    if isinstance(n, ir.Use):
+        return fusible(n.definition.body)
+    for f in fields(n):
+        v = getattr(n, f.name)
+        if isinstance(v, ir.Node):
+            if fusible(v):
+                return True
+        elif isinstance(v, (list, tuple)) and any(isinstance(c, ir.Node) and fusible(c)
+                                                   for c in v):
+            return True
+    return False
 
 
 def _solid_of(ev: Evaluator, name: str, obj: ir.Node) -> Solid | None:
