@@ -3,22 +3,25 @@
 A point cloud or another program's export is a long list of items that differ only in
 their numbers. Building each through libyaml's event stream costs a Python event per
 value. Here the top-level `objects:` list is cut into items by indentation, every number
-token is masked (the item's "skeleton"), and each distinct skeleton is parsed ONCE by the
-real loader. The items' data is then built in C by `json.loads` from the skeleton's JSON
-with the items' own number tokens put back, and their positions are left lazy: the
+token is masked (the item's "skeleton", gencompile.literal_tokens), and each distinct
+skeleton is parsed ONCE by the real loader. No dict is built per item: the tokens stay
+positions in the text and are read as number columns by numpy; `checked` validates each
+skeleton's representative and the columns against the schema; the literal runs read the
+columns (LiteralList). An item's data is built (json.loads of its skeleton's JSON with
+its own tokens put back) only when it is asked for (LiteralItems), and all of them only
+when the plain validation must give a diagnostic. Positions are left lazy too: the
 Document re-parses one item (with its line offset) when a diagnostic asks where
 something inside it stands.
 
-A number token is a run of `0-9.eE+-` holding a digit, standing between YAML separators
-(` [{,` or a line's start before it, ` ,]}` or its end after it). The representative
-parse must show an int or float value at the start of each of its tokens, of the type and
-value JSON reads from the token, and no other number: then every item of its skeleton,
-which differs only in such tokens, has the same structure. JSON's grammar is the guard for
-the other items' tokens: it refuses `+1`, `1.`, `.5`, `010`, `1_000`, `1:30` (which YAML 1.1
-reads otherwise), and a token with an exponent must have YAML's form (`1.0e+5`; `1e5` is a
-string). Anything else (comments, quotes, anchors, aliases, tags, block scalars, tabs,
-non-ASCII text, a load error, more than MAX_SKELETONS skeletons) leaves the whole file to
-the normal path, which then gives every diagnostic.
+The representative parse must show an int or float value at the start of each of its
+tokens, of the type and value JSON reads from the token, and no other number: then
+every item of its skeleton, which differs only in such tokens, has the same structure.
+JSON's grammar is the guard for the other items' tokens (checked on the columns): it
+refuses `+1`, `1.`, `.5`, `010`, `1_000`, `1:30` (which YAML 1.1 reads otherwise), and a
+token with an exponent must have YAML's form (`1.0e+5`; `1e5` is a string). Anything
+else (comments, quotes, anchors, aliases, tags, block scalars, tabs, non-ASCII text, a
+load error, more than MAX_SKELETONS skeletons) leaves the whole file to the normal path,
+which then gives every diagnostic.
 `ENABLED = False` (or GENCOMPILE_SLOW_LOAD=1 in the environment) turns this path off.
 """
 from __future__ import annotations
@@ -32,12 +35,14 @@ from array import array
 
 import numpy as np
 
+from .literal_tokens import MARK as _MARK, Tokens, Unfit as _Unfit, number_tokens as _tokens
+from .loader import LazyList
+
 ENABLED = os.environ.get("GENCOMPILE_SLOW_LOAD", "") in ("", "0")
 MIN_ITEMS = 64            # shorter lists gain nothing
 MAX_SKELETONS = 256       # distinct item shapes parsed one by one before giving up
 MAX_ITEM_DEPTH = 150      # nesting inside an item (the loader refuses 200 in all)
 
-_MARK = 1   # the byte a number token becomes in a skeleton
 _OBJECTS = re.compile(r"^objects:[ ]*\n", re.M)
 _LAZY = -2   # Document.sub of an item whose insides are placed on request
 
@@ -52,10 +57,6 @@ def load_literal(text: str, file: str, limits: tuple):
         return _load(text, file, limits)
     except (LoadError, _AskPyYAML, yaml.YAMLError, _Unfit, RecursionError, ValueError):
         return None
-
-
-class _Unfit(Exception):
-    """The text is outside what this path reads."""
 
 
 def _region(text: str):
@@ -83,83 +84,6 @@ def _region(text: str):
     return start, end, indent
 
 
-def _flags() -> tuple:
-    flags = np.zeros(256, np.uint8)
-    for bit, chars in ((1, b"0123456789.eE+-"), (2, b"0123456789"), (8, b"eE"),
-                       (16, b"&*!#'\"|>%@`?\\" + bytes(range(32)) + bytes(range(127, 256)))):
-        flags[list(chars)] |= bit
-    flags[10] = 0                     # a newline is in
-    before, after = np.zeros(256, bool), np.zeros(256, bool)
-    before[list(b" [{,\n")] = True
-    after[list(b" ,]}\n")] = True
-    return flags, before, after
-
-
-_FLAGS, _BEFORE, _AFTER = _flags()
-_FLAG_BYTES = _FLAGS.tobytes()   # a bytes.translate table: each byte's flags
-_NUMBER, _DIGIT, _EXP, _OUT = 1, 2, 8, 16   # _OUT: outside the subset
-# The same with e and E not number characters (they keep _EXP): in text where no e or E
-# touches a number character, the e and E of words such as `sphere` are in no token,
-# and leaving them out of the runs makes far fewer runs.
-_FLAG_BYTES_NO_EXP = bytes(f & ~_NUMBER if c in b"eE" else f for c, f in enumerate(_FLAG_BYTES))
-_STRICT = re.compile(rb"-?(?:0|[1-9][0-9]*)\.[0-9]+[eE][-+][0-9]+")
-
-
-def _tokens(raw: bytes, starts: list | None = None):
-    """(skeleton text, number tokens) of ASCII text: each number token (a run of
-    `0-9.eE+-` holding a digit, between YAML separators) becomes one byte _MARK in the
-    skeleton, and is listed as bytes in `tokens`. An int and a float may share a
-    skeleton: JSON, like YAML, reads a token with a dot as a float, without as an int."""
-    b = np.frombuffer(raw, np.uint8)
-    size = len(b)
-    flags = np.frombuffer(raw.translate(_FLAG_BYTES_NO_EXP), np.uint8)
-    if np.bitwise_or.reduce(flags & _OUT):
-        raise _Unfit
-    isnum = (flags & _NUMBER).view(bool)
-    letters = np.flatnonzero(flags & _EXP)      # each e or E
-    exponents = len(letters) > 0 and bool(isnum[np.maximum(letters - 1, 0)].any()
-                                           or isnum[np.minimum(letters + 1, size - 1)].any())
-    del letters
-    if exponents:                               # an e or E touches a number: in the runs
-        flags = np.frombuffer(raw.translate(_FLAG_BYTES), np.uint8)
-        isnum = (flags & _NUMBER).view(bool)
-    edge = np.empty(size + 1, bool)
-    edge[0], edge[-1] = isnum[0], isnum[-1]
-    np.not_equal(isnum[1:], isnum[:-1], out=edge[1:-1])
-    bounds = np.flatnonzero(edge)
-    del edge, isnum
-    s, e = bounds[0::2], bounds[1::2]          # runs [s, e) of number characters
-    if len(s) == 0:
-        return raw, []
-    # Each segment [s_k, s_k+1) is run k, then characters that are not number characters.
-    lead = s if s[0] == 0 else np.concatenate(([0], s))
-    kind = np.bitwise_or.reduceat(flags, lead)[0 if s[0] == 0 else 1:]
-    del flags
-    ok = (kind & _DIGIT) > 0
-    ok &= _BEFORE[b[np.maximum(s - 1, 0)]] | (s == 0)
-    ok &= _AFTER[b[np.minimum(e, size - 1)]] | (e == size)
-    s, e, kind = s[ok], e[ok], kind[ok]
-    if len(s) == 0:
-        return raw, []
-    marks = np.zeros(size + 1, np.int8)
-    marks[s] = 1
-    marks[e] = -1
-    inside = np.cumsum(marks, dtype=np.int8)[:-1].view(bool)
-    del marks
-    tokens = np.where(inside, b, 32).tobytes().split()
-    if starts is not None:
-        starts.extend(s.tolist())
-    for k in np.flatnonzero(kind & _EXP) if exponents else ():   # only the form YAML reads
-        if not _STRICT.fullmatch(tokens[k]):
-            raise _Unfit
-    keep = ~inside
-    keep[s] = True
-    masked = b[keep]
-    dropped = e - s - 1                         # bytes of each token that go
-    masked[s - (np.cumsum(dropped) - dropped)] = _MARK
-    return masked.tobytes(), tokens
-
-
 def _load(text: str, file: str, limits: tuple):
     from .loader import _CParser, _build
 
@@ -179,7 +103,8 @@ def _load(text: str, file: str, limits: tuple):
     raw = region.encode("ascii")     # non-ASCII text: a UnicodeError, the normal path
     head = head_text.encode()
     masked, tokens = _tokens(raw)
-    skeletons = masked[indent + 2:].split(head)
+    skeletons = masked.split(head)
+    skeletons[0] = skeletons[0][indent + 2:]
     del masked
     if skeletons[-1].endswith(b"\n"):      # the other items' newlines went with the split
         skeletons[-1] = skeletons[-1][:-1]
@@ -237,9 +162,8 @@ def _load(text: str, file: str, limits: tuple):
     if written > limits[0]:
         raise _Unfit                  # the normal path says where the limit is crossed
 
-    items = _items(reps, group, tokens)
-    tokens_as_floats = np.array(tokens).astype(np.float64) if tokens else np.zeros(0)
-    del tokens
+    tokens_as_floats, _ = tokens.values()
+    items = LiteralItems(reps, group, tokens, holes[group])
     rel = np.array([r.value_pos for r in reps], np.int64)[group]
     packed = ((item_lines + (rel >> 32)) << 32) | (rel & 0xFFFFFFFF)
     block = len(main.pos)
@@ -258,8 +182,8 @@ def _load(text: str, file: str, limits: tuple):
 class _Rep:
     """One skeleton's representative: its JSON pieces and where its value stands."""
 
-    def __init__(self, pieces, tail, value_pos, container, written):
-        self.pieces, self.tail, self.value_pos = pieces, tail, value_pos
+    def __init__(self, value, pieces, tail, value_pos, container, written):
+        self.value, self.pieces, self.tail, self.value_pos = value, pieces, tail, value_pos
         self.container, self.written = container, written
 
 
@@ -273,7 +197,8 @@ def _representative(text: str, file: str, start: int, end: int) -> _Rep:
     _numbers(doc, value, int(doc.pos[doc.root_block]), int(doc.sub[doc.root_block]), numbers, 0)
     lines = _line_starts(item_text)
     at = []
-    _, tokens = _tokens(item_text.encode("ascii"), at)
+    _, found = _tokens(item_text.encode("ascii"), at)
+    tokens = found.texts()
     if [lines[p >> 32] + (p & 0xFFFFFFFF) for p, _ in numbers] != at:
         raise _Unfit
     for (_, v), tok in zip(numbers, tokens):
@@ -282,7 +207,7 @@ def _representative(text: str, file: str, start: int, end: int) -> _Rep:
             raise _Unfit
     pieces, tail = [], [""]
     _json_pieces(value, pieces, tail)
-    return _Rep(pieces, tail[0], int(doc.pos[doc.root_block]), type(value) in (list, dict),
+    return _Rep(value, pieces, tail[0], int(doc.pos[doc.root_block]), type(value) in (list, dict),
                 doc.written - 1)
 
 
@@ -339,12 +264,130 @@ def _json_pieces(value, pieces: list, current: list) -> None:
         raise _Unfit
 
 
+def _forms(reps: list) -> list:
+    """Each skeleton's JSON as a format: piece0 %s piece1 %s ... piece(m-1) %s tail."""
+    return [b"".join(p.encode().replace(b"%", b"%%") + b"%s" for p in r.pieces)
+            + r.tail.encode().replace(b"%", b"%%") for r in reps]
+
+
+class LiteralItems(LazyList):
+    """The items of a list the fast path read, each built (as today, by json.loads of its
+    skeleton's JSON with its own number tokens) only when it is asked for: the literal
+    runs read the number columns instead (LiteralList), and `checked` validates the
+    items by their columns. `materialize()` builds them all, as a plain list."""
+
+    def __init__(self, reps: list, group: np.ndarray, tokens: Tokens, holes: np.ndarray):
+        self.reps, self.group, self.tokens = reps, group, tokens
+        self.offsets = np.zeros(len(group) + 1, np.int64)
+        np.cumsum(holes, out=self.offsets[1:])
+        self.forms = _forms(reps)
+        self.built: dict = {}
+
+    def __len__(self) -> int:
+        return len(self.group)
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [self[k] for k in range(*i.indices(len(self)))]
+        i = range(len(self))[i]              # an IndexError past the end
+        item = self.built.get(i)
+        if item is None:
+            raw, s, e = self.tokens.raw, self.tokens.s, self.tokens.e
+            a, b = int(self.offsets[i]), int(self.offsets[i + 1])
+            texts = tuple(raw[x:y] for x, y in zip(s[a:b].tolist(), e[a:b].tolist()))
+            item = self.built[i] = json.loads(self.forms[int(self.group[i])] % texts)
+        return item
+
+    def __iter__(self):
+        return (self[i] for i in range(len(self)))
+
+    def __eq__(self, other):
+        if isinstance(other, (list, LiteralItems)):
+            return len(self) == len(other) and all(a == b for a, b in zip(self, other))
+        return NotImplemented
+
+    __hash__ = None
+
+    def materialize(self) -> list:
+        """Every item, in a plain list (those already built kept)."""
+        out = _items(self.reps, self.group, self.tokens.texts())
+        for i, item in self.built.items():
+            out[i] = item
+        return out
+
+
+def checked(doc, compiled_check, root: dict) -> bool:
+    """True when the whole of `doc` is valid under the schema `root`, its fast-path lists
+    checked by their skeletons (each representative by jsonschema-rs, in the document
+    with the list cut to them) and their number columns (schema_fast.ColumnCheck).
+    Otherwise (or when that cannot be worked out) every list is made a plain list of
+    its items, for the usual validation and its diagnostics, and False is returned."""
+    from .schema_fast import ColumnCheck, Undecided
+
+    lists = getattr(doc, "literal_lists", ())
+    data = doc.data
+    try:
+        if len(lists) != 1 or type(data) is not dict or data.get("objects") is not lists[0].items:
+            raise Undecided("not one fast-path list at objects")
+        known = lists[0]
+        items = known.items
+        head = dict(data)
+        head["objects"] = [r.value for r in items.reps]
+        if compiled_check(head) and _columns_valid(ColumnCheck(root), _items_schema(root),
+                                                   known, items.reps):
+            return True
+    except Undecided:
+        pass
+    make_plain(doc)
+    return False
+
+
+def make_plain(doc) -> None:
+    """Make each of `doc`'s fast-path lists a plain list of its items (for validation
+    item by item); the literal runs still read its columns."""
+    data = doc.data
+    for known in getattr(doc, "literal_lists", ()):
+        if isinstance(known.items, LiteralItems):
+            plain = known.items.materialize()
+            if type(data) is dict and data.get("objects") is known.items:
+                data["objects"] = plain
+            known.items = plain
+
+
+def _items_schema(root):
+    """The schema of every item of `objects`, when nothing else at the top level looks
+    at that list, else Undecided."""
+    from .schema_fast import Undecided, _ANNOTATIONS
+
+    if not isinstance(root, dict) or set(root) - _ANNOTATIONS - {
+            "$id", "type", "properties", "required", "additionalProperties"}:
+        raise Undecided("the top level")
+    objects = root.get("properties", {}).get("objects")
+    if not isinstance(objects, dict) or set(objects) - _ANNOTATIONS - {"type", "items"} \
+            or objects.get("type", "array") != "array" or "items" not in objects:
+        raise Undecided("objects")
+    return objects["items"]
+
+
+def _columns_valid(check, schema, known, reps) -> bool:
+    order = np.argsort(known.group, kind="stable")
+    counts = np.bincount(known.group, minlength=len(reps))
+    at = 0
+    for g, rep in enumerate(reps):
+        members = order[at:at + counts[g]]
+        at += counts[g]
+        width = int(known.offsets[members[0] + 1] - known.offsets[members[0]])
+        table = known.numbers[known.offsets[members][:, None] + np.arange(width)]
+        ok = check.valid(schema, rep.value, [table[:, k] for k in range(width)])
+        if ok is False or (ok is not True and not ok.all()):
+            return False
+    return True
+
+
 def _items(reps: list, group: np.ndarray, tokens: list) -> list:
     """The items' data: each skeleton's JSON with the items' number tokens put back
     (one %-format per stretch of items of one skeleton), read by json.loads in one call."""
-    # A skeleton's format: piece0 %s piece1 %s ... piece(m-1) %s tail,
-    forms = [b"".join(p.encode().replace(b"%", b"%%") + b"%s" for p in r.pieces)
-             + r.tail.encode().replace(b"%", b"%%") + b"," for r in reps]
+    forms = [f + b"," for f in _forms(reps)]
     holes = np.array([len(r.pieces) for r in reps], np.int64)
     edges = np.flatnonzero(np.diff(group)) + 1
     bounds = np.concatenate(([0], edges, [len(group)])).tolist()
