@@ -371,8 +371,8 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
             cell_specs = specs + ["%s"] * (len(cols) - holes - len(specs)) + ["%.8g"] * holes
             forms = (lead_s + text.replace("%", "%%").replace(_HOLE, "%s"),
                      lead_s + ("\n".join(block) + "\n").replace("%", "%%").replace(_HOLE, "%s"))
-            forms += tuple(_SPEC.sub(lambda m, it=iter(cell_specs): m.group() if m.group() == "%%"
-                                     else next(it), f) for f in forms)
+            forms += tuple(re.sub(_SPEC, lambda m, it=iter(cell_specs): m.group()
+                                  if m.group() == "%%" else next(it), f) for f in forms)
         chunks = []
         limit = self.options.get("max_output_bytes")
         for start in range(0, count, _CHUNK):
@@ -496,11 +496,11 @@ _TENS_INT = 10 ** np.arange(8, dtype=np.int64)
 
 def _lead_specs(lead: str) -> tuple:
     """(the conversion specs of format `lead`, `lead` with each of them made %s)."""
-    specs = [m.group() for m in _SPEC.finditer(lead) if m.group() != "%%"]
-    return specs, _SPEC.sub(lambda m: m.group() if m.group() == "%%" else "%s", lead)
+    specs = [m.group() for m in re.finditer(_SPEC, lead) if m.group() != "%%"]
+    return specs, re.sub(_SPEC, lambda m: m.group() if m.group() == "%%" else "%s", lead)
 
 
-_SPEC = re.compile(r"%%|%[-#0 +]*[0-9]*(?:\.[0-9]+)?[diouxXeEfFgGcrsa]")
+_SPEC = r"%%|%[-#0 +]*[0-9]*(?:\.[0-9]+)?[diouxXeEfFgGcrsa]"    # a regex, compiled at its first use
 
 
 def _segments(kinds: np.ndarray, longest: int):
