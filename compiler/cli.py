@@ -442,6 +442,10 @@ def main(argv=None) -> None:
     # Before numpy loads: OpenBLAS's thread pool, started with it, spins for a while on
     # another core; that costs a short run more than its matrices (4x4, 3x3) ever gain.
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    # Before numpy loads: numpy asks for huge pages for its big arrays; with the kernel's
+    # usual `defrag = madvise` each first touch then waits for memory compaction, a
+    # quarter of a million-object file's CPU time, for arrays that live a second.
+    os.environ.setdefault("NUMPY_MADVISE_HUGEPAGE", "0")
     # Start-up makes ~100,000 objects that live to the end (modules, functions, classes,
     # the kind registry) and almost no cycles: at Python's default threshold (700) the
     # collector runs ~80 times over them, about 7 ms of a small scene's compile. Cyclic

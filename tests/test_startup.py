@@ -241,3 +241,20 @@ def test_a_class_made_at_first_use_behaves_as_its_dataclass(options):
     assert repr(x) == repr(y) or not shown    # a cycle prints as [...] in both
     assert [f.name for f in dataclasses.fields(ours)] == ["a", "b", "c"]
     assert dataclasses.replace(x, a=5).a == 5
+
+
+def test_the_command_runs_numpy_without_huge_pages_unless_the_user_asks(tmp_path):
+    # numpy's default (madvise huge pages) makes each first touch of a big array wait for
+    # the kernel's compaction under the usual defrag = madvise
+    code = ("from gencompile import cli\ntry:\n"
+            f"    cli.main([{FIG03!r}, '-o', 'f.pov'])\nexcept SystemExit:\n    pass\n"
+            "import numpy\nprint(numpy._core.multiarray._get_madvise_hugepage())")
+    env = {k: v for k, v in os.environ.items() if k != "NUMPY_MADVISE_HUGEPAGE"}
+
+    def hugepages(env):
+        r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           cwd=tmp_path, env=env)
+        assert r.returncode == 0, r.stderr
+        return r.stdout.split()[-1]
+    assert hugepages(env) == "False"
+    assert hugepages({**env, "NUMPY_MADVISE_HUGEPAGE": "1"}) == "True"
