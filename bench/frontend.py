@@ -30,6 +30,7 @@ statistic), which move less when other work shares the machine's two cores.
 """
 from __future__ import annotations
 
+import filecmp
 import os
 import re
 import statistics
@@ -184,7 +185,9 @@ def main(repeat: int = 3, big: int = 1_000_000) -> None:
               f"{wall / pwall:5.2f} [{cpu / pcpu:5.2f}] ({goal})")
         slow = os.path.splitext(scene)[0] + "_parser.pov"
         swall, srss, _, scpu = best(compile_cmd(scene, slow, *extra), reps, env=PARSER_PATH)
-        same = open(out, "rb").read() == open(slow, "rb").read()
+        # compared a block at a time: a child's peak RSS (wait4's ru_maxrss) starts from
+        # this process's, which reading two 60 MB files whole would raise for every later row
+        same = filecmp.cmp(out, slow, shallow=False)
         print(f"     the same through the YAML parser (GENCOMPILE_SLOW_LOAD=1): {swall:6.2f} s "
               f"[{scpu:6.2f}], {srss:5.0f} MiB, {'the same' if same else 'DIFFERENT'} SDL")
         if not same:
