@@ -47,20 +47,50 @@ _OBJECTS = re.compile(r"^objects:[ ]*\n", re.M)
 _LAZY = -2   # Document.sub of an item whose insides are placed on request
 
 
-def load_literal(text: str, file: str, limits: tuple):
+NEAR_LIMIT = object()     # load_literal's answer for a list that may hold too many values
+
+
+class _NearLimit(Exception):
+    """The list may hold more values than the limit allows."""
+
+
+def load_literal(text: str, file: str, limits: tuple, under_limit: bool = False):
     """The Document of `text` through the fast path, or None when the normal path must
-    read it (it then gives every diagnostic)."""
+    read it (it then gives every diagnostic), or NEAR_LIMIT when its values, guessed from
+    its first item, are near or over the limit: the value scan then looks, and if the file
+    is under it, asks again with `under_limit`."""
     from .diagnostics import LoadError
     from .loader import _AskPyYAML
     import yaml
     try:
-        return _load(text, file, limits)
+        return _load(text, file, limits, under_limit)
+    except _NearLimit:
+        return NEAR_LIMIT
     except (LoadError, _AskPyYAML, yaml.YAMLError, _Unfit, RecursionError, ValueError):
         return None
 
 
-def _region(text: str):
-    """(start, end, indent) of the top-level `objects:` block list's items, or None."""
+def looks_far_over(text: str, max_values: int) -> bool:
+    """Whether the `objects:` list's first item, as many times as the text after it has
+    room for, holds more than 1.25 times `max_values` values (a guess, made without scanning
+    the text: the value scan decides)."""
+    found = _first_item(text)
+    if found is None:
+        return False
+    start, indent = found
+    end = text.find("\n" + " " * indent + "- ", start)
+    if end < 0:
+        return False
+    first = text[start:end + 1]
+    return (len(text) - start) / len(first) * _values_about(first) > 1.25 * max_values
+
+
+def _values_about(item: str) -> int:
+    return sum(item.count(c) for c in (": ", ",", "[", "{", "- "))
+
+
+def _first_item(text: str):
+    """(start, indent) of the top-level `objects:` block list's first item, or None."""
     m = _OBJECTS.search(text)
     if m is None:
         return None
@@ -75,6 +105,15 @@ def _region(text: str):
     indent = len(first) - len(first.lstrip(" "))
     if not first[indent:].startswith("- "):
         return None
+    return start, indent
+
+
+def _region(text: str):
+    """(start, end, indent) of the top-level `objects:` block list's items, or None."""
+    found = _first_item(text)
+    if found is None:
+        return None
+    start, indent = found
     pad = " " * indent
     end_re = re.compile(r"\n(?!%s- | %s|[ ]*\n|[ ]*\Z)" % (pad, pad))
     e = end_re.search(text, start)
@@ -84,7 +123,7 @@ def _region(text: str):
     return start, end, indent
 
 
-def _load(text: str, file: str, limits: tuple):
+def _load(text: str, file: str, limits: tuple, under_limit: bool):
     from .loader import _CParser, _build
 
     found = _region(text)
@@ -96,9 +135,9 @@ def _load(text: str, file: str, limits: tuple):
     if count < MIN_ITEMS:
         raise _Unfit
     first = text[start:text.find(head_text, start, end) + 1]
-    guess = sum(first.count(c) for c in (": ", ",", "[", "{", "- "))   # its values, about
-    if count * guess > 0.8 * limits[0]:
-        raise _Unfit                  # near or over the value limit: the scan finds where
+    guess = _values_about(first)
+    if count * guess > 0.8 * limits[0] and not under_limit:
+        raise _NearLimit              # the scan finds where the limit is crossed, if it is
     region = text[start:end]
     raw = region.encode("ascii")     # non-ASCII text: a UnicodeError, the normal path
     head = head_text.encode()

@@ -90,6 +90,15 @@ def source_line(text: str, number: int):
         return None
     if "\r" in text or "\x85" in text or "\u2028" in text or "\u2029" in text:
         lines = re.split(_YAML_LINE_BREAK, text, maxsplit=number)
-    else:
-        lines = text.split("\n", number)
-    return lines[number - 1] if number <= len(lines) else None
+        return lines[number - 1] if number <= len(lines) else None
+    start, skip = 0, number - 1
+    while skip > 4096:            # whole blocks of lines counted, not split into strings
+        end = text.find("\n", start + (1 << 20))
+        if end < 0:
+            break
+        n = text.count("\n", start, end + 1)
+        if n > skip:
+            break
+        start, skip = end + 1, skip - n
+    lines = text[start:].split("\n", skip + 1) if start else text.split("\n", number)
+    return lines[skip] if skip < len(lines) else None

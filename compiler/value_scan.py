@@ -7,7 +7,8 @@ lists and mappings, plain scalars. For such a file this module finds, line by li
 without building events, the value that crosses the limit, at the same line:column the
 parser's count gives (the loader's tests check that on many texts). Each line is reduced
 to its shape (every run of scalar characters becomes one `x`) with numpy; a file has
-few shapes, so each shape's tokens are worked out once.
+few shapes, so each shape's tokens are worked out once; and it repeats itself, so the
+scan looks up _GROUP lines at a time, learning each group's effect from its lines once.
 
 Anything outside that part of YAML (quotes, comments, anchors, tags, empty values,
 multi-line scalars or flows, tabs, non-ASCII text ...) stops the scan at that line: the
@@ -19,6 +20,8 @@ from __future__ import annotations
 
 _CHUNK = 4 << 20          # bytes scanned at a time (the scan stops at the limit)
 _MAX_SHAPES = 20_000      # distinct (state, line shape) pairs before giving up
+_GROUP = 16               # lines looked up together
+_MAX_GROUPS = 20_000      # distinct (state, group) pairs learnt; others go line by line
 _MAX_DEPTH = 90           # block or flow nesting (the loader refuses 200 together)
 _MAX_RUN = 1000           # a simple key is at most 1024 characters in YAML
 _X = ord("x")
@@ -47,7 +50,7 @@ def values_limit_crossed(text: str, max_values: int):
             return None
         chunk = text[start:end].encode("ascii")
         classes = _classes(chunk)
-        found = scan.lines(_shapes(classes).split(b"\n"), line)
+        found = scan.groups(_shapes(classes), line)
         if found is _STOP:
             return None
         if found is not None:
@@ -104,7 +107,36 @@ class _Scan:
         self.ids = {self.state: 0}
         self.states = [self.state]
         self.moves = [{}]           # per state id: line shape -> (state id, values) or None
+        self.group_moves = [{}]     # per state id: _GROUP lines' shapes -> (state id, values)
         self.shapes = 0
+        self.groups_learnt = 0
+
+    def groups(self, shapes: bytes, first: int):
+        """lines() over `shapes` (the shapes of lines `first`..., joined by newlines), a
+        group of _GROUP lines at a time where that group was seen from that state before."""
+        import numpy as np
+
+        ends = np.flatnonzero(np.frombuffer(shapes, np.uint8) == 10)[_GROUP - 1::_GROUP]
+        cuts = [0, *(ends + 1).tolist(), len(shapes) + 1]
+        sid, total, limit = self.ids[self.state], self.total, self.max_values
+        moves = self.group_moves[sid]
+        for g in range(len(cuts) - 1):
+            group = shapes[cuts[g]:cuts[g + 1] - 1]
+            move = moves.get(group)
+            if move is None or total + move[1] > limit:
+                self.state, self.total = self.states[sid], total
+                found = self.lines(group.split(b"\n"), first + g * _GROUP)
+                if found is not None:
+                    return found
+                if self.groups_learnt < _MAX_GROUPS:
+                    self.groups_learnt += 1
+                    moves[group] = (self.ids[self.state], self.total - total)
+                sid, total = self.ids[self.state], self.total
+            else:
+                sid, total = move[0], total + move[1]
+            moves = self.group_moves[sid]
+        self.state, self.total = self.states[sid], total
+        return None
 
     def lines(self, shapes: list, first: int):
         """Count `shapes` (lines `first`...): (line index, value index in that line) of
@@ -139,6 +171,7 @@ class _Scan:
             self.ids[state] = len(self.states)
             self.states.append(state)
             self.moves.append({})
+            self.group_moves.append({})
         return self.ids[state], len(events)
 
     def event_columns(self, real_line: bytes, k: int) -> int:

@@ -225,6 +225,28 @@ def test_the_value_limit_is_counted_as_the_parser_counts():
     assert fast.lazy is not None and fast.written == load(text, False).written == total
 
 
+def test_a_list_that_only_looks_far_over_the_limit_still_takes_the_fast_path():
+    # the first item is dense in values, the others are long numbers: guessed from the
+    # first item, the list is far over the limit (the value scan is asked first), but
+    # it is not
+    first = "  - sphere: {radius: 1, center: [0, 0, 0], tags: [%s]}\n" % ",".join("1" * 60)
+    rest = "".join(f"  - sphere: {{radius: 0.400000000001, center: [{i}.0000000000001, "
+                   "0.0000000000001, 2.0000000000001]}\n" for i in range(1, 300))
+    text = HEADER + "objects:\n" + first + rest
+    total = len(load(text, False).spans) + len(load(text, False).key_spans)
+    assert literal_text.looks_far_over(text, total + 10)
+    assert load(text, True, max_values=total + 10).lazy is not None, "the fast path was not taken"
+    for limit in (total + 10, total, total - 1):
+        assert outcome(text, True, max_values=limit) == outcome(text, False, max_values=limit)
+
+
+def test_a_list_just_under_the_limit_takes_the_fast_path():
+    text = HEADER + "objects:\n" + "".join(
+        f"  - sphere: {{radius: 0.4, center: [{i}, 0, 0]}}\n" for i in range(200))
+    total = len(load(text, False).spans) + len(load(text, False).key_spans)
+    assert load(text, True, max_values=total).lazy is not None, "the fast path was not taken"
+
+
 def test_a_scene_file_compiles_to_the_same_bytes(tmp_path, monkeypatch):
     text = HEADER + "objects:\n" + "".join(
         f"  - sphere: {{radius: 0.3, center: [{i % 10}, {i // 10}, 0]}}\n" for i in range(120))
