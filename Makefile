@@ -56,8 +56,10 @@ povray:
 demo: setup
 	$(PY) tools/demo.py --out $(OUT)/gallery
 
+# Two xdist workers (the machine's two cores); tests sharing a module's set-up stay on one
+# worker (tests/conftest.py).
 test: setup test-tools
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n 2 --dist loadgroup
 
 bench: setup
 	$(PY) bench/run.py

@@ -1,7 +1,10 @@
-"""Shared fixtures: paths, the thesis reference folder, running the CLI."""
+"""Shared fixtures: paths, the thesis reference folder, running the CLI; how the suite
+runs on two xdist workers (`make test`)."""
 from __future__ import annotations
 
+import contextlib
 import glob
+import inspect
 import os
 import subprocess
 import sys
@@ -52,3 +55,62 @@ def scene_file(tmp_path):
         p.write_text(text, encoding="utf-8")
         return str(p)
     return make
+
+
+# ------------------------------------------------- the suite on xdist workers (`make test`)
+
+TESTS = os.path.dirname(os.path.abspath(__file__))
+# Tests that wait for background work (started at the session's start) run last, when it
+# is most likely done.
+WAITS_FOR_BACKGROUND = {"openscad_exports"}
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_collection_modifyitems(config, items):
+    """Under `--dist loadgroup`, tests sharing one of our module-scoped fixtures (a file's
+    expensive set-up) go to one worker, so that it is built once, not once per worker: an
+    `xdist_group` mark per set of such tests. Tests that wait for background work go last."""
+    parent = {}
+
+    def root(key):
+        while parent.setdefault(key, key) != key:
+            key = parent[key]
+        return key
+
+    shared = {}
+    for item in items:
+        keys = [f"{d.baseid}::{name}"
+                for name, defs in getattr(item, "_fixtureinfo", None).name2fixturedefs.items()
+                for d in defs[-1:]
+                if d.scope in ("module", "class", "package") and _ours(d.func)] \
+            if getattr(item, "_fixtureinfo", None) else []
+        for k in keys[1:]:
+            parent[root(k)] = root(keys[0])
+        if keys:
+            shared[item] = keys[0]
+    for item, key in shared.items():
+        item.add_marker(pytest.mark.xdist_group(root(key)))
+    items.sort(key=lambda item: bool(WAITS_FOR_BACKGROUND & set(getattr(item, "fixturenames", ()))))
+
+
+def _ours(func) -> bool:
+    try:
+        return os.path.abspath(inspect.getsourcefile(func)).startswith(TESTS + os.sep)
+    except TypeError:
+        return False
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _background_work(request, tmp_path_factory):
+    """Slow inputs the selected tests need, started before the first test so that they
+    overlap the others: each test module may define a context manager
+    `background_work(items, tmp_path_factory)` (its selected tests) that starts them."""
+    modules = {}
+    for item in request.session.items:
+        module = getattr(item, "module", None)
+        if hasattr(module, "background_work"):
+            modules.setdefault(module, []).append(item)
+    with contextlib.ExitStack() as stack:
+        for module, items in modules.items():
+            stack.enter_context(module.background_work(items, tmp_path_factory))
+        yield

@@ -12,12 +12,14 @@ tools `make test` installs.
 """
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import glob
 import os
 import shutil
 import subprocess
 import sys
-from concurrent.futures import ThreadPoolExecutor
+import threading
 
 import numpy as np
 import pytest
@@ -145,16 +147,25 @@ def test_the_render_comparison_tells_a_wrong_translation(tmp_path):
 
 # ----------------------------------------------------------------------------- OpenSCAD
 
-def openscad_stl(scad: str, out: str, segments: int, flat=False) -> str:
+def openscad_stl(scad: str, out: str, segments: int, flat=False, started=None) -> str:
+    """Export `scad` to the STL `out` with OpenSCAD at `$fn = segments`; `started` is
+    called with the OpenSCAD process (so a session can end it)."""
     if flat:        # a 2D scene, extruded 1 unit high
         wrapper = out[:-4] + "-extruded.scad"
         with open(wrapper, "w", encoding="utf-8") as f:
             f.write(f"module original_2d() {{ include <{os.path.abspath(scad)}> }}\n"
                     "linear_extrude(height = 1) original_2d();\n")
         scad = wrapper
-    r = subprocess.run(["openscad", "-D", f"$fn={segments}", "-o", out, scad],
-                       capture_output=True, text=True, timeout=900)
-    assert r.returncode == 0 and os.path.exists(out), f"OpenSCAD failed on {scad}:\n{r.stderr[-2000:]}"
+    p = subprocess.Popen(["openscad", "-D", f"$fn={segments}", "-o", out, scad],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if started:
+        started(p)
+    try:
+        _, stderr = p.communicate(timeout=900)
+    finally:
+        p.kill()
+        p.wait()
+    assert p.returncode == 0 and os.path.exists(out), f"OpenSCAD failed on {scad}:\n{stderr[-2000:]}"
     return out
 
 
@@ -179,22 +190,109 @@ def mesh_mismatch(ours: str, theirs: str, bbox_tolerance=BBOX_TOLERANCE) -> list
     return problems
 
 
-@pytest.fixture(scope="module")
-def openscad_exports(request, tmp_path_factory):
-    """The originals the selected tests compare with, exported by OpenSCAD two at a time
-    (OpenSCAD 2021's CGAL takes over a minute for the Menger sponge)."""
+class OpenSCADExports:
+    """The OpenSCAD originals' STL exports of one test run, each made once: in the
+    background from the session's start (OpenSCAD is single-threaded and slow: the Menger
+    sponge takes over a minute), or by the test that needs it first. A file lock per
+    export shares them between the run's xdist workers, which all see one folder."""
+
+    def __init__(self, folder):
+        self.folder = folder
+        self.stopping = threading.Event()
+        self.running = []           # OpenSCAD processes of the background threads
+        self.threads = []
+
+    def get(self, name: str) -> str:
+        """The STL of original `name`, made now if no one has made it yet."""
+        return self._make(name, wait=True)
+
+    def start(self, names, threads: int) -> None:
+        """Export `names` in the background, `threads` at a time."""
+        queue = list(names)
+        mutex = threading.Lock()
+
+        def work():
+            while not self.stopping.is_set():
+                with mutex:
+                    if not queue:
+                        return
+                    name = queue.pop(0)
+                try:
+                    self._make(name, wait=False, started=self.running.append)
+                except Exception:   # the test that needs it exports it again and says why
+                    pass
+        self.threads = [threading.Thread(target=work, daemon=True) for _ in range(threads)]
+        for t in self.threads:
+            t.start()
+
+    def stop(self) -> None:
+        self.stopping.set()
+        for p in self.running:
+            p.kill()
+        for t in self.threads:
+            t.join()
+
+    def _make(self, name: str, wait: bool, started=None):
+        stem = self.folder / name.replace("/", "_")
+        out = stem.with_suffix(".stl")
+        fd = os.open(stem.with_suffix(".lock"), os.O_RDWR | os.O_CREAT, 0o600)
+        try:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | (0 if wait else fcntl.LOCK_NB))
+            except BlockingIOError:
+                return None         # another thread or worker is exporting it
+            if not out.exists():
+                part = f"{stem}-{os.getpid()}-{threading.get_ident()}.stl"
+                openscad_stl(os.path.join(CORPUS, "openscad", name + ".scad"), part,
+                             SEGMENTS_FOR.get(name, SEGMENTS), name in FLAT, started)
+                os.replace(part, out)
+            return str(out)
+        finally:
+            os.close(fd)
+
+
+# The slowest exports (OpenSCAD 2021, one thread), started first: 68, 46, 29 and 10 s.
+SLOWEST_EXPORTS = ["Old/example024", "Parametric/sign", "Advanced/surface_image",
+                   "Old/example010"]
+
+
+def wanted_exports(items) -> list:
+    """The originals the selected tests compare with, the slowest first."""
     wanted = set()
-    for item in request.session.items:
+    for item in items:
         if "openscad_exports" in getattr(item, "fixturenames", ()):
             params = getattr(getattr(item, "callspec", None), "params", {})
             wanted.add(params.get("name", "Old/example004"))
-    out = tmp_path_factory.mktemp("openscad")
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        futures = {n: pool.submit(openscad_stl, os.path.join(CORPUS, "openscad", n + ".scad"),
-                                  str(out / (n.replace("/", "_") + ".stl")),
-                                  SEGMENTS_FOR.get(n, SEGMENTS), n in FLAT)
-                   for n in sorted(wanted)}
-        return {n: f.result() for n, f in futures.items()}
+    rank = {n: i for i, n in enumerate(SLOWEST_EXPORTS)}
+    return sorted(wanted, key=lambda n: (rank.get(n, len(rank)), n))
+
+
+def _exports_folder(tmp_path_factory):
+    base = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        base = base.parent          # the run's folder, above each worker's own
+    folder = base / "openscad-exports"
+    folder.mkdir(exist_ok=True)
+    return folder
+
+
+@contextlib.contextmanager
+def background_work(items, tmp_path_factory):
+    """Started by conftest at the session's start: the selected tests' OpenSCAD exports,
+    two at a time (one per worker under xdist, whose two workers share them)."""
+    exports = OpenSCADExports(_exports_folder(tmp_path_factory))
+    if shutil.which("openscad"):
+        exports.start(wanted_exports(items), 1 if os.environ.get("PYTEST_XDIST_WORKER") else 2)
+    try:
+        yield
+    finally:
+        exports.stop()
+
+
+@pytest.fixture(scope="session")
+def openscad_exports(tmp_path_factory):
+    """The run's OpenSCAD exports: `.get(name)` waits for one or makes it."""
+    return OpenSCADExports(_exports_folder(tmp_path_factory))
 
 
 @needs_openscad
@@ -203,7 +301,7 @@ def test_openscad_translation_exports_like_the_original(name, openscad_exports, 
     ours = gencompile_stl(os.path.join(CORPUS, "openscad", name + ".yaml"),
                           str(tmp_path / "ours.stl"), SEGMENTS_FOR.get(name, SEGMENTS),
                           OPTIONS_FOR.get(name, ()))
-    assert mesh_mismatch(ours, openscad_exports[name],
+    assert mesh_mismatch(ours, openscad_exports.get(name),
                          BBOX_TOLERANCE_FOR.get(name, BBOX_TOLERANCE)) == []
 
 
@@ -214,12 +312,12 @@ def test_the_mesh_comparison_tells_a_wrong_translation(openscad_exports, tmp_pat
     wrong = tmp_path / "wrong.yaml"
     wrong.write_text(text.replace("radius: 20", "radius: 20.2"), encoding="utf-8")
     ours = gencompile_stl(str(wrong), str(tmp_path / "wrong.stl"), 128)
-    assert any("volume" in p for p in mesh_mismatch(ours, openscad_exports["Old/example004"]))
+    assert any("volume" in p for p in mesh_mismatch(ours, openscad_exports.get("Old/example004")))
     moved = tmp_path / "moved.yaml"
     moved.write_text(text.replace("  - example004:\n", "  - example004:\n    translate: [0, 0, 1]\n"),
                      encoding="utf-8")
     ours = gencompile_stl(str(moved), str(tmp_path / "moved.stl"), 128)
-    assert any("bounding box" in p for p in mesh_mismatch(ours, openscad_exports["Old/example004"]))
+    assert any("bounding box" in p for p in mesh_mismatch(ours, openscad_exports.get("Old/example004")))
 
 
 # ----------------------------------------------------------------------------- the folder
