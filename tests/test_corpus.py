@@ -251,9 +251,10 @@ class OpenSCADExports:
             os.close(fd)
 
 
-# The slowest exports (OpenSCAD 2021, one thread), started first: 68, 46, 29 and 10 s.
-SLOWEST_EXPORTS = ["Old/example024", "Parametric/sign", "Advanced/surface_image",
-                   "Old/example010"]
+# The slowest exports, started first (CPU seconds measured, OpenSCAD 2021: 34, 32, 28, 20,
+# 12, 7; all of them take 160 s).
+SLOWEST_EXPORTS = ["Old/example019", "Old/example022", "Functions/functions", "Old/example024",
+                   "Advanced/surface_image", "Parametric/sign"]
 
 
 def wanted_exports(items) -> list:
