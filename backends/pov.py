@@ -23,7 +23,7 @@ from .pov_data import DataShapes
 from .pov_meshes import MeshesSDL
 from .pov_fractals import FractalsSDL
 
-_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_IDENTIFIER = r"[A-Za-z_][A-Za-z0-9_]*"     # a regex, compiled at its first use
 
 NAME = "pov"
 EXTENSIONS = (".pov",)
@@ -142,7 +142,7 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
         self.lines.append("  " * depth + text if text else "")
 
     def def_name(self, d: ir.Definition) -> str:
-        if not _IDENTIFIER.fullmatch(str(d.name)):   # the loader's grammar guarantees it
+        if not re.fullmatch(_IDENTIFIER, str(d.name)):   # the loader's grammar guarantees it
             from gencompile.diagnostics import BackendError
             raise BackendError(f"definition name '{d.name}' is not an SDL identifier", d.span)
         return f"Def_{d.name}"
@@ -364,19 +364,23 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
             return
         fmt = lead + text.replace("%", "%%").replace(_HOLE, "%.8g")
         cols = list(lead_cols) + cols
-        table = _clean(np.column_stack([np.broadcast_to(c, (count,)) for c in cols]))
+        columns = [np.broadcast_to(np.asarray(c, dtype=float), (count,)) for c in cols]
         if layout:
             (fixed, holes, block), = layout
-            block_fmt = lead + ("\n".join(block) + "\n").replace("%", "%%").replace(_HOLE, "%s")
-            forms = (lead + text.replace("%", "%%").replace(_HOLE, "%s"), block_fmt)
+            specs, lead_s = _lead_specs(lead)
+            cell_specs = specs + ["%s"] * (len(cols) - holes - len(specs)) + ["%.8g"] * holes
+            forms = (lead_s + text.replace("%", "%%").replace(_HOLE, "%s"),
+                     lead_s + ("\n".join(block) + "\n").replace("%", "%%").replace(_HOLE, "%s"))
+            forms += tuple(re.sub(_SPEC, lambda m, it=iter(cell_specs): m.group()
+                                  if m.group() == "%%" else next(it), f) for f in forms)
         chunks = []
         limit = self.options.get("max_output_bytes")
         for start in range(0, count, _CHUNK):
-            part = table[start:start + _CHUNK]
+            part = _chunk(columns, start, min(start + _CHUNK, count))
             if not layout:
                 chunks.append((fmt * len(part)) % tuple(part.ravel().tolist()))
             else:
-                chunks.append(_laid_out(part, len(cols) - holes, fixed, forms))
+                chunks.append(_laid_out(part, cell_specs, len(cols) - holes, fixed, forms))
             self.size += len(chunks[-1])
             if limit is not None and self.size > limit:   # stop before the memory is spent
                 from gencompile.diagnostics import LimitError
@@ -385,32 +389,118 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
         self.lines.append("".join(chunks)[:-1])
 
 
-def _laid_out(part: np.ndarray, lead: int, fixed: int, forms: tuple) -> str:
-    """Rows of `part` written each in its own form: `forms[0]` (one line) when its text is
-    at most _LINE wide, else `forms[1]` (a block). The first `lead` columns fill the lead's
-    own holes; the others are written once with %.8g, and those strings both give each
-    row's width and fill the form."""
+def _chunk(columns: list, start: int, stop: int) -> np.ndarray:
+    """Rows start..stop of the columns as one table, cleaned as _clean cleans (built a
+    chunk at a time: no table of every instance in memory)."""
+    part = np.empty((stop - start, len(columns)))
+    for j, c in enumerate(columns):
+        part[:, j] = c[start:stop]
+    part[np.abs(part) < 1e-12] = 0.0
+    part += 0.0                               # -0.0 becomes 0.0
+    return part
+
+
+def _laid_out(part: np.ndarray, specs: list, lead: int, fixed: int, forms: tuple) -> str:
+    """Rows of `part` written each in its own form: one line when its text is at most
+    _LINE wide, else a block. `forms`: the two with a %s per column, then the two with
+    each column's own spec (`specs`: the lead's, then %.8g). The widths of the %.8g
+    columns (after the first `lead`) are bounded (_g8_bounds) or worked out (_g8_lengths)
+    from the numbers when that is sure, and the rows written straight from them;
+    otherwise every cell is formatted once by its spec, in one pass, and those strings
+    give the widths and fill the forms."""
     rows, width = part.shape
-    holes = width - lead
-    values = part[:, lead:].ravel().tolist()
-    if values:
-        strings = ("%.8g\n" * len(values) % tuple(values)).split("\n")
-        del strings[-1]
-        lengths = np.fromiter(map(len, strings), np.int64, len(strings)).reshape(rows, holes)
-        widths = fixed + lengths.sum(axis=1)
+    if width > lead:          # each row's width worked out without writing its numbers
+        with np.errstate(all="ignore"):
+            values = part[:, lead:].ravel()
+            widest = fixed + _g8_bounds(values).reshape(rows, width - lead).sum(axis=1)
+            if widest.max() <= _LINE:             # every row on one line
+                lengths, sure = np.zeros(len(values), np.int64), True
+            else:
+                lengths, sure = _g8_lengths(values)
+        if np.all(sure):
+            widths = fixed + lengths.reshape(rows, width - lead).sum(axis=1)
+            values = part.ravel().tolist()
+            return "".join((forms[2 + form] * (stop - start)) % tuple(values[start * width:
+                                                                              stop * width])
+                           for start, stop, form in _segments((widths > _LINE).astype(np.int8),
+                                                              rows))
+    joined = ("\n".join(specs) + "\n") * rows % tuple(part.ravel().tolist())
+    strings = joined.split("\n")
+    del strings[-1]
+    if width > lead:
+        ends = np.flatnonzero(np.frombuffer(joined.encode("ascii"), np.uint8) == 10)
+        lengths = np.diff(ends, prepend=-1) - 1
+        widths = fixed + lengths.reshape(rows, width)[:, lead:].sum(axis=1)
     else:
-        strings = []
         widths = np.full(rows, fixed)
-    cells = np.empty((rows, width), object)
-    if lead:
-        cells[:, :lead] = part[:, :lead].tolist()
-    if holes:
-        cells[:, lead:] = np.array(strings, object).reshape(rows, holes)
+    del joined
     formats = (widths > _LINE).astype(np.int8)
     out = []
     for start, stop, form in _segments(formats, rows):
-        out.append((forms[form] * (stop - start)) % tuple(cells[start:stop].ravel().tolist()))
+        out.append((forms[form] * (stop - start)) % tuple(strings[start * width:stop * width]))
     return "".join(out)
+
+
+def _g8_lengths(v: np.ndarray):
+    """(len("%.8g" % x) for each x of `v`, where that is sure): False where the rounding
+    to 8 digits is too close to call in floating point, or x is not finite or is
+    beyond 1e-15..1e29 (those rows are written and measured instead)."""
+    a = np.abs(v)
+    finite = np.isfinite(a)
+    safe = np.where((a == 0) | ~finite, 1.0, a)
+    x = np.floor(np.log10(safe)).astype(np.int64)      # the decimal exponent
+    for _ in range(2):                     # log10 may be one off near a power of ten
+        y = _scaled(safe, x)
+        x += (y >= 1e8).astype(np.int64) - (y < 1e7).astype(np.int64)
+    y = _scaled(safe, x)                   # the 8 digits, one correctly rounded operation
+    sure = finite & (np.abs(7 - x) <= 22) & (y >= 1e7) & (y < 1e8)
+    sure &= np.abs(y - np.floor(y) - 0.5) > 1e-6
+    m = np.rint(y).astype(np.int64)
+    up = m >= 100_000_000                  # 99999999.7 rounds to 1e8: one digit more
+    x += up
+    m = np.where(up, 10_000_000, m)
+    zeros = np.zeros(len(m), np.int64)     # trailing zeros of the 8 digits, which %g drops
+    for k in range(1, 8):
+        zeros += m % _TENS_INT[k] == 0
+    digits = 8 - zeros
+    exp_form = (x < -4) | (x >= 8)
+    exp_len = np.where(digits > 1, digits + 1, 1) + 2 + np.where(np.abs(x) >= 100, 3, 2)
+    decimals = np.maximum(digits - x - 1, 0)
+    fixed_len = np.where(x >= 0, x + 1 + np.where(decimals > 0, decimals + 1, 0), 1 - x + digits)
+    out = np.where(exp_form, exp_len, fixed_len) + np.signbit(v)
+    zero = a == 0
+    return np.where(zero, 1 + np.signbit(v), out), sure | zero
+
+
+def _g8_bounds(v: np.ndarray) -> np.ndarray:
+    """An upper bound of len("%.8g" % x) for each x of `v`, cheaper than the length: a
+    whole number below 1e7 has its digits and sign; another number at most 8 digits,
+    a dot, a sign and, below 1, the zeros after the dot; 16 covers every exponent form."""
+    a = np.abs(v)
+    x = np.floor(np.log10(np.where(a == 0, 1.0, a)))    # may be one off: the bounds allow it
+    whole = (v == np.rint(v)) & (a < 1e7)
+    out = np.where(whole, x + 3, np.where((x >= -3) & (x < 7), np.where(x >= 0, 11, 12 - x), 16))
+    return np.where(np.isfinite(v), out, 16).astype(np.int64)
+
+
+def _scaled(a: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """a * 10**(7 - x), by one multiplication or division by an exact power of ten."""
+    p = 7 - x
+    q = np.minimum(np.abs(p), 22)
+    return np.where(p >= 0, a * _TENS[q], a / _TENS[q])
+
+
+_TENS = 10.0 ** np.arange(23)
+_TENS_INT = 10 ** np.arange(8, dtype=np.int64)
+
+
+def _lead_specs(lead: str) -> tuple:
+    """(the conversion specs of format `lead`, `lead` with each of them made %s)."""
+    specs = [m.group() for m in re.finditer(_SPEC, lead) if m.group() != "%%"]
+    return specs, re.sub(_SPEC, lambda m: m.group() if m.group() == "%%" else "%s", lead)
+
+
+_SPEC = r"%%|%[-#0 +]*[0-9]*(?:\.[0-9]+)?[diouxXeEfFgGcrsa]"    # a regex, compiled at its first use
 
 
 def _segments(kinds: np.ndarray, longest: int):

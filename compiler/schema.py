@@ -103,6 +103,10 @@ def _fast(ref: str | None = None):
 
 def validate(doc: Document) -> None:
     """Raise SchemaError for the most relevant problem in the whole document."""
+    if getattr(doc, "literal_lists", None):    # long literal lists: by skeleton and column
+        from .literal_text import checked
+        if checked(doc, _fast(None), scene_schema()):
+            return
     _check(doc, doc.data, (), None)
 
 
@@ -117,6 +121,9 @@ def validate_node(doc: Document, data, path: tuple) -> None:
 
 
 def _check(doc: Document, data, base: tuple, ref):
+    if data is doc.data and getattr(doc, "literal_lists", None):
+        from .literal_text import make_plain    # every check but `checked` sees plain lists
+        make_plain(doc)
     if not isinstance(data, dict):
         raise SchemaError(f"expected a mapping here, found {_describe(data)}"
                           + (" (a scene file is a mapping with 'objects', 'camera', ...)"
