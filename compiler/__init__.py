@@ -97,7 +97,7 @@ def _compile_document(doc, target: str, params: dict | None, limits: Limits, opt
         raise LimitError(f"the output would be {size} bytes, more than the limit of "
                          f"{limits.max_output_bytes} (raise it with --max-output-bytes)")
     result.output = out
-    result.dependencies = doc.sources.dependencies() if doc.sources is not None else []
+    result.sources = doc.sources
     return result
 
 

@@ -15,9 +15,14 @@ class Result:
     output: object = None
     warnings: list = field(default_factory=list)
     report: dict | None = None
-    dependencies: list = field(default_factory=list)   # [(path, sha256)] of files read
     strict: bool = False
+    sources: object = field(default=None, repr=False)   # the files read (gencompile.sources)
     _seen: set = field(default_factory=set, repr=False)
+
+    @property
+    def dependencies(self) -> list:
+        """[(path, sha256)] of the files the scene read, the scene file first."""
+        return self.sources.dependencies() if self.sources is not None else []
 
     def warn(self, message: str, span=None) -> None:
         """Record a warning once per (message, line); raise it under strict."""

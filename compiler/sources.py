@@ -13,7 +13,6 @@ for (a missing file, the --include-path and font folders searched), as first see
 """
 from __future__ import annotations
 
-import hashlib
 import os
 from dataclasses import dataclass, field
 
@@ -33,7 +32,7 @@ class SourceFile:
 
     @property
     def sha256(self) -> str:
-        return hashlib.sha256(self.data).hexdigest()
+        return _sha256(self.data)
 
 
 class Sources:
@@ -47,7 +46,7 @@ class Sources:
         self.root = os.path.realpath(os.path.dirname(os.path.abspath(scene_path)))
         self.limits = limits
         self._documents: dict = {}     # real path -> Document
-        self._hashes: dict = {}        # real path -> sha256 of the bytes read, in read order
+        self._hashes: dict = {}        # real path -> the bytes read (their sha256 once asked)
         self._files: dict = {}         # (real path, name) -> SourceFile
         self._looked: dict = {}        # path as named -> file_state() before any read of it
 
@@ -121,7 +120,11 @@ class Sources:
         return self._document(real, shown, span)
 
     def dependencies(self) -> list:
-        """[(path, sha256)] of every file read so far, the scene file first."""
+        """[(path, sha256)] of every file read so far, the scene file first (each file's
+        bytes are hashed on the first ask, so a compile nobody asks pays nothing)."""
+        for path, read in self._hashes.items():
+            if isinstance(read, bytes):
+                self._hashes[path] = _sha256(read)
         return list(self._hashes.items())
 
     def watch_list(self) -> dict:
@@ -157,7 +160,7 @@ class Sources:
         limit = self.limits.max_file_bytes if max_bytes is None else max_bytes
         scene_file = shown == self.scene_path
         if scene_file and self.scene_bytes is not None:
-            self._hashes[real] = hashlib.sha256(self.scene_bytes).hexdigest()
+            self._hashes[real] = self.scene_bytes
             return self.scene_bytes
         try:
             raw = read_scene_bytes(shown if scene_file else real, limit)
@@ -166,8 +169,13 @@ class Sources:
                 raise
             # named as the user wrote it, not by a real path of this machine
             raise LoadError(e.message.replace(real, shown), span or e.span) from None
-        self._hashes[real] = hashlib.sha256(raw).hexdigest()
+        self._hashes[real] = raw
         return raw
+
+
+def _sha256(data: bytes) -> str:
+    import hashlib      # OpenSSL's: a few ms of a small scene's start-up, when nobody asks
+    return hashlib.sha256(data).hexdigest()
 
 
 def _inside(real: str, roots) -> bool:
@@ -189,7 +197,7 @@ def current(dependencies) -> bool:
     for path, digest in dependencies:
         try:
             with open(path, "rb") as f:
-                if hashlib.sha256(f.read()).hexdigest() != digest:
+                if _sha256(f.read()) != digest:
                     return False
         except OSError:
             return False

@@ -66,3 +66,13 @@ def test_a_cache_entry_is_current_only_while_its_files_are_unchanged(tree):
     assert not current(deps)
     part.unlink()
     assert not current(deps)
+
+
+def test_dependencies_hash_the_bytes_the_compile_read_even_when_asked_later(tree):
+    scene = tree / "scenes" / "a.yaml"
+    read = scene.read_bytes()
+    result = gencompile.compile_result(str(scene))
+    scene.write_bytes(read + b"\n# edited after the compile\n")
+    (path, digest), = result.dependencies
+    assert digest == hashlib.sha256(read).hexdigest()
+    assert not current(result.dependencies)      # the edit makes a cache entry stale

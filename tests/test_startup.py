@@ -17,7 +17,9 @@ NOT_FOR_A_SPHERE = ("trimesh", "manifold3d", "fontTools", "PIL", "jsonschema", "
                     "traceback", "logging", "importlib.resources", "gencompile.fonts",
                     "gencompile.heightfields", "gencompile.mesh",
                     # argparse imports shutil (and bz2, lzma) for the terminal's width
-                    "shutil", "bz2", "lzma")
+                    "shutil", "bz2", "lzma",
+                    # the files read are hashed only when the result's dependencies are asked
+                    "hashlib")
 
 
 def modules_after(code: str, cwd) -> set:
