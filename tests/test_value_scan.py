@@ -191,3 +191,14 @@ def test_source_line_is_the_line_source_lines_gives(text):
     for number in range(0, len(lines) + 2):
         expected = lines[number - 1] if 1 <= number <= len(lines) else None
         assert text_mod.source_line(text, number) == expected
+
+
+def test_source_line_of_a_big_text_counts_blocks_of_lines_right():
+    # lines beyond the first 4096 of a text over 1 MB are found by counting blocks
+    rng = __import__("random").Random(7)
+    lines = ["x" * rng.randint(0, 400) for _ in range(20000)]
+    for text in ("\n".join(lines), "\n".join(lines) + "\n"):
+        expected = text_mod.source_lines(text)
+        for number in [1, 4096, 4097, 4098, 9999, 15000, 19999, 20000, 20001, 20002]:
+            want = expected[number - 1] if 1 <= number <= len(expected) else None
+            assert text_mod.source_line(text, number) == want, number
