@@ -8,6 +8,7 @@ import inspect
 import os
 import subprocess
 import sys
+import time
 
 import pytest
 
@@ -34,6 +35,25 @@ def pytest_addoption(parser):
 @pytest.fixture
 def update_golden(request):
     return request.config.getoption("--update-golden")
+
+
+def run_python(code: str, cwd, env=None) -> str:
+    """Run `code` in a fresh interpreter (python -c) in `cwd`; its stdout, after checking
+    it exited 0."""
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       cwd=cwd, env=env)
+    assert r.returncode == 0, r.stderr
+    return r.stdout
+
+
+def wait_for(cond, timeout, step=0.02):
+    """Whether `cond()` holds within `timeout` seconds, asked every `step`."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if cond():
+            return True
+        time.sleep(step)
+    return cond()
 
 
 def run_cli(*args, cwd=ROOT, env=None, timeout=120):

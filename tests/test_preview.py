@@ -15,7 +15,7 @@ import pytest
 from gencompile import preview as pv
 from gencompile.povray import RenderCancelled, render_sdl
 
-from conftest import ROOT, requires
+from conftest import ROOT, requires, wait_for
 from test_exporters import validate
 
 NO_POVRAY = shutil.which("povray") is None
@@ -109,15 +109,6 @@ def _parent_and_name(pid):
         return int(rest.split()[1]), comm.split("(", 1)[1][:6]
     except OSError:
         return None
-
-
-def wait_for(cond, timeout, step=0.02):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if cond():
-            return True
-        time.sleep(step)
-    return cond()
 
 
 @requires(NO_POVRAY, "POV-Ray is installed by `make test`")

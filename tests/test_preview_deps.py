@@ -12,7 +12,7 @@ from gencompile.diagnostics import LoadError
 from gencompile.limits import Limits
 from gencompile.sources import Sources, file_state
 
-from conftest import requires
+from conftest import requires, wait_for
 
 NO_POVRAY = shutil.which("povray") is None
 POLL = 0.02
@@ -56,15 +56,6 @@ def folder(tmp_path):
     (tmp_path / "parts.yaml").write_text("params: {lift: 0}\n")
     (tmp_path / "s.yaml").write_text(SCENE.replace("MESH", "a.stl"))
     return tmp_path
-
-
-def wait_for(cond, timeout, step=0.02):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if cond():
-            return True
-        time.sleep(step)
-    return cond()
 
 
 # ---------------------------------------------------------------- the watch list

@@ -1,14 +1,13 @@
 """Start-up: a compile imports only what its target needs (no timing here: bench/frontend.py
 times it). Each check runs a fresh interpreter and reads its sys.modules after the run."""
+import ast
 import json
 import os
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, run_python
 
 FIG03 = os.path.join(ROOT, "examples", "thesis", "fig03.yaml")
 
@@ -24,11 +23,8 @@ NOT_FOR_A_SPHERE = ("trimesh", "manifold3d", "fontTools", "PIL", "jsonschema", "
 
 def modules_after(code: str, cwd) -> set:
     """The names in sys.modules after `code` runs in a fresh interpreter."""
-    r = subprocess.run([sys.executable, "-c", code + "\nimport json, sys\n"
-                        "print(json.dumps(sorted(sys.modules)))"],
-                       capture_output=True, text=True, cwd=cwd)
-    assert r.returncode == 0, r.stderr
-    return set(json.loads(r.stdout.splitlines()[-1]))
+    out = run_python(code + "\nimport json, sys\nprint(json.dumps(sorted(sys.modules)))", cwd)
+    return set(json.loads(out.splitlines()[-1]))
 
 
 def compiled_with_cli(args, cwd) -> set:
@@ -49,10 +45,7 @@ def test_a_sphere_makes_only_the_ir_classes_it_uses(tmp_path):
             "from gencompile import ir, kinds\n"
             "print(sorted(kinds.CLASSES))\n"
             "assert ir.Torus is kinds.get('torus').node and 'Torus' in kinds.CLASSES\n")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       cwd=tmp_path)
-    assert r.returncode == 0, r.stderr
-    assert r.stdout.split("\n")[0] == "['CSG', 'Sphere']"
+    assert run_python(code, tmp_path).split("\n")[0] == "['CSG', 'Sphere']"
 
 
 def test_a_sphere_makes_only_the_ir_classes_it_uses_of_ir_py(tmp_path):
@@ -67,10 +60,7 @@ def test_a_sphere_makes_only_the_ir_classes_it_uses_of_ir_py(tmp_path):
             "assert dataclasses.is_dataclass(Fog) and Fog is ir.Fog\n"
             "f = dataclasses.replace(Fog(1.0, ir.Color([1, 1, 1])), ground=True)\n"
             "assert f.ground and 'Fog' not in ir._declared.names()\n")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       cwd=tmp_path)
-    assert r.returncode == 0, r.stderr
-    unmade = set(eval(r.stdout.split("\n")[0]))
+    unmade = set(ast.literal_eval(run_python(code, tmp_path).split("\n")[0]))
     assert {"Fog", "Media", "Interior", "Rainbow", "SkySphere", "Normal", "Radiosity",
             "TriangleMesh"} <= unmade
     assert not unmade & {"Scene", "Camera", "Light", "Color", "Material"}   # fig03 uses them
@@ -90,9 +80,7 @@ def test_no_regex_of_gencompile_is_compiled_at_import(tmp_path):
             "import gencompile.cli, gencompile.expand, gencompile.loader, gencompile.schema\n"
             "import gencompile.backends.pov\n"
             "assert compiled == [], compiled\n")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       cwd=tmp_path)
-    assert r.returncode == 0, r.stderr
+    run_python(code, tmp_path)
 
 
 def test_a_sphere_parses_only_the_library_sections_it_uses(tmp_path):
@@ -107,11 +95,8 @@ def test_a_sphere_parses_only_the_library_sections_it_uses(tmp_path):
             "from gencompile.cli import run\n"
             f"assert run([{FIG03!r}, '-o', 'fig03.pov']) == 0\n"
             "print(library.data.cache_info().currsize, sorted(set(asked)))\n")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       cwd=tmp_path)
-    assert r.returncode == 0, r.stderr
-    whole, asked = r.stdout.split(" ", 1)
-    assert whole == "0" and eval(asked) == ["pigments"]
+    whole, asked = run_python(code, tmp_path).split(" ", 1)
+    assert whole == "0" and ast.literal_eval(asked) == ["pigments"]
 
 
 def test_the_library_sections_are_the_whole_file():
@@ -254,9 +239,6 @@ def test_the_command_runs_numpy_without_huge_pages_unless_the_user_asks(tmp_path
     env = {k: v for k, v in os.environ.items() if k != "NUMPY_MADVISE_HUGEPAGE"}
 
     def hugepages(env):
-        r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                           cwd=tmp_path, env=env)
-        assert r.returncode == 0, r.stderr
-        return r.stdout.split()[-1]
+        return run_python(code, tmp_path, env).split()[-1]
     assert hugepages(env) == "False"
     assert hugepages({**env, "NUMPY_MADVISE_HUGEPAGE": "1"}) == "True"
