@@ -62,6 +62,8 @@ def load_literal(text: str, file: str, limits: tuple, under_limit: bool = False)
     from .diagnostics import LoadError
     from .loader import _AskPyYAML
     import yaml
+    if not under_limit and looks_far_over(text, limits[0]):
+        return NEAR_LIMIT
     try:
         return _load(text, file, limits, under_limit)
     except _NearLimit:

@@ -253,25 +253,22 @@ def load_text(text: str, file: str = "<string>", max_values: int = MAX_VALUES,
     big plain file and an alias bomb each meet their own limit.
     """
     limits = (max_values, max_alias_values)
-    ask_again = None
+    near_limit = False
     if _CParser is not None and len(text) >= _LITERAL_MIN_CHARS and "\ufeff" not in text:
         from . import literal_text   # it counts the values exactly, and leaves a file near
         if literal_text.ENABLED:     # or over the limit to the scan below
-            if literal_text.looks_far_over(text, max_values):
-                ask_again = literal_text
-            else:
-                doc = literal_text.load_literal(text, file, limits)
-                if doc is literal_text.NEAR_LIMIT:
-                    ask_again = literal_text
-                elif doc is not None:
-                    return doc
+            doc = literal_text.load_literal(text, file, limits)
+            if doc is literal_text.NEAR_LIMIT:
+                near_limit = True
+            elif doc is not None:
+                return doc
     crossed = values_limit_crossed(text, max_values)
     if crossed is not None:       # a big file refused before it is parsed
         err = _too_many_values(max_values, Span(file, *crossed))
         err.source_text = text    # the diagnostic quotes its line without reading it again
         raise err
-    if ask_again is not None:     # it looked near or over the limit, but is under it
-        doc = ask_again.load_literal(text, file, limits, under_limit=True)
+    if near_limit:                # it looked near or over the limit, but is under it
+        doc = literal_text.load_literal(text, file, limits, under_limit=True)
         if doc is not None:
             return doc
     if _CParser is not None and "\ufeff" not in text:   # libyaml skips a BOM anywhere
