@@ -34,9 +34,10 @@ def minkowski(v, ctx: Context):
     members = _members(v, ctx, "minkowski sum")
     if not members:
         return m3d.Manifold()
+    from .convex import minkowski_sum
     out = members[0]
     for m in members[1:]:
-        out = out.minkowski_sum(m)
+        out = minkowski_sum(out, m)
     return out
 
 

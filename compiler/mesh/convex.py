@@ -1,0 +1,143 @@
+"""Exact convex decomposition of a polyhedral solid by cuts along the planes of its
+reflex edges, and the Minkowski sum built on it: A (+) B is the union of the hulls of
+the pairwise vertex sums of A's and B's convex pieces."""
+from __future__ import annotations
+
+import numpy as np
+
+from .builders import m3d
+
+MAX_PIECES = 64          # beyond this many pairwise pieces, manifold3d's own sum
+FLAT_REL = 1e-9          # below this times the size: on a plane, flat
+
+
+def is_convex(man) -> bool:
+    """Whether the solid is convex: one piece (genus 0) with no reflex edge (a closed,
+    connected surface convex at every edge bounds a convex solid)."""
+    if man.is_empty() or man.genus() != 0:
+        return False
+    planes = reflex_planes(man)
+    return planes is not None and len(planes[1]) == 0
+
+
+def _mesh(man):
+    """(vertices (n, 3), triangles (m, 3)) with vertices shared between triangles."""
+    mesh = man.to_mesh64()
+    verts = np.asarray(mesh.vert_properties, dtype=np.float64)[:, :3]
+    tris = np.asarray(mesh.tri_verts, dtype=np.int64)
+    merge_from = np.asarray(mesh.merge_from_vert, dtype=np.int64)
+    if merge_from.size:
+        to = np.arange(len(verts))
+        to[merge_from] = np.asarray(mesh.merge_to_vert, dtype=np.int64)
+        tris = to[tris]
+    return verts, tris
+
+
+def reflex_planes(man):
+    """The face planes of the solid's reflex (concave) edges, as (normals (k, 3),
+    offsets (k,), reflex edges lying in each (k,)), or None when the mesh's edges do not
+    pair up. No planes: no reflex edge."""
+    verts, tris = _mesh(man)
+    if len(tris) == 0:
+        return np.zeros((0, 3)), np.zeros(0), np.zeros(0, dtype=np.int64)
+    p = verts[tris]
+    normals = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    length = np.linalg.norm(normals, axis=1)
+    normals = normals / np.where(length > 0, length, 1.0)[:, None]
+    size = float(np.ptp(verts, axis=0).max()) or 1.0
+    tol = FLAT_REL * size
+    # half-edges a->b of each triangle, with the triangle's third vertex
+    a = tris.ravel()
+    b = tris[:, [1, 2, 0]].ravel()
+    third = tris[:, [2, 0, 1]].ravel()
+    tri = np.repeat(np.arange(len(tris)), 3)
+    key = np.minimum(a, b) * len(verts) + np.maximum(a, b)
+    order = np.argsort(key, kind="stable")
+    key = key[order]
+    if len(key) % 2 or not np.array_equal(key[0::2], key[1::2]) or \
+            (len(key) > 2 and np.any(key[2::2] == key[1:-1:2])):
+        return None
+    h1, h2 = order[0::2], order[1::2]
+    t1, t2 = tri[h1], tri[h2]
+    rise1 = np.einsum("ij,ij->i", normals[t1], verts[third[h2]] - verts[a[h1]])
+    rise2 = np.einsum("ij,ij->i", normals[t2], verts[third[h1]] - verts[a[h1]])
+    reflex = (rise1 > tol) & (rise2 > tol)
+    if not reflex.any():
+        return np.zeros((0, 3)), np.zeros(0), np.zeros(0, dtype=np.int64)
+    ends_a, ends_b = verts[a[h1][reflex]], verts[b[h1][reflex]]
+    faces = np.concatenate([t1[reflex], t2[reflex]])
+    nrm = normals[faces]
+    off = np.einsum("ij,ij->i", nrm, p[faces, 0])
+    on_a = np.abs(nrm @ ends_a.T - off[:, None]) <= tol
+    on_b = np.abs(nrm @ ends_b.T - off[:, None]) <= tol
+    return nrm, off, (on_a & on_b).sum(axis=1)
+
+
+def _size(man) -> float:
+    lo, hi = np.reshape(man.bounding_box(), (2, 3))
+    return float(np.max(hi - lo))
+
+
+def _components(man) -> list:
+    """The connected parts of `man` but flat ones (a cut can leave slivers of no
+    volume: they lie on the solid's surface and add nothing to a sum)."""
+    if man.is_empty():
+        return []
+    return [q for q in man.decompose() if q.volume() > FLAT_REL * _size(q) ** 3]
+
+
+def convex_pieces(man, cap: int = MAX_PIECES):
+    """Convex solids whose union is `man` (they meet only on their cut faces), found by
+    cutting along the face plane through the most reflex edges, recursively; None when
+    that would take more than `cap` pieces or the mesh is not cut cleanly."""
+    done, todo = [], _components(man)
+    cuts = 0
+    while todo:
+        if len(done) + len(todo) > cap or cuts > 4 * cap:
+            return None
+        piece = todo.pop()
+        planes = reflex_planes(piece)
+        if planes is None:
+            return None
+        normals, offsets, through = planes
+        if len(offsets) == 0:
+            if piece.genus() != 0:
+                return None
+            done.append(piece)
+            continue
+        if len(offsets) > 8 * cap:
+            return None
+        k = int(np.argmax(through))
+        above, below = piece.split_by_plane(normals[k].tolist(), float(offsets[k]))
+        cuts += 1
+        if above.is_empty() or below.is_empty():
+            return None
+        todo += _components(above) + _components(below)
+    return done
+
+
+def _vertices(man):
+    return np.asarray(man.to_mesh64().vert_properties, dtype=np.float64)[:, :3]
+
+
+def minkowski_sum(a, b, cap: int = MAX_PIECES):
+    """A (+) B, exactly: manifold3d's own sum when both are convex (it hulls them) or
+    when the pieces would exceed `cap`; otherwise the union of the hulls of the
+    pairwise vertex sums of their convex pieces."""
+    a_convex, b_convex = is_convex(a), is_convex(b)
+    if a_convex and b_convex:
+        return a.minkowski_sum(b)
+    pieces_a = [a] if a_convex else convex_pieces(a, cap)
+    if pieces_a is None:
+        return a.minkowski_sum(b)
+    pieces_b = [b] if b_convex else convex_pieces(b, max(1, cap // len(pieces_a)))
+    if pieces_b is None or len(pieces_a) * len(pieces_b) > cap:
+        return a.minkowski_sum(b)
+    verts_b = [_vertices(q) for q in pieces_b]
+    hulls = []
+    for qa in pieces_a:
+        va = _vertices(qa)
+        for vb in verts_b:
+            hulls.append(m3d.Manifold.hull_points((va[:, None, :] + vb[None, :, :])
+                                                  .reshape(-1, 3)))
+    return m3d.Manifold.batch_boolean(hulls, m3d.OpType.Add)
