@@ -9,6 +9,7 @@ from .builders import m3d
 
 MAX_PIECES = 64          # beyond this many pairwise pieces, manifold3d's own sum
 FLAT_REL = 1e-9          # below this times the size: on a plane, flat
+HULL_REL = 1e-9          # a piece is convex when its volume is its hull's to this
 
 
 def is_convex(man) -> bool:
@@ -86,33 +87,64 @@ def _components(man) -> list:
     return [q for q in man.decompose() if q.volume() > FLAT_REL * _size(q) ** 3]
 
 
+def equals_hull(man) -> bool:
+    """Whether the solid's volume is its convex hull's (within HULL_REL)."""
+    vol = man.volume()
+    return vol > 0 and man.hull().volume() - vol <= HULL_REL * vol
+
+
+def _plane_key(normal, offset) -> tuple:
+    """The same key for a plane and its flip, to the rounding FLAT_REL allows."""
+    n, d = np.asarray(normal, dtype=float), float(offset)
+    lead = n[np.flatnonzero(np.abs(n) > 0.5 / np.sqrt(3))[0]]
+    if lead < 0:
+        n, d = -n, -d
+    return tuple(np.round(np.append(n, d), 7) + 0.0)
+
+
+def _cut(piece, planes, used: frozenset, size: float):
+    """(the two sides, the plane's key) of piece cut by the first plane, most reflex
+    edges first, not cut along already (a cut along a plane holding other faces can
+    leave a flat flap there; its edges look reflex) that leaves something on both."""
+    normals, offsets, through = planes
+    for k in np.argsort(-through, kind="stable"):
+        key = _plane_key(normals[k], offsets[k] / size)
+        if key in used:
+            continue
+        # facing the face's inside: faces in the plane facing the same way leave no flap
+        above, below = piece.split_by_plane((-normals[k]).tolist(), -float(offsets[k]))
+        if not (above.is_empty() or below.is_empty()):
+            return (above, below), key
+        used = used | {key}
+    return None, None
+
+
 def convex_pieces(man, cap: int = MAX_PIECES):
     """Convex solids whose union is `man` (they meet only on their cut faces), found by
     cutting along the face plane through the most reflex edges, recursively; None when
-    that would take more than `cap` pieces or the mesh is not cut cleanly."""
-    done, todo = [], _components(man)
+    that would take more than `cap` pieces (or cuts) or the mesh is not cut cleanly."""
+    size = _size(man) or 1.0
+    done, todo = [], [(q, frozenset()) for q in _components(man)]
     cuts = 0
     while todo:
-        if len(done) + len(todo) > cap or cuts > 4 * cap:
+        if len(done) + len(todo) > cap or cuts > 2 * cap:
             return None
-        piece = todo.pop()
+        piece, used = todo.pop()
         planes = reflex_planes(piece)
-        if planes is None:
+        if planes is None or len(planes[1]) > 8 * cap:
             return None
-        normals, offsets, through = planes
-        if len(offsets) == 0:
-            if piece.genus() != 0:
+        if len(planes[1]) == 0 or all(_plane_key(n, d / size) in used
+                                      for n, d in zip(*planes[:2])):
+            if piece.genus() != 0 or not equals_hull(piece):
                 return None
             done.append(piece)
             continue
-        if len(offsets) > 8 * cap:
-            return None
-        k = int(np.argmax(through))
-        above, below = piece.split_by_plane(normals[k].tolist(), float(offsets[k]))
+        sides, key = _cut(piece, planes, used, size)
         cuts += 1
-        if above.is_empty() or below.is_empty():
+        if sides is None:
             return None
-        todo += _components(above) + _components(below)
+        used = used | {key}
+        todo += [(q, used) for side in sides for q in _components(side)]
     return done
 
 
@@ -127,6 +159,8 @@ def minkowski_sum(a, b, cap: int = MAX_PIECES):
     a_convex, b_convex = is_convex(a), is_convex(b)
     if a_convex and b_convex:
         return a.minkowski_sum(b)
+    a_convex = a_convex and equals_hull(a)
+    b_convex = b_convex and equals_hull(b)
     pieces_a = [a] if a_convex else convex_pieces(a, cap)
     if pieces_a is None:
         return a.minkowski_sum(b)
