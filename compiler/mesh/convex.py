@@ -133,16 +133,15 @@ def convex_pieces(man, cap: int = MAX_PIECES):
         planes = reflex_planes(piece)
         if planes is None or len(planes[1]) > 8 * cap:
             return None
-        if len(planes[1]) == 0 or all(_plane_key(n, d / size) in used
-                                      for n, d in zip(*planes[:2])):
+        sides, key = None, None
+        if len(planes[1]):
+            sides, key = _cut(piece, planes, used, size)
+            cuts += 1
+        if sides is None:        # no reflex edge, or none that a plane cuts through
             if piece.genus() != 0 or not equals_hull(piece):
                 return None
             done.append(piece)
             continue
-        sides, key = _cut(piece, planes, used, size)
-        cuts += 1
-        if sides is None:
-            return None
         used = used | {key}
         todo += [(q, used) for side in sides for q in _components(side)]
     return done
@@ -167,6 +166,11 @@ def minkowski_sum(a, b, cap: int = MAX_PIECES):
     pieces_b = [b] if b_convex else convex_pieces(b, max(1, cap // len(pieces_a)))
     if pieces_b is None or len(pieces_a) * len(pieces_b) > cap:
         return a.minkowski_sum(b)
+    return sum_of_pieces(pieces_a, pieces_b)
+
+
+def sum_of_pieces(pieces_a: list, pieces_b: list):
+    """The union of the hulls of the pairwise vertex sums of convex pieces."""
     verts_b = [_vertices(q) for q in pieces_b]
     hulls = []
     for qa in pieces_a:

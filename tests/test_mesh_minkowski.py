@@ -1,0 +1,130 @@
+"""The Minkowski sum of non-convex solids by exact convex decomposition (mesh/convex.py),
+checked by invariants against manifold3d's own `minkowski_sum`: volume, genus, the
+symmetric difference, validity; the fallback over the piece cap; the same bytes twice."""
+import numpy as np
+import pytest
+
+import gencompile
+from gencompile.mesh import Quality, convex, print_solids
+from gencompile.mesh.builders import m3d
+
+from conftest import ROOT
+
+M = m3d.Manifold
+
+
+def box(lo, hi):
+    return M.cube(tuple(np.subtract(hi, lo))).translate(tuple(lo))
+
+
+def ell():
+    return box((0, 0, 0), (4, 1, 1)) + box((0, 0, 0), (1, 3, 1))
+
+
+FRAME = M.cube((30, 30, 6), True) - M.cube((20, 20, 10), True)
+# (non-convex operand, other operand, pieces of the first, pieces of the second)
+CASES = {
+    "frame": (FRAME, M.sphere(1.5, 12), 4, 1),
+    "L": (ell(), M.sphere(0.3, 12), 2, 1),
+    "offset boxes": (box((0, 0, 0), (2, 2, 2)) + box((1, 1, 1), (3, 3, 3))
+                     + box((2.5, 0, 0), (4, 1, 1.5)), M.sphere(0.25, 12), 5, 1),
+    "slot": (box((0, 0, 0), (10, 10, 10)) - box((4, -1, 5), (6, 11, 11)),
+             M.sphere(0.5, 12), 3, 1),
+    "rotated boxes": (ell().rotate((0, 0, 30)) + box((0, 0, 0), (2, 2, 2)).rotate((20, 35, 10)),
+                      box((0, 0, 0), (1, 0.5, 0.3)), 6, 1),
+    "both non-convex": (ell(), box((0, 0, 0), (1, 0.2, 0.2)) + box((0, 0, 0), (0.2, 1, 0.2)),
+                        2, 2),
+}
+
+
+def assert_same_solid(ours, theirs, genus=True):
+    """Same volume (1e-6), genus, a valid manifold, and nothing in one but not the other."""
+    assert ours.status().name == "NoError" and not ours.is_empty()
+    v = theirs.volume()
+    assert ours.volume() == pytest.approx(v, rel=1e-6)
+    assert not genus or ours.genus() == theirs.genus()
+    assert (ours - theirs).volume() < 1e-6 * v and (theirs - ours).volume() < 1e-6 * v
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_the_decomposed_sum_is_manifold3ds_sum(name):
+    a, b, n_a, n_b = CASES[name]
+    assert not convex.is_convex(a)
+    pieces = convex.convex_pieces(a)
+    assert pieces is not None and len(pieces) == n_a
+    assert len(convex.convex_pieces(b)) == n_b
+    assert_same_solid(convex.minkowski_sum(a, b), a.minkowski_sum(b))
+
+
+@pytest.mark.parametrize("name", ["frame", "offset boxes", "rotated boxes"])
+def test_the_pieces_are_convex_and_tile_the_solid(name):
+    a = CASES[name][0]
+    pieces = convex.convex_pieces(a)
+    assert all(convex.is_convex(q) and convex.equals_hull(q) for q in pieces)
+    assert sum(q.volume() for q in pieces) == pytest.approx(a.volume(), rel=1e-9)
+    # (pieces that only touch may stay apart in a union: no genus here)
+    assert_same_solid(M.batch_boolean(pieces, m3d.OpType.Add), a, genus=False)
+
+
+def test_a_missing_piece_is_caught():
+    a, b = FRAME, M.sphere(1.5, 12)
+    pieces = convex.convex_pieces(a)
+    short = convex.sum_of_pieces(pieces[1:], [b])
+    with pytest.raises(AssertionError):
+        assert_same_solid(short, a.minkowski_sum(b))
+
+
+def test_convexity_is_told_apart():
+    assert convex.is_convex(M.sphere(1, 24)) and convex.is_convex(box((0, 0, 0), (1, 2, 3)))
+    assert not convex.is_convex(ell()) and not convex.is_convex(FRAME)
+    two = box((0, 0, 0), (1, 1, 1)) + box((2, 0, 0), (3, 1, 1))
+    assert not convex.is_convex(two)
+    assert [round(q.volume(), 9) for q in convex.convex_pieces(two)] == [1.0, 1.0]
+
+
+def test_over_the_cap_falls_back_and_still_equals():
+    tube = M.cylinder(4, 2, 2, 24) - M.cylinder(6, 1, 1, 24).translate((0, 0, -1))
+    b = M.sphere(0.3, 8)
+    assert convex.convex_pieces(tube) is None
+    assert_same_solid(convex.minkowski_sum(tube, b), tube.minkowski_sum(b))
+    assert convex.convex_pieces(FRAME, cap=3) is None
+    assert_same_solid(convex.minkowski_sum(FRAME, b, cap=3), FRAME.minkowski_sum(b))
+
+
+def test_two_convex_members_keep_manifold3ds_sum():
+    a, b = box((0, 0, 0), (2, 0.1, 2)), M.sphere(0.25, 16)
+    ours, theirs = convex.minkowski_sum(a, b).to_mesh64(), a.minkowski_sum(b).to_mesh64()
+    assert np.array_equal(ours.vert_properties, theirs.vert_properties)
+    assert np.array_equal(ours.tri_verts, theirs.tri_verts)
+
+
+FRAME_YAML = f"{ROOT}/bench/breadth/minkowski_frame.yaml"
+
+
+def test_the_frame_scene_is_the_sum_and_compiles_to_the_same_bytes():
+    q = Quality(segments=16, openscad_spheres=True)
+    doc = gencompile.load(FRAME_YAML)
+    (s,) = print_solids(gencompile.build(doc), q).solids
+    from gencompile.mesh.primitives import sphere_mesh
+    theirs = FRAME.minkowski_sum(sphere_mesh(1.5, 16, q))
+    swap = [[1, 0, 0, 0], [0, 0, 1, 0], [0, 1, 0, 0]]        # the scene's matrix
+    assert_same_solid(s.manifold, theirs.transform(swap))
+    ours = convex.minkowski_sum(FRAME, sphere_mesh(1.5, 16, q))      # the path it took
+    assert s.manifold.num_tri() == ours.num_tri() != theirs.num_tri()
+    one = gencompile.compile(gencompile.load(FRAME_YAML), "stl", options={"quality": q})
+    two = gencompile.compile(gencompile.load(FRAME_YAML), "stl", options={"quality": q})
+    assert one == two and len(one) > 1000
+
+
+def test_three_members_sum_in_turn():
+    doc = gencompile.load_string(
+        "objects:\n  - minkowski:\n"
+        "      - difference:\n"
+        "          - box: {corner1: [0, 0, 0], corner2: [4, 4, 1]}\n"
+        "          - box: {corner1: [1, 1, -1], corner2: [3, 3, 2]}\n"
+        "      - box: {corner1: [0, 0, 0], corner2: [0.5, 0.5, 0.5]}\n"
+        "      - box: {corner1: [0, 0, 0], corner2: [0.25, 0.25, 2]}\n", "m.yaml")
+    (s,) = print_solids(gencompile.build(doc), Quality(segments=16)).solids
+    # a square ring, outer 4 + 0.75 and hole 2 - 0.75 wide, 1 + 2.5 high
+    assert s.manifold.volume() == pytest.approx((4.75 ** 2 - 1.25 ** 2) * 3.5, rel=1e-9)
+    assert s.manifold.genus() == 1
