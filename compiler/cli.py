@@ -354,6 +354,9 @@ def run(argv) -> int:
         return _batch_exit_code(results)
     limits = _limits(a)
     params = _params(a.set)
+    if a.command in ("compile", "render"):
+        from .allocator import tune_for
+        tune_for(a.scene)
     if a.command == "preview":
         from .preview import serve
         serve(a.scene, params, a.host, a.port, a.open, limits, a.width, a.height)
