@@ -475,11 +475,16 @@ def _g8_lengths(v: np.ndarray):
 def _g8_bounds(v: np.ndarray) -> np.ndarray:
     """An upper bound of len("%.8g" % x) for each x of `v`, cheaper than the length: a
     whole number below 1e7 has its digits and sign; another number at most 8 digits,
-    a dot, a sign and, below 1, the zeros after the dot; 16 covers every exponent form."""
+    a dot, a sign and, below 1, the zeros after the dot; 16 covers every exponent form.
+    A number below 1e4 that is the double nearest some k/1000 (most exported numbers) is
+    written as that decimal, whose at most 7 digits the 8 keep: its digits before the dot,
+    the dot, three after it and a sign."""
     a = np.abs(v)
     x = np.floor(np.log10(np.where(a == 0, 1.0, a)))    # may be one off: the bounds allow it
     whole = (v == np.rint(v)) & (a < 1e7)
-    out = np.where(whole, x + 3, np.where((x >= -3) & (x < 7), np.where(x >= 0, 11, 12 - x), 16))
+    short = (a < 1e4) & (np.rint(v * 1000) / 1000 == v)
+    out = np.where(whole, x + 3, np.where(short, np.maximum(x, 0) + 7, np.where(
+        (x >= -3) & (x < 7), np.where(x >= 0, 11, 12 - x), 16)))
     return np.where(np.isfinite(v), out, 16).astype(np.int64)
 
 

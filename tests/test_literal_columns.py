@@ -116,6 +116,22 @@ def test_number_widths_are_those_of_the_written_numbers():
     assert np.all(bounds >= actual)
 
 
+def test_three_decimal_numbers_have_a_tight_width_bound():
+    """Numbers as programs export them (at most three decimals, below 1e4) are bounded
+    within a few characters, so a row of them is known to fit a line without working out
+    its widths."""
+    rng = np.random.default_rng(5)
+    values = np.concatenate([np.round(rng.uniform(-1e4, 1e4, 20000), 3),
+                             np.round(rng.uniform(-1, 1, 20000), 3),
+                             [9999.999, -9999.999, 0.001, -0.001, 0.5, 1234.5, 0.07]])
+    values = values[np.abs(values) < 1e4]
+    with np.errstate(all="ignore"):
+        bounds = _g8_bounds(values)
+    actual = np.array([len("%.8g" % v) for v in values.tolist()])
+    assert np.all(bounds >= actual)
+    assert np.all(bounds <= actual + 4)
+
+
 @pytest.mark.parametrize("token", ["+1", "4-7", "1-", "+1.5", "1e5", "0.5e3"])
 def test_tokens_beside_exponents_keep_the_parsers_outcome(token):
     """With exponents in the file, every other token still needs JSON's grammar."""
