@@ -74,6 +74,17 @@ def test_a_missing_piece_is_caught():
         assert_same_solid(short, a.minkowski_sum(b))
 
 
+def test_a_wrong_hull_of_coplanar_sums_is_made_again():
+    # boxes touching along faces and edges leave points inside the pieces' faces: the
+    # vertex sums then hold coplanar clusters on which manifold3d's hull can come out
+    # too small (elalish/manifold#1785); the same solid without those points is the truth
+    touching = (box((0, 2, 3), (2, 3, 4)) - box((1, 1, 3), (2, 2, 4))
+                + box((1, 2, 3), (3, 3, 6)) - box((0, 1, 1), (1, 2, 2)))
+    clean = box((0, 2, 3), (3, 3, 4)) + box((1, 2, 4), (3, 3, 6))
+    b = M.sphere(0.3, 8)
+    assert_same_solid(convex.minkowski_sum(touching, b), clean.minkowski_sum(b))
+
+
 def test_convexity_is_told_apart():
     assert convex.is_convex(M.sphere(1, 24)) and convex.is_convex(box((0, 0, 0), (1, 2, 3)))
     assert not convex.is_convex(ell()) and not convex.is_convex(FRAME)

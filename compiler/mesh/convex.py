@@ -90,7 +90,7 @@ def _components(man) -> list:
 def equals_hull(man) -> bool:
     """Whether the solid's volume is its convex hull's (within HULL_REL)."""
     vol = man.volume()
-    return vol > 0 and man.hull().volume() - vol <= HULL_REL * vol
+    return vol > 0 and abs(man.hull().volume() - vol) <= HULL_REL * vol
 
 
 def _plane_key(normal, offset) -> tuple:
@@ -166,16 +166,49 @@ def minkowski_sum(a, b, cap: int = MAX_PIECES):
     pieces_b = [b] if b_convex else convex_pieces(b, max(1, cap // len(pieces_a)))
     if pieces_b is None or len(pieces_a) * len(pieces_b) > cap:
         return a.minkowski_sum(b)
-    return sum_of_pieces(pieces_a, pieces_b)
+    out = sum_of_pieces(pieces_a, pieces_b)
+    return a.minkowski_sum(b) if out is None else out
 
 
 def sum_of_pieces(pieces_a: list, pieces_b: list):
-    """The union of the hulls of the pairwise vertex sums of convex pieces."""
+    """The union of the hulls of the pairwise vertex sums of convex pieces; None when
+    a hull cannot be made right."""
     verts_b = [_vertices(q) for q in pieces_b]
     hulls = []
     for qa in pieces_a:
         va = _vertices(qa)
         for vb in verts_b:
-            hulls.append(m3d.Manifold.hull_points((va[:, None, :] + vb[None, :, :])
-                                                  .reshape(-1, 3)))
+            hull = hull_of_sum(va, vb)
+            if hull is None:
+                return None
+            hulls.append(hull)
     return m3d.Manifold.batch_boolean(hulls, m3d.OpType.Add)
+
+
+def hull_of_sum(va, vb):
+    """The convex hull of the points a + b, checked: manifold3d's hull can come out
+    wrong on large coplanar clusters (elalish/manifold#1785), so a hull that leaves a
+    point outside a face's plane is made again from the points in another order."""
+    pts = (va[:, None, :] + vb[None, :, :]).reshape(-1, 3)
+    for attempt in (lambda: pts, lambda: np.unique(pts, axis=0), lambda: pts[::-1]):
+        hull = m3d.Manifold.hull_points(attempt())
+        if _holds(hull, va, vb):
+            return hull
+    return None
+
+
+def _holds(hull, va, vb) -> bool:
+    """Whether every a + b lies inside every face plane of the hull (the support of
+    the sum in a direction is the sum of the supports)."""
+    verts, tris = _mesh(hull)
+    if len(tris) == 0:
+        return False
+    p = verts[tris]
+    normals = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    length = np.linalg.norm(normals, axis=1)
+    keep = length > 0
+    normals = normals[keep] / length[keep, None]
+    reach = (va @ normals.T).max(axis=0) + (vb @ normals.T).max(axis=0)
+    rise = reach - np.einsum("ij,ij->i", normals, p[keep, 0])
+    size = float(np.ptp(verts, axis=0).max()) or 1.0
+    return bool(rise.max() <= FLAT_REL * size)
