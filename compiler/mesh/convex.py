@@ -166,43 +166,39 @@ def minkowski_sum(a, b, cap: int = MAX_PIECES):
     pieces_b = [b] if b_convex else convex_pieces(b, max(1, cap // len(pieces_a)))
     if pieces_b is None or len(pieces_a) * len(pieces_b) > cap:
         return a.minkowski_sum(b)
-    out = sum_of_pieces(pieces_a, pieces_b)
-    return a.minkowski_sum(b) if out is None else out
+    return sum_of_pieces(pieces_a, pieces_b)
 
 
 def sum_of_pieces(pieces_a: list, pieces_b: list):
-    """The union of the hulls of the pairwise vertex sums of convex pieces; None when
-    a hull cannot be made right."""
+    """The union of the hulls of the pairwise vertex sums of convex pieces."""
     verts_b = [_vertices(q) for q in pieces_b]
-    hulls = []
-    for qa in pieces_a:
-        va = _vertices(qa)
-        for vb in verts_b:
-            hull = hull_of_sum(va, vb)
-            if hull is None:
-                return None
-            hulls.append(hull)
+    hulls = [hull_of_sum(_vertices(qa), vb) for qa in pieces_a for vb in verts_b]
     return m3d.Manifold.batch_boolean(hulls, m3d.OpType.Add)
 
 
 def hull_of_sum(va, vb):
-    """The convex hull of the points a + b, checked: manifold3d's hull can come out
-    wrong on large coplanar clusters (elalish/manifold#1785), so a hull that leaves a
-    point outside a face's plane is made again from the points in another order."""
+    """The convex hull of the points a + b. manifold3d's hull can come out wrong on
+    large coplanar clusters (elalish/manifold#1785: a face turned inwards, or too
+    small), so a hull that leaves a point outside a face's plane is made again from the
+    points in other orders; the one that leaves the least outside is kept."""
     pts = (va[:, None, :] + vb[None, :, :]).reshape(-1, 3)
+    best, least = None, np.inf
     for attempt in (lambda: pts, lambda: np.unique(pts, axis=0), lambda: pts[::-1]):
         hull = m3d.Manifold.hull_points(attempt())
-        if _holds(hull, va, vb):
+        out = _outside(hull, va, vb)
+        if out <= FLAT_REL:
             return hull
-    return None
+        if out < least:
+            best, least = hull, out
+    return best
 
 
-def _holds(hull, va, vb) -> bool:
-    """Whether every a + b lies inside every face plane of the hull (the support of
-    the sum in a direction is the sum of the supports)."""
+def _outside(hull, va, vb) -> float:
+    """How far (over the hull's size) the farthest a + b lies outside a face plane of
+    the hull (the support of the sum in a direction is the sum of the supports)."""
     verts, tris = _mesh(hull)
     if len(tris) == 0:
-        return False
+        return np.inf
     p = verts[tris]
     normals = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
     length = np.linalg.norm(normals, axis=1)
@@ -210,5 +206,4 @@ def _holds(hull, va, vb) -> bool:
     normals = normals[keep] / length[keep, None]
     reach = (va @ normals.T).max(axis=0) + (vb @ normals.T).max(axis=0)
     rise = reach - np.einsum("ij,ij->i", normals, p[keep, 0])
-    size = float(np.ptp(verts, axis=0).max()) or 1.0
-    return bool(rise.max() <= FLAT_REL * size)
+    return float(rise.max()) / (float(np.ptp(verts, axis=0).max()) or 1.0)
