@@ -102,11 +102,27 @@ def test_over_the_cap_falls_back_and_still_equals():
     assert_same_solid(convex.minkowski_sum(FRAME, b, cap=3), FRAME.minkowski_sum(b))
 
 
-def test_two_convex_members_keep_manifold3ds_sum():
-    a, b = box((0, 0, 0), (2, 0.1, 2)), M.sphere(0.25, 16)
-    ours, theirs = convex.minkowski_sum(a, b).to_mesh64(), a.minkowski_sum(b).to_mesh64()
-    assert np.array_equal(ours.vert_properties, theirs.vert_properties)
-    assert np.array_equal(ours.tri_verts, theirs.tri_verts)
+def test_two_convex_members_sum_to_the_hull_holding_every_vertex_sum():
+    # a box and a 64-segment sphere (a plate with rounded edges): manifold3d's own sum,
+    # the hull of the vertex sums, turns a face inwards and leaves sums outside it
+    a, b = M.cube((20, 20, 2), True), M.sphere(1.5, 64)
+    va, vb = convex._vertices(a), convex._vertices(b)
+    assert convex._outside(a.minkowski_sum(b), va, vb) > 1e-5
+    ours = convex.minkowski_sum(a, b)
+    assert convex._outside(ours, va, vb) <= convex.FLAT_REL and convex.is_convex(ours)
+    assert ours.volume() > a.minkowski_sum(b).volume()
+    # two boxes: a box, exactly
+    two = convex.minkowski_sum(box((0, 0, 0), (2, 0.1, 2)), box((0, 0, 0), (1, 1, 1)))
+    assert_same_solid(two, box((0, 0, 0), (3, 1.1, 3)))
+
+
+def test_support_by_blocks_is_the_whole_maximum():
+    """The vertex sums of a box and a 128-segment sphere (4,098 points) against the hull's
+    9,000 faces: worked out a block of faces at a time, the same maximum as whole."""
+    rng = np.random.default_rng(2)
+    points, directions = rng.standard_normal((4098, 3)), rng.standard_normal((9000, 3))
+    assert np.array_equal(convex.support(points, directions, block=1 << 14),
+                          (points @ directions.T).max(axis=0))
 
 
 FRAME_YAML = f"{ROOT}/bench/breadth/minkowski_frame.yaml"

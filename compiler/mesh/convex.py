@@ -152,12 +152,12 @@ def _vertices(man):
 
 
 def minkowski_sum(a, b, cap: int = MAX_PIECES):
-    """A (+) B, exactly: manifold3d's own sum when both are convex (it hulls them) or
-    when the pieces would exceed `cap`; otherwise the union of the hulls of the
-    pairwise vertex sums of their convex pieces."""
+    """A (+) B, exactly: the checked hull of the vertex sums when both are convex;
+    manifold3d's own sum when the pieces would exceed `cap`; otherwise the union of the
+    hulls of the pairwise vertex sums of their convex pieces."""
     a_convex, b_convex = is_convex(a), is_convex(b)
     if a_convex and b_convex:
-        return a.minkowski_sum(b)
+        return hull_of_sum(_vertices(a), _vertices(b))
     a_convex = a_convex and equals_hull(a)
     b_convex = b_convex and equals_hull(b)
     pieces_a = [a] if a_convex else convex_pieces(a, cap)
@@ -204,6 +204,17 @@ def _outside(hull, va, vb) -> float:
     length = np.linalg.norm(normals, axis=1)
     keep = length > 0
     normals = normals[keep] / length[keep, None]
-    reach = (va @ normals.T).max(axis=0) + (vb @ normals.T).max(axis=0)
+    reach = support(va, normals) + support(vb, normals)
     rise = reach - np.einsum("ij,ij->i", normals, p[keep, 0])
     return float(rise.max()) / (float(np.ptp(verts, axis=0).max()) or 1.0)
+
+
+def support(points, directions, block: int = 1 << 18):
+    """max over `points` of p . d, for each of `directions`: a block of directions at a
+    time, at most `block` products in memory (a fine sphere's 4,000 points against a
+    hull's 9,000 faces would otherwise make a 300 MB table, slow to fault in)."""
+    step = max(1, block // max(len(points), 1))
+    out = np.empty(len(directions))
+    for i in range(0, len(directions), step):
+        out[i:i + step] = (points @ directions[i:i + step].T).max(axis=0)
+    return out
