@@ -1,6 +1,8 @@
 """JSON Schema validation (schemas/scene.schema.json) -> diagnostics at the user's line.
 
-A valid document is checked by jsonschema-rs, a compiled validator, in one call. Only
+A small document is checked in Python (compiler/schema_quick.py: jsonschema-rs costs more to
+start than the whole check); a bigger one, or one the quick check cannot decide, by
+jsonschema-rs, a compiled validator, in one call. Only
 when it finds a problem does the reference validator (python-jsonschema) look for the
 diagnostic, and it too skips what jsonschema-rs finds valid: the items of a long list
 that are valid, and, outside anyOf/oneOf, every item after the first bad one (they
@@ -94,6 +96,13 @@ def _validator(ref: str | None = None):
                                compiled_root=scene_schema(), twins=twins)
 
 
+@lru_cache(maxsize=1)
+def _quick():
+    from .schema_quick import QuickCheck
+
+    return QuickCheck(scene_schema(), _python_regex)
+
+
 @lru_cache(maxsize=4)
 def _fast(ref: str | None = None):
     from .schema_fast import compiled_check
@@ -128,7 +137,8 @@ def _check(doc: Document, data, base: tuple, ref):
         raise SchemaError(f"expected a mapping here, found {_describe(data)}"
                           + (" (a scene file is a mapping with 'objects', 'camera', ...)"
                              if not base else ""), doc.span(base))
-    if _fast(ref)(data):
+    quick = _quick().check(data, ref)
+    if quick or quick is None and _fast(ref)(data):
         return
     errors = list(_validator(ref).iter_errors(data))
     if not errors:

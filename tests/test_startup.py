@@ -18,7 +18,12 @@ NOT_FOR_A_SPHERE = ("trimesh", "manifold3d", "fontTools", "PIL", "jsonschema", "
                     # argparse imports shutil (and bz2, lzma) for the terminal's width
                     "shutil", "bz2", "lzma",
                     # the files read are hashed only when the result's dependencies are asked
-                    "hashlib")
+                    "hashlib",
+                    # a small scene is validated in Python (compiler/schema_quick.py):
+                    # jsonschema-rs, and the socket and email it imports, serve big scenes
+                    # and the ones the quick check cannot decide (its urllib: the editable
+                    # install's finder imports it too)
+                    "jsonschema_rs", "socket", "email")
 
 
 def modules_after(code: str, cwd) -> set:
