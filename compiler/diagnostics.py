@@ -9,10 +9,10 @@ printed like a compiler diagnostic::
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from .lazy_classes import record
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Span:
     """A place in a source file: 1-based line and column, plus the YAML path."""
 
@@ -144,7 +144,7 @@ class RenderError(GenCompileError):
     multiline = True
 
 
-@dataclass
+@record
 class Warning_:
     """A diagnostic that does not stop the compile (an error under --strict)."""
 

@@ -2,11 +2,11 @@
 functions join (gencompile.expr.evaluate's `functions`)."""
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
+from .lazy_classes import record
 from .values import Value, kind_name, num, take, vec
 
 
@@ -39,7 +39,7 @@ def list_functions(Function):
     return table(Function)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Function:
     """A function expressions may call: its arity, what its arguments must be ("number",
     "vector", "any": numbers or vectors, "values": anything, the implementation checks;

@@ -1,10 +1,10 @@
 """Resource limits: defaults that allow every example, raised with --max-* options."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from .lazy_classes import record
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Limits:
     """The limits of one compile: a scene going past one is refused at its line."""
 

@@ -14,12 +14,13 @@ a million objects costs tens of bytes per value.
 from __future__ import annotations
 
 from array import array
-from dataclasses import dataclass, field
+from dataclasses import field
 
 import yaml
 from yaml import events as ev
 
 from .diagnostics import LoadError, Span
+from .lazy_classes import record
 from .value_scan import values_limit_crossed
 
 try:
@@ -43,7 +44,7 @@ class LazyList:
     Document's positions treat it as a list."""
 
 
-@dataclass
+@record
 class Document:
     """A loaded scene file: its data, its text and the source position of each value.
 

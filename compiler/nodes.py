@@ -1,12 +1,13 @@
 """The base of every IR object node (kept apart so that `kinds` can build on it)."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 
 from .diagnostics import Span
+from .lazy_classes import record
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class Node:
     """What every object has: its source span, material, transforms and flags."""
 

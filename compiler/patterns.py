@@ -9,10 +9,10 @@ is adding one line here.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from .lazy_classes import record
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Arg:
     """One argument: `type` is number, int, vector, vector2 or bool; `positional` ones
     follow the keyword in SDL (`gradient <1, 0, 0>`), the others are `sdl_name value`."""
@@ -24,7 +24,7 @@ class Arg:
     doc: str = ""
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Pattern:
     """One pattern: its arguments, its map's form and where it may be used."""
 

@@ -1,12 +1,13 @@
 """What a compile gives back: the output, its warnings and (for print targets) a report."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 
 from .diagnostics import BackendError, Warning_
+from .lazy_classes import record
 
 
-@dataclass
+@record
 class Result:
     """output: text, bytes, or {file name: bytes}; warnings: Warning_s in the order found;
     report: the printability report (stl, 3mf) or None; dependencies: the files the scene

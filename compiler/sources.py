@@ -14,14 +14,15 @@ for (a missing file, the --include-path and font folders searched), as first see
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from dataclasses import field
 
 from .diagnostics import LoadError, Span
+from .lazy_classes import record
 from .limits import Limits
 from .loader import Document, load_bytes, read_scene_bytes
 
 
-@dataclass(frozen=True, eq=False)
+@record(frozen=True, eq=False)
 class SourceFile:
     """A file a scene refers to, read once in expansion: the name as written, its real
     path and its bytes."""

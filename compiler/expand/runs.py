@@ -14,7 +14,7 @@ skeleton and numbers: the shapes are then worked out once per skeleton.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from ..lazy_classes import record
 
 import numpy as np
 
@@ -29,7 +29,7 @@ RUN_KEYS = frozenset(("translate", "rotate", "scale", "matrix", "transform", "ma
 _HOLE = object()      # where a number stands in an object's shape
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class LiteralRun:
     """Where the members of a literal run stand: items `first`.. of the list at `path`,
     on `lines` (and `columns`) of `file`."""

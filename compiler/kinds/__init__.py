@@ -15,11 +15,12 @@ tests. tests/test_kinds.py fails until every part is there.
 from __future__ import annotations
 
 import importlib
-from dataclasses import dataclass, field as dc_field, make_dataclass
+from dataclasses import field as dc_field, make_dataclass
 from typing import Callable
 
 import numpy as np
 
+from ..lazy_classes import record, shared_repr
 from ..nodes import Node
 
 
@@ -68,7 +69,7 @@ FIELD_TYPES = {
 }
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Field:
     """One argument of a kind.
 
@@ -122,7 +123,7 @@ class Field:
         return {"type": "array", "items": {"oneOf": items}, "minItems": 1}
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class Kind:
     """An object kind: its fields, checks, IR class and backend policies.
 
@@ -203,8 +204,9 @@ def _node_class(kind: Kind, class_name: str, extra=()) -> type:
                                                   if not f.required else False)))
         else:
             fields.append((f.name, object, dc_field(default=None)))
-    cls = make_dataclass(class_name, fields, bases=(Node,), eq=False,
+    cls = make_dataclass(class_name, fields, bases=(Node,), eq=False, repr=False,
                          namespace={"__doc__": kind.doc, "__module__": "gencompile.ir"})
+    cls.__repr__ = shared_repr      # a dataclass's, not compiled for each class
     return cls
 
 
