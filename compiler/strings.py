@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 import re
-from decimal import ROUND_HALF_UP, Decimal
 
 import numpy as np
 
@@ -72,6 +71,8 @@ def openscad_number(x: float) -> str:
         return "inf" if x > 0 else "-inf"
     if x != x:
         return "nan"
+    from decimal import ROUND_HALF_UP, Decimal    # OpenSCAD's str() only: slow to import
+
     # 6 significant digits of the exact binary value, ties rounded up (double-conversion)
     d = Decimal(x)
     e = d.adjusted()

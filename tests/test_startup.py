@@ -23,7 +23,9 @@ NOT_FOR_A_SPHERE = ("trimesh", "manifold3d", "fontTools", "PIL", "jsonschema", "
                     # jsonschema-rs, and the socket and email it imports, serve big scenes
                     # and the ones the quick check cannot decide (its urllib: the editable
                     # install's finder imports it too)
-                    "jsonschema_rs", "socket", "email")
+                    "jsonschema_rs", "socket", "email",
+                    # OpenSCAD's str() of a number only
+                    "decimal")
 
 
 def modules_after(code: str, cwd) -> set:
@@ -247,3 +249,27 @@ def test_the_command_runs_numpy_without_huge_pages_unless_the_user_asks(tmp_path
         return run_python(code, tmp_path, env).split()[-1]
     assert hugepages(env) == "False"
     assert hugepages({**env, "NUMPY_MADVISE_HUGEPAGE": "1"}) == "True"
+
+
+def test_the_classes_every_compile_makes_share_their_generated_methods():
+    """The dataclasses made at import (lazy_classes.record) compile only their __init__
+    (and a frozen one's __setattr__): __repr__, __eq__ and __hash__ are shared, and give
+    what the generated ones give (a frozen class hashes as the tuple of its fields)."""
+    import dataclasses
+
+    from gencompile import diagnostics, functions, kinds, lazy_classes, limits, loader, nodes
+    from gencompile import patterns, result, sources
+    from gencompile.expand import runs
+
+    made = [diagnostics.Span, diagnostics.Warning_, limits.Limits, loader.Document,
+            sources.SourceFile, result.Result, functions.Function, nodes.Node, kinds.Field,
+            kinds.Kind, patterns.Arg, patterns.Pattern, runs.LiteralRun, kinds.get("torus").node]
+    assert all(dataclasses.is_dataclass(c) and c.__repr__ is lazy_classes.shared_repr
+               for c in made)
+    span = diagnostics.Span("f.yaml", 3, 4, ("objects", 0))
+    assert hash(span) == hash(("f.yaml", 3, 4, ("objects", 0)))
+    assert span == diagnostics.Span("f.yaml", 3, 4, ("objects", 0)) != span.at_column(1)
+    assert repr(span) == "Span(file='f.yaml', line=3, column=4, path=('objects', 0))"
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        span.line = 5
+    assert limits.Limits() == limits.Limits() and len({limits.Limits(), limits.Limits()}) == 1
