@@ -472,6 +472,10 @@ def main(argv=None) -> None:
 
         traceback.print_exc()
         code = 1
+    # The process ends here. The interpreter's shutdown would collect and free every
+    # object start-up made (numpy's alone ~15 ms; ~25 ms of fig03's 0.15 s); frozen, they
+    # are left to the operating system. atexit handlers and the flushing of files still run.
+    gc.freeze()
     sys.exit(code)
 
 

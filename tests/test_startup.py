@@ -273,3 +273,17 @@ def test_the_classes_every_compile_makes_share_their_generated_methods():
     with pytest.raises(dataclasses.FrozenInstanceError):
         span.line = 5
     assert limits.Limits() == limits.Limits() and len({limits.Limits(), limits.Limits()}) == 1
+
+
+def test_the_command_leaves_its_objects_to_the_operating_system_at_exit(tmp_path):
+    """The command freezes the collector's objects before it exits (the shutdown's
+    collection would free each one: ~25 ms of fig03); a library call does not."""
+    code = ("import atexit, gc\n"
+            "atexit.register(lambda: print('frozen', gc.get_freeze_count() > 0))\n"
+            "from gencompile import cli\n"
+            f"cli.run([{FIG03!r}, '-o', 'library.pov'])\n"
+            "print('after run', gc.get_freeze_count() > 0)\n"
+            f"cli.main([{FIG03!r}, '-o', 'f.pov'])\n")
+    out = run_python(code, tmp_path).split("\n")
+    assert "after run False" in out and "frozen True" in out
+    assert (tmp_path / "f.pov").read_bytes() == (tmp_path / "library.pov").read_bytes()
