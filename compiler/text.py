@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import os
 import re
-import unicodedata
 
 _HIDDEN_CATEGORIES = ("Cc", "Cf", "Cs", "Co", "Cn", "Zl", "Zp")
 
@@ -24,6 +23,8 @@ def visible(text: str) -> str:
     text = str(text)
     if text.isprintable():          # fast path: nothing to escape (spaces are printable)
         return text
+    import unicodedata              # a C extension: loaded only for text that needs it
+
     return "".join(ch if ch == "\t" or unicodedata.category(ch) not in _HIDDEN_CATEGORIES
                    else _escape_char(ch) for ch in text)
 

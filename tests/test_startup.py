@@ -24,8 +24,8 @@ NOT_FOR_A_SPHERE = ("trimesh", "manifold3d", "fontTools", "PIL", "jsonschema", "
                     # and the ones the quick check cannot decide (its urllib: the editable
                     # install's finder imports it too)
                     "jsonschema_rs", "socket", "email",
-                    # OpenSCAD's str() of a number only
-                    "decimal")
+                    # OpenSCAD's str() of a number only; text with characters to escape
+                    "decimal", "unicodedata")
 
 
 def modules_after(code: str, cwd) -> set:
