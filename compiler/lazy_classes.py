@@ -98,7 +98,7 @@ def _keys(cls):
 
 
 def _getter(names: tuple):
-    """A function object -> the tuple of its attributes `names` (attrgetter's, in C)."""
+    """A function: an object -> the tuple of its attributes `names` (attrgetter, in C)."""
     if len(names) > 1:
         return attrgetter(*names)
     if names:

@@ -1,9 +1,9 @@
 """JSON Schema validation (schemas/scene.schema.json) -> diagnostics at the user's line.
 
-A small document is checked in Python (compiler/schema_quick.py: jsonschema-rs costs more to
-start than the whole check); a bigger one, or one the quick check cannot decide, by
-jsonschema-rs, a compiled validator, in one call. Only
-when it finds a problem does the reference validator (python-jsonschema) look for the
+A small document is checked in Python (compiler/schema_quick.py: importing jsonschema-rs
+and building its validator cost more than the whole check); a bigger one, or one the
+quick check cannot decide, by jsonschema-rs, a compiled validator, in one call. Only
+when they find a problem does the reference validator (python-jsonschema) look for the
 diagnostic, and it too skips what jsonschema-rs finds valid: the items of a long list
 that are valid, and, outside anyOf/oneOf, every item after the first bad one (they
 stand later in the file, and the diagnostic is the problem that stands first).

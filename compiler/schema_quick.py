@@ -50,6 +50,7 @@ class QuickCheck:
         self.refs: dict = {}
 
     def check(self, data, ref: str | None = None):
+        # threads sharing the budget can only make an answer undecided, never wrong
         self.steps = self.budget
         try:
             return self._valid(self.root if ref is None else self._resolve(ref), data)
