@@ -18,7 +18,14 @@ NOT_FOR_A_SPHERE = ("trimesh", "manifold3d", "fontTools", "PIL", "jsonschema", "
                     # argparse imports shutil (and bz2, lzma) for the terminal's width
                     "shutil", "bz2", "lzma",
                     # the files read are hashed only when the result's dependencies are asked
-                    "hashlib")
+                    "hashlib",
+                    # a small scene is validated in Python (compiler/schema_quick.py):
+                    # jsonschema-rs, and the socket and email it imports, serve big scenes
+                    # and the ones the quick check cannot decide (its urllib: the editable
+                    # install's finder imports it too)
+                    "jsonschema_rs", "socket", "email",
+                    # OpenSCAD's str() of a number only; text with characters to escape
+                    "decimal", "unicodedata")
 
 
 def modules_after(code: str, cwd) -> set:
@@ -242,3 +249,41 @@ def test_the_command_runs_numpy_without_huge_pages_unless_the_user_asks(tmp_path
         return run_python(code, tmp_path, env).split()[-1]
     assert hugepages(env) == "False"
     assert hugepages({**env, "NUMPY_MADVISE_HUGEPAGE": "1"}) == "True"
+
+
+def test_the_classes_every_compile_makes_share_their_generated_methods():
+    """The dataclasses made at import (lazy_classes.record) compile only their __init__
+    (and a frozen one's __setattr__): __repr__, __eq__ and __hash__ are shared, and give
+    what the generated ones give (a frozen class hashes as the tuple of its fields)."""
+    import dataclasses
+
+    from gencompile import diagnostics, functions, kinds, lazy_classes, limits, loader, nodes
+    from gencompile import patterns, result, sources
+    from gencompile.expand import runs
+
+    made = [diagnostics.Span, diagnostics.Warning_, limits.Limits, loader.Document,
+            sources.SourceFile, result.Result, functions.Function, nodes.Node, kinds.Field,
+            kinds.Kind, patterns.Arg, patterns.Pattern, runs.LiteralRun, kinds.get("torus").node]
+    assert all(dataclasses.is_dataclass(c) and c.__repr__ is lazy_classes.shared_repr
+               for c in made)
+    span = diagnostics.Span("f.yaml", 3, 4, ("objects", 0))
+    assert hash(span) == hash(("f.yaml", 3, 4, ("objects", 0)))
+    assert span == diagnostics.Span("f.yaml", 3, 4, ("objects", 0)) != span.at_column(1)
+    assert repr(span) == "Span(file='f.yaml', line=3, column=4, path=('objects', 0))"
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        span.line = 5
+    assert limits.Limits() == limits.Limits() and len({limits.Limits(), limits.Limits()}) == 1
+
+
+def test_the_command_leaves_its_objects_to_the_operating_system_at_exit(tmp_path):
+    """The command freezes the collector's objects before it exits (the shutdown's
+    collection would free each one: ~25 ms of fig03); a library call does not."""
+    code = ("import atexit, gc\n"
+            "atexit.register(lambda: print('frozen', gc.get_freeze_count() > 0))\n"
+            "from gencompile import cli\n"
+            f"cli.run([{FIG03!r}, '-o', 'library.pov'])\n"
+            "print('after run', gc.get_freeze_count() > 0)\n"
+            f"cli.main([{FIG03!r}, '-o', 'f.pov'])\n")
+    out = run_python(code, tmp_path).split("\n")
+    assert "after run False" in out and "frozen True" in out
+    assert (tmp_path / "f.pov").read_bytes() == (tmp_path / "library.pov").read_bytes()
