@@ -357,10 +357,11 @@ class LiteralItems(LazyList):
         return out
 
 
-def checked(doc, compiled_check, root: dict) -> bool:
+def checked(doc, compiled_check, root: dict, quick=None) -> bool:
     """True when the whole of `doc` is valid under the schema `root`, its fast-path lists
-    checked by their skeletons (each representative by jsonschema-rs, in the document
-    with the list cut to them) and their number columns (schema_fast.ColumnCheck).
+    checked by their skeletons (each representative by `compiled_check`, in the document
+    with the list cut to them) and their number columns (schema_fast.ColumnCheck, asking
+    `quick`, a schema_quick.QuickCheck, before jsonschema-rs).
     Otherwise (or when that cannot be worked out) every list is made a plain list of
     its items, for the usual validation and its diagnostics, and False is returned."""
     from .schema_fast import ColumnCheck, Undecided
@@ -374,7 +375,7 @@ def checked(doc, compiled_check, root: dict) -> bool:
         items = known.items
         head = dict(data)
         head["objects"] = [r.value for r in items.reps]
-        if compiled_check(head) and _columns_valid(ColumnCheck(root), _items_schema(root),
+        if compiled_check(head) and _columns_valid(ColumnCheck(root, quick), _items_schema(root),
                                                    known, items.reps):
             return True
     except Undecided:

@@ -114,9 +114,16 @@ def validate(doc: Document) -> None:
     """Raise SchemaError for the most relevant problem in the whole document."""
     if getattr(doc, "literal_lists", None):    # long literal lists: by skeleton and column
         from .literal_text import checked
-        if checked(doc, _fast(None), scene_schema()):
+        if checked(doc, _quick_or_fast, scene_schema(), _quick()):
             return
     _check(doc, doc.data, (), None)
+
+
+def _quick_or_fast(data) -> bool:
+    """True when the document is valid: the quick check's answer, jsonschema-rs's where
+    it cannot tell (False: invalid, or not known to be valid)."""
+    quick = _quick().check(data, None)
+    return quick if quick is not None else _fast(None)(data)
 
 
 def validate_library(doc: Document) -> None:

@@ -155,16 +155,17 @@ class ColumnCheck:
     `valid(schema, value, columns)`: `value` is one of the items (its structure, keys
     and strings are every item's); `columns[k]` holds number k of `value` (in document
     order) for every item. Returns True, False or a bool array over the items. Parts of
-    `value` holding no number are the same in every item and are decided by
-    jsonschema-rs; at a number, the type and bounds the schema gives there are checked
+    `value` holding no number are the same in every item and are decided by `quick`
+    (schema_quick) or else jsonschema-rs; at a number, the type and bounds the schema gives there are checked
     on its column. A keyword it does not work out on varying numbers (enum, const, not,
     if, multipleOf, uniqueItems, contains, dependentSchemas, unevaluated*, a reference
     outside the document, an unknown keyword) raises Undecided: the caller then
     validates the items one by one.
     """
 
-    def __init__(self, root: dict):
+    def __init__(self, root: dict, quick=None):
         self.root = root
+        self.quick = quick          # a schema_quick.QuickCheck of `root`, asked first
         self.compiled: dict = {}
         self.matches: dict = {}
 
@@ -177,6 +178,10 @@ class ColumnCheck:
         """Validity of a part without numbers (the same in every item)."""
         if schema is True or schema is False:
             return schema
+        if self.quick is not None:
+            answer = self.quick.check_part(schema, value)
+            if answer is not None:
+                return answer
         key = id(schema)        # the entry keeps `schema` alive: its id stays its own
         if key not in self.compiled:
             sub = dict(schema)

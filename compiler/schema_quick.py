@@ -50,10 +50,18 @@ class QuickCheck:
         self.refs: dict = {}
 
     def check(self, data, ref: str | None = None):
+        try:
+            schema = self.root if ref is None else self._resolve(ref)
+        except _Undecided:
+            return None
+        return self.check_part(schema, data)
+
+    def check_part(self, schema, data):
+        """`check` under `schema`, a part of the root (its references resolve there)."""
         # threads sharing the budget can only make an answer undecided, never wrong
         self.steps = self.budget
         try:
-            return self._valid(self.root if ref is None else self._resolve(ref), data)
+            return self._valid(schema, data)
         except (_Undecided, RecursionError):
             return None
 

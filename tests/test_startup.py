@@ -287,3 +287,18 @@ def test_the_command_leaves_its_objects_to_the_operating_system_at_exit(tmp_path
     out = run_python(code, tmp_path).split("\n")
     assert "after run False" in out and "frozen True" in out
     assert (tmp_path / "f.pov").read_bytes() == (tmp_path / "library.pov").read_bytes()
+
+
+def test_a_literal_list_is_validated_without_jsonschema_rs(tmp_path):
+    """The skeletons of a long literal list (one here) go through the quick check too."""
+    scene = tmp_path / "cloud.yaml"
+    scene.write_text("objects:\n" + "".join(
+        f"  - sphere: {{radius: 0.5, center: [{i}, 0, 0]}}\n"
+        f"    material: {{pigment: [{i % 7 / 7:.3f}, 0.5, 0.25]}}\n" for i in range(200)))
+    code = ("from gencompile.cli import run\n"
+            f"assert run([{str(scene)!r}, '-o', 'cloud.pov']) == 0\n"
+            "from gencompile import sources\n")
+    loaded = modules_after(code, tmp_path)
+    assert (tmp_path / "cloud.pov").read_text().count("sphere {") == 200
+    assert "gencompile.literal_text" in loaded       # the fast path took the list
+    assert "jsonschema_rs" not in loaded
