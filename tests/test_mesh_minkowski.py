@@ -21,19 +21,25 @@ def ell():
     return box((0, 0, 0), (4, 1, 1)) + box((0, 0, 0), (1, 3, 1))
 
 
-FRAME = M.cube((30, 30, 6), True) - M.cube((20, 20, 10), True)
-# (non-convex operand, other operand, pieces of the first, pieces of the second)
+def frame():
+    return M.cube((30, 30, 6), True) - M.cube((20, 20, 10), True)
+
+
+# (non-convex operand, other operand, pieces of the first, pieces of the second), made in
+# each test: a Manifold kept in a module global outlives manifold3d at the worker's exit
+# (nanobind then reports it leaked)
 CASES = {
-    "frame": (FRAME, M.sphere(1.5, 12), 4, 1),
-    "L": (ell(), M.sphere(0.3, 12), 2, 1),
-    "offset boxes": (box((0, 0, 0), (2, 2, 2)) + box((1, 1, 1), (3, 3, 3))
-                     + box((2.5, 0, 0), (4, 1, 1.5)), M.sphere(0.25, 12), 5, 1),
-    "slot": (box((0, 0, 0), (10, 10, 10)) - box((4, -1, 5), (6, 11, 11)),
-             M.sphere(0.5, 12), 3, 1),
-    "rotated boxes": (ell().rotate((0, 0, 30)) + box((0, 0, 0), (2, 2, 2)).rotate((20, 35, 10)),
-                      box((0, 0, 0), (1, 0.5, 0.3)), 6, 1),
-    "both non-convex": (ell(), box((0, 0, 0), (1, 0.2, 0.2)) + box((0, 0, 0), (0.2, 1, 0.2)),
-                        2, 2),
+    "frame": lambda: (frame(), M.sphere(1.5, 12), 4, 1),
+    "L": lambda: (ell(), M.sphere(0.3, 12), 2, 1),
+    "offset boxes": lambda: (box((0, 0, 0), (2, 2, 2)) + box((1, 1, 1), (3, 3, 3))
+                             + box((2.5, 0, 0), (4, 1, 1.5)), M.sphere(0.25, 12), 5, 1),
+    "slot": lambda: (box((0, 0, 0), (10, 10, 10)) - box((4, -1, 5), (6, 11, 11)),
+                     M.sphere(0.5, 12), 3, 1),
+    "rotated boxes": lambda: (ell().rotate((0, 0, 30))
+                              + box((0, 0, 0), (2, 2, 2)).rotate((20, 35, 10)),
+                              box((0, 0, 0), (1, 0.5, 0.3)), 6, 1),
+    "both non-convex": lambda: (ell(), box((0, 0, 0), (1, 0.2, 0.2))
+                                + box((0, 0, 0), (0.2, 1, 0.2)), 2, 2),
 }
 
 
@@ -48,7 +54,7 @@ def assert_same_solid(ours, theirs, genus=True):
 
 @pytest.mark.parametrize("name", CASES)
 def test_the_decomposed_sum_is_manifold3ds_sum(name):
-    a, b, n_a, n_b = CASES[name]
+    a, b, n_a, n_b = CASES[name]()
     assert not convex.is_convex(a)
     pieces = convex.convex_pieces(a)
     assert pieces is not None and len(pieces) == n_a
@@ -58,7 +64,7 @@ def test_the_decomposed_sum_is_manifold3ds_sum(name):
 
 @pytest.mark.parametrize("name", ["frame", "offset boxes", "rotated boxes"])
 def test_the_pieces_are_convex_and_tile_the_solid(name):
-    a = CASES[name][0]
+    a = CASES[name]()[0]
     pieces = convex.convex_pieces(a)
     assert all(convex.is_convex(q) and convex.equals_hull(q) for q in pieces)
     assert sum(q.volume() for q in pieces) == pytest.approx(a.volume(), rel=1e-9)
@@ -67,7 +73,7 @@ def test_the_pieces_are_convex_and_tile_the_solid(name):
 
 
 def test_a_missing_piece_is_caught():
-    a, b = FRAME, M.sphere(1.5, 12)
+    a, b = frame(), M.sphere(1.5, 12)
     pieces = convex.convex_pieces(a)
     short = convex.sum_of_pieces(pieces[1:], [b])
     with pytest.raises(AssertionError):
@@ -87,7 +93,7 @@ def test_a_wrong_hull_of_coplanar_sums_is_made_again():
 
 def test_convexity_is_told_apart():
     assert convex.is_convex(M.sphere(1, 24)) and convex.is_convex(box((0, 0, 0), (1, 2, 3)))
-    assert not convex.is_convex(ell()) and not convex.is_convex(FRAME)
+    assert not convex.is_convex(ell()) and not convex.is_convex(frame())
     two = box((0, 0, 0), (1, 1, 1)) + box((2, 0, 0), (3, 1, 1))
     assert not convex.is_convex(two)
     assert [round(q.volume(), 9) for q in convex.convex_pieces(two)] == [1.0, 1.0]
@@ -98,8 +104,8 @@ def test_over_the_cap_falls_back_and_still_equals():
     b = M.sphere(0.3, 8)
     assert convex.convex_pieces(tube) is None
     assert_same_solid(convex.minkowski_sum(tube, b), tube.minkowski_sum(b))
-    assert convex.convex_pieces(FRAME, cap=3) is None
-    assert_same_solid(convex.minkowski_sum(FRAME, b, cap=3), FRAME.minkowski_sum(b))
+    assert convex.convex_pieces(frame(), cap=3) is None
+    assert_same_solid(convex.minkowski_sum(frame(), b, cap=3), frame().minkowski_sum(b))
 
 
 def test_two_convex_members_sum_to_the_hull_holding_every_vertex_sum():
@@ -133,10 +139,10 @@ def test_the_frame_scene_is_the_sum_and_compiles_to_the_same_bytes():
     doc = gencompile.load(FRAME_YAML)
     (s,) = print_solids(gencompile.build(doc), q).solids
     from gencompile.mesh.primitives import sphere_mesh
-    theirs = FRAME.minkowski_sum(sphere_mesh(1.5, 16, q))
+    theirs = frame().minkowski_sum(sphere_mesh(1.5, 16, q))
     swap = [[1, 0, 0, 0], [0, 0, 1, 0], [0, 1, 0, 0]]        # the scene's matrix
     assert_same_solid(s.manifold, theirs.transform(swap))
-    ours = convex.minkowski_sum(FRAME, sphere_mesh(1.5, 16, q))      # the path it took
+    ours = convex.minkowski_sum(frame(), sphere_mesh(1.5, 16, q))      # the path it took
     assert s.manifold.num_tri() == ours.num_tri() != theirs.num_tri()
     one = gencompile.compile(gencompile.load(FRAME_YAML), "stl", options={"quality": q})
     two = gencompile.compile(gencompile.load(FRAME_YAML), "stl", options={"quality": q})
