@@ -139,7 +139,8 @@ def test_a_save_during_a_render_ends_its_povray_and_starts_the_new_build(tmp_pat
         old_build = p.state["view"]["build"]
         scene.write_text(SLOW.replace("Red", "Blue"))
         assert wait_for(lambda: not (first & povray_children()), 3), "POV-Ray still runs"
-        assert p.cancelled_renders == 1
+        # the render thread counts the cancel once render_sdl has reaped its POV-Ray
+        assert wait_for(lambda: p.cancelled_renders == 1, 3)
         assert wait_for(lambda: p.state["view"]["build"] != old_build, 5)
         assert b"Blue" not in p.files["view.glb"]   # the glb has numbers, not names
         # the view is published before the SDL is compiled: wait for the new build's SDL
