@@ -108,6 +108,28 @@ def test_over_the_cap_falls_back_and_still_equals():
     assert_same_solid(convex.minkowski_sum(frame(), b, cap=3), frame().minkowski_sum(b))
 
 
+def test_a_closed_cavity_is_not_cut_away():
+    """A box with a spherical void: its surface has two parts, the void's of negative
+    volume; no union of convex pieces makes it, so the sum is manifold3d's (the void,
+    shrunk, stays)."""
+    holed = M.cube((4, 4, 4), True) - M.sphere(1.5, 16)
+    b = M.sphere(0.3, 12)
+    assert convex.convex_pieces(holed) is None
+    assert_same_solid(convex.minkowski_sum(holed, b), holed.minkowski_sum(b))
+    boxed = M.cube((4, 4, 4), True) - M.cube((1, 1, 1), True)    # a void of flat faces too
+    assert convex.convex_pieces(boxed) is None
+
+
+def test_a_curved_concave_surface_is_turned_away_before_its_planes_are_counted():
+    """A cavity of 13,824 concave faces: over the cap's 8 planes a piece, told at once
+    (counting the reflex edges in each of its planes would be a table of 13,824 squared)."""
+    dish = M.cube((4, 4, 4), True) - M.sphere(1.5, 96).translate((0, 0, 2))
+    assert convex.reflex_planes(dish, most=8 * convex.MAX_PIECES) is None
+    assert convex.convex_pieces(dish) is None
+    few = convex.reflex_planes(frame(), most=8 * convex.MAX_PIECES)
+    assert few is not None and len(few[1]) == 8
+
+
 def test_two_convex_members_sum_to_the_hull_holding_every_vertex_sum():
     # a box and a 64-segment sphere (a plate with rounded edges): manifold3d's own sum,
     # the hull of the vertex sums, turns a face inwards and leaves sums outside it

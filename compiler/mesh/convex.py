@@ -17,8 +17,8 @@ def is_convex(man) -> bool:
     connected surface convex at every edge bounds a convex solid)."""
     if man.is_empty() or man.genus() != 0:
         return False
-    planes = reflex_planes(man)
-    return planes is not None and len(planes[1]) == 0
+    planes = reflex_planes(man, most=0)
+    return planes is not None
 
 
 def _mesh(man):
@@ -34,10 +34,12 @@ def _mesh(man):
     return verts, tris
 
 
-def reflex_planes(man):
+def reflex_planes(man, most: int | None = None):
     """The face planes of the solid's reflex (concave) edges, as (normals (k, 3),
     offsets (k,), reflex edges lying in each (k,)), or None when the mesh's edges do not
-    pair up. No planes: no reflex edge."""
+    pair up or there are more than `most` planes (a curved concave surface has thousands:
+    counting the edges in each plane would take a table of k x k). No planes: no reflex
+    edge."""
     verts, tris = _mesh(man)
     if len(tris) == 0:
         return np.zeros((0, 3)), np.zeros(0), np.zeros(0, dtype=np.int64)
@@ -65,6 +67,8 @@ def reflex_planes(man):
     reflex = (rise1 > tol) & (rise2 > tol)
     if not reflex.any():
         return np.zeros((0, 3)), np.zeros(0), np.zeros(0, dtype=np.int64)
+    if most is not None and 2 * int(reflex.sum()) > most:
+        return None
     ends_a, ends_b = verts[a[h1][reflex]], verts[b[h1][reflex]]
     faces = np.concatenate([t1[reflex], t2[reflex]])
     nrm = normals[faces]
@@ -79,12 +83,21 @@ def _size(man) -> float:
     return float(np.max(hi - lo))
 
 
-def _components(man) -> list:
+def _components(man):
     """The connected parts of `man` but flat ones (a cut can leave slivers of no
-    volume: they lie on the solid's surface and add nothing to a sum)."""
+    volume: they lie on the solid's surface and add nothing to a sum); None when a part
+    is a void's surface (negative volume: a closed cavity, which no union of convex
+    pieces has)."""
     if man.is_empty():
         return []
-    return [q for q in man.decompose() if q.volume() > FLAT_REL * _size(q) ** 3]
+    parts, flat = [], FLAT_REL * _size(man) ** 3
+    for q in man.decompose():
+        volume = q.volume()
+        if volume < -flat:
+            return None
+        if volume > flat:
+            parts.append(q)
+    return parts
 
 
 def equals_hull(man) -> bool:
@@ -124,14 +137,17 @@ def convex_pieces(man, cap: int = MAX_PIECES):
     cutting along the face plane through the most reflex edges, recursively; None when
     that would take more than `cap` pieces (or cuts) or the mesh is not cut cleanly."""
     size = _size(man) or 1.0
-    done, todo = [], [(q, frozenset()) for q in _components(man)]
+    parts = _components(man)
+    if parts is None:
+        return None
+    done, todo = [], [(q, frozenset()) for q in parts]
     cuts = 0
     while todo:
         if len(done) + len(todo) > cap or cuts > 2 * cap:
             return None
         piece, used = todo.pop()
-        planes = reflex_planes(piece)
-        if planes is None or len(planes[1]) > 8 * cap:
+        planes = reflex_planes(piece, most=8 * cap)
+        if planes is None:
             return None
         sides, key = None, None
         if len(planes[1]):
@@ -143,7 +159,11 @@ def convex_pieces(man, cap: int = MAX_PIECES):
             done.append(piece)
             continue
         used = used | {key}
-        todo += [(q, used) for side in sides for q in _components(side)]
+        for side in sides:
+            parts = _components(side)
+            if parts is None:
+                return None
+            todo += [(q, used) for q in parts]
     return done
 
 
