@@ -114,16 +114,16 @@ def validate(doc: Document) -> None:
     """Raise SchemaError for the most relevant problem in the whole document."""
     if getattr(doc, "literal_lists", None):    # long literal lists: by skeleton and column
         from .literal_text import checked
-        if checked(doc, _quick_or_fast, scene_schema(), _quick()):
+        if checked(doc, _known_valid, scene_schema(), _quick()):
             return
     _check(doc, doc.data, (), None)
 
 
-def _quick_or_fast(data) -> bool:
-    """True when the document is valid: the quick check's answer, jsonschema-rs's where
-    it cannot tell (False: invalid, or not known to be valid)."""
-    quick = _quick().check(data, None)
-    return quick if quick is not None else _fast(None)(data)
+def _known_valid(data, ref: str | None = None) -> bool:
+    """True when `data` is valid under the schema at `ref`: the quick check's answer, or
+    jsonschema-rs's where it cannot tell (False: invalid, or not known to be valid)."""
+    quick = _quick().check(data, ref)
+    return quick if quick is not None else _fast(ref)(data)
 
 
 def validate_library(doc: Document) -> None:
@@ -144,8 +144,7 @@ def _check(doc: Document, data, base: tuple, ref):
         raise SchemaError(f"expected a mapping here, found {_describe(data)}"
                           + (" (a scene file is a mapping with 'objects', 'camera', ...)"
                              if not base else ""), doc.span(base))
-    quick = _quick().check(data, ref)
-    if quick or quick is None and _fast(ref)(data):
+    if _known_valid(data, ref):
         return
     errors = list(_validator(ref).iter_errors(data))
     if not errors:

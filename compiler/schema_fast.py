@@ -206,14 +206,11 @@ class ColumnCheck:
         return self.matches[pattern, name]
 
     def _resolve(self, ref: str):
-        if not isinstance(ref, str) or not ref.startswith("#/"):
+        from .schema_quick import resolve_pointer
+
+        node = resolve_pointer(self.root, ref)
+        if node is None:
             raise Undecided(ref)
-        node = self.root
-        for part in ref[2:].split("/"):
-            part = part.replace("~1", "/").replace("~0", "~")
-            if not isinstance(node, dict) or part not in node:
-                raise Undecided(ref)
-            node = node[part]
         return node
 
     def _walk(self, schema, value, columns, first: int, depth: int):

@@ -67,14 +67,9 @@ class QuickCheck:
 
     def _resolve(self, ref):
         if ref not in self.refs:
-            if not isinstance(ref, str) or not ref.startswith("#/"):
+            node = resolve_pointer(self.root, ref)
+            if node is None:
                 raise _Undecided(ref)
-            node = self.root
-            for part in ref[2:].split("/"):
-                part = part.replace("~1", "/").replace("~0", "~")
-                if not isinstance(node, dict) or part not in node:
-                    raise _Undecided(ref)
-                node = node[part]
             self.refs[ref] = node
         return self.refs[ref]
 
@@ -202,6 +197,20 @@ class QuickCheck:
             if not matched and not self._valid(extra, value):
                 return False
         return True
+
+
+def resolve_pointer(root: dict, ref):
+    """The part of `root` a `$ref` of the form `#/a/b` names, or None (another form of
+    reference, or a name that is not there)."""
+    if not isinstance(ref, str) or not ref.startswith("#/"):
+        return None
+    node = root
+    for part in ref[2:].split("/"):
+        part = part.replace("~1", "/").replace("~0", "~")
+        if not isinstance(node, dict) or part not in node:
+            return None
+        node = node[part]
+    return node
 
 
 def _is_type(x, t, types) -> bool:
