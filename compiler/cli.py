@@ -138,8 +138,9 @@ def _parser(command: str | None = None) -> argparse.ArgumentParser:
                        formatter_class=fmt)
     if wanted("compile"):
         common(c)
-        c.add_argument("-t", "--target", default="pov",
-                       help="output target: pov, glb, gltf, obj, stl, 3mf")
+        c.add_argument("-t", "--target",
+                       help="output target: pov, glb, gltf, obj, stl, 3mf (default: the "
+                            "one -o's extension names, else pov)")
         m = c.add_argument_group("mesh targets")
         m.add_argument("--segments", type=_number(int, 3),
                        help="segments per full circle (overrides --fa/--fs)")
@@ -255,6 +256,24 @@ def _limits(a) -> Limits:
                   include_paths=tuple(getattr(a, "include_path", None) or ()))
 
 
+def _target(given, output, targets) -> str:
+    """The compile's target: `given`, else the one whose name is the extension of
+    `output` (each target's name is its file extension), else pov. A target given with
+    an output named for another target is refused: the file would not be what its name
+    says (an STL reader cannot read SDL)."""
+    named = None
+    if output and output != "-":
+        ext = os.path.splitext(output)[1].lower().lstrip(".")
+        named = ext if ext in targets else None
+    if given is None:
+        return named or "pov"
+    if named is not None and named != given and given in targets:
+        raise GenCompileError(f"-o {output} is a .{named} file name, but --target {given} "
+                              f"writes .{given}: give --target {named}, or an -o ending "
+                              f"in .{given}")
+    return given
+
+
 def _default_output(scene: str, ext: str) -> str:
     stem, _ = os.path.splitext(scene)
     return stem + ext
@@ -362,6 +381,7 @@ def run(argv) -> int:
         serve(a.scene, params, a.host, a.port, a.open, limits, a.width, a.height)
         return 0
     if a.command == "compile":
+        a.target = _target(a.target, a.output, backends.TARGETS)
         if a.target not in backends.TARGETS:
             from .diagnostics import did_you_mean
             raise GenCompileError(f"unknown target '{a.target}'"

@@ -58,6 +58,29 @@ def test_default_output_is_next_to_the_scene(cli, tmp_path):
     assert r.returncode == 0 and (tmp_path / "a.pov").exists()
 
 
+def test_the_output_name_chooses_the_target(cli, tmp_path):
+    src = tmp_path / "a.yaml"
+    src.write_text("objects:\n  - box: {corner1: [0, 0, 0], corner2: [1, 2, 3]}\n")
+    r = cli(str(src), "-o", str(tmp_path / "a.STL"))
+    assert r.returncode == 0, r.stderr
+    data = (tmp_path / "a.STL").read_bytes()
+    assert len(data) == 84 + 50 * 12 and int.from_bytes(data[80:84], "little") == 12
+    r = cli(str(src), "-o", str(tmp_path / "a.glb"))
+    assert r.returncode == 0 and (tmp_path / "a.glb").read_bytes()[:4] == b"glTF"
+    r = cli(str(src), "-o", str(tmp_path / "a.inc"))      # no target's name: SDL
+    assert r.returncode == 0 and "box {" in (tmp_path / "a.inc").read_text()
+
+
+def test_a_target_given_against_the_output_name_is_refused(cli, tmp_path):
+    src = tmp_path / "a.yaml"
+    src.write_text("objects:\n  - sphere: {radius: 1}\n")
+    r = cli(str(src), "--target", "pov", "-o", str(tmp_path / "a.stl"))
+    assert r.returncode == 2 and not (tmp_path / "a.stl").exists()
+    assert "is a .stl file name, but --target pov writes .pov" in r.stderr
+    r = cli(str(src), "--target", "stl", "-o", str(tmp_path / "b.stl"))
+    assert r.returncode == 0 and (tmp_path / "b.stl").exists()
+
+
 def test_targets_command(cli):
     r = cli("targets")
     assert r.returncode == 0 and r.stdout.startswith("pov")
