@@ -41,7 +41,8 @@ $(BLENDER_VENV)/.installed: pyproject.toml
 	$(BLENDER_VENV)/bin/pip install --quiet "$$(sed -n 's/^blender = \["\(bpy==[^"]*\)"\]/\1/p' pyproject.toml)"
 	touch $@
 
-$(STAMP): pyproject.toml
+# The C sources too: an editable install builds the literal path's compiled core in place.
+$(STAMP): pyproject.toml $(wildcard compiler/*.c backends/*.c)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[test,cluster]'
