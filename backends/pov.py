@@ -13,6 +13,7 @@ import numpy as np
 from gencompile import ir, kinds, library
 from gencompile import materials as lib
 from gencompile.backends.pov_patterns import PovPatterns
+from gencompile.compiled import core
 from gencompile.diagnostics import format_path
 from gencompile.backends.pov_sweeps import NATIVE_IF, SweepsSDL
 from gencompile.text import sdl_comment, source_name
@@ -400,10 +401,50 @@ def _chunk(columns: list, start: int, stop: int) -> np.ndarray:
     return part
 
 
+_ROWS = core("gencompile.backends._sdl_rows")     # _laid_out in C, or None
+_CORE_SPECS = {"%.8g": "g", "%d": "d", "%s": "r"}  # the specs it writes as Python's % does
+
+
 def _laid_out(part: np.ndarray, specs: list, lead: int, fixed: int, forms: tuple) -> str:
     """Rows of `part` written each in its own form: one line when its text is at most
     _LINE wide, else a block. `forms`: the two with a %s per column, then the two with
-    each column's own spec (`specs`: the lead's, then %.8g). The widths of the %.8g
+    each column's own spec (`specs`: the lead's, then %.8g). In one C pass when the
+    compiled core is there and knows every spec; else by numpy and Python's `%`."""
+    if _ROWS is not None and all(s in _CORE_SPECS for s in specs):
+        one, block = _pieces(forms[0]), _pieces(forms[1])
+        if one is not None and block is not None and len(one) == len(block) == len(specs) + 1:
+            text = _ROWS.laid_out(np.ascontiguousarray(part, dtype=np.float64),
+                                  "".join(_CORE_SPECS[s] for s in specs).encode("ascii"),
+                                  lead, fixed, _LINE, one, block)
+            if text is not None:
+                return text
+    return _laid_out_numpy(part, specs, lead, fixed, forms)
+
+
+def _pieces(form: str):
+    """The literal pieces of `form` around its %s holes ("%%" unescaped), or None when it
+    has another spec or a lone %."""
+    pieces, piece, start, taken = [], [], 0, 0
+    for m in re.finditer(_SPEC, form):
+        taken += m.group().count("%")
+        piece.append(form[start:m.start()])
+        start = m.end()
+        if m.group() == "%%":
+            piece.append("%")
+        elif m.group() == "%s":
+            pieces.append("".join(piece))
+            piece = []
+        else:
+            return None
+    piece.append(form[start:])
+    pieces.append("".join(piece))
+    if form.count("%") != taken:
+        return None                                   # a % no spec took
+    return tuple(pieces)
+
+
+def _laid_out_numpy(part: np.ndarray, specs: list, lead: int, fixed: int, forms: tuple) -> str:
+    """_laid_out by numpy and Python's `%` (the reference of the C pass). The widths of the %.8g
     columns (after the first `lead`) are bounded (_g8_bounds) or worked out (_g8_lengths)
     from the numbers when that is sure, and the rows written straight from them;
     otherwise every cell is formatted once by its spec, in one pass, and those strings
