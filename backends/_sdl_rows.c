@@ -34,16 +34,17 @@ g8_slow(double x, char *out)
 }
 
 /* Python's "%.8g" % x. For 1e-4 <= |x| < 1e8 the 8 digits are y = |x| * 10**(7 - e) (e the
-   decimal exponent), one multiplication by an exact power of ten: y is within 1.2e-8 of
-   the exact product, so y rounded is the correctly rounded digits when y is not within 1e-6
-   of a half. The rest (zero, halves, exponent forms, nan, inf) as Python writes them. */
+   decimal exponent), one correctly rounded multiplication by an exact power of ten: y is
+   on the same side of each half as the exact product (the halves are doubles), so y
+   rounded is the correctly rounded digits when y is not (within 1e-6 of) a half. The rest
+   (zero, halves, exponent forms, nan, inf) as Python writes them. */
 static int
 g8(double x, char *out)
 {
     double a = fabs(x);
     if (!(a >= 1e-4 && a < 1e8))
         return g8_slow(x, out);
-    int e;                               /* the decimal exponent, maybe one too big */
+    int e;                               /* the decimal exponent */
     if (a >= 1.0) {
         if (a >= 1e4)
             e = a >= 1e6 ? (a >= 1e7 ? 7 : 6) : (a >= 1e5 ? 5 : 4);
@@ -53,15 +54,7 @@ g8(double x, char *out)
         e = a >= 1e-2 ? (a >= 1e-1 ? -1 : -2) : (a >= 1e-3 ? -3 : -4);
     }
     double y = a * TENS[7 - e];
-    if (y >= 1e8) {                      /* a power of ten's double is one off */
-        if (e == 7) return g8_slow(x, out);
-        e++;
-        y = a * TENS[7 - e];
-    } else if (y < 1e7) {
-        if (e == -4) return g8_slow(x, out);
-        e--;
-        y = a * TENS[7 - e];
-    }
+    /* outside: a is a double 1e-k just below 10**-k, or y rounded up to 1e8 */
     if (!(y >= 1e7 && y < 1e8))
         return g8_slow(x, out);
     long m = (long)y;
