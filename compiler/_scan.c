@@ -1,5 +1,395 @@
+/* gencompile._scan: the number tokens of a literal list's text, found and read in one
+ * pass (the compiled twin of literal_tokens.number_tokens and Tokens.values, whose
+ * docstrings give the rules; the tests compare the two on random texts).
+ *
+ * scan(raw) -> (masked, tokens); tokens = (starts, ends, exponents, values, integer)
+ *   masked     the skeleton: each token one byte MARK (1), every other byte kept
+ *   starts     bytearray of int64: token k is raw[starts[k]:ends[k]]
+ *   ends       bytearray of int64
+ *   exponents  whether e and E were number characters (a run touched one)
+ *   values     bytearray of float64, each token's value
+ *   integer    bytearray of bool, 1 where a token has neither dot nor exponent
+ * items(raw, head) -> (skeletons, group, starts, lines, newlines, tokens): the same for
+ *   a block list's items (literal_tokens.list_items, whose docstring says what each is).
+ * A text outside the subset the fast path reads raises ValueError.
+ */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
-static PyMethodDef methods[] = {{NULL, NULL, 0, NULL}};
-static struct PyModuleDef mod = {PyModuleDef_HEAD_INIT, "_scan", NULL, -1, methods};
-PyMODINIT_FUNC PyInit__scan(void) { return PyModule_Create(&mod); }
+#include <stdint.h>
+#include <string.h>
+
+#define MARK 1
+
+enum { C_OUT = 1, C_NUM = 2, C_DIGIT = 4, C_EXP = 8, C_BEFORE = 16, C_AFTER = 32 };
+static unsigned char cls[256];
+
+static void init_classes(void)
+{
+    const char *out = "&*!#'\"|>%@`?\\";
+    for (int c = 0; c < 32; c++) cls[c] |= C_OUT;
+    for (int c = 127; c < 256; c++) cls[c] |= C_OUT;
+    for (const char *p = out; *p; p++) cls[(unsigned char)*p] |= C_OUT;
+    cls['\n'] &= ~C_OUT;
+    for (int c = '0'; c <= '9'; c++) cls[c] |= C_NUM | C_DIGIT;
+    cls['.'] |= C_NUM; cls['+'] |= C_NUM; cls['-'] |= C_NUM;
+    cls['e'] |= C_EXP; cls['E'] |= C_EXP;
+    for (const char *p = " [{,\n"; *p; p++) cls[(unsigned char)*p] |= C_BEFORE;
+    for (const char *p = " ,]}\n"; *p; p++) cls[(unsigned char)*p] |= C_AFTER;
+}
+
+typedef struct {
+    int64_t *at;          /* where each item after the first starts in the text */
+    int64_t *cut;         /* and where its `\n- ` head stands in the skeleton text */
+    int64_t *line;        /* and the newlines before it */
+    Py_ssize_t n, cap;
+} Heads;
+
+typedef struct {
+    int64_t *s, *e;
+    double *v;
+    char *integer;
+    Py_ssize_t n, cap;
+    char *masked;
+    Py_ssize_t mlen;
+    const unsigned char *head;   /* NULL: no items to find */
+    Py_ssize_t head_len, newlines;
+    Heads items;
+} Out;
+
+static const double POWERS[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10,
+                                1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19,
+                                1e20, 1e21, 1e22};
+
+/* `-?(?:0|[1-9][0-9]*)\.[0-9]+[eE][-+][0-9]+`, the only exponent form YAML reads. */
+static int strict_exponent(const unsigned char *t, Py_ssize_t n)
+{
+    Py_ssize_t i = 0;
+    if (i < n && t[i] == '-') i++;
+    if (i >= n || !(cls[t[i]] & C_DIGIT)) return 0;
+    if (t[i] == '0') i++;
+    else while (i < n && (cls[t[i]] & C_DIGIT)) i++;
+    if (i >= n || t[i] != '.') return 0;
+    i++;
+    Py_ssize_t d = i;
+    while (i < n && (cls[t[i]] & C_DIGIT)) i++;
+    if (i == d || i >= n || !(cls[t[i]] & C_EXP)) return 0;
+    i++;
+    if (i >= n || (t[i] != '-' && t[i] != '+')) return 0;
+    i++;
+    d = i;
+    while (i < n && (cls[t[i]] & C_DIGIT)) i++;
+    return i > d && i == n;
+}
+
+/* One token's value, checked for JSON's grammar; 0 when it is outside it. */
+static int read_token(const unsigned char *t, Py_ssize_t n, double *value, char *integer)
+{
+    int neg = t[0] == '-', exp = 0, dots = 0, digits = 0, scale = 0;
+    int64_t mantissa = 0;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        unsigned char c = t[i];
+        if (cls[c] & C_DIGIT) {
+            if (digits < 18) mantissa = mantissa * 10 + (c - '0');
+            digits++;
+            scale += dots > 0;
+        } else if (c == '.') dots++;
+        else if (cls[c] & C_EXP) exp = 1;
+        else if (c == '+' || i > 0) {          /* a plus, or a minus after the start */
+            if (!exp) return 0;
+        }
+    }
+    if (exp) {
+        if (!strict_exponent(t, n)) return 0;
+    } else {
+        Py_ssize_t f = neg;
+        if (f >= n || !(cls[t[f]] & C_DIGIT)) return 0;          /* a digit first */
+        if (!(cls[t[n - 1]] & C_DIGIT)) return 0;                /* and last */
+        if (dots > 1) return 0;
+        if (t[f] == '0' && n > f + 1 && t[f + 1] != '.') return 0;   /* 010 */
+    }
+    *integer = !dots && !exp;
+    if (!exp && digits <= 15) {
+        double v = (double)mantissa / POWERS[scale];
+        *value = neg ? -v : v;
+        return 1;
+    }
+    char buf[64];
+    char *text = n < (Py_ssize_t)sizeof buf ? buf : PyMem_Malloc(n + 1);
+    if (text == NULL) return -1;
+    memcpy(text, t, n);
+    text[n] = 0;
+    *value = PyOS_string_to_double(text, NULL, NULL);
+    if (text != buf) PyMem_Free(text);
+    if (*value == -1.0 && PyErr_Occurred()) return -1;
+    return 1;
+}
+
+static int grow_heads(Heads *h)
+{
+    Py_ssize_t cap = h->cap ? 2 * h->cap : 1024;
+    int64_t *a = PyMem_Realloc(h->at, cap * sizeof *a);
+    if (a) h->at = a;
+    int64_t *c = PyMem_Realloc(h->cut, cap * sizeof *c);
+    if (c) h->cut = c;
+    int64_t *l = PyMem_Realloc(h->line, cap * sizeof *l);
+    if (l) h->line = l;
+    if (!a || !c || !l) { PyErr_NoMemory(); return -1; }
+    h->cap = cap;
+    return 0;
+}
+
+static int grow(Out *o)
+{
+    Py_ssize_t cap = o->cap ? 2 * o->cap : 4096;
+    int64_t *s = PyMem_Realloc(o->s, cap * sizeof *s);
+    if (s) o->s = s;
+    int64_t *e = PyMem_Realloc(o->e, cap * sizeof *e);
+    if (e) o->e = e;
+    double *v = PyMem_Realloc(o->v, cap * sizeof *v);
+    if (v) o->v = v;
+    char *k = PyMem_Realloc(o->integer, cap);
+    if (k) o->integer = k;
+    if (!s || !e || !v || !k) { PyErr_NoMemory(); return -1; }
+    o->cap = cap;
+    return 0;
+}
+
+/* Every run of number characters (with or without e and E among them): tokens into `o`,
+ * the skeleton into o->masked. Returns 1 done, 0 outside the subset, 2 when e or E
+ * touches a run (scan again with them as number characters), -1 on an error. */
+static int runs(const unsigned char *b, Py_ssize_t size, int with_exp, Out *o)
+{
+    unsigned char num = with_exp ? (C_NUM | C_EXP) : C_NUM;
+    char *m = o->masked;                 /* locals: the loop is most of the time */
+    Py_ssize_t i = 0, mlen = 0, newlines = 0;
+    o->n = 0;
+    o->items.n = 0;
+    while (i < size) {
+        unsigned char c = b[i], k = cls[c];
+        if (!(k & num)) {
+            if (k & C_OUT) {
+                PyErr_SetString(PyExc_ValueError, "a byte outside the fast path's subset");
+                return -1;
+            }
+            if (c == '\n') {
+                if (o->head && size - i >= o->head_len
+                        && memcmp(b + i + 1, o->head + 1, o->head_len - 1) == 0) {
+                    Heads *h = &o->items;
+                    if (h->n == h->cap && grow_heads(h) < 0) return -1;
+                    h->at[h->n] = i + 1;
+                    h->cut[h->n] = mlen;
+                    h->line[h->n] = newlines + 1;
+                    h->n++;
+                }
+                newlines++;
+            }
+            m[mlen++] = c;
+            i++;
+            continue;
+        }
+        Py_ssize_t s = i;
+        int digit = 0;
+        while (i < size && (cls[b[i]] & num)) digit |= cls[b[i++]] & C_DIGIT;
+        Py_ssize_t e = i;
+        if (!with_exp && ((s > 0 && (cls[b[s - 1]] & C_EXP)) || (e < size && (cls[b[e]] & C_EXP))))
+            return 2;
+        int token = digit && (s == 0 || (cls[b[s - 1]] & C_BEFORE))
+                    && (e == size || (cls[b[e]] & C_AFTER));
+        if (!token) {
+            for (Py_ssize_t j = s; j < e; j++) m[mlen++] = b[j];
+            continue;
+        }
+        if (o->n == o->cap && grow(o) < 0) return -1;
+        int r = read_token(b + s, e - s, &o->v[o->n], &o->integer[o->n]);
+        if (r <= 0) return r;
+        o->s[o->n] = s;
+        o->e[o->n] = e;
+        o->n++;
+        m[mlen++] = MARK;
+    }
+    o->mlen = mlen;
+    o->newlines = newlines;
+    return 1;
+}
+
+/* A bytearray (numpy arrays on it can be written) holding a copy of `n` bytes at `p`. */
+static PyObject *writable(const void *p, Py_ssize_t n)
+{
+    return PyByteArray_FromStringAndSize(n ? p : "", n);
+}
+
+static void release(Out *o)
+{
+    PyMem_Free(o->masked);
+    PyMem_Free(o->s);
+    PyMem_Free(o->e);
+    PyMem_Free(o->v);
+    PyMem_Free(o->integer);
+    PyMem_Free(o->items.at);
+    PyMem_Free(o->items.cut);
+    PyMem_Free(o->items.line);
+}
+
+/* The tokens of b[0:size] into `o` (and, when o->head is set, where items start);
+ * 1 done, 0 with ValueError set, -1 on another error. */
+static int tokens(const unsigned char *b, Py_ssize_t size, Out *o, int *with_exp)
+{
+    o->masked = PyMem_Malloc(size ? size : 1);
+    if (o->masked == NULL) { PyErr_NoMemory(); return -1; }
+    *with_exp = 0;
+    int r = runs(b, size, 0, o);
+    if (r == 2) {
+        *with_exp = 1;
+        r = runs(b, size, 1, o);
+    }
+    if (r == 0) PyErr_SetString(PyExc_ValueError, "a number outside JSON's grammar");
+    if (o->n == 0) *with_exp = 0;
+    return r;
+}
+
+static PyObject *token_tuple(Out *o, int with_exp)
+{
+    return Py_BuildValue("(NNNNN)", writable(o->s, o->n * sizeof(int64_t)),
+                         writable(o->e, o->n * sizeof(int64_t)), PyBool_FromLong(with_exp),
+                         writable(o->v, o->n * sizeof(double)), writable(o->integer, o->n));
+}
+
+static PyObject *scan(PyObject *self, PyObject *arg)
+{
+    Py_buffer view;
+    if (PyObject_GetBuffer(arg, &view, PyBUF_SIMPLE) < 0) return NULL;
+    PyObject *result = NULL, *found = NULL;
+    Out o = {0};
+    int with_exp;
+    if (tokens(view.buf, view.len, &o, &with_exp) > 0
+            && (found = token_tuple(&o, with_exp)) != NULL)
+        result = Py_BuildValue("(NO)", PyBytes_FromStringAndSize(o.masked, o.mlen), found);
+    Py_XDECREF(found);
+    release(&o);
+    PyBuffer_Release(&view);
+    return result;
+}
+
+/* Each item's skeleton (masked[a:b]) as an id, the distinct ones in `kinds` in the order
+ * they first come: an open-addressing table of ids, keyed by the skeleton's bytes. */
+static int intern(const char *m, const int64_t *a, const int64_t *b, Py_ssize_t n,
+                  int64_t *group, PyObject *kinds)
+{
+    Py_ssize_t size = 64;
+    while (size < 2 * n) size *= 2;
+    int64_t *slot = PyMem_Malloc(size * sizeof *slot);     /* an item holding each id */
+    uint64_t *hash = PyMem_Malloc(size * sizeof *hash);
+    if (!slot || !hash) { PyMem_Free(slot); PyMem_Free(hash); PyErr_NoMemory(); return -1; }
+    for (Py_ssize_t k = 0; k < size; k++) slot[k] = -1;
+    int64_t next = 0;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        uint64_t h = 1469598103934665603ULL ^ (uint64_t)(b[i] - a[i]);
+        int64_t j = a[i];
+        for (; j + 8 <= b[i]; j += 8) {                       /* FNV-1a, a word at a time */
+            uint64_t w;
+            memcpy(&w, m + j, 8);
+            h = (h ^ w) * 1099511628211ULL;
+            h ^= h >> 29;
+        }
+        for (; j < b[i]; j++) h = (h ^ (unsigned char)m[j]) * 1099511628211ULL;
+        Py_ssize_t k = h & (size - 1);
+        while (slot[k] >= 0) {
+            int64_t o = slot[k];
+            if (hash[k] == h && b[o] - a[o] == b[i] - a[i]
+                    && memcmp(m + a[o], m + a[i], b[i] - a[i]) == 0)
+                break;
+            k = (k + 1) & (size - 1);
+        }
+        if (slot[k] < 0) {
+            slot[k] = i;
+            hash[k] = h;
+            group[i] = next++;
+            PyObject *kind = PyBytes_FromStringAndSize(m + a[i], b[i] - a[i]);
+            if (kind == NULL || PyList_Append(kinds, kind) < 0) {
+                Py_XDECREF(kind);
+                PyMem_Free(slot);
+                PyMem_Free(hash);
+                return -1;
+            }
+            Py_DECREF(kind);
+        } else {
+            group[i] = group[slot[k]];
+        }
+    }
+    PyMem_Free(slot);
+    PyMem_Free(hash);
+    return 0;
+}
+
+static PyObject *items(PyObject *self, PyObject *args)
+{
+    Py_buffer view, head;
+    if (!PyArg_ParseTuple(args, "y*y*", &view, &head)) return NULL;
+    PyObject *result = NULL, *found = NULL, *kinds = NULL;
+    int64_t *a = NULL, *b = NULL, *group = NULL, *starts = NULL, *lines = NULL;
+    Out o = {0};
+    int with_exp;
+    if (head.len < 1 || ((const char *)head.buf)[0] != '\n') {
+        PyErr_SetString(PyExc_ValueError, "a head starts with a newline");
+        goto done;
+    }
+    o.head = head.buf;
+    o.head_len = head.len;
+    if (tokens(view.buf, view.len, &o, &with_exp) <= 0) goto done;
+    Py_ssize_t n = o.items.n + 1;
+    a = PyMem_Malloc(n * sizeof *a);
+    b = PyMem_Malloc(n * sizeof *b);
+    group = PyMem_Malloc(n * sizeof *group);
+    starts = PyMem_Malloc(n * sizeof *starts);
+    lines = PyMem_Malloc(n * sizeof *lines);
+    if (!a || !b || !group || !starts || !lines) { PyErr_NoMemory(); goto done; }
+    starts[0] = lines[0] = 0;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        a[i] = i ? o.items.cut[i - 1] + head.len : head.len - 1;   /* the first: after its `- ` */
+        b[i] = i < n - 1 ? o.items.cut[i] : o.mlen;
+        if (i) {
+            starts[i] = o.items.at[i - 1];
+            lines[i] = o.items.line[i - 1];
+        }
+    }
+    if (o.mlen && o.masked[o.mlen - 1] == '\n' && b[n - 1] > a[n - 1]) b[n - 1]--;
+    if (a[0] > b[0]) a[0] = b[0];
+    kinds = PyList_New(0);
+    if (kinds == NULL || intern(o.masked, a, b, n, group, kinds) < 0) goto done;
+    if ((found = token_tuple(&o, with_exp)) == NULL) goto done;
+    result = Py_BuildValue("(ONNNnO)", kinds, writable(group, n * sizeof(int64_t)),
+                           writable(starts, n * sizeof(int64_t)),
+                           writable(lines, n * sizeof(int64_t)), o.newlines, found);
+done:
+    Py_XDECREF(found);
+    Py_XDECREF(kinds);
+    PyMem_Free(a);
+    PyMem_Free(b);
+    PyMem_Free(group);
+    PyMem_Free(starts);
+    PyMem_Free(lines);
+    release(&o);
+    PyBuffer_Release(&view);
+    PyBuffer_Release(&head);
+    return result;
+}
+
+static PyMethodDef methods[] = {
+    {"scan", scan, METH_O,
+     "scan(raw) -> (masked, (starts, ends, exponents, values, integer)): the number tokens "
+     "of ASCII text, read; ValueError outside the fast path's subset."},
+    {"items", items, METH_VARARGS,
+     "items(raw, head) -> (skeletons, group, starts, lines, newlines, tokens): a list's "
+     "items cut at each `head` (a newline, the indent, `- `), their distinct skeletons "
+     "in the order they come, each item's skeleton id, start and line (newlines before "
+     "it), the text's newlines, and scan's tokens."},
+    {NULL, NULL, 0, NULL}};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_scan",
+                                    "The literal path's number tokens, in C.", -1, methods};
+
+PyMODINIT_FUNC PyInit__scan(void)
+{
+    init_classes();
+    return PyModule_Create(&module);
+}

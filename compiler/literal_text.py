@@ -35,7 +35,8 @@ from array import array
 
 import numpy as np
 
-from .literal_tokens import MARK as _MARK, Tokens, Unfit as _Unfit, number_tokens as _tokens
+from .literal_tokens import MARK as _MARK, Tokens, Unfit as _Unfit, list_items, \
+    number_tokens as _tokens
 from .loader import LazyList
 
 ENABLED = os.environ.get("GENCOMPILE_SLOW_LOAD", "") in ("", "0")
@@ -142,52 +143,25 @@ def _load(text: str, file: str, limits: tuple, under_limit: bool):
         raise _NearLimit              # the scan finds where the limit is crossed, if it is
     region = text[start:end]
     raw = region.encode("ascii")     # non-ASCII text: a UnicodeError, the normal path
-    head = head_text.encode()
-    masked, tokens = _tokens(raw)
-    skeletons = masked.split(head)
-    skeletons[0] = skeletons[0][indent + 2:]
-    del masked
-    if skeletons[-1].endswith(b"\n"):      # the other items' newlines went with the split
-        skeletons[-1] = skeletons[-1][:-1]
-    n = len(skeletons)
-    if n < MIN_ITEMS:
+    kinds, group, starts, item_lines, newlines, tokens = list_items(raw, head_text.encode())
+    n = len(group)
+    if n < MIN_ITEMS or len(kinds) > MAX_SKELETONS:
         raise _Unfit
-    ids = {k: i for i, k in enumerate(dict.fromkeys(skeletons))}     # in document order
-    if len(ids) > MAX_SKELETONS:
-        raise _Unfit
-    group = np.fromiter(map(ids.__getitem__, skeletons), np.int64, n)
-    del skeletons
-    holes = np.array([k.count(_MARK) for k in ids], np.int64)
+    holes = np.array([k.count(_MARK) for k in kinds], np.int64)
     if int(holes[group].sum()) != len(tokens):
         raise _Unfit
-
-    # Where items start: the newlines followed by the list's `- ` at its indent.
-    b = np.frombuffer(raw, np.uint8)
-    newlines = np.flatnonzero(b == 10)
-    after = newlines[newlines + len(head) <= len(b)]
-    heads = np.ones(len(after), bool)
-    for k, c in enumerate(head[1:], 1):
-        heads &= b[after + k] == c
-    starts = np.empty(n, np.int64)
-    starts[0] = 0
-    if int(heads.sum()) != n - 1:
-        raise _Unfit
-    starts[1:] = after[heads] + 1
     objects_line = text.count("\n", 0, _OBJECTS.search(text).start())
-    item_lines = np.empty(n, np.int64)
-    item_lines[0] = text.count("\n", 0, start)
-    item_lines[1:] = item_lines[0] + np.flatnonzero(heads) + 1
+    item_lines = item_lines + text.count("\n", 0, start)
     ends = np.empty(n, np.int64)
     ends[:-1] = starts[1:]
     ends[-1] = len(raw)
-    starts += start
+    starts = starts + start
     ends += start
-    firsts = np.full(len(ids), n, np.int64)
+    firsts = np.full(len(kinds), n, np.int64)
     np.minimum.at(firsts, group, np.arange(n))
-    del b, newlines, after, heads
 
     # The document without the list (its lines left blank, so every line keeps its number).
-    rest = text[:start] + "\n" * region.count("\n") + text[end:]
+    rest = text[:start] + "\n" * newlines + text[end:]
     main = _build(_CParser(rest), rest, file, limits, libyaml=True)
     main.text = text
     data = main.data

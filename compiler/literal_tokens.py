@@ -7,12 +7,18 @@ the text's skeleton (each token one byte MARK) and the tokens' positions (`Token
 `Tokens.values` reads them as floats, a column at a time, and checks JSON's grammar on
 each (`+1`, `1.`, `.5`, `010` are refused; an exponent must have YAML's form, `1.0e+5`).
 A text outside what the fast path reads raises Unfit.
+
+With the compiled core (gencompile._scan, see compiler/compiled.py) both are one pass in
+C, which finds the same tokens and values; the numpy code is the fallback and the
+reference the tests compare it with.
 """
 from __future__ import annotations
 
 import re
 
 import numpy as np
+
+from .compiled import core
 
 MARK = 1   # the byte a number token becomes in a skeleton
 
@@ -73,12 +79,80 @@ _DIGIT_VALUE = np.where(_KIND == _K_DIGIT, np.arange(256) - 48, 0).astype(np.uin
 _STRICT = re.compile(rb"-?(?:0|[1-9][0-9]*)\.[0-9]+[eE][-+][0-9]+")
 
 
+_SCAN = core("gencompile._scan")
+
+
 def number_tokens(raw: bytes, starts: list | None = None):
     """(skeleton text, number tokens) of ASCII text: each number token (a run of
     `0-9.eE+-` holding a digit, between YAML separators) becomes one byte MARK in the
     skeleton. An int and a float may share a skeleton: JSON, like YAML, reads a token with
     a dot as a float, without as an int. Every token must have JSON's grammar (an
-    exponent also YAML's form), else Unfit."""
+    exponent also YAML's form), else Unfit. `starts`, when given, gets each token's start."""
+    if _SCAN is None:
+        return number_tokens_numpy(raw, starts)
+    try:
+        masked, found = _SCAN.scan(raw)
+    except ValueError:
+        raise Unfit from None
+    tokens = _compiled_tokens(raw, found)
+    if starts is not None:
+        starts.extend(tokens.s.tolist())
+    return masked, tokens
+
+
+def _compiled_tokens(raw: bytes, found: tuple) -> "Tokens":
+    s, e, exponents, values, integer = found
+    tokens = Tokens(raw, np.frombuffer(s, np.int64), np.frombuffer(e, np.int64), exponents)
+    tokens.read = np.frombuffer(values, np.float64), np.frombuffer(integer, bool)
+    return tokens
+
+
+def list_items(raw: bytes, head: bytes):
+    """A block list's items, cut at each `head` (a newline, the list's indent and `- `;
+    `raw` starts at the first item's indent): (the distinct skeletons in the order they
+    first come, each without its `- ` and the last without its final newline; each item's
+    skeleton id; where each item starts in `raw`; the newlines before each; the newlines
+    of `raw`; the Tokens). Unfit as number_tokens."""
+    if _SCAN is None:
+        return list_items_numpy(raw, head)
+    try:
+        kinds, group, starts, lines, newlines, found = _SCAN.items(raw, head)
+    except ValueError:
+        raise Unfit from None
+    return (kinds, np.frombuffer(group, np.int64), np.frombuffer(starts, np.int64),
+            np.frombuffer(lines, np.int64), newlines, _compiled_tokens(raw, found))
+
+
+def list_items_numpy(raw: bytes, head: bytes):
+    """list_items in numpy and Python, without the compiled core."""
+    masked, tokens = number_tokens_numpy(raw)
+    skeletons = masked.split(head)
+    skeletons[0] = skeletons[0][len(head) - 1:]
+    del masked
+    if skeletons[-1].endswith(b"\n"):      # the other items' newlines went with the split
+        skeletons[-1] = skeletons[-1][:-1]
+    n = len(skeletons)
+    ids = {k: i for i, k in enumerate(dict.fromkeys(skeletons))}     # in document order
+    group = np.fromiter(map(ids.__getitem__, skeletons), np.int64, n)
+    del skeletons
+    b = np.frombuffer(raw, np.uint8)
+    newlines = np.flatnonzero(b == 10)
+    after = newlines[newlines + len(head) <= len(b)]
+    heads = np.ones(len(after), bool)
+    for k, c in enumerate(head[1:], 1):
+        heads &= b[after + k] == c
+    if int(heads.sum()) != n - 1:
+        raise Unfit
+    starts = np.zeros(n, np.int64)
+    starts[1:] = after[heads] + 1
+    lines = np.zeros(n, np.int64)
+    lines[1:] = np.flatnonzero(heads) + 1
+    return list(ids), group, starts, lines, len(newlines), tokens
+
+
+def number_tokens_numpy(raw: bytes, starts: list | None = None):
+    """number_tokens in numpy, without the compiled core: the tokens' values are read
+    (and their grammar checked) when Tokens.values is called."""
     if raw.translate(None, _ALLOWED):
         raise Unfit                            # a byte outside the subset
     b = np.frombuffer(raw, np.uint8)
@@ -145,6 +219,7 @@ class Tokens:
 
     def __init__(self, raw: bytes, s, e, exponents: bool):
         self.raw, self.s, self.e, self.exponents = raw, s, e, exponents
+        self.read = None          # (values, integer), when the compiled core read them
 
     def __len__(self):
         return len(self.s)
@@ -170,6 +245,8 @@ class Tokens:
     def values(self):
         """(values as floats, integer: True where a token has neither dot nor exponent)
         of tokens checked for JSON's grammar (and YAML's form of an exponent), else Unfit."""
+        if self.read is not None:
+            return self.read
         cols = self.columns()
         width, rows = cols.shape
         if not rows:
