@@ -294,7 +294,8 @@ class Tokens:
         if bad.any():
             raise Unfit
         if exponents or int((length - neg - (dots > 0)).max()) > 15:
-            return _as_strings(cols).astype(np.float64), integer
+            with np.errstate(over="ignore"):         # 1.0e+999 is inf, as float() reads it
+                return _as_strings(cols).astype(np.float64), integer
         # At most 15 digits: mantissa and power of ten are exact doubles, and their
         # quotient is the correctly rounded value (what float() of the text gives).
         out = mantissa.astype(np.float64)
