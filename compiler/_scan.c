@@ -374,7 +374,76 @@ done:
     return result;
 }
 
+/* How many times `head` (a newline first) stands in b[start:end]. */
+static PyObject *count_heads(PyObject *self, PyObject *args)
+{
+    Py_buffer view, head;
+    Py_ssize_t start, end, count = 0;
+    if (!PyArg_ParseTuple(args, "y*nny*", &view, &start, &end, &head)) return NULL;
+    const char *b = view.buf, *h = head.buf;
+    if (start < 0) start = 0;
+    if (end > view.len) end = view.len;
+    if (head.len >= 1 && h[0] == '\n') {
+        const char *p = b + start, *stop = b + end;
+        while (p < stop && (p = memchr(p, '\n', stop - p)) != NULL) {
+            if (stop - p >= head.len && memcmp(p + 1, h + 1, head.len - 1) == 0) {
+                count++;
+                p += head.len;
+            } else {
+                p++;
+            }
+        }
+    }
+    PyBuffer_Release(&view);
+    PyBuffer_Release(&head);
+    return PyLong_FromSsize_t(count);
+}
+
+/* Whether b[i:] starts with `n` spaces and then `tail` (of `m` bytes). */
+static int spaces_then(const char *b, Py_ssize_t size, Py_ssize_t i, Py_ssize_t n,
+                       const char *tail, Py_ssize_t m)
+{
+    if (size - i < n + m) return 0;
+    for (Py_ssize_t k = 0; k < n; k++)
+        if (b[i + k] != ' ') return 0;
+    return memcmp(b + i + n, tail, m) == 0;
+}
+
+/* The end of a block list whose items stand at `indent`, from `start`: the first line
+ * after a newline that is no item (`- ` at the indent), no line indented deeper, and not
+ * blank, or the text's end (literal_text._region's regex, a line at a time). */
+static PyObject *region_end(PyObject *self, PyObject *args)
+{
+    Py_buffer view;
+    Py_ssize_t start, indent;
+    if (!PyArg_ParseTuple(args, "y*nn", &view, &start, &indent)) return NULL;
+    const char *b = view.buf;
+    Py_ssize_t size = view.len, end = size;
+    const char *p = b + (start < size ? start : size);
+    while ((p = memchr(p, '\n', b + size - p)) != NULL) {
+        Py_ssize_t i = p - b + 1, j = i;
+        if (spaces_then(b, size, i, indent, "- ", 2) || spaces_then(b, size, i, indent + 1, "", 0)) {
+            p++;
+            continue;
+        }
+        while (j < size && b[j] == ' ') j++;
+        if (j == size || b[j] == '\n') {          /* blank, or spaces to the end */
+            p++;
+            continue;
+        }
+        end = i;
+        break;
+    }
+    PyBuffer_Release(&view);
+    return PyLong_FromSsize_t(end);
+}
+
 static PyMethodDef methods[] = {
+    {"count_heads", count_heads, METH_VARARGS,
+     "count_heads(data, start, end, head) -> how many times head stands in data[start:end]."},
+    {"region_end", region_end, METH_VARARGS,
+     "region_end(data, start, indent) -> where the block list of items at `indent` that "
+     "starts at `start` ends."},
     {"scan", scan, METH_O,
      "scan(raw) -> (masked, (starts, ends, exponents, values, integer)): the number tokens "
      "of ASCII text, read; ValueError outside the fast path's subset."},

@@ -35,7 +35,7 @@ from array import array
 
 import numpy as np
 
-from .literal_tokens import MARK as _MARK, Tokens, Unfit as _Unfit, list_items, \
+from .literal_tokens import MARK as _MARK, _SCAN, Tokens, Unfit as _Unfit, list_items, \
     number_tokens as _tokens
 from .loader import LazyList
 
@@ -55,18 +55,20 @@ class _NearLimit(Exception):
     """The list may hold more values than the limit allows."""
 
 
-def load_literal(text: str, file: str, limits: tuple, under_limit: bool = False):
+def load_literal(text: str, file: str, limits: tuple, under_limit: bool = False,
+                 encoded: bytes | None = None):
     """The Document of `text` through the fast path, or None when the normal path must
     read it (it then gives every diagnostic), or NEAR_LIMIT when its values, guessed from
     its first item, are near or over the limit: the value scan then looks, and if the file
-    is under it, asks again with `under_limit`."""
+    is under it, asks again with `under_limit`. `encoded`: the bytes `text` was decoded
+    from, if at hand (read in place when the text is ASCII)."""
     from .diagnostics import LoadError
     from .loader import _AskPyYAML
     import yaml
     if not under_limit and looks_far_over(text, limits[0]):
         return NEAR_LIMIT
     try:
-        return _load(text, file, limits, under_limit)
+        return _load(text, file, limits, under_limit, encoded)
     except _NearLimit:
         return NEAR_LIMIT
     except (LoadError, _AskPyYAML, yaml.YAMLError, _Unfit, RecursionError, ValueError):
@@ -111,38 +113,50 @@ def _first_item(text: str):
     return start, indent
 
 
-def _region(text: str):
-    """(start, end, indent) of the top-level `objects:` block list's items, or None."""
+def _region(text: str, ascii_bytes=None):
+    """(start, end, indent) of the top-level `objects:` block list's items, or None.
+    `ascii_bytes`: the text's bytes, when it is ASCII and the compiled core is built."""
     found = _first_item(text)
     if found is None:
         return None
     start, indent = found
-    pad = " " * indent
-    end_re = re.compile(r"\n(?!%s- | %s|[ ]*\n|[ ]*\Z)" % (pad, pad))
-    e = end_re.search(text, start)
-    end = len(text) if e is None else e.start() + 1
+    if ascii_bytes is not None:
+        end = _SCAN.region_end(ascii_bytes, start, indent)
+    else:
+        pad = " " * indent
+        end_re = re.compile(r"\n(?!%s- | %s|[ ]*\n|[ ]*\Z)" % (pad, pad))
+        e = end_re.search(text, start)
+        end = len(text) if e is None else e.start() + 1
     if end < len(text) and text[end] == " ":
         return None                   # a line less indented than the items, not at 0
     return start, end, indent
 
 
-def _load(text: str, file: str, limits: tuple, under_limit: bool):
+def _load(text: str, file: str, limits: tuple, under_limit: bool, encoded):
     from .loader import _CParser, _build
 
-    found = _region(text)
+    # An ASCII file's bytes are its text's characters: the core reads them in place.
+    ascii_bytes = encoded if _SCAN is not None and encoded is not None and text.isascii() \
+        and len(encoded) == len(text) else None
+    found = _region(text, ascii_bytes)
     if found is None:
         raise _Unfit
     start, end, indent = found
     head_text = "\n" + " " * indent + "- "
-    count = text.count(head_text, start, end) + 1
+    if ascii_bytes is not None:
+        count = _SCAN.count_heads(ascii_bytes, start, end, head_text.encode()) + 1
+    else:
+        count = text.count(head_text, start, end) + 1
     if count < MIN_ITEMS:
         raise _Unfit
     first = text[start:text.find(head_text, start, end) + 1]
     guess = _values_about(first)
     if count * guess > 0.8 * limits[0] and not under_limit:
         raise _NearLimit              # the scan finds where the limit is crossed, if it is
-    region = text[start:end]
-    raw = region.encode("ascii")     # non-ASCII text: a UnicodeError, the normal path
+    if ascii_bytes is not None:
+        raw = memoryview(ascii_bytes)[start:end]
+    else:
+        raw = text[start:end].encode("ascii")   # non-ASCII: a UnicodeError, the normal path
     kinds, group, starts, item_lines, newlines, tokens = list_items(raw, head_text.encode())
     n = len(group)
     if n < MIN_ITEMS or len(kinds) > MAX_SKELETONS:
@@ -309,7 +323,7 @@ class LiteralItems(LazyList):
         if item is None:
             raw, s, e = self.tokens.raw, self.tokens.s, self.tokens.e
             a, b = int(self.offsets[i]), int(self.offsets[i + 1])
-            texts = tuple(raw[x:y] for x, y in zip(s[a:b].tolist(), e[a:b].tolist()))
+            texts = tuple(bytes(raw[x:y]) for x, y in zip(s[a:b].tolist(), e[a:b].tolist()))
             item = self.built[i] = json.loads(self.forms[int(self.group[i])] % texts)
         return item
 

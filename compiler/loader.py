@@ -247,18 +247,19 @@ def _mark_span(mark, file: str) -> Span:
 
 
 def load_text(text: str, file: str = "<string>", max_values: int = MAX_VALUES,
-              max_alias_values: int = MAX_ALIAS_VALUES) -> Document:
+              max_alias_values: int = MAX_ALIAS_VALUES, encoded: bytes | None = None) -> Document:
     """Parse YAML `text` into a Document; raises LoadError at the offending line.
 
     Values written in the file and values that aliases repeat are counted apart, so a
-    big plain file and an alias bomb each meet their own limit.
+    big plain file and an alias bomb each meet their own limit. `encoded`: the UTF-8
+    bytes `text` was decoded from, when at hand (the fast path then reads them).
     """
     limits = (max_values, max_alias_values)
     near_limit = False
     if _CParser is not None and len(text) >= _LITERAL_MIN_CHARS and "\ufeff" not in text:
         from . import literal_text   # it counts the values exactly, and leaves a file near
         if literal_text.ENABLED:     # or over the limit to the scan below
-            doc = literal_text.load_literal(text, file, limits)
+            doc = literal_text.load_literal(text, file, limits, encoded=encoded)
             if doc is literal_text.NEAR_LIMIT:
                 near_limit = True
             elif doc is not None:
@@ -269,7 +270,7 @@ def load_text(text: str, file: str = "<string>", max_values: int = MAX_VALUES,
         err.source_text = text    # the diagnostic quotes its line without reading it again
         raise err
     if near_limit:                # it looked near or over the limit, but is under it
-        doc = literal_text.load_literal(text, file, limits, under_limit=True)
+        doc = literal_text.load_literal(text, file, limits, under_limit=True, encoded=encoded)
         if doc is not None:
             return doc
     if _CParser is not None and "\ufeff" not in text:   # libyaml skips a BOM anywhere
@@ -573,5 +574,5 @@ def load_bytes(raw: bytes, file: str, **counts) -> Document:
         raise LoadError(f"the file is not valid UTF-8 (byte 0x{raw[e.start]:02x})",
                         _byte_span(raw, e.start, file)) from None
     if text.startswith("\ufeff"):
-        text = text[1:]
-    return load_text(text, file, **counts)
+        text, raw = text[1:], None
+    return load_text(text, file, encoded=raw, **counts)

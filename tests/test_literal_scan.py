@@ -160,3 +160,25 @@ def test_long_and_exponent_tokens_are_read_as_correctly_rounded_decimals():
     got = _compiled_tokens(raw)
     assert got == _numpy_tokens(raw)
     assert np.frombuffer(got[4]).tolist() == [float(t) for t in tokens]
+
+
+@needs_core
+@pytest.mark.parametrize("seed", range(30))
+def test_region_end_and_head_count_as_the_regex_and_str_count(seed):
+    """The list's end (the first line after it that is no item, not deeper, not blank) and
+    its item count, found on an ASCII file's bytes, are _region's regex and str.count's."""
+    from gencompile import literal_text
+
+    rng = random.Random(seed)
+    indent = rng.choice([0, 2, 4])
+    pad = " " * indent
+    lines = [rng.choice([f"{pad}- sphere: {{radius: 1}}", f"{pad}  material: x", "",
+                         "   ", f"{pad}-  x", f"{pad}-x", "lights: []", " " * (indent + 1) + "y",
+                         " " * max(indent - 1, 0) + "z", f"{pad}- 1"]) for _ in range(40)]
+    text = "objects:\n" + f"{pad}- box: {{}}\n" + "\n".join(lines) + rng.choice(["", "\n", "  "])
+    data = text.encode()
+    assert literal_text._region(text, data) == literal_text._region(text)
+    start = text.index("\n") + 1
+    head = "\n" + pad + "- "
+    for end in (len(text), rng.randrange(start, len(text) + 1)):
+        assert SCAN.count_heads(data, start, end, head.encode()) == text.count(head, start, end)
