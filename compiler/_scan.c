@@ -45,9 +45,10 @@ typedef struct {
 } Heads;
 
 typedef struct {
-    int64_t *s, *e;
+    int64_t *s, *e;       /* the data of columns[0..3], bytearrays handed out at the end */
     double *v;
     char *integer;
+    PyObject *columns[4];
     Py_ssize_t n, cap;
     char *masked;
     Py_ssize_t mlen;
@@ -138,18 +139,21 @@ static int grow_heads(Heads *h)
     return 0;
 }
 
+static const Py_ssize_t WIDTH[4] = {sizeof(int64_t), sizeof(int64_t), sizeof(double), 1};
+
+/* Room for twice the tokens, in the bytearrays themselves: no copy when they are handed out. */
 static int grow(Out *o)
 {
     Py_ssize_t cap = o->cap ? 2 * o->cap : 4096;
-    int64_t *s = PyMem_Realloc(o->s, cap * sizeof *s);
-    if (s) o->s = s;
-    int64_t *e = PyMem_Realloc(o->e, cap * sizeof *e);
-    if (e) o->e = e;
-    double *v = PyMem_Realloc(o->v, cap * sizeof *v);
-    if (v) o->v = v;
-    char *k = PyMem_Realloc(o->integer, cap);
-    if (k) o->integer = k;
-    if (!s || !e || !v || !k) { PyErr_NoMemory(); return -1; }
+    for (int k = 0; k < 4; k++) {
+        if (o->columns[k] == NULL && (o->columns[k] = PyByteArray_FromStringAndSize(NULL, 0)) == NULL)
+            return -1;
+        if (PyByteArray_Resize(o->columns[k], cap * WIDTH[k]) < 0) return -1;
+    }
+    o->s = (int64_t *)PyByteArray_AS_STRING(o->columns[0]);
+    o->e = (int64_t *)PyByteArray_AS_STRING(o->columns[1]);
+    o->v = (double *)PyByteArray_AS_STRING(o->columns[2]);
+    o->integer = PyByteArray_AS_STRING(o->columns[3]);
     o->cap = cap;
     return 0;
 }
@@ -212,7 +216,7 @@ static int runs(const unsigned char *b, Py_ssize_t size, int with_exp, Out *o)
     return 1;
 }
 
-/* A bytearray (numpy arrays on it can be written) holding a copy of `n` bytes at `p`. */
+/* A bytearray holding a copy of `n` bytes at `p`. */
 static PyObject *writable(const void *p, Py_ssize_t n)
 {
     return PyByteArray_FromStringAndSize(n ? p : "", n);
@@ -221,10 +225,7 @@ static PyObject *writable(const void *p, Py_ssize_t n)
 static void release(Out *o)
 {
     PyMem_Free(o->masked);
-    PyMem_Free(o->s);
-    PyMem_Free(o->e);
-    PyMem_Free(o->v);
-    PyMem_Free(o->integer);
+    for (int k = 0; k < 4; k++) Py_CLEAR(o->columns[k]);
     PyMem_Free(o->items.at);
     PyMem_Free(o->items.cut);
     PyMem_Free(o->items.line);
@@ -247,11 +248,26 @@ static int tokens(const unsigned char *b, Py_ssize_t size, Out *o, int *with_exp
     return r;
 }
 
+/* (starts, ends, exponents, values, integer): bytearrays, so numpy arrays on them can be
+ * written. */
 static PyObject *token_tuple(Out *o, int with_exp)
 {
-    return Py_BuildValue("(NNNNN)", writable(o->s, o->n * sizeof(int64_t)),
-                         writable(o->e, o->n * sizeof(int64_t)), PyBool_FromLong(with_exp),
-                         writable(o->v, o->n * sizeof(double)), writable(o->integer, o->n));
+    PyObject *out[4];
+    for (int k = 0; k < 4; k++) {
+        if (o->columns[k] == NULL) {
+            out[k] = PyByteArray_FromStringAndSize(NULL, 0);
+        } else if (PyByteArray_Resize(o->columns[k], o->n * WIDTH[k]) < 0) {
+            out[k] = NULL;                /* columns[k] is released with the rest */
+        } else {
+            out[k] = o->columns[k];
+            o->columns[k] = NULL;
+        }
+        if (out[k] == NULL) {
+            for (int j = 0; j < k; j++) Py_DECREF(out[j]);
+            return NULL;
+        }
+    }
+    return Py_BuildValue("(NNNNN)", out[0], out[1], PyBool_FromLong(with_exp), out[2], out[3]);
 }
 
 static PyObject *scan(PyObject *self, PyObject *arg)
