@@ -20,7 +20,9 @@ gencompile writes for them, in the same run.
    of literal spheres just over it, and a 40 MB one far over it (goal: < 0.5 s each;
    the loader's scan finds the value that crosses the limit without parsing).
 
-The compiles run the real command line. The 1,000,000-sphere file holds about ten
+The compiles run the real command line, as `pip install .` installs it (with the compiled
+core of the literal path, compiler/compiled.py); the 50,000-sphere row is also given for
+the editable install of `make setup`, whose finder costs each start some milliseconds. The 1,000,000-sphere file holds about ten
 million values (keys, lists and numbers), more than the loader's default limit of
 values written in a file (4,000,000), so its compile raises it with `--max-values`.
 
@@ -166,25 +168,32 @@ def povray_parse(scene, repeat):
     return min(walls), min(cpus)
 
 
-def compile_cmd(scene, out, *extra):
-    return [GENCOMPILE, scene, "-o", out, "--max-file-bytes", str(2 ** 30), *extra]
+def compile_cmd(scene, out, *extra, command=GENCOMPILE):
+    return [command, scene, "-o", out, "--max-file-bytes", str(2 ** 30), *extra]
 
 
 def main(repeat: int = 3, big: int = 1_000_000) -> None:
     tmp = tempfile.mkdtemp(prefix="gencompile-bench-frontend-")
+    installed = installed_command(tmp)
     print("5. literal scenes (written out object by object) vs POV-Ray's parse of the SDL "
-          "gencompile writes; wall s [CPU s]")
+          "gencompile writes; wall s [CPU s]. The compiles run gencompile as `pip install .`\n"
+          f"   installs it (with its compiled core): {installed}")
 
-    def row(label, scene, reps, goal, *extra):
+    def row(label, scene, reps, goal, *extra, editable=False):
         out = os.path.splitext(scene)[0] + ".pov"
-        wall, rss, _, cpu = best(compile_cmd(scene, out, *extra), reps)
+        wall, rss, _, cpu = best(compile_cmd(scene, out, *extra, command=installed), reps)
         mwall, mcpu = best.medians
         pwall, pcpu = povray_parse(out, reps)
         print(f"   {label}: compile {wall:6.2f} s [{cpu:6.2f}] (median {mwall:.2f} [{mcpu:.2f}]), "
               f"{rss:5.0f} MiB | POV-Ray parse {pwall:5.2f} s [{pcpu:5.2f}] | ratio "
               f"{wall / pwall:5.2f} [{cpu / pcpu:5.2f}] ({goal})")
+        if editable:
+            ewall, _, _, ecpu = best(compile_cmd(scene, out, *extra), reps)
+            print(f"     the same with the editable install of `make setup`: {ewall:6.2f} s "
+                  f"[{ecpu:6.2f}], ratio {ewall / pwall:5.2f} [{ecpu / pcpu:5.2f}]")
         slow = os.path.splitext(scene)[0] + "_parser.pov"
-        swall, srss, _, scpu = best(compile_cmd(scene, slow, *extra), reps, env=PARSER_PATH)
+        swall, srss, _, scpu = best(compile_cmd(scene, slow, *extra, command=installed), reps,
+                                   env=PARSER_PATH)
         # compared a block at a time: a child's peak RSS (wait4's ru_maxrss) starts from
         # this process's, which reading two 60 MB files whole would raise for every later row
         same = filecmp.cmp(out, slow, shallow=False)
@@ -195,7 +204,8 @@ def main(repeat: int = 3, big: int = 1_000_000) -> None:
 
     coloured = os.path.join(tmp, "coloured_50k.yaml")
     write_coloured(coloured, 50_000)
-    row("50,000 spheres with own colours", coloured, repeat, "goal <= 1.5, < 300 MiB")
+    row("50,000 spheres with own colours", coloured, repeat, "goal <= 1.5, < 300 MiB",
+        editable=True)
 
     cloud = os.path.join(tmp, "cloud_1m.yaml")
     write_cloud(cloud, big)
@@ -205,20 +215,21 @@ def main(repeat: int = 3, big: int = 1_000_000) -> None:
 
     bad = os.path.join(tmp, "bad_last_50k.yaml")
     write_coloured(bad, 50_000, bad_last=True)
-    wall, rss, err, cpu = best(compile_cmd(bad, os.path.join(tmp, "bad.pov")), repeat, expect=2)
+    wall, rss, err, cpu = best(compile_cmd(bad, os.path.join(tmp, "bad.pov"), command=installed),
+                               repeat, expect=2)
     first = err.splitlines()[0] if err else "(nothing printed)"
     first = re.sub(r"^.*?bad_last_50k", "bad_last_50k", first)
     print(f"   50,000 objects, an unknown key in the last: first diagnostic after {wall:5.2f} s "
           f"[{cpu:5.2f}], {rss:4.0f} MiB (goal < 2 s)\n     {first}")
 
-    start_up(tmp, max(3 * repeat, 9))
+    start_up(tmp, max(3 * repeat, 9), installed)
 
     for n, label in ((236_000, "just over"), (430_000, "far over")):
         over = os.path.join(tmp, f"over_{n}.yaml")
         write_coloured(over, n)
         size = os.path.getsize(over) / 1e6
-        wall, rss, err, cpu = best(compile_cmd(over, os.path.join(tmp, "over.pov")), repeat,
-                                   expect=2)
+        wall, rss, err, cpu = best(compile_cmd(over, os.path.join(tmp, "over.pov"),
+                                               command=installed), repeat, expect=2)
         if "values (raise the limit with --max-values)" not in err:
             sys.exit(f"not refused for its values: {err[-500:]}")
         where = err.splitlines()[0].split(": error")[0].rsplit("/", 1)[-1]
@@ -226,12 +237,12 @@ def main(repeat: int = 3, big: int = 1_000_000) -> None:
               f"[{cpu:5.2f}], {rss:4.0f} MiB, at {where} (goal < 0.5 s)")
 
 
-def start_up(tmp: str, repeat: int) -> None:
+def start_up(tmp: str, repeat: int, installed: str) -> None:
     """fig03, process start to SDL written: min and median of `repeat` runs of each way,
     interleaved (the machine is shared: the minimum is the figure, the median its noise)."""
     fig03 = os.path.join(ROOT, "examples", "thesis", "fig03.yaml")
     out = ["-o", os.path.join(tmp, "fig03.pov")]
-    ways = {"installed (pip install .)": ([installed_command(tmp), fig03, *out], None),
+    ways = {"installed (pip install .)": ([installed, fig03, *out], None),
             "editable install, bytecode cached": ([GENCOMPILE, fig03, *out],
                                                   cached_bytecode(tmp))}
     if os.environ.get("PYTHONDONTWRITEBYTECODE"):
