@@ -106,7 +106,7 @@ def installed_command(tmp: str) -> str:
         shutil.copy(os.path.join(ROOT, name), src)
     for name in ("compiler", "backends", "schemas"):
         shutil.copytree(os.path.join(ROOT, name), os.path.join(src, name),
-                        ignore=shutil.ignore_patterns("__pycache__"))
+                        ignore=shutil.ignore_patterns("__pycache__", "*.so"))
     r = subprocess.run([python, "-m", "pip", "install", "--quiet", "--no-deps", src],
                        capture_output=True, text=True)
     if r.returncode != 0:
