@@ -1,9 +1,11 @@
 /* The SDL rows of a literal run, written in one pass (gencompile.backends._sdl_rows).
 
-laid_out(table, codes, lead, fixed, line, one, block) gives the text that
-backends/pov.py:_laid_out gives with numpy and Python's `%`: each row of `table` (a
-C-contiguous float64 buffer, rows x width) written in form `one` when its width (fixed +
-the lengths of its cells after the first `lead`) is at most `line`, else in form `block`.
+laid_out(columns, start, stop, codes, lead, fixed, line, one, block, trim) gives the text
+that backends/pov.py:_laid_out gives with numpy and Python's `%`: rows start..stop of the
+columns (a tuple of 1-D float64 buffers of any stride, cleaned as pov._chunk cleans them),
+each written in form `one` when its width (fixed + the lengths of its cells after the
+first `lead`) is at most `line`, else in form `block`; with `trim`, without the text's
+last newline.
 A form is a tuple of width + 1 literal pieces around its holes. `codes` (bytes, one per
 column) is each column's spec: 'g' "%.8g", 'd' "%d", 'r' "%s" (a float's repr). It gives
 None where Python's `%` would raise (%d of nan or inf), so that the Python path raises
@@ -130,7 +132,20 @@ put_int(Buffer *b, double x)
     if (fabs(x) < 9e18) {
         if (reserve(b, 24) < 0)
             return -1;
-        b->len += sprintf(b->data + b->len, "%lld", (long long)x);
+        long long v = (long long)x;           /* int(x): toward zero */
+        unsigned long long u = v < 0 ? 0ULL - (unsigned long long)v : (unsigned long long)v;
+        char digits[24];
+        int n = 0;
+        do {
+            digits[n++] = (char)('0' + u % 10);
+            u /= 10;
+        } while (u);
+        char *p = b->data + b->len;
+        if (v < 0)
+            *p++ = '-';
+        while (n)
+            *p++ = digits[--n];
+        b->len = p - b->data;
         return 0;
     }
     PyObject *n = PyLong_FromDouble(x);
@@ -193,46 +208,106 @@ form_pieces(PyObject *form, Py_ssize_t count, const char **text, Py_ssize_t *len
     return 0;
 }
 
+/* The text being written: an ASCII str itself when every piece is ASCII (handed out
+   without a copy), else UTF-8 bytes decoded at the end. */
+typedef struct {
+    PyObject *str;
+    Buffer bytes;
+    int ascii;
+} Text;
+
+static char *
+text_room(Text *t, Py_ssize_t more)
+{
+    Buffer *b = &t->bytes;
+    if (!t->ascii) {
+        if (reserve(b, more) < 0)
+            return NULL;
+        return b->data + b->len;
+    }
+    if (b->len + more > b->cap) {
+        Py_ssize_t cap = b->cap ? b->cap : 4096;
+        while (cap < b->len + more)
+            cap *= 2;
+        if (t->str == NULL ? (t->str = PyUnicode_New(cap, 127)) == NULL
+                           : PyUnicode_Resize(&t->str, cap) < 0)
+            return NULL;
+        b->data = (char *)PyUnicode_1BYTE_DATA(t->str);
+        b->cap = cap;
+    }
+    return b->data + b->len;
+}
+
+static PyObject *
+text_done(Text *t)
+{
+    if (!t->ascii)
+        return PyUnicode_DecodeUTF8(t->bytes.data ? t->bytes.data : "", t->bytes.len, "strict");
+    if (t->str == NULL)
+        return PyUnicode_New(0, 127);
+    if (PyUnicode_Resize(&t->str, t->bytes.len) < 0)
+        return NULL;
+    PyObject *out = t->str;
+    t->str = NULL;
+    return out;
+}
+
 static PyObject *
 laid_out(PyObject *self, PyObject *args)
 {
-    PyObject *table, *one, *block;
+    PyObject *columns, *one, *block;
     const char *codes;
-    Py_ssize_t ncodes, lead, fixed, line;
-    if (!PyArg_ParseTuple(args, "Oy#nnnO!O!", &table, &codes, &ncodes, &lead, &fixed, &line,
-                          &PyTuple_Type, &one, &PyTuple_Type, &block))
+    Py_ssize_t ncodes, start, stop, lead, fixed, line;
+    int trim;
+    if (!PyArg_ParseTuple(args, "O!nny#nnnO!O!p", &PyTuple_Type, &columns, &start, &stop,
+                          &codes, &ncodes, &lead, &fixed, &line, &PyTuple_Type, &one,
+                          &PyTuple_Type, &block, &trim))
         return NULL;
-    Py_buffer view;
-    if (PyObject_GetBuffer(table, &view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0)
-        return NULL;
+    Py_ssize_t width = PyTuple_GET_SIZE(columns), opened = 0;
     PyObject *result = NULL;
-    const char **text = NULL;
-    Py_ssize_t *lens = NULL, *ends = NULL;
-    Buffer out = {NULL, 0, 0}, cells = {NULL, 0, 0};
-    if (view.ndim != 2 || view.itemsize != 8 || view.format == NULL
-            || strcmp(view.format, "d") != 0 || view.shape[1] != ncodes
-            || lead < 0 || lead > ncodes) {
-        PyErr_SetString(PyExc_ValueError,
-                        "the table must be a C-contiguous float64 rows x len(codes) buffer");
-        goto done;
+    const char **text = NULL, **base = NULL;
+    Py_ssize_t *lens = NULL, *ends = NULL, *step = NULL;
+    Py_buffer *views = NULL;
+    Buffer cells = {NULL, 0, 0};
+    Text out = {NULL, {NULL, 0, 0}, 1};
+    if (width != ncodes || lead < 0 || lead > width || start < 0 || stop < start) {
+        PyErr_SetString(PyExc_ValueError, "one code per column, 0 <= lead <= columns, "
+                        "0 <= start <= stop");
+        return NULL;
     }
-    Py_ssize_t rows = view.shape[0], width = view.shape[1];
     for (Py_ssize_t j = 0; j < width; j++) {
         if (codes[j] != 'g' && codes[j] != 'd' && codes[j] != 'r') {
             PyErr_SetString(PyExc_ValueError, "a code must be one of g, d, r");
-            goto done;
+            return NULL;
         }
     }
     text = PyMem_Malloc(sizeof(*text) * 2 * (size_t)(width + 1));
     lens = PyMem_Malloc(sizeof(*lens) * 2 * (size_t)(width + 1));
     ends = PyMem_Malloc(sizeof(*ends) * (size_t)(width + 1));
-    if (text == NULL || lens == NULL || ends == NULL) {
+    base = PyMem_Malloc(sizeof(*base) * (size_t)(width + 1));
+    step = PyMem_Malloc(sizeof(*step) * (size_t)(width + 1));
+    views = PyMem_Malloc(sizeof(*views) * (size_t)(width + 1));
+    if (!text || !lens || !ends || !base || !step || !views) {
         PyErr_NoMemory();
         goto done;
     }
-    int ascii = 1;
-    if (form_pieces(one, width + 1, text, lens, &ascii) < 0
-            || form_pieces(block, width + 1, text + width + 1, lens + width + 1, &ascii) < 0)
+    for (; opened < width; opened++) {          /* each column: a 1-D float64 buffer */
+        Py_buffer *v = &views[opened];
+        if (PyObject_GetBuffer(PyTuple_GET_ITEM(columns, opened), v,
+                               PyBUF_STRIDES | PyBUF_FORMAT) < 0)
+            goto done;
+        if (v->ndim != 1 || v->itemsize != 8 || v->format == NULL
+                || strcmp(v->format, "d") != 0 || v->shape[0] < stop) {
+            PyBuffer_Release(v);
+            PyErr_SetString(PyExc_ValueError, "a column must be a 1-D float64 buffer of at "
+                            "least `stop` values");
+            goto done;
+        }
+        step[opened] = v->strides[0];
+        base[opened] = (const char *)v->buf + start * v->strides[0];
+    }
+    if (form_pieces(one, width + 1, text, lens, &out.ascii) < 0
+            || form_pieces(block, width + 1, text + width + 1, lens + width + 1, &out.ascii) < 0)
         goto done;
     Py_ssize_t literal = 0;                  /* the longer form's literal text */
     for (int f = 0; f < 2; f++) {
@@ -242,25 +317,27 @@ laid_out(PyObject *self, PyObject *args)
         if (sum > literal)
             literal = sum;
     }
-    if (reserve(&out, rows * (literal + 10 * width) + 1) < 0)
+    Py_ssize_t rows = stop - start;
+    if (text_room(&out, rows * (literal + 10 * width) + 1) == NULL)
         goto done;
-    const double *v = (const double *)view.buf;
-    for (Py_ssize_t r = 0; r < rows; r++, v += width) {
+    for (Py_ssize_t r = 0; r < rows; r++) {
         cells.len = 0;
         ends[0] = 0;
         for (Py_ssize_t j = 0; j < width; j++) {
+            double x = *(const double *)(base[j] + r * step[j]);
+            x = fabs(x) < 1e-12 ? 0.0 : x + 0.0;      /* _clean's: no tiny noise, no -0 */
             int status = 0;
             if (codes[j] == 'g') {
                 if (reserve(&cells, 32) < 0)
                     goto done;
-                int n = g8(v[j], cells.data + cells.len);
+                int n = g8(x, cells.data + cells.len);
                 if (n < 0)
                     goto done;
                 cells.len += n;
             } else if (codes[j] == 'd') {
-                status = put_int(&cells, v[j]);
+                status = put_int(&cells, x);
             } else {
-                status = put_repr(&cells, v[j]);
+                status = put_repr(&cells, x);
             }
             if (status < 0)
                 goto done;
@@ -271,33 +348,35 @@ laid_out(PyObject *self, PyObject *args)
             ends[j + 1] = cells.len;
         }
         Py_ssize_t wide = fixed + cells.len - ends[lead];
-        Py_ssize_t base = wide > line ? width + 1 : 0;
-        if (reserve(&out, literal + cells.len) < 0)
+        Py_ssize_t form = wide > line ? width + 1 : 0;
+        char *p = text_room(&out, literal + cells.len);
+        if (p == NULL)
             goto done;
-        char *p = out.data + out.len;
         for (Py_ssize_t j = 0; j < width; j++) {
-            memcpy(p, text[base + j], (size_t)lens[base + j]);
-            p += lens[base + j];
+            memcpy(p, text[form + j], (size_t)lens[form + j]);
+            p += lens[form + j];
             memcpy(p, cells.data + ends[j], (size_t)(ends[j + 1] - ends[j]));
             p += ends[j + 1] - ends[j];
         }
-        memcpy(p, text[base + width], (size_t)lens[base + width]);
-        p += lens[base + width];
-        out.len = p - out.data;
+        memcpy(p, text[form + width], (size_t)lens[form + width]);
+        p += lens[form + width];
+        out.bytes.len = p - out.bytes.data;
     }
-    if (ascii) {
-        result = PyUnicode_New(out.len, 127);
-        if (result != NULL)
-            memcpy(PyUnicode_1BYTE_DATA(result), out.data, (size_t)out.len);
-    } else {
-        result = PyUnicode_DecodeUTF8(out.data, out.len, "strict");
-    }
+    if (trim && out.bytes.len > 0 && out.bytes.data[out.bytes.len - 1] == '\n')
+        out.bytes.len--;
+    result = text_done(&out);
 done:
-    PyBuffer_Release(&view);
+    for (Py_ssize_t j = 0; j < opened; j++)
+        PyBuffer_Release(&views[j]);
+    PyMem_Free(views);
     PyMem_Free(text);
     PyMem_Free(lens);
     PyMem_Free(ends);
-    PyMem_Free(out.data);
+    PyMem_Free(base);
+    PyMem_Free(step);
+    Py_XDECREF(out.str);
+    if (!out.ascii)
+        PyMem_Free(out.bytes.data);
     PyMem_Free(cells.data);
     return result;
 }
@@ -350,8 +429,9 @@ done:
 
 static PyMethodDef methods[] = {
     {"laid_out", laid_out, METH_VARARGS,
-     "laid_out(table, codes, lead, fixed, line, one, block): the rows of a literal run "
-     "as SDL text, or None where Python's % would raise."},
+     "laid_out(columns, start, stop, codes, lead, fixed, line, one, block, trim): rows "
+     "start..stop of a literal run as SDL text (without its last newline with trim), or "
+     "None where Python's % would raise."},
     {"g8", g8_str, METH_O, "g8(x): \"%.8g\" % x."},
     {"g8_lines", g8_lines, METH_O, "g8_lines(a): one \"%.8g\" line per float64 of a."},
     {NULL, NULL, 0, NULL}};

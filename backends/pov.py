@@ -137,7 +137,7 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
             header.append(f'#include "{inc}"')
         if self.includes:
             header.append("")
-        return "\n".join(header + body) + "\n"
+        return "\n".join(header + body + [""])     # its last line ended: no copy to add it
 
     def line(self, text: str, depth: int = 0):
         self.lines.append("  " * depth + text if text else "")
@@ -377,17 +377,21 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
         chunks = []
         limit = self.options.get("max_output_bytes")
         for start in range(0, count, _CHUNK):
-            part = _chunk(columns, start, min(start + _CHUNK, count))
+            stop = min(start + _CHUNK, count)
+            last = stop == count                  # its text without the last newline
             if not layout:
-                chunks.append((fmt * len(part)) % tuple(part.ravel().tolist()))
+                part = _chunk(columns, start, stop)
+                chunk = (fmt * len(part)) % tuple(part.ravel().tolist())
+                chunks.append(chunk[:-1] if last else chunk)
             else:
-                chunks.append(_laid_out(part, cell_specs, len(cols) - holes, fixed, forms))
-            self.size += len(chunks[-1])
+                chunks.append(_laid_out(columns, start, stop, cell_specs, len(cols) - holes,
+                                        fixed, forms, trim=last))
+            self.size += len(chunks[-1]) + last
             if limit is not None and self.size > limit:   # stop before the memory is spent
                 from gencompile.diagnostics import LimitError
                 raise LimitError(f"the SDL grows past the output limit of {limit} bytes here "
                                  "(raise it with --max-output-bytes)", t.span)
-        self.lines.append("".join(chunks)[:-1])
+        self.lines.append(chunks[0] if len(chunks) == 1 else "".join(chunks))
 
 
 def _chunk(columns: list, start: int, stop: int) -> np.ndarray:
@@ -405,20 +409,24 @@ _ROWS = core("gencompile.backends._sdl_rows")     # _laid_out in C, or None
 _CORE_SPECS = {"%.8g": "g", "%d": "d", "%s": "r"}  # the specs it writes as Python's % does
 
 
-def _laid_out(part: np.ndarray, specs: list, lead: int, fixed: int, forms: tuple) -> str:
-    """Rows of `part` written each in its own form: one line when its text is at most
-    _LINE wide, else a block. `forms`: the two with a %s per column, then the two with
-    each column's own spec (`specs`: the lead's, then %.8g). In one C pass when the
-    compiled core is there and knows every spec; else by numpy and Python's `%`."""
+def _laid_out(columns: list, start: int, stop: int, specs: list, lead: int, fixed: int,
+              forms: tuple, trim: bool = False) -> str:
+    """Rows start..stop of the columns written each in its own form: one line when its
+    text is at most _LINE wide, else a block (with `trim`, the text without its last
+    newline). `forms`: the two with a %s per column, then the two with each column's own
+    spec (`specs`: the lead's, then %.8g). In one C pass, straight from the columns, when
+    the compiled core is there and knows every spec; else by numpy and Python's `%`."""
     if _ROWS is not None and all(s in _CORE_SPECS for s in specs):
         one, block = _pieces(forms[0]), _pieces(forms[1])
         if one is not None and block is not None and len(one) == len(block) == len(specs) + 1:
-            text = _ROWS.laid_out(np.ascontiguousarray(part, dtype=np.float64),
+            text = _ROWS.laid_out(tuple(np.asarray(c, dtype=np.float64) for c in columns),
+                                  start, stop,
                                   "".join(_CORE_SPECS[s] for s in specs).encode("ascii"),
-                                  lead, fixed, _LINE, one, block)
+                                  lead, fixed, _LINE, one, block, trim)
             if text is not None:
                 return text
-    return _laid_out_numpy(part, specs, lead, fixed, forms)
+    text = _laid_out_numpy(_chunk(columns, start, stop), specs, lead, fixed, forms)
+    return text[:-1] if trim else text
 
 
 def _pieces(form: str):

@@ -17,8 +17,6 @@ def write_atomic(path: str, data) -> None:
     """
     from .diagnostics import GenCompileError
 
-    if isinstance(data, str):
-        data = data.encode("utf-8")
     if os.path.isdir(path):
         raise GenCompileError(f"cannot write {path}: it is a folder")
     try:
@@ -27,7 +25,7 @@ def write_atomic(path: str, data) -> None:
         raise GenCompileError(f"cannot write {path}: {e.strerror or e}") from None
 
 
-def _write_atomic(path: str, data: bytes) -> None:
+def _write_atomic(path: str, data) -> None:
     folder = os.path.dirname(os.path.abspath(path))
     os.makedirs(folder, exist_ok=True)
     remove_stale_temporaries(path)
@@ -102,16 +100,27 @@ def _name_unnamed(fd: int, name: str) -> bool:
         return False
 
 
-def _write_all(fd: int, data: bytes, close: bool = False) -> None:
-    view = memoryview(data)
+_PIECE = 1 << 20     # characters of a text encoded at a time (not a copy of all of it)
+
+
+def _write_all(fd: int, data, close: bool = False) -> None:
     try:
-        while view:
-            n = os.write(fd, view)
-            view = view[n:]
+        if isinstance(data, str):
+            for i in range(0, len(data), _PIECE):
+                _write_bytes(fd, data[i:i + _PIECE].encode("utf-8"))
+        else:
+            _write_bytes(fd, data)
         os.fsync(fd)
     finally:
         if close:
             os.close(fd)
+
+
+def _write_bytes(fd: int, data: bytes) -> None:
+    view = memoryview(data)
+    while view:
+        n = os.write(fd, view)
+        view = view[n:]
 
 
 def _temp_name(path: str) -> str:

@@ -148,20 +148,25 @@ def table(rows: int, seed: int) -> np.ndarray:
     short = rng.integers(-99, 100, (rows, 5)).astype(float)
     decimal = rng.integers(-10**6, 10**6, (rows, 5)) / 1000
     long = rng.uniform(-1e4, 1e4, (rows, 5))
-    odd = rng.choice([1e-7, -3.5e22, 1e-4, 99999999.7, 0.0, 123456785.0, 5e-324], (rows, 5))
+    odd = rng.choice([1e-7, -3.5e22, 1e-4, 99999999.7, 0.0, 123456785.0, -1.2345678e300],
+                     (rows, 5))
     t[:, 2:] = np.choose(kinds, [short, decimal, long, odd])
     return t
 
 
-def laid_out_both(part, specs, lead=2, fixed=FIXED, **kw):
+def laid_out_both(part, specs, lead=2, fixed=FIXED, start=0, stop=None, trim=False, **kw):
+    """_laid_out of the table's columns (strided views) with the core and without."""
     f = forms(specs, **kw)
-    core = pov._laid_out(part, specs, lead, fixed, f)
+    columns = list(part.T)
+    stop = len(part) if stop is None else stop
+    core = pov._laid_out(columns, start, stop, specs, lead, fixed, f, trim)
     saved, pov._ROWS = pov._ROWS, None
     try:
-        reference = pov._laid_out(part, specs, lead, fixed, f)
+        reference = pov._laid_out(columns, start, stop, specs, lead, fixed, f, trim)
     finally:
         pov._ROWS = saved
-    assert reference == pov._laid_out_numpy(part, specs, lead, fixed, f)
+    whole = pov._laid_out_numpy(pov._chunk(columns, start, stop), specs, lead, fixed, f)
+    assert reference == (whole[:-1] if trim else whole)
     return core, reference
 
 
@@ -235,10 +240,34 @@ def test_what_python_refuses_it_refuses_the_same_way(calls):
     part[50, 0] = np.nan                                   # "%d" % nan raises ValueError
     specs = ["%d", "%d"] + ["%.8g"] * 5
     with pytest.raises(ValueError):
-        pov._laid_out(part, specs, 2, FIXED, forms(specs))
+        pov._laid_out(list(part.T), 0, len(part), specs, 2, FIXED, forms(specs))
     assert calls.given == [None]
     with pytest.raises(ValueError):
         pov._laid_out_numpy(part, specs, 2, FIXED, forms(specs))
+
+
+@built
+@pytest.mark.parametrize("start, stop, trim", [(0, 300, True), (17, 200, False), (100, 300, True)])
+def test_a_stretch_of_rows_and_the_last_newline(calls, start, stop, trim):
+    specs = ["%d", "%d"] + ["%.8g"] * 5
+    core, reference = laid_out_both(table(300, 8), specs, start=start, stop=stop, trim=trim)
+    assert core == reference and calls.given == [core]
+
+
+@built
+def test_columns_of_any_stride_cleaned_as_chunk_cleans_them(calls):
+    """A broadcast column (stride 0), a strided one, noise below 1e-12 and -0.0."""
+    rows = 200
+    columns = [np.arange(rows, dtype=float), np.broadcast_to(np.float64(7.0), (rows,)),
+               np.linspace(-1, 1, 2 * rows)[::2], np.full(rows, -0.0),
+               np.where(np.arange(rows) % 3 == 0, 3e-13, -2.5), np.full(rows, 1e-12),
+               np.where(np.arange(rows) % 2 == 0, -4e-13, 5e-324)]
+    specs = ["%d", "%d"] + ["%.8g"] * 5
+    f = forms(specs)
+    core = pov._laid_out(columns, 0, rows, specs, 2, FIXED, f)
+    assert calls.given == [core]
+    assert core == pov._laid_out_numpy(pov._chunk(columns, 0, rows), specs, 2, FIXED, f)
+    assert "-0" not in core.replace("-0.", "")
 
 
 def test_pieces_of_a_form():
