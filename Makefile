@@ -13,7 +13,7 @@ STAMP  := $(VENV)/.installed
 BLENDER_VENV := .venv-blender
 OUT    := out
 
-.PHONY: demo test bench setup povray test-tools blender clean
+.PHONY: demo test bench setup povray c-compiler test-tools blender clean
 
 # Used only when a tool is missing, so the package lists are always refreshed first.
 APT_INSTALL = SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
@@ -41,8 +41,16 @@ $(BLENDER_VENV)/.installed: pyproject.toml
 	$(BLENDER_VENV)/bin/pip install --quiet "$$(sed -n 's/^blender = \["\(bpy==[^"]*\)"\]/\1/p' pyproject.toml)"
 	touch $@
 
+# The literal path's compiled core (compiler/_scan.c, backends/_sdl_rows.c) needs a C
+# compiler and Python's headers: installed from Debian's packages when missing.
+c-compiler:
+	@command -v cc >/dev/null 2>&1 && $(PYTHON) -c "import os, sys, sysconfig; \
+	  sys.exit(not os.path.exists(os.path.join(sysconfig.get_paths()['include'], 'Python.h')))" || { \
+	  echo "installing a C compiler and Python's headers (Debian gcc, python3-dev)"; \
+	  $(APT_INSTALL) gcc python3-dev >/dev/null; }
+
 # The C sources too: an editable install builds the literal path's compiled core in place.
-$(STAMP): pyproject.toml $(wildcard compiler/*.c backends/*.c)
+$(STAMP): pyproject.toml $(wildcard compiler/*.c backends/*.c) | c-compiler
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[test,cluster]'

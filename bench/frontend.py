@@ -173,7 +173,12 @@ def compile_cmd(scene, out, *extra, command=GENCOMPILE):
 
 
 def main(repeat: int = 3, big: int = 1_000_000) -> None:
-    tmp = tempfile.mkdtemp(prefix="gencompile-bench-frontend-")
+    with tempfile.TemporaryDirectory(prefix="gencompile-bench-frontend-") as tmp:
+        rows(tmp, repeat, big)     # its files (some 300 MB) go with it
+
+
+def rows(tmp: str, repeat: int, big: int) -> None:
+    """The rows of the front-end benchmark, their files written under `tmp`."""
     installed = installed_command(tmp)
     print("5. literal scenes (written out object by object) vs POV-Ray's parse of the SDL "
           "gencompile writes; wall s [CPU s]. The compiles run gencompile as `pip install .`\n"
