@@ -5,7 +5,8 @@ their numbers. Building each through libyaml's event stream costs a Python event
 value. Here the top-level `objects:` list is cut into items by indentation, every number
 token is masked (the item's "skeleton", gencompile.literal_tokens), and each distinct
 skeleton is parsed ONCE by the real loader. No dict is built per item: the tokens stay
-positions in the text and are read as number columns by numpy; `checked` validates each
+positions in the text and are read as number columns (in one C pass by the compiled
+core, literal_tokens.list_items, else by numpy); `checked` validates each
 skeleton's representative and the columns against the schema; the literal runs read the
 columns (LiteralList). An item's data is built (json.loads of its skeleton's JSON with
 its own tokens put back) only when it is asked for (LiteralItems), and all of them only
