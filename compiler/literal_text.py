@@ -401,14 +401,18 @@ def _items_schema(root):
 
 
 def _columns_valid(check, schema, known, reps) -> bool:
-    order = np.argsort(known.group, kind="stable")
+    order = np.argsort(known.group, kind="stable") if len(reps) > 1 else None
     counts = np.bincount(known.group, minlength=len(reps))
     at = 0
     for g, rep in enumerate(reps):
-        members = order[at:at + counts[g]]
-        at += counts[g]
-        width = int(known.offsets[members[0] + 1] - known.offsets[members[0]])
-        table = known.numbers[known.offsets[members][:, None] + np.arange(width)]
+        if order is None:             # one skeleton: the numbers are its table, row by row
+            table = known.numbers.reshape(len(known.group), -1)
+            width = table.shape[1]
+        else:
+            members = order[at:at + counts[g]]
+            at += counts[g]
+            width = int(known.offsets[members[0] + 1] - known.offsets[members[0]])
+            table = known.numbers[known.offsets[members][:, None] + np.arange(width)]
         ok = check.valid(schema, rep.value, [table[:, k] for k in range(width)])
         if ok is False or (ok is not True and not ok.all()):
             return False

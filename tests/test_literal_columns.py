@@ -160,3 +160,12 @@ def test_an_imported_file_with_a_long_list_gives_the_parsers_diagnostic(tmp_path
             gencompile.compile(str(scene))
         messages.append(str(e.value))
     assert messages[0] == messages[1] and "unknown key 'objects'" in messages[0]
+
+
+def test_one_skeletons_columns_are_its_numbers_row_by_row():
+    """With one skeleton the columns are read straight from the numbers (no gather): a
+    face index below 0 is found in its own column, not in a point's."""
+    doc = load(polyhedra(100, bad_at=10), True)
+    assert len(doc.literal_lists[0].firsts) == 1
+    assert not literal_text.checked(doc, lambda data: True, scene_schema())
+    assert literal_text.checked(load(polyhedra(100), True), lambda data: True, scene_schema())
