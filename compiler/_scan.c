@@ -49,6 +49,7 @@ typedef struct {
     double *v;
     char *integer;
     PyObject *columns[4];
+    int positions;        /* 0: only the values (starts, ends and integer left out) */
     Py_ssize_t n, cap;
     char *masked;
     Py_ssize_t mlen;
@@ -146,14 +147,17 @@ static int grow(Out *o)
 {
     Py_ssize_t cap = o->cap ? 2 * o->cap : 4096;
     for (int k = 0; k < 4; k++) {
+        if (!o->positions && k != 2) continue;
         if (o->columns[k] == NULL && (o->columns[k] = PyByteArray_FromStringAndSize(NULL, 0)) == NULL)
             return -1;
         if (PyByteArray_Resize(o->columns[k], cap * WIDTH[k]) < 0) return -1;
     }
-    o->s = (int64_t *)PyByteArray_AS_STRING(o->columns[0]);
-    o->e = (int64_t *)PyByteArray_AS_STRING(o->columns[1]);
     o->v = (double *)PyByteArray_AS_STRING(o->columns[2]);
-    o->integer = PyByteArray_AS_STRING(o->columns[3]);
+    if (o->positions) {
+        o->s = (int64_t *)PyByteArray_AS_STRING(o->columns[0]);
+        o->e = (int64_t *)PyByteArray_AS_STRING(o->columns[1]);
+        o->integer = PyByteArray_AS_STRING(o->columns[3]);
+    }
     o->cap = cap;
     return 0;
 }
@@ -204,10 +208,14 @@ static int runs(const unsigned char *b, Py_ssize_t size, int with_exp, Out *o)
             continue;
         }
         if (o->n == o->cap && grow(o) < 0) return -1;
-        int r = read_token(b + s, e - s, &o->v[o->n], &o->integer[o->n]);
+        char integer;
+        int r = read_token(b + s, e - s, &o->v[o->n], &integer);
         if (r <= 0) return r;
-        o->s[o->n] = s;
-        o->e[o->n] = e;
+        if (o->positions) {
+            o->s[o->n] = s;
+            o->e[o->n] = e;
+            o->integer[o->n] = integer;
+        }
         o->n++;
         m[mlen++] = MARK;
     }
@@ -255,7 +263,8 @@ static PyObject *token_tuple(Out *o, int with_exp)
     PyObject *out[4];
     for (int k = 0; k < 4; k++) {
         if (o->columns[k] == NULL) {
-            out[k] = PyByteArray_FromStringAndSize(NULL, 0);
+            out[k] = o->positions || k == 2 ? PyByteArray_FromStringAndSize(NULL, 0)
+                                            : Py_NewRef(Py_None);
         } else if (PyByteArray_Resize(o->columns[k], o->n * WIDTH[k]) < 0) {
             out[k] = NULL;                /* columns[k] is released with the rest */
         } else {
@@ -277,6 +286,7 @@ static PyObject *scan(PyObject *self, PyObject *arg)
     PyObject *result = NULL, *found = NULL;
     Out o = {0};
     int with_exp;
+    o.positions = 1;
     if (tokens(view.buf, view.len, &o, &with_exp) > 0
             && (found = token_tuple(&o, with_exp)) != NULL)
         result = Py_BuildValue("(NO)", PyBytes_FromStringAndSize(o.masked, o.mlen), found);
@@ -340,7 +350,8 @@ static int intern(const char *m, const int64_t *a, const int64_t *b, Py_ssize_t 
 static PyObject *items(PyObject *self, PyObject *args)
 {
     Py_buffer view, head;
-    if (!PyArg_ParseTuple(args, "y*y*", &view, &head)) return NULL;
+    int positions = 1;
+    if (!PyArg_ParseTuple(args, "y*y*|p", &view, &head, &positions)) return NULL;
     PyObject *result = NULL, *found = NULL, *kinds = NULL;
     int64_t *a = NULL, *b = NULL, *group = NULL, *starts = NULL, *lines = NULL;
     Out o = {0};
@@ -351,6 +362,7 @@ static PyObject *items(PyObject *self, PyObject *args)
     }
     o.head = head.buf;
     o.head_len = head.len;
+    o.positions = positions;
     if (tokens(view.buf, view.len, &o, &with_exp) <= 0) goto done;
     Py_ssize_t n = o.items.n + 1;
     a = PyMem_Malloc(n * sizeof *a);
@@ -464,10 +476,12 @@ static PyMethodDef methods[] = {
      "scan(raw) -> (masked, (starts, ends, exponents, values, integer)): the number tokens "
      "of ASCII text, read; ValueError outside the fast path's subset."},
     {"items", items, METH_VARARGS,
-     "items(raw, head) -> (skeletons, group, starts, lines, newlines, tokens): a list's "
+     "items(raw, head, positions=True) -> (skeletons, group, starts, lines, newlines, "
+     "tokens): a list's "
      "items cut at each `head` (a newline, the indent, `- `), their distinct skeletons "
      "in the order they come, each item's skeleton id, start and line (newlines before "
-     "it), the text's newlines, and scan's tokens."},
+     "it), the text's newlines, and scan's tokens (without positions: their starts, ends "
+     "and integer flags None)."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_scan",

@@ -158,7 +158,8 @@ def _load(text: str, file: str, limits: tuple, under_limit: bool, encoded):
         raw = memoryview(ascii_bytes)[start:end]
     else:
         raw = text[start:end].encode("ascii")   # non-ASCII: a UnicodeError, the normal path
-    kinds, group, starts, item_lines, newlines, tokens = list_items(raw, head_text.encode())
+    kinds, group, starts, item_lines, newlines, tokens = list_items(raw, head_text.encode(),
+                                                                    positions=False)
     n = len(group)
     if n < MIN_ITEMS or len(kinds) > MAX_SKELETONS:
         raise _Unfit
@@ -193,7 +194,7 @@ def _load(text: str, file: str, limits: tuple, under_limit: bool, encoded):
         raise _Unfit                  # the normal path says where the limit is crossed
 
     tokens_as_floats, _ = tokens.values()
-    items = LiteralItems(reps, group, tokens, holes[group])
+    items = LiteralItems(reps, group, tokens, holes[group], starts - start, ends - start)
     rel = np.array([r.value_pos for r in reps], np.int64)[group]
     packed = ((item_lines + (rel >> 32)) << 32) | (rel & 0xFFFFFFFF)
     block = len(main.pos)
@@ -306,8 +307,10 @@ class LiteralItems(LazyList):
     runs read the number columns instead (LiteralList), and `checked` validates the
     items by their columns. `materialize()` builds them all, as a plain list."""
 
-    def __init__(self, reps: list, group: np.ndarray, tokens: Tokens, holes: np.ndarray):
+    def __init__(self, reps: list, group: np.ndarray, tokens: Tokens, holes: np.ndarray,
+                 starts: np.ndarray, ends: np.ndarray):
         self.reps, self.group, self.tokens = reps, group, tokens
+        self.starts, self.ends = starts, ends      # each item's place in tokens.raw
         self.offsets = np.zeros(len(group) + 1, np.int64)
         np.cumsum(holes, out=self.offsets[1:])
         self.forms = _forms(reps)
@@ -321,10 +324,9 @@ class LiteralItems(LazyList):
             return [self[k] for k in range(*i.indices(len(self)))]
         i = range(len(self))[i]              # an IndexError past the end
         item = self.built.get(i)
-        if item is None:
-            raw, s, e = self.tokens.raw, self.tokens.s, self.tokens.e
-            a, b = int(self.offsets[i]), int(self.offsets[i + 1])
-            texts = tuple(bytes(raw[x:y]) for x, y in zip(s[a:b].tolist(), e[a:b].tolist()))
+        if item is None:          # its tokens, found in its own text
+            _, found = _tokens(bytes(self.tokens.raw[int(self.starts[i]):int(self.ends[i])]))
+            texts = tuple(found.texts())       # the same tokens as in the whole list's text
             item = self.built[i] = json.loads(self.forms[int(self.group[i])] % texts)
         return item
 

@@ -102,21 +102,27 @@ def number_tokens(raw: bytes, starts: list | None = None):
 
 def _compiled_tokens(raw: bytes, found: tuple) -> "Tokens":
     s, e, exponents, values, integer = found
+    if s is None:                 # read without positions: found again if asked for
+        tokens = Tokens(raw, None, None, exponents)
+        tokens.read = np.frombuffer(values, np.float64), None
+        return tokens
     tokens = Tokens(raw, np.frombuffer(s, np.int64), np.frombuffer(e, np.int64), exponents)
     tokens.read = np.frombuffer(values, np.float64), np.frombuffer(integer, bool)
     return tokens
 
 
-def list_items(raw: bytes, head: bytes):
+def list_items(raw: bytes, head: bytes, positions: bool = True):
     """A block list's items, cut at each `head` (a newline, the list's indent and `- `;
     `raw` starts at the first item's indent): (the distinct skeletons in the order they
     first come, each without its `- ` and the last without its final newline; each item's
     skeleton id; where each item starts in `raw`; the newlines before each; the newlines
-    of `raw`; the Tokens). Unfit as number_tokens."""
+    of `raw`; the Tokens). Unfit as number_tokens. Without `positions` the compiled core
+    keeps only the tokens' values: their places are found again when asked for (Tokens.s),
+    and their int/float flags are not given."""
     if _SCAN is None:
         return list_items_numpy(raw, head)
     try:
-        kinds, group, starts, lines, newlines, found = _SCAN.items(raw, head)
+        kinds, group, starts, lines, newlines, found = _SCAN.items(raw, head, positions)
     except ValueError:
         raise Unfit from None
     return (kinds, np.frombuffer(group, np.int64), np.frombuffer(starts, np.int64),
@@ -215,11 +221,26 @@ def _runs(isnum: np.ndarray, size: int, scratch: np.ndarray) -> tuple:
 
 
 class Tokens:
-    """The number tokens of a text: token k is raw[s[k]:e[k]]."""
+    """The number tokens of a text: token k is raw[s[k]:e[k]] (s and e found again, by a
+    second pass of the core, when it read the values only)."""
 
     def __init__(self, raw: bytes, s, e, exponents: bool):
-        self.raw, self.s, self.e, self.exponents = raw, s, e, exponents
+        self.raw, self._s, self._e, self.exponents = raw, s, e, exponents
         self.read = None          # (values, integer), when the compiled core read them
+
+    @property
+    def s(self) -> np.ndarray:
+        return self._placed()[0]
+
+    @property
+    def e(self) -> np.ndarray:
+        return self._placed()[1]
+
+    def _placed(self) -> tuple:
+        if self._s is None:
+            _, found = number_tokens(self.raw)
+            self._s, self._e = found.s, found.e
+        return self._s, self._e
 
     def __len__(self):
         return len(self.s)

@@ -76,15 +76,17 @@ def test_each_token_form_in_each_place(token, place):
     assert _compiled_tokens(raw) == _numpy_tokens(raw)
 
 
-def _items(function, raw, head):
+def _items(function, raw, head, **positions):
     try:
-        kinds, group, starts, lines, newlines, tokens = function(raw, head)
+        kinds, group, starts, lines, newlines, tokens = function(raw, head, **positions)
         values, integer = tokens.values()
     except lt.Unfit:
         return "unfit"
+    if positions:                 # no int/float flags: the places are found again on request
+        integer = np.zeros(0, bool)
     return (list(kinds), group.tolist(), starts.tolist(), lines.tolist(), newlines,
             tokens.s.tolist(), tokens.e.tolist(), np.asarray(values).tobytes(),
-            np.asarray(integer, bool).tolist())
+            np.asarray(integer, bool).tolist() if integer.size else None)
 
 
 def _literal_list(rng, n, indent):
@@ -116,7 +118,10 @@ def test_items_as_numpy_cuts_them(seed):
         text = text[:at] + rng.choice(["#", "\t", "1.", "'", "é"]) + text[at:]
     raw = text.encode("utf-8")
     head = ("\n" + " " * indent + "- ").encode()
-    assert _items(lt.list_items, raw, head) == _items(lt.list_items_numpy, raw, head)
+    reference = _items(lt.list_items_numpy, raw, head)
+    assert _items(lt.list_items, raw, head) == reference
+    values_only = _items(lt.list_items, raw, head, positions=False)
+    assert values_only == (reference if reference == "unfit" else reference[:-1] + (None,))
 
 
 @needs_core
