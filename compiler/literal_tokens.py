@@ -243,7 +243,7 @@ class Tokens:
         return self._s, self._e
 
     def __len__(self):
-        return len(self.s)
+        return len(self.read[0]) if self.read is not None else len(self.s)
 
     def columns(self) -> np.ndarray:
         """(widest, tokens) bytes: row j holds each token's byte j, or 0 past its end."""

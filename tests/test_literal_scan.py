@@ -187,3 +187,22 @@ def test_region_end_and_head_count_as_the_regex_and_str_count(seed):
     head = "\n" + pad + "- "
     for end in (len(text), rng.randrange(start, len(text) + 1)):
         assert SCAN.count_heads(data, start, end, head.encode()) == text.count(head, start, end)
+
+
+@needs_core
+def test_a_compile_never_places_every_token():
+    """The core reads the values only; a compile that builds no plain list (loading,
+    validation, the literal runs, the SDL) never asks for every token's place."""
+    import gencompile
+    from gencompile import loader
+
+    text = ("camera: {location: [0, 2, -30], look_at: [0, 0, 0]}\nobjects:\n" + "".join(
+        f"  - sphere: {{radius: 0.5, center: [{i}, 0, {i % 7}]}}\n"
+        f"    material: {{pigment: [{i % 3 / 3:.3f}, 0.5, 1]}}\n" for i in range(500)))
+    doc = loader.load_text(text, "f.yaml")
+    items = doc.data["objects"]
+    assert items.tokens._s is None
+    sdl = gencompile.compile(doc, "pov")
+    assert items.tokens._s is None and "sphere { <499, 0, 2>, 0.5" in sdl
+    assert items.materialize()[3] == {"sphere": {"radius": 0.5, "center": [3, 0, 3]},
+                                      "material": {"pigment": [0.0, 0.5, 1]}}
