@@ -25,24 +25,23 @@ def test_the_core_is_built():
         assert lt._SCAN is SCAN
 
 
-def _numpy_tokens(raw):
+def _tokens(function, raw):
+    """What number_tokens (or its numpy version) finds in `raw`, or "unfit"."""
     try:
-        masked, tokens = lt.number_tokens_numpy(raw)
-        values, integer = tokens.values()
-    except lt.Unfit:
-        return "unfit"
-    return (masked, tokens.s.tolist(), tokens.e.tolist(), bool(tokens.exponents),
-            values.tobytes(), integer.tolist())
-
-
-def _compiled_tokens(raw):
-    try:
-        masked, tokens = lt.number_tokens(raw)
+        masked, tokens = function(raw)
         values, integer = tokens.values()
     except lt.Unfit:
         return "unfit"
     return (masked, tokens.s.tolist(), tokens.e.tolist(), bool(tokens.exponents),
             np.asarray(values, np.float64).tobytes(), np.asarray(integer, bool).tolist())
+
+
+def _numpy_tokens(raw):
+    return _tokens(lt.number_tokens_numpy, raw)
+
+
+def _compiled_tokens(raw):
+    return _tokens(lt.number_tokens, raw)
 
 
 ALPHABET = list("0123456789.-+eE ,[]{}:\nax0-1.5") + ["\t", "#", "\x00", "\xe9", "'"]
