@@ -466,7 +466,59 @@ static PyObject *region_end(PyObject *self, PyObject *args)
     return PyLong_FromSsize_t(end);
 }
 
+/* value_scan's line shapes of a chunk of text (value_scan._shapes(_classes(chunk))): each
+ * byte's class (`x` a scalar character, `-` a block entry: a dash before a blank or a
+ * newline, ` \n:,[]{}` themselves, `?` anything else), the line holding the first run of
+ * more than `longest` scalar characters cut to `?` up to it, a final newline added, and
+ * every run of `x` shortened to one. */
+static PyObject *line_shapes(PyObject *self, PyObject *args)
+{
+    Py_buffer view;
+    Py_ssize_t longest;
+    if (!PyArg_ParseTuple(args, "y*n", &view, &longest)) return NULL;
+    static unsigned char table[256];
+    if (!table[0]) {
+        memset(table, '?', 256);
+        for (const char *p = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._+-"; *p; p++)
+            table[(unsigned char)*p] = 'x';
+        for (const char *p = " \n:,[]{}"; *p; p++) table[(unsigned char)*p] = *p;
+    }
+    const unsigned char *b = view.buf;
+    Py_ssize_t size = view.len;
+    PyObject *out = PyBytes_FromStringAndSize(NULL, size + 2);
+    if (out == NULL) { PyBuffer_Release(&view); return NULL; }
+    char *o = PyBytes_AS_STRING(out);
+    Py_ssize_t n = 0, line = 0, run = 0;     /* line: where the current line's shape starts */
+    int cut = 0;
+    char last = 0;
+    for (Py_ssize_t i = 0; i < size; i++) {
+        unsigned char c = b[i];
+        char k = (char)table[c];
+        if (c == '-' && (i + 1 == size || b[i + 1] == ' ' || b[i + 1] == '\n')) k = '-';
+        if (k != 'x') {
+            run = 0;
+            o[n++] = last = k;
+            if (c == '\n') line = n;
+            continue;
+        }
+        if (++run > longest && !cut) {          /* the first long run cuts its line */
+            cut = 1;
+            n = line;
+            o[n++] = '?';
+            o[n++] = last = 'x';
+            continue;
+        }
+        if (last != 'x') o[n++] = last = 'x';
+    }
+    if (size == 0 || b[size - 1] != '\n') o[n++] = '\n';
+    PyBuffer_Release(&view);
+    if (_PyBytes_Resize(&out, n) < 0) return NULL;
+    return out;
+}
+
 static PyMethodDef methods[] = {
+    {"line_shapes", line_shapes, METH_VARARGS,
+     "line_shapes(chunk, longest) -> value_scan's shapes of the chunk's lines."},
     {"count_heads", count_heads, METH_VARARGS,
      "count_heads(data, start, end, head) -> how many times head stands in data[start:end]."},
     {"region_end", region_end, METH_VARARGS,

@@ -6,7 +6,8 @@ out by programs use a small part of YAML: block mappings and sequences, one-line
 lists and mappings, plain scalars. For such a file this module finds, line by line and
 without building events, the value that crosses the limit, at the same line:column the
 parser's count gives (the loader's tests check that on many texts). Each line is reduced
-to its shape (every run of scalar characters becomes one `x`) with numpy; a file has
+to its shape (every run of scalar characters becomes one `x`) in one C pass by the
+compiled core (compiler/compiled.py), else with numpy; a file has
 few shapes, so each shape's tokens are worked out once; and it repeats itself, so the
 scan looks up _GROUP lines at a time, learning each group's effect from its lines once.
 
@@ -34,6 +35,7 @@ for _c in b" \n:,[]{}":
 _TABLE[1] = ord("-")             # a block entry, marked before translating
 _TABLE = bytes(_TABLE)
 _LONG_RUN = b"x" * (_MAX_RUN + 1)
+_CORE = None                     # gencompile._scan, loaded at the first scan (or False)
 
 
 def values_limit_crossed(text: str, max_values: int):
@@ -49,17 +51,28 @@ def values_limit_crossed(text: str, max_values: int):
         if end <= start:          # a line longer than a chunk
             return None
         chunk = text[start:end].encode("ascii")
-        classes = _classes(chunk)
-        found = scan.groups(_shapes(classes), line)
+        found = scan.groups(line_shapes(chunk), line)
         if found is _STOP:
             return None
         if found is not None:
             index, k = found
-            real = classes.split(b"\n")[index - line]
+            real = _classes(chunk).split(b"\n")[index - line]
             return index + 1, scan.event_columns(real, k) + 1
         line += chunk.count(b"\n")
         start = end
     return None
+
+
+def line_shapes(chunk: bytes) -> bytes:
+    """The shapes of the chunk's lines (_shapes of its _classes), by the compiled core
+    when it is built."""
+    global _CORE
+    if _CORE is None:
+        from .compiled import core
+        _CORE = core("gencompile._scan") or False
+    if _CORE:
+        return _CORE.line_shapes(chunk, _MAX_RUN)
+    return _shapes(_classes(chunk))
 
 
 def _classes(chunk: bytes) -> bytes:

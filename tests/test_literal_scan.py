@@ -205,3 +205,21 @@ def test_a_compile_never_places_every_token():
     assert items.tokens._s is None and "sphere { <499, 0, 2>, 0.5" in sdl
     assert items.materialize()[3] == {"sphere": {"radius": 0.5, "center": [3, 0, 3]},
                                       "material": {"pigment": [0.0, 0.5, 1]}}
+
+
+CHUNK_PIECES = [b"a", b"-", b" ", b"\n", b":", b",", b"[", b"]", b"{", b"}", b"x1", b"\x01",
+                b"\t", b"#", b"- ", b"-\n", b"\xe9", b"'", b"0.5", b"  - "]
+
+
+@needs_core
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.sampled_from(CHUNK_PIECES), max_size=50).map(b"".join),
+       st.sampled_from([0, 0, 0, 995, 1000, 1001, 1010]), st.booleans())
+def test_line_shapes_as_the_value_scan_makes_them(chunk, long_run, at_line_start):
+    """The core's shapes of a chunk's lines are value_scan's (a run of scalar characters
+    over the longest simple key cuts its line, wherever it stands)."""
+    from gencompile import value_scan
+
+    if long_run:
+        chunk = (b"\n" if at_line_start else b"").join([chunk, b"y" * long_run + chunk])
+    assert value_scan.line_shapes(chunk) == value_scan._shapes(value_scan._classes(chunk))
