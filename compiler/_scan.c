@@ -447,7 +447,7 @@ static PyObject *region_end(PyObject *self, PyObject *args)
     if (!PyArg_ParseTuple(args, "y*nn", &view, &start, &indent)) return NULL;
     const char *b = view.buf;
     Py_ssize_t size = view.len, end = size;
-    const char *p = b + (start < size ? start : size);
+    const char *p = b + (start < 0 ? 0 : start < size ? start : size);
     while ((p = memchr(p, '\n', b + size - p)) != NULL) {
         Py_ssize_t i = p - b + 1, j = i;
         if (spaces_then(b, size, i, indent, "- ", 2) || spaces_then(b, size, i, indent + 1, "", 0)) {
