@@ -381,7 +381,8 @@ static PyObject *items(PyObject *self, PyObject *args)
         }
     }
     if (o.mlen && o.masked[o.mlen - 1] == '\n' && b[n - 1] > a[n - 1]) b[n - 1]--;
-    if (a[0] > b[0]) a[0] = b[0];
+    for (Py_ssize_t i = 0; i < n; i++)      /* a head that a token ran into: no skeleton */
+        if (a[i] > b[i]) a[i] = b[i];
     kinds = PyList_New(0);
     if (kinds == NULL || intern(o.masked, a, b, n, group, kinds) < 0) goto done;
     if ((found = token_tuple(&o, with_exp)) == NULL) goto done;
