@@ -363,29 +363,28 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
         if not cols and not lead:
             self.lines.extend(text[:-1].split("\n") * count)
             return
-        fmt = lead + text.replace("%", "%%").replace(_HOLE, "%.8g")
         cols = list(lead_cols) + cols
         columns = [np.broadcast_to(np.asarray(c, dtype=float), (count,)) for c in cols]
-        if layout:
+        specs, lead_s = _lead_specs(lead)
+        if layout:                # each member on one line or as a block, by its width
             (fixed, holes, block), = layout
-            specs, lead_s = _lead_specs(lead)
-            cell_specs = specs + ["%s"] * (len(cols) - holes - len(specs)) + ["%.8g"] * holes
-            forms = (lead_s + text.replace("%", "%%").replace(_HOLE, "%s"),
-                     lead_s + ("\n".join(block) + "\n").replace("%", "%%").replace(_HOLE, "%s"))
-            forms += tuple(re.sub(_SPEC, lambda m, it=iter(cell_specs): m.group()
-                                  if m.group() == "%%" else next(it), f) for f in forms)
+            block = lead_s + ("\n".join(block) + "\n").replace("%", "%%").replace(_HOLE, "%s")
+            measured = len(cols) - holes          # the columns before the holes
+        else:                     # one form for all: no width to work out
+            fixed, holes, block = 0, len(cols) - len(specs), None
+            measured = len(cols)
+        cell_specs = specs + ["%s"] * (len(cols) - holes - len(specs)) + ["%.8g"] * holes
+        one = lead_s + text.replace("%", "%%").replace(_HOLE, "%s")
+        forms = (one, one if block is None else block)
+        forms += tuple(re.sub(_SPEC, lambda m, it=iter(cell_specs): m.group()
+                              if m.group() == "%%" else next(it), f) for f in forms)
         chunks = []
         limit = self.options.get("max_output_bytes")
         for start in range(0, count, _CHUNK):
             stop = min(start + _CHUNK, count)
             last = stop == count                  # its text without the last newline
-            if not layout:
-                part = _chunk(columns, start, stop)
-                chunk = (fmt * len(part)) % tuple(part.ravel().tolist())
-                chunks.append(chunk[:-1] if last else chunk)
-            else:
-                chunks.append(_laid_out(columns, start, stop, cell_specs, len(cols) - holes,
-                                        fixed, forms, trim=last))
+            chunks.append(_laid_out(columns, start, stop, cell_specs, measured, fixed, forms,
+                                    trim=last))
             self.size += len(chunks[-1]) + last
             if limit is not None and self.size > limit:   # stop before the memory is spent
                 from gencompile.diagnostics import LimitError
@@ -412,9 +411,10 @@ _CORE_SPECS = {"%.8g": "g", "%d": "d", "%s": "r"}  # the specs it writes as Pyth
 def _laid_out(columns: list, start: int, stop: int, specs: list, lead: int, fixed: int,
               forms: tuple, trim: bool = False) -> str:
     """Rows start..stop of the columns written each in its own form: one line when its
-    text is at most _LINE wide, else a block (with `trim`, the text without its last
-    newline). `forms`: the two with a %s per column, then the two with each column's own
-    spec (`specs`: the lead's, then %.8g). In one C pass, straight from the columns, when
+    text (`fixed` and its cells after the first `lead`) is at most _LINE wide, else a
+    block (with `trim`, the text without its last newline). `forms`: the two with a %s per
+    column, then the two with each column's own spec (`specs`: the lead's, then %.8g);
+    two equal forms write every row alike. In one C pass, straight from the columns, when
     the compiled core is there and knows every spec; else by numpy and Python's `%`."""
     if _ROWS is not None and all(s in _CORE_SPECS for s in specs):
         one, block = _pieces(forms[0]), _pieces(forms[1])
@@ -458,6 +458,8 @@ def _laid_out_numpy(part: np.ndarray, specs: list, lead: int, fixed: int, forms:
     otherwise every cell is formatted once by its spec, in one pass, and those strings
     give the widths and fill the forms."""
     rows, width = part.shape
+    if forms[0] == forms[1]:  # one form for every row: no widths
+        return (forms[2] * rows) % tuple(part.ravel().tolist())
     if width > lead:          # each row's width worked out without writing its numbers
         with np.errstate(all="ignore"):
             values = part[:, lead:].ravel()

@@ -314,3 +314,21 @@ def test_a_compile_with_and_without_the_core_gives_the_same_bytes(tmp_path, call
         assert gencompile.compile(str(scene)) == with_core
     finally:
         pov._ROWS = saved
+
+
+@built
+def test_a_generators_instances_are_written_by_the_core_as_by_python(tmp_path, calls):
+    """An instance set of a generator (one form for every member) goes through the same
+    C rows: the same bytes as Python's `%`, with sin's noise near 0 cleaned alike."""
+    scene = tmp_path / "generated.yaml"
+    scene.write_text(HEADER + "objects:\n"
+                     "  - repeat: {t: {from: 0, to: 2, count: 3001}}\n"
+                     "    sphere: {center: [sin(t*pi*3), t*t*1e5 - 7, cos(t*pi)], radius: 0.01}\n"
+                     "    material: {pigment: [t/2, 0.5, 1]}\n")
+    with_core = gencompile.compile(str(scene))
+    assert any(t is not None and t.count("sphere {") >= 3000 for t in calls.given)
+    saved, pov._ROWS = pov._ROWS, None
+    try:
+        assert gencompile.compile(str(scene)) == with_core
+    finally:
+        pov._ROWS = saved
