@@ -36,7 +36,8 @@ from array import array
 
 import numpy as np
 
-from .literal_tokens import MARK as _MARK, _SCAN, Tokens, Unfit as _Unfit, list_items, \
+from .compiled import core
+from .literal_tokens import MARK as _MARK, Tokens, Unfit as _Unfit, list_items, \
     number_tokens as _tokens
 from .loader import LazyList
 
@@ -46,6 +47,7 @@ MAX_SKELETONS = 256       # distinct item shapes parsed one by one before giving
 MAX_ITEM_DEPTH = 150      # nesting inside an item (the loader refuses 200 in all)
 
 _OBJECTS = re.compile(r"^objects:[ ]*\n", re.M)
+_SCAN = core("gencompile._scan")   # finds the list's end and items in C, or None
 _LAZY = -2   # Document.sub of an item whose insides are placed on request
 
 
@@ -194,7 +196,7 @@ def _load(text: str, file: str, limits: tuple, under_limit: bool, encoded):
         raise _Unfit                  # the normal path says where the limit is crossed
 
     tokens_as_floats, _ = tokens.values()
-    items = LiteralItems(reps, group, tokens, holes[group], starts - start, ends - start)
+    items = LiteralItems(reps, group, tokens, holes[group], starts, ends, start)
     rel = np.array([r.value_pos for r in reps], np.int64)[group]
     packed = ((item_lines + (rel >> 32)) << 32) | (rel & 0xFFFFFFFF)
     block = len(main.pos)
@@ -308,9 +310,9 @@ class LiteralItems(LazyList):
     items by their columns. `materialize()` builds them all, as a plain list."""
 
     def __init__(self, reps: list, group: np.ndarray, tokens: Tokens, holes: np.ndarray,
-                 starts: np.ndarray, ends: np.ndarray):
+                 starts: np.ndarray, ends: np.ndarray, base: int):
         self.reps, self.group, self.tokens = reps, group, tokens
-        self.starts, self.ends = starts, ends      # each item's place in tokens.raw
+        self.starts, self.ends, self.base = starts, ends, base   # tokens.raw is text[base:]
         self.offsets = np.zeros(len(group) + 1, np.int64)
         np.cumsum(holes, out=self.offsets[1:])
         self.forms = _forms(reps)
@@ -325,7 +327,8 @@ class LiteralItems(LazyList):
         i = range(len(self))[i]              # an IndexError past the end
         item = self.built.get(i)
         if item is None:          # its tokens, found in its own text
-            _, found = _tokens(bytes(self.tokens.raw[int(self.starts[i]):int(self.ends[i])]))
+            a, b = int(self.starts[i]) - self.base, int(self.ends[i]) - self.base
+            _, found = _tokens(bytes(self.tokens.raw[a:b]))
             texts = tuple(found.texts())       # the same tokens as in the whole list's text
             item = self.built[i] = json.loads(self.forms[int(self.group[i])] % texts)
         return item

@@ -101,14 +101,15 @@ def number_tokens(raw: bytes, starts: list | None = None):
 
 
 def _compiled_tokens(raw: bytes, found: tuple) -> "Tokens":
+    """The core's tokens; read without positions, their places are found again if asked."""
     s, e, exponents, values, integer = found
-    if s is None:                 # read without positions: found again if asked for
-        tokens = Tokens(raw, None, None, exponents)
-        tokens.read = np.frombuffer(values, np.float64), None
-        return tokens
-    tokens = Tokens(raw, np.frombuffer(s, np.int64), np.frombuffer(e, np.int64), exponents)
-    tokens.read = np.frombuffer(values, np.float64), np.frombuffer(integer, bool)
+    tokens = Tokens(raw, _array(s, np.int64), _array(e, np.int64), exponents)
+    tokens.read = np.frombuffer(values, np.float64), _array(integer, bool)
     return tokens
+
+
+def _array(data, dtype):
+    return None if data is None else np.frombuffer(data, dtype)
 
 
 def list_items(raw: bytes, head: bytes, positions: bool = True):

@@ -35,7 +35,6 @@ for _c in b" \n:,[]{}":
 _TABLE[1] = ord("-")             # a block entry, marked before translating
 _TABLE = bytes(_TABLE)
 _LONG_RUN = b"x" * (_MAX_RUN + 1)
-_CORE = None                     # gencompile._scan, loaded at the first scan (or False)
 
 
 def values_limit_crossed(text: str, max_values: int):
@@ -65,14 +64,11 @@ def values_limit_crossed(text: str, max_values: int):
 
 def line_shapes(chunk: bytes) -> bytes:
     """The shapes of the chunk's lines (_shapes of its _classes), by the compiled core
-    when it is built."""
-    global _CORE
-    if _CORE is None:
-        from .compiled import core
-        _CORE = core("gencompile._scan") or False
-    if _CORE:
-        return _CORE.line_shapes(chunk, _MAX_RUN)
-    return _shapes(_classes(chunk))
+    when it is built (loaded here: small files never scan)."""
+    from .compiled import core
+
+    scan = core("gencompile._scan")
+    return scan.line_shapes(chunk, _MAX_RUN) if scan is not None else _shapes(_classes(chunk))
 
 
 def _classes(chunk: bytes) -> bytes:
