@@ -378,19 +378,16 @@ class PovGenerator(PovLooks, SweepsSDL, ImplicitSDL, PovPatterns, DataShapes, Me
         forms = (one, one if block is None else block)
         forms += tuple(re.sub(_SPEC, lambda m, it=iter(cell_specs): m.group()
                               if m.group() == "%%" else next(it), f) for f in forms)
-        chunks = []
         limit = self.options.get("max_output_bytes")
-        for start in range(0, count, _CHUNK):
-            stop = min(start + _CHUNK, count)
-            last = stop == count                  # its text without the last newline
-            chunks.append(_laid_out(columns, start, stop, cell_specs, measured, fixed, forms,
-                                    trim=last))
-            self.size += len(chunks[-1]) + last
+        for start in range(0, count, _CHUNK):    # each chunk a "line": the join ends it
+            chunk = _laid_out(columns, start, min(start + _CHUNK, count), cell_specs, measured,
+                              fixed, forms, trim=True)
+            self.lines.append(chunk)
+            self.size += len(chunk) + 1
             if limit is not None and self.size > limit:   # stop before the memory is spent
                 from gencompile.diagnostics import LimitError
                 raise LimitError(f"the SDL grows past the output limit of {limit} bytes here "
                                  "(raise it with --max-output-bytes)", t.span)
-        self.lines.append(chunks[0] if len(chunks) == 1 else "".join(chunks))
 
 
 def _chunk(columns: list, start: int, stop: int) -> np.ndarray:
