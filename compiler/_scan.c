@@ -117,7 +117,7 @@ static int read_token(const unsigned char *t, Py_ssize_t n, double *value, char 
     }
     char buf[64];
     char *text = n < (Py_ssize_t)sizeof buf ? buf : PyMem_Malloc(n + 1);
-    if (text == NULL) return -1;
+    if (text == NULL) { PyErr_NoMemory(); return -1; }
     memcpy(text, t, n);
     text[n] = 0;
     *value = PyOS_string_to_double(text, NULL, NULL);
@@ -163,8 +163,9 @@ static int grow(Out *o)
 }
 
 /* Every run of number characters (with or without e and E among them): tokens into `o`,
- * the skeleton into o->masked. Returns 1 done, 0 outside the subset, 2 when e or E
- * touches a run (scan again with them as number characters), -1 on an error. */
+ * the skeleton into o->masked. Returns 1 done, 2 when e or E touches a run (scan again
+ * with them as number characters), 0 for a token outside JSON's grammar, -1 with an
+ * error set (a ValueError for a byte outside the subset). */
 static int runs(const unsigned char *b, Py_ssize_t size, int with_exp, Out *o)
 {
     unsigned char num = with_exp ? (C_NUM | C_EXP) : C_NUM;
@@ -240,7 +241,7 @@ static void release(Out *o)
 }
 
 /* The tokens of b[0:size] into `o` (and, when o->head is set, where items start);
- * 1 done, 0 with ValueError set, -1 on another error. */
+ * 1 done, else <= 0 with an error set (a ValueError: outside what the fast path reads). */
 static int tokens(const unsigned char *b, Py_ssize_t size, Out *o, int *with_exp)
 {
     o->masked = PyMem_Malloc(size ? size : 1);
